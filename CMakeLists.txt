@@ -1,0 +1,35 @@
+cmake_minimum_required(VERSION 3.25)
+project(pendular VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(PENDULAR_NATIVE "Tune for the building machine's CPU (-march=native)" ON)
+option(PENDULAR_WERROR "Treat warnings in project code as errors" ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(OpenMP REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+
+# Warnings apply to project targets only, never to the Debian headers (pulled in as SYSTEM).
+add_library(pendular_warnings INTERFACE)
+target_compile_options(pendular_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+  -Wno-sign-conversion $<$<BOOL:${PENDULAR_WERROR}>:-Werror>)
+add_library(pendular_tuning INTERFACE)
+if(PENDULAR_NATIVE)
+  target_compile_options(pendular_tuning INTERFACE -march=native)
+endif()
+
+add_subdirectory(engine)
+add_subdirectory(experiments)
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

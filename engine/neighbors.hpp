@@ -1,0 +1,66 @@
+#pragma once
+// Linked cells plus a Verlet list with a skin. The list holds every pair whose surfaces are closer
+// than reach + skin at build time, so it stays complete for pairs within `reach` of contact until a
+// grain has moved half the skin. `reach` is how far beyond contact a pair can interact (liquid bridges
+// act across a gap up to their rupture distance).
+#include <array>
+#include <vector>
+
+#include "engine/particles.hpp"
+#include "engine/types.hpp"
+
+namespace pendular {
+
+struct NeighborSettings {
+  double skin = 0;   // m
+  double reach = 0;  // m, largest interaction distance beyond contact
+  std::array<bool, 2> periodic = {false, false};  // x, y
+  Box periodic_box;  // bounds of the periodic directions
+  std::size_t min_parallel_grains = 1000;
+};
+
+// Displacement from a to b under the minimum-image convention in the periodic directions.
+struct PeriodicFrame {
+  std::array<bool, 2> periodic = {false, false};
+  Vec3 length = Vec3::Zero();
+  Vec3 wrap(Vec3 d) const {
+    if (periodic[0]) d.x() -= length.x() * std::nearbyint(d.x() / length.x());
+    if (periodic[1]) d.y() -= length.y() * std::nearbyint(d.y() / length.y());
+    return d;
+  }
+};
+
+// Half list in compressed rows: the pairs of grain i are first[i] .. first[i+1]-1, partner j > i,
+// sorted by j. incoming lists, for each grain j, the pairs where it is the partner, in pair order, so
+// forces can be gathered per grain without atomics in a fixed order (deterministic for any thread count).
+class NeighborList {
+ public:
+  void build(Particles& particles, const NeighborSettings& settings);
+  bool needs_rebuild(const Particles& particles) const;  // some grain moved more than skin/2
+  double max_displacement(const Particles& particles) const;
+
+  std::size_t pair_count() const { return partner.size(); }
+  std::size_t build_count() const { return builds_; }
+  const PeriodicFrame& frame() const { return frame_; }
+  const NeighborSettings& settings() const { return settings_; }
+
+  std::vector<Index> first;
+  std::vector<Index> owner;    // i of each pair
+  std::vector<Index> partner;  // j of each pair
+  std::vector<Index> incoming_first;
+  std::vector<Index> incoming_pair;
+
+ private:
+  NeighborSettings settings_;
+  PeriodicFrame frame_;
+  std::vector<Vec3> position_at_build_;
+  std::size_t builds_ = 0;
+  // Scratch reused between builds: no allocation in steady state.
+  std::vector<Index> cell_of_, cell_start_, cell_grains_;
+  std::vector<std::vector<Index>> thread_partners_;
+};
+
+// Wraps positions of the periodic directions back into the periodic box.
+void wrap_into_box(Particles& particles, const NeighborSettings& settings);
+
+}  // namespace pendular

@@ -1,0 +1,52 @@
+#include "engine/observables.hpp"
+
+namespace pendular {
+
+namespace {
+// Visits every touching grain pair with its overlap (> 0).
+template <class Visit>
+void for_each_touching_pair(const Simulation& simulation, Visit&& visit) {
+  const auto& particles = simulation.particles();
+  const auto& list = simulation.neighbors();
+  for (std::size_t i = 0; i < particles.size(); ++i)
+    for (Index p = list.first[i]; p < list.first[i + 1]; ++p) {
+      const Index j = list.partner[p];
+      const double gap = list.frame().wrap(particles.position[j] - particles.position[i]).norm() -
+                         particles.radius[i] - particles.radius[j];
+      if (gap < 0.0) visit(static_cast<Index>(i), j, -gap);
+    }
+}
+}  // namespace
+
+EnergyBudget energy_budget(const Simulation& simulation) {
+  const auto& particles = simulation.particles();
+  EnergyBudget e;
+  const Vec3 g = simulation.settings().gravity;
+  for (std::size_t i = 0; i < particles.size(); ++i) {
+    e.translational += 0.5 * particles.mass[i] * particles.velocity[i].squaredNorm();
+    e.rotational += 0.5 * particles.inertia[i] * particles.spin[i].squaredNorm();
+    e.gravitational -= particles.mass[i] * g.dot(particles.position[i]);
+  }
+  const auto& table = simulation.interactions();
+  for_each_touching_pair(simulation, [&](Index i, Index j, double overlap) {
+    const double k = table.between(particles.material[i], particles.material[j]).normal_stiffness;
+    e.elastic += 0.5 * k * overlap * overlap;
+  });
+  for (const auto& wall : simulation.walls())
+    if (wall.drive == WallDrive::force_controlled) e.walls += 0.5 * wall.mass * wall.normal_velocity * wall.normal_velocity;
+  for (const auto& wall : simulation.walls())
+    for (std::size_t i = 0; i < particles.size(); ++i) {
+      const double overlap = particles.radius[i] - wall_proximity(wall, particles.position[i]).distance;
+      if (overlap > 0.0) e.elastic += 0.5 * wall.law.normal_stiffness * overlap * overlap;
+    }
+  return e;
+}
+
+double contacts_per_particle(const Simulation& simulation) {
+  std::size_t contacts = 0;
+  for_each_touching_pair(simulation, [&](Index, Index, double) { ++contacts; });
+  const auto n = simulation.particles().size();
+  return n == 0 ? 0.0 : 2.0 * static_cast<double>(contacts) / static_cast<double>(n);
+}
+
+}  // namespace pendular

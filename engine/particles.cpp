@@ -1,0 +1,67 @@
+#include "engine/particles.hpp"
+
+#include <numbers>
+#include <stdexcept>
+
+namespace pendular {
+
+void Particles::reserve(std::size_t count) {
+  position.reserve(count);
+  velocity.reserve(count);
+  spin.reserve(count);
+  force.reserve(count);
+  torque.reserve(count);
+  radius.reserve(count);
+  mass.reserve(count);
+  inertia.reserve(count);
+  material.reserve(count);
+  free_liquid.reserve(count);
+}
+
+Index Particles::add(const Vec3& at, double grain_radius, double density, int material_index) {
+  if (!(grain_radius > 0.0) || !(density > 0.0))
+    throw std::invalid_argument("Particles::add: radius and density must be positive");
+  const double grain_mass = density * 4.0 / 3.0 * std::numbers::pi * grain_radius * grain_radius * grain_radius;
+  position.push_back(at);
+  velocity.push_back(Vec3::Zero());
+  spin.push_back(Vec3::Zero());
+  force.push_back(Vec3::Zero());
+  torque.push_back(Vec3::Zero());
+  radius.push_back(grain_radius);
+  mass.push_back(grain_mass);
+  inertia.push_back(0.4 * grain_mass * grain_radius * grain_radius);
+  material.push_back(material_index);
+  free_liquid.push_back(0.0);
+  return static_cast<Index>(position.size() - 1);
+}
+
+namespace {
+template <class T>
+void apply_permutation(std::vector<T>& values, std::span<const Index> old_index_of_new) {
+  std::vector<T> reordered(values.size());
+  for (std::size_t n = 0; n < old_index_of_new.size(); ++n) reordered[n] = values[old_index_of_new[n]];
+  values.swap(reordered);
+}
+}  // namespace
+
+void Particles::permute(std::span<const Index> old_index_of_new) {
+  if (old_index_of_new.size() != size()) throw std::invalid_argument("Particles::permute: size mismatch");
+  apply_permutation(position, old_index_of_new);
+  apply_permutation(velocity, old_index_of_new);
+  apply_permutation(spin, old_index_of_new);
+  apply_permutation(force, old_index_of_new);
+  apply_permutation(torque, old_index_of_new);
+  apply_permutation(radius, old_index_of_new);
+  apply_permutation(mass, old_index_of_new);
+  apply_permutation(inertia, old_index_of_new);
+  apply_permutation(material, old_index_of_new);
+  apply_permutation(free_liquid, old_index_of_new);
+}
+
+double Particles::total_mass() const {
+  double sum = 0.0;
+  for (double m : mass) sum += m;
+  return sum;
+}
+
+}  // namespace pendular

@@ -1,0 +1,32 @@
+#pragma once
+// Deposition under gravity until the kinetic energy is negligible (PHYSICS.md, preparation step 2).
+#include <functional>
+
+#include "engine/simulation.hpp"
+
+namespace pendular {
+
+struct SettleSettings {
+  // Settled when kinetic energy / (total weight x mean diameter) falls below this: 1e-5 means grains
+  // moving at about 0.6 mm/s for millimetre grains. The regularized Coulomb law has no static
+  // friction (a tangential force needs a slip speed f_t / gamma_t), so a frictional bed under gravity
+  // creeps at a fraction of a mm/s for a long time and a much lower target is never reached.
+  double kinetic_energy_ratio = 1e-5;
+  double max_time = 1.0;       // s of simulated time before giving up
+  double check_interval = 1e-3;  // s between checks
+};
+
+struct SettleReport {
+  bool settled = false;
+  double time = 0;  // s simulated
+  std::size_t steps = 0;
+  double kinetic_energy_ratio = 0;
+};
+
+// Called at every check with the simulated time so far and the current kinetic energy ratio.
+using SettleProgress = std::function<void(double time, double kinetic_energy_ratio)>;
+
+double kinetic_energy_ratio(const Simulation& simulation);
+SettleReport settle(Simulation& simulation, const SettleSettings& settings, const SettleProgress& progress = {});
+
+}  // namespace pendular

@@ -1,0 +1,47 @@
+#pragma once
+// The standard benchmark scene (issue "engine core"): polydisperse spheres of the simulation mix
+// settled under gravity in a square box with walls, then timed at the paper's time step.
+#include <array>
+#include <cstdint>
+
+#include "engine/scenes/deposition.hpp"
+#include "engine/scenes/size_distribution.hpp"
+#include "engine/simulation.hpp"
+
+namespace pendular {
+
+struct StandardBedSpec {
+  std::size_t particles = 10000;
+  double box_side = 46e-3;  // m, the paper's cell diameter as a square
+  double density = 2500;    // kg/m^3
+  ContactLawParameters law{1e3, 0.3, 0.4, 1.0};
+  // 1, 1.5 and 2 mm at 20/30/50 % by volume.
+  SizeDistribution mix{{{1.0e-3, 0.2}, {1.5e-3, 0.3}, {2.0e-3, 0.5}}, FractionBasis::volume};
+  std::uint64_t seed = 1;
+  double placement_solid_fraction = 0.3;  // how loosely grains are dropped
+  double time_step = 1e-6;                // s, the timed phase (paper)
+  double skin_fraction = 0.05;            // Verlet skin over the mean diameter
+  // Settling only: a time step at this fraction of the stability guide, and a drag capping the fall
+  // speed at g / settle_drag (about 0.2 m/s) so that impacts stay well inside the overlap bound.
+  double settle_time_step_fraction = 0.5;
+  double settle_drag = 50.0;  // 1/s
+};
+
+struct Scene {
+  Particles particles;
+  InteractionTable interactions;
+  std::vector<Wall> walls;
+  SimulationSettings settings;
+};
+
+// Grains placed at random without overlap above the floor, at rest; settings for the timed phase.
+Scene make_standard_bed(const StandardBedSpec& spec);
+
+// Settles the scene (dt and drag for settling, restored afterwards) and returns the report.
+SettleReport settle_standard_bed(Scene& scene, const StandardBedSpec& spec, const SettleProgress& progress = {});
+
+// Reorders grains along cells of the given size (z, then y, then x), so that neighbors in space are
+// near in memory. Only for a scene that is not yet simulating: nothing else may hold grain indices.
+void sort_spatially(Particles& particles, double cell_size);
+
+}  // namespace pendular

@@ -1,0 +1,323 @@
+#include "engine/simulation.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace pendular {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// Dry pairs: only touching pairs interact. The capillary part of the next room plugs in here as
+// another policy with the same shape, chosen at compile time.
+struct NoAdhesion {
+  static constexpr bool active = false;
+  double force(std::size_t /*pair*/, double /*gap*/) const { return 0.0; }
+};
+
+}  // namespace
+
+Simulation::Simulation(Particles particles, InteractionTable interactions, std::vector<Wall> walls,
+                       SimulationSettings settings)
+    : particles_(std::move(particles)),
+      interactions_(std::move(interactions)),
+      walls_(std::move(walls)),
+      settings_(settings) {
+  if (!(settings_.time_step > 0.0)) throw std::invalid_argument("simulation: time step must be positive");
+  if (!(settings_.skin > 0.0)) throw std::invalid_argument("simulation: neighbor skin must be positive");
+  if (interactions_.materials < 1 ||
+      interactions_.parameters.size() != static_cast<std::size_t>(interactions_.materials * interactions_.materials))
+    throw std::invalid_argument("simulation: interaction table must be materials x materials");
+  for (const int m : particles_.material)
+    if (m < 0 || m >= interactions_.materials) throw std::invalid_argument("simulation: grain with unknown material");
+  for (const auto& p : interactions_.parameters) laws_.push_back(ContactLaw::from(p));
+  for (auto& wall : walls_) {
+    wall.law = ContactLaw::from(wall.law_parameters);
+    if (wall.drive == WallDrive::force_controlled && (wall.shape != WallShapeKind::plane || !(wall.mass > 0.0)))
+      throw std::invalid_argument("simulation: only a plane with a positive mass can be force-controlled");
+  }
+  refresh();
+}
+
+void Simulation::refresh() {
+  rebuild_neighbors();
+  compute_forces();
+}
+
+double Simulation::time_step_guide() const {
+  double smallest = std::numeric_limits<double>::infinity();
+  double stiffest = 0.0;
+  for (const double m : particles_.mass) smallest = std::min(smallest, 0.5 * m);  // two equal smallest grains
+  for (const auto& law : laws_) stiffest = std::max(stiffest, law.normal_stiffness);
+  for (const auto& wall : walls_) stiffest = std::max(stiffest, wall.law.normal_stiffness);
+  if (particles_.size() == 0 || stiffest == 0.0) return std::numeric_limits<double>::infinity();
+  return critical_time_step_guide(smallest, stiffest);
+}
+
+void Simulation::set_grain_friction(double friction) {
+  for (auto& p : interactions_.parameters) p.friction = friction;
+  for (auto& law : laws_) law.friction = friction;
+}
+
+void Simulation::rebuild_neighbors() {
+  NeighborSettings ns{settings_.skin, settings_.reach, settings_.periodic, settings_.periodic_box,
+                      settings_.min_parallel_grains};
+  neighbors_.build(particles_, ns);
+  const std::size_t pairs = neighbors_.pair_count();
+  pair_force_.resize(pairs);
+  pair_torque_axis_.resize(pairs);
+  pair_normal_force_.resize(pairs);
+  // Wall candidates: grains within the skin of each wall; walls move at most skin/2 between builds.
+  wall_candidates_.resize(walls_.size());
+  for (std::size_t w = 0; w < walls_.size(); ++w) {
+    auto& list = wall_candidates_[w];
+    list.clear();
+    for (std::size_t i = 0; i < particles_.size(); ++i)
+      if (wall_proximity(walls_[w], particles_.position[i]).distance < particles_.radius[i] + settings_.skin)
+        list.push_back(static_cast<Index>(i));
+  }
+  for (auto& wall : walls_) wall.displacement_at_build = wall.displacement;
+}
+
+void Simulation::compute_forces() {
+  accumulate_pair_forces();
+  accumulate_wall_forces();
+}
+
+void Simulation::accumulate_pair_forces() {
+  const NoAdhesion adhesion;
+  const std::size_t n = particles_.size();
+  const auto& x = particles_.position;
+  const auto& v = particles_.velocity;
+  const auto& w = particles_.spin;
+  const auto& r = particles_.radius;
+  const auto& m = particles_.mass;
+  const auto& mat = particles_.material;
+  const PeriodicFrame& frame = neighbors_.frame();
+  const int materials = interactions_.materials;
+  const Vec3 gravity = settings_.gravity;
+  const double drag = settings_.background_damping;
+  double worst_overlap = 0.0;  // overlap over the smaller radius
+
+  // Pass 1, per grain over its own pairs: evaluate each pair once, keep it for the partner's gather.
+#pragma omp parallel for schedule(static) reduction(max : worst_overlap) if (n >= settings_.min_parallel_grains)
+  for (std::size_t i = 0; i < n; ++i) {
+    Vec3 force = m[i] * (gravity - drag * v[i]);
+    Vec3 torque = Vec3::Zero();
+    const Vec3 xi = x[i];
+    const double ri = r[i];
+    for (Index p = neighbors_.first[i]; p < neighbors_.first[i + 1]; ++p) {
+      const Index j = neighbors_.partner[p];
+      const Vec3 d = frame.wrap(x[j] - xi);
+      const double rj = r[j];
+      const double distance_sq = d.squaredNorm();
+      const double touch = ri + rj;
+      if (!adhesion.active && distance_sq >= touch * touch) {
+        pair_force_[p].setZero();
+        pair_torque_axis_[p].setZero();
+        pair_normal_force_[p] = 0.0;
+        continue;
+      }
+      const double distance = std::sqrt(distance_sq);
+      const Vec3 normal = d / distance;
+      const double gap = distance - touch;
+      const Vec3 relative_velocity = (v[j] - rj * w[j].cross(normal)) - (v[i] + ri * w[i].cross(normal));
+      const double effective_mass = m[i] * m[j] / (m[i] + m[j]);
+      const PairForce f = evaluate_contact(laws_[mat[i] * materials + mat[j]], effective_mass, normal, gap,
+                                           relative_velocity, adhesion.force(p, gap));
+      worst_overlap = std::max(worst_overlap, -gap / std::min(ri, rj));
+      pair_force_[p] = f.force_on_first;
+      pair_torque_axis_[p] = f.torque_axis;
+      pair_normal_force_[p] = f.normal_force;
+      force += f.force_on_first;
+      torque += ri * f.torque_axis;
+    }
+    particles_.force[i] = force;
+    particles_.torque[i] = torque;
+  }
+  if (worst_overlap > settings_.overlap_bound) report_overlap(worst_overlap);
+
+  // Pass 2, per grain over the pairs where it is the partner, in pair order: Newton's third law.
+#pragma omp parallel for schedule(static) if (n >= settings_.min_parallel_grains)
+  for (std::size_t j = 0; j < n; ++j) {
+    Vec3 force = Vec3::Zero();
+    Vec3 torque = Vec3::Zero();
+    for (Index s = neighbors_.incoming_first[j]; s < neighbors_.incoming_first[j + 1]; ++s) {
+      const Index p = neighbors_.incoming_pair[s];
+      force -= pair_force_[p];
+      torque += pair_torque_axis_[p];
+    }
+    particles_.force[j] += force;
+    particles_.torque[j] += r[j] * torque;
+  }
+}
+
+void Simulation::accumulate_wall_forces() {
+  for (std::size_t wi = 0; wi < walls_.size(); ++wi) {
+    Wall& wall = walls_[wi];
+    const auto& candidates = wall_candidates_[wi];
+    wall_contribution_force_.resize(candidates.size());
+    wall_contribution_torque_.resize(candidates.size());
+    const Vec3 wall_velocity = wall.current_velocity();
+    const Vec3 reference = wall.reference_point();
+    double worst_overlap = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : worst_overlap) if (candidates.size() >= settings_.min_parallel_grains)
+    for (std::size_t c = 0; c < candidates.size(); ++c) {
+      const Index i = candidates[c];
+      const WallProximity near = wall_proximity(wall, particles_.position[i]);
+      const double ri = particles_.radius[i];
+      const double gap = near.distance - ri;
+      if (gap >= 0.0) {
+        wall_contribution_force_[c].setZero();
+        wall_contribution_torque_[c].setZero();
+        continue;
+      }
+      const Vec3& n = near.normal;  // grain towards wall
+      const Vec3 relative_velocity = wall_velocity - (particles_.velocity[i] + ri * particles_.spin[i].cross(n));
+      const PairForce f = evaluate_contact(wall.law, particles_.mass[i], n, gap, relative_velocity, 0.0);
+      worst_overlap = std::max(worst_overlap, -gap / ri);
+      particles_.force[i] += f.force_on_first;
+      particles_.torque[i] += ri * f.torque_axis;
+      const Vec3 contact_point = particles_.position[i] + ri * n;
+      wall_contribution_force_[c] = -f.force_on_first;
+      wall_contribution_torque_[c] = (contact_point - reference).cross(-f.force_on_first);
+    }
+    // Serial sum in candidate order: the wall's measured load is the same for any thread count.
+    Vec3 total_force = Vec3::Zero();
+    Vec3 total_torque = Vec3::Zero();
+    for (std::size_t c = 0; c < candidates.size(); ++c) {
+      total_force += wall_contribution_force_[c];
+      total_torque += wall_contribution_torque_[c];
+    }
+    wall.force_from_grains = total_force;
+    wall.torque_from_grains = total_torque;
+    if (worst_overlap > settings_.overlap_bound) {
+      std::ostringstream what;
+      what << "step " << steps_ << ": a grain overlaps wall " << wi << " by " << worst_overlap * 100
+           << " % of its radius (bound " << settings_.overlap_bound * 100 << " %); likely cause: the wall's "
+           << "stiffness is too low for the load, or a driven wall moves too fast";
+      std::vector<Index> culprits;
+      for (const Index i : candidates)
+        if (wall_proximity(wall, particles_.position[i]).distance - particles_.radius[i] <
+            -settings_.overlap_bound * particles_.radius[i])
+          culprits.push_back(i);
+      throw SimulationFault(steps_, culprits, what.str());
+    }
+  }
+}
+
+void Simulation::report_overlap(double worst) const {
+  std::vector<Index> culprits;
+  const auto& x = particles_.position;
+  const auto& r = particles_.radius;
+  for (std::size_t i = 0; i < particles_.size() && culprits.empty(); ++i)
+    for (Index p = neighbors_.first[i]; p < neighbors_.first[i + 1]; ++p) {
+      const Index j = neighbors_.partner[p];
+      const double gap = neighbors_.frame().wrap(x[j] - x[i]).norm() - r[i] - r[j];
+      if (-gap / std::min(r[i], r[j]) > settings_.overlap_bound) {
+        culprits = {static_cast<Index>(i), j};
+        break;
+      }
+    }
+  std::ostringstream what;
+  what << "step " << steps_ << ": grains " << (culprits.empty() ? 0 : culprits[0]) << " and "
+       << (culprits.empty() ? 0 : culprits[1]) << " overlap by " << worst * 100 << " % of the smaller radius (bound "
+       << settings_.overlap_bound * 100 << " %); likely cause: ";
+  if (settings_.time_step > time_step_guide())
+    what << "the time step " << settings_.time_step << " s is above the stability guide " << time_step_guide() << " s";
+  else
+    what << "the normal stiffness is too low for the loads (confining stress, impact speed)";
+  throw SimulationFault(steps_, culprits, what.str());
+}
+
+void Simulation::kick(double half_dt) {
+  const std::size_t n = particles_.size();
+  auto& v = particles_.velocity;
+  auto& w = particles_.spin;
+  const auto& f = particles_.force;
+  const auto& t = particles_.torque;
+  const auto& m = particles_.mass;
+  const auto& inertia = particles_.inertia;
+#pragma omp parallel for schedule(static) if (n >= settings_.min_parallel_grains)
+  for (std::size_t i = 0; i < n; ++i) {
+    v[i] += (half_dt / m[i]) * f[i];
+    w[i] += (half_dt / inertia[i]) * t[i];
+  }
+  for (auto& wall : walls_) {
+    if (wall.drive != WallDrive::force_controlled) continue;
+    const double push = wall.applied_load + wall.force_from_grains.dot(wall.plane.normal) -
+                        wall.load_damping * wall.normal_velocity;
+    wall.normal_velocity += half_dt * push / wall.mass;
+  }
+}
+
+void Simulation::drift(double dt) {
+  const std::size_t n = particles_.size();
+  auto& x = particles_.position;
+  const auto& v = particles_.velocity;
+#pragma omp parallel for schedule(static) if (n >= settings_.min_parallel_grains)
+  for (std::size_t i = 0; i < n; ++i) x[i] += dt * v[i];
+  for (auto& wall : walls_)
+    if (wall.drive != WallDrive::fixed) wall.translate(dt * wall.current_velocity());
+}
+
+void Simulation::check_finite() const {
+  const std::size_t n = particles_.size();
+  bool bad = false;
+#pragma omp parallel for schedule(static) reduction(|| : bad) if (n >= settings_.min_parallel_grains)
+  for (std::size_t i = 0; i < n; ++i)
+    bad = bad || !particles_.position[i].allFinite() || !particles_.velocity[i].allFinite() ||
+          !particles_.spin[i].allFinite();
+  if (!bad) return;
+  Index culprit = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (!particles_.position[i].allFinite() || !particles_.velocity[i].allFinite() || !particles_.spin[i].allFinite()) {
+      culprit = static_cast<Index>(i);
+      break;
+    }
+  std::ostringstream what;
+  what << "step " << steps_ << ": grain " << culprit << " has a non-finite position or velocity; likely cause: ";
+  if (settings_.time_step > time_step_guide())
+    what << "the time step " << settings_.time_step << " s is above the stability guide " << time_step_guide() << " s";
+  else
+    what << "a non-finite input (radius, mass, load) or a force law evaluated outside its range";
+  throw SimulationFault(steps_, {culprit}, what.str());
+}
+
+void Simulation::step() {
+  const double dt = settings_.time_step;
+  auto start = Clock::now();
+  kick(0.5 * dt);
+  drift(dt);
+  check_finite();  // before a non-finite position spreads through the forces or is binned into a cell
+  times_.integration += seconds_since(start);
+
+  start = Clock::now();
+  double wall_motion = 0.0;
+  for (const auto& wall : walls_) wall_motion = std::max(wall_motion, (wall.displacement - wall.displacement_at_build).norm());
+  if (neighbors_.needs_rebuild(particles_) || 2.0 * wall_motion > settings_.skin) rebuild_neighbors();
+  times_.neighbors += seconds_since(start);
+
+  start = Clock::now();
+  compute_forces();
+  times_.forces += seconds_since(start);
+
+  start = Clock::now();
+  kick(0.5 * dt);
+  ++steps_;
+  time_ += dt;
+  times_.integration += seconds_since(start);
+}
+
+void Simulation::run(std::size_t steps) {
+  for (std::size_t s = 0; s < steps; ++s) step();
+}
+
+}  // namespace pendular

@@ -1,0 +1,119 @@
+#pragma once
+// The time loop: velocity Verlet over grains and walls, forces from the neighbor list.
+#include <array>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "engine/contact_law.hpp"
+#include "engine/neighbors.hpp"
+#include "engine/particles.hpp"
+#include "engine/walls.hpp"
+
+namespace pendular {
+
+// Grain-grain laws for every pair of materials (symmetric, row-major materials x materials).
+struct InteractionTable {
+  int materials = 1;
+  std::vector<ContactLawParameters> parameters{ContactLawParameters{}};
+
+  static InteractionTable uniform(const ContactLawParameters& law) { return {1, {law}}; }
+  const ContactLawParameters& between(int a, int b) const { return parameters[a * materials + b]; }
+};
+
+struct SimulationSettings {
+  double time_step = 1e-6;               // s (paper)
+  Vec3 gravity = Vec3(0.0, 0.0, -9.81);  // m/s^2
+  double skin = 1e-4;                    // m, Verlet skin
+  double reach = 0.0;                    // m, interaction range beyond contact (bridges)
+  std::array<bool, 2> periodic = {false, false};
+  Box periodic_box;
+  double overlap_bound = 0.05;  // largest overlap allowed, as a fraction of the smaller radius
+  // Drag -c m v on every grain, 1/s. Zero in every measured run; preparation uses it to cap the
+  // speed of falling grains (terminal speed g / c) so impacts stay within the overlap bound.
+  double background_damping = 0.0;
+  // Loops over fewer grains than this run on one thread: a parallel region costs more than it saves.
+  std::size_t min_parallel_grains = 1000;
+};
+
+// Why a run stopped: the step, the grains involved and the likely cause, never a silent NaN.
+class SimulationFault : public std::runtime_error {
+ public:
+  SimulationFault(std::size_t step, std::vector<Index> particles, const std::string& what)
+      : std::runtime_error(what), step_(step), particles_(std::move(particles)) {}
+  std::size_t step() const { return step_; }
+  const std::vector<Index>& particles() const { return particles_; }
+
+ private:
+  std::size_t step_;
+  std::vector<Index> particles_;
+};
+
+// Wall time spent in each phase of the step, seconds.
+struct PhaseTimes {
+  double neighbors = 0;
+  double forces = 0;
+  double integration = 0;
+};
+
+class Simulation {
+ public:
+  Simulation(Particles particles, InteractionTable interactions, std::vector<Wall> walls, SimulationSettings settings);
+
+  // One velocity Verlet step: half kick, drift, (rebuild), forces, half kick.
+  void step();
+  void run(std::size_t steps);
+
+  Particles& particles() { return particles_; }
+  const Particles& particles() const { return particles_; }
+  std::vector<Wall>& walls() { return walls_; }
+  const std::vector<Wall>& walls() const { return walls_; }
+  const NeighborList& neighbors() const { return neighbors_; }
+  const SimulationSettings& settings() const { return settings_; }
+  const InteractionTable& interactions() const { return interactions_; }
+  const PhaseTimes& phase_times() const { return times_; }
+  void reset_phase_times() { times_ = {}; }
+  double time() const { return time_; }
+  std::size_t step_count() const { return steps_; }
+  double time_step_guide() const;
+
+  // Changes mu of every grain-grain law (consolidation runs frictionless, shear with mu = 0.4).
+  void set_grain_friction(double friction);
+  void set_time_step(double dt) { settings_.time_step = dt; }
+  // Settings that may change between steps (time step, drag, overlap bound); the geometry ones
+  // (skin, reach, periodicity) take effect at the next neighbor-list build.
+  SimulationSettings& settings_mut() { return settings_; }
+  // Forces must be recomputed after grains are edited from outside (placement, reordering).
+  void refresh();
+
+  // Per pair of the current neighbor list, from the last force evaluation.
+  std::span<const double> pair_normal_force() const { return pair_normal_force_; }
+  std::span<const Vec3> pair_force() const { return pair_force_; }
+
+ private:
+  void rebuild_neighbors();
+  void compute_forces();
+  void accumulate_pair_forces();
+  void accumulate_wall_forces();
+  void kick(double half_dt);
+  void drift(double dt);
+  void check_finite() const;
+  [[noreturn]] void report_overlap(double worst) const;
+
+  Particles particles_;
+  InteractionTable interactions_;
+  std::vector<ContactLaw> laws_;
+  std::vector<Wall> walls_;
+  SimulationSettings settings_;
+  NeighborList neighbors_;
+  std::vector<std::vector<Index>> wall_candidates_;
+  std::vector<Vec3> wall_contribution_force_, wall_contribution_torque_;
+  std::vector<Vec3> pair_force_, pair_torque_axis_;
+  std::vector<double> pair_normal_force_;
+  PhaseTimes times_;
+  double time_ = 0;
+  std::size_t steps_ = 0;
+};
+
+}  // namespace pendular

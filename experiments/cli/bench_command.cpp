@@ -1,0 +1,114 @@
+// `pendular bench`: throughput of the engine on the standard settled bed.
+#include <fmt/core.h>
+#include <omp.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <memory>
+
+#include "engine/observables.hpp"
+#include "engine/scenes/standard_bed.hpp"
+#include "experiments/cli/bed_cache.hpp"
+#include "experiments/cli/commands.hpp"
+
+namespace pendular::cli {
+
+namespace {
+
+struct BenchOptions {
+  std::size_t particles = 10000;
+  std::size_t steps = 5000;
+  int threads = 0;
+  bool json = false;
+  std::uint64_t seed = 1;
+  std::string cache_dir;
+};
+
+std::filesystem::path executable_dir() {
+  std::error_code ec;
+  const auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  return ec ? std::filesystem::current_path() : self.parent_path();
+}
+
+int run_bench(const BenchOptions& options) {
+  if (options.threads > 0) omp_set_num_threads(options.threads);
+  const int threads = omp_get_max_threads();
+  StandardBedSpec spec;
+  spec.particles = options.particles;
+  spec.seed = options.seed;
+
+  const std::filesystem::path cache_dir =
+      options.cache_dir.empty() ? executable_dir() / "bench-cache" : std::filesystem::path(options.cache_dir);
+  const auto cache_file = cache_dir / fmt::format("bed-{:016x}.bin", bed_key(spec));
+  Scene scene = make_standard_bed(spec);
+  if (auto cached = load_bed(cache_file, spec)) {
+    scene.particles = std::move(*cached);
+    if (!options.json) fmt::print(stderr, "bench: settled bed from the cache {}\n", cache_file.string());
+  } else {
+    fmt::print(stderr, "bench: settling {} grains under gravity (once; cached in {})\n", spec.particles,
+               cache_dir.string());
+    const auto start = std::chrono::steady_clock::now();
+    SettleSettings target;
+    const SettleReport report = settle_standard_bed(scene, spec, [&](double t, double ratio) {
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      fmt::print(stderr, "\r  settling: {:.3f} s simulated, kinetic energy ratio {:.2e} (target {:.0e}), {:.0f} s wall ",
+                 t, ratio, target.kinetic_energy_ratio, wall);
+    });
+    fmt::print(stderr, "\n");
+    if (!report.settled) {
+      fmt::print(stderr, "bench: the bed did not settle within {} s simulated (kinetic ratio {:.2e})\n",
+                 target.max_time, report.kinetic_energy_ratio);
+      return 1;
+    }
+    save_bed(cache_file, spec, scene.particles);
+  }
+  sort_spatially(scene.particles, 2.0 * spec.mix.classes.back().diameter);
+
+  Simulation simulation(std::move(scene.particles), scene.interactions, scene.walls, scene.settings);
+  simulation.run(100);  // warm caches and the neighbor list before timing
+  simulation.reset_phase_times();
+  const std::size_t builds_before = simulation.neighbors().build_count();
+  const auto start = std::chrono::steady_clock::now();
+  simulation.run(options.steps);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double throughput = static_cast<double>(options.particles) * static_cast<double>(options.steps) / seconds;
+  const double contacts = contacts_per_particle(simulation);
+  const auto& t = simulation.phase_times();
+  const double phases = t.neighbors + t.forces + t.integration;
+  const std::size_t rebuilds = simulation.neighbors().build_count() - builds_before;
+  if (options.json) {
+    fmt::print(
+        "{{\"particle_steps_per_s\": {:.6g}, \"particles\": {}, \"steps\": {}, \"threads\": {}, "
+        "\"contacts_per_particle\": {:.4f}, \"seconds\": {:.4f}, \"neighbor_share\": {:.4f}, \"force_share\": {:.4f}, "
+        "\"integration_share\": {:.4f}, \"rebuilds\": {}, \"time_step_s\": {:g}, \"wet\": false}}\n",
+        throughput, options.particles, options.steps, threads, contacts, seconds, t.neighbors / phases,
+        t.forces / phases, t.integration / phases, rebuilds, spec.time_step);
+  } else {
+    fmt::print("pendular bench: {} grains (standard settled bed, dry), {} steps at dt = {:g} s, {} thread(s)\n",
+               options.particles, options.steps, spec.time_step, threads);
+    fmt::print("  particle-steps per second : {:.3e}\n", throughput);
+    fmt::print("  wall time                 : {:.2f} s\n", seconds);
+    fmt::print("  contacts per particle     : {:.2f}\n", contacts);
+    fmt::print("  neighbor-list rebuilds    : {}\n", rebuilds);
+    fmt::print("  time share                : neighbor search {:.1f} %, forces {:.1f} %, integration {:.1f} %\n",
+               100 * t.neighbors / phases, 100 * t.forces / phases, 100 * t.integration / phases);
+  }
+  return 0;
+}
+
+}  // namespace
+
+void register_bench(CLI::App& app, std::function<int()>& run) {
+  auto options = std::make_shared<BenchOptions>();
+  CLI::App* bench = app.add_subcommand("bench", "Throughput on the standard settled bed (particle-steps per second)");
+  bench->add_option("--particles", options->particles, "Number of grains")->check(CLI::Range(1ul, 10000000ul));
+  bench->add_option("--steps", options->steps, "Timed steps")->check(CLI::Range(1ul, 100000000ul));
+  bench->add_option("--threads", options->threads, "OpenMP threads (default: all cores)")->check(CLI::Range(1, 1024));
+  bench->add_option("--seed", options->seed, "Seed of the bed");
+  bench->add_option("--cache-dir", options->cache_dir, "Where settled beds are kept (default: bench-cache beside the program)");
+  bench->add_flag("--json", options->json, "Print one JSON object");
+  bench->callback([&run, options] { run = [options] { return run_bench(*options); }; });
+}
+
+}  // namespace pendular::cli

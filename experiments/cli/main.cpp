@@ -1,0 +1,30 @@
+// build/pendular: the workbench's command-line program.
+#include <fmt/core.h>
+
+#include <CLI/CLI.hpp>
+#include <exception>
+
+#include "engine/simulation.hpp"
+#include "experiments/cli/commands.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"pendular: wet granular shear tests after Richefeu, El Youssoufi & Radjai, PRE 73, 051304 (2006)"};
+  app.require_subcommand(1);
+  std::function<int()> run;
+  pendular::cli::register_bench(app, run);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  try {
+    return run ? run() : 0;
+  } catch (const pendular::SimulationFault& fault) {
+    fmt::print(stderr, "pendular: the simulation stopped: {}\n", fault.what());
+    return 3;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "pendular: error: {}\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,18 @@
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+add_library(pendular_catch_main OBJECT catch_main.cpp)
+target_link_libraries(pendular_catch_main PUBLIC Catch2::Catch2)
+
+add_executable(engine_tests
+  engine/test_contact_law.cpp
+  engine/test_collisions.cpp
+  engine/test_energy.cpp
+  engine/test_rolling.cpp
+  engine/test_neighbors.cpp
+  engine/test_walls.cpp
+  engine/test_determinism.cpp
+)
+target_link_libraries(engine_tests PRIVATE pendular_catch_main pendular_engine Catch2::Catch2 pendular_warnings)
+# Passive waiting: ctest runs tests side by side, and spinning OpenMP threads would starve each other.
+catch_discover_tests(engine_tests PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")

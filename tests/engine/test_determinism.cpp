@@ -1,0 +1,51 @@
+#include <catch2/catch.hpp>
+#include <omp.h>
+
+#include <cstring>
+
+#include "helpers.hpp"
+
+using namespace pendular;
+using namespace pendular::testing;
+
+namespace {
+// Grains falling into a box with walls and colliding: every force path is exercised.
+std::vector<Vec3> falling_grains(int threads) {
+  omp_set_num_threads(threads);
+  const double side = 10e-3;
+  Particles grains = random_grains(250, side, 20e-3, 33);
+  const ContactLawParameters law{1e3, 0.3, 0.4, 1.0};
+  SimulationSettings settings;
+  settings.time_step = 4e-6;
+  settings.skin = 1e-4;
+  std::vector<Wall> walls{Wall::make_plane(Vec3::Zero(), Vec3::UnitZ(), law),
+                          Wall::make_plane(Vec3::Zero(), Vec3::UnitX(), law),
+                          Wall::make_plane(Vec3(side, 0, 0), -Vec3::UnitX(), law),
+                          Wall::make_plane(Vec3::Zero(), Vec3::UnitY(), law),
+                          Wall::make_plane(Vec3(0, side, 0), -Vec3::UnitY(), law)};
+  settings.background_damping = 30;
+  settings.min_parallel_grains = 0;  // small scene, but every loop must really run on `threads` threads
+  Simulation sim(std::move(grains), InteractionTable::uniform(law), walls, settings);
+  sim.run(6000);
+  std::vector<Vec3> state = sim.particles().position;
+  state.insert(state.end(), sim.particles().velocity.begin(), sim.particles().velocity.end());
+  state.push_back(sim.walls()[0].force_from_grains);
+  return state;
+}
+
+bool bit_identical(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec3)) == 0;
+}
+}  // namespace
+
+TEST_CASE("runs are bit-identical for a given thread count, and across thread counts", "[determinism]") {
+  const int saved = omp_get_max_threads();
+  const auto one_a = falling_grains(1), one_b = falling_grains(1);
+  const auto two_a = falling_grains(2), two_b = falling_grains(2);
+  omp_set_num_threads(saved);
+  CHECK(bit_identical(one_a, one_b));
+  CHECK(bit_identical(two_a, two_b));
+  // Forces are gathered per grain in a fixed pair order, never reduced across threads: the thread
+  // count does not change a single bit either.
+  CHECK(bit_identical(one_a, two_a));
+}

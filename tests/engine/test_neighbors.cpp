@@ -1,0 +1,93 @@
+#include <catch2/catch.hpp>
+#include <set>
+#include <utility>
+
+#include "engine/neighbors.hpp"
+#include "engine/random.hpp"
+
+using namespace pendular;
+
+namespace {
+using PairSet = std::set<std::pair<Index, Index>>;
+
+PairSet brute_force(const Particles& p, const PeriodicFrame& frame, double range) {
+  PairSet pairs;
+  for (Index i = 0; i < p.size(); ++i)
+    for (Index j = i + 1; j < p.size(); ++j) {
+      const double gap = frame.wrap(p.position[j] - p.position[i]).norm() - p.radius[i] - p.radius[j];
+      if (gap < range) pairs.insert({i, j});
+    }
+  return pairs;
+}
+
+PairSet listed(const NeighborList& list) {
+  PairSet pairs;
+  for (std::size_t p = 0; p < list.pair_count(); ++p) pairs.insert({list.owner[p], list.partner[p]});
+  return pairs;
+}
+
+// Random polydisperse grains (overlaps allowed: the list is geometry only) drifting ballistically.
+void check_against_brute_force(bool periodic) {
+  const double side = 12e-3;
+  Random random(periodic ? 3 : 4);
+  Particles p;
+  for (int i = 0; i < 300; ++i)
+    p.add(Vec3(random.uniform(0, side), random.uniform(0, side), random.uniform(0, side)),
+          random.uniform(0.4e-3, 1.0e-3), 2500.0);
+  for (auto& v : p.velocity) v = Vec3(random.uniform(-1, 1), random.uniform(-1, 1), random.uniform(-1, 1));
+  NeighborSettings settings;
+  settings.skin = 2e-4;
+  settings.reach = 3e-4;  // pairs interact up to 0.3 mm beyond contact, as a liquid bridge would
+  settings.periodic = {periodic, periodic};
+  settings.periodic_box = {Vec3::Zero(), Vec3(side, side, side)};
+  NeighborList list;
+  list.build(p, settings);
+  PeriodicFrame frame = list.frame();
+  int rebuilds = 0;
+  for (int step = 0; step < 400; ++step) {
+    for (std::size_t i = 0; i < p.size(); ++i) p.position[i] += 2e-5 * p.velocity[i];
+    if (list.needs_rebuild(p)) {
+      list.build(p, settings);
+      ++rebuilds;
+      // Right after a build the list is exactly the pairs within reach + skin.
+      REQUIRE(listed(list) == brute_force(p, frame, settings.reach + settings.skin));
+    }
+    // At every step it holds every pair within reach: nothing that interacts is missed.
+    const PairSet needed = brute_force(p, frame, settings.reach);
+    const PairSet have = listed(list);
+    for (const auto& pair : needed) REQUIRE(have.count(pair) == 1);
+  }
+  CHECK(rebuilds > 20);
+  // Pairs in a row are sorted by partner and the incoming index lists each pair once.
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (Index q = list.first[i] + 1; q < list.first[i + 1]; ++q) REQUIRE(list.partner[q - 1] < list.partner[q]);
+  std::vector<int> seen(list.pair_count(), 0);
+  for (Index q : list.incoming_pair) ++seen[q];
+  for (int s : seen) REQUIRE(s == 1);
+}
+}  // namespace
+
+TEST_CASE("Verlet list equals brute force for a moving polydisperse system", "[neighbors]") {
+  check_against_brute_force(false);
+}
+
+TEST_CASE("Verlet list equals brute force with periodic x and y", "[neighbors]") {
+  check_against_brute_force(true);
+}
+
+TEST_CASE("a short periodic direction never lists a pair twice", "[neighbors]") {
+  // Box only two cells wide: the stencil must deduplicate wrapped cells.
+  Random random(9);
+  Particles p;
+  const double side = 4.5e-3;
+  for (int i = 0; i < 40; ++i)
+    p.add(Vec3(random.uniform(0, side), random.uniform(0, side), random.uniform(0, 10e-3)), 0.5e-3, 2500.0);
+  NeighborSettings settings;
+  settings.skin = 1e-4;
+  settings.periodic = {true, true};
+  settings.periodic_box = {Vec3::Zero(), Vec3(side, side, 0)};
+  NeighborList list;
+  list.build(p, settings);
+  CHECK(listed(list).size() == list.pair_count());
+  CHECK(listed(list) == brute_force(p, list.frame(), settings.skin));
+}
