@@ -43,8 +43,7 @@ SettleReport settle_standard_bed(Scene& scene, const StandardBedSpec& spec, cons
   settling.background_damping = spec.settle_drag;
   Simulation simulation(std::move(scene.particles), scene.interactions, scene.walls, settling);
   simulation.set_time_step(spec.settle_time_step_fraction * simulation.time_step_guide());
-  SettleSettings criterion;
-  const SettleReport report = settle(simulation, criterion, progress);
+  const SettleReport report = settle(simulation, spec.settle, progress);
   scene.particles = simulation.particles();
   for (auto& v : scene.particles.velocity) v.setZero();  // the drag-free timed phase starts from rest
   for (auto& w : scene.particles.spin) w.setZero();

@@ -18,13 +18,16 @@ struct StandardBedSpec {
   // 1, 1.5 and 2 mm at 20/30/50 % by volume.
   SizeDistribution mix{{{1.0e-3, 0.2}, {1.5e-3, 0.3}, {2.0e-3, 0.5}}, FractionBasis::volume};
   std::uint64_t seed = 1;
-  double placement_solid_fraction = 0.3;  // how loosely grains are dropped
+  double placement_solid_fraction = 0.35;  // how loosely grains are dropped
   double time_step = 1e-6;                // s, the timed phase (paper)
   double skin_fraction = 0.05;            // Verlet skin over the mean diameter
   // Settling only: a time step at this fraction of the stability guide, and a drag capping the fall
   // speed at g / settle_drag (about 0.2 m/s) so that impacts stay well inside the overlap bound.
   double settle_time_step_fraction = 0.5;
   double settle_drag = 50.0;  // 1/s
+  // The bed is only timed, so it counts as settled once grains creep at about 2 mm/s: over a timed
+  // run of 5 ms they move 10 um, a sixth of the skin (see SettleSettings on creep).
+  SettleSettings settle{1e-4, 2.0, 1e-3};
 };
 
 struct Scene {

@@ -45,6 +45,8 @@ std::uint64_t bed_key(const StandardBedSpec& spec) {
   h.add(spec.placement_solid_fraction);
   h.add(spec.settle_time_step_fraction);
   h.add(spec.settle_drag);
+  h.add(spec.settle.kinetic_energy_ratio);
+  h.add(spec.time_step);
   return h.value();
 }
 

@@ -1,7 +1,6 @@
 // `pendular bench`: throughput of the engine on the standard settled bed.
 #include <fmt/core.h>
 #include <omp.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <filesystem>
@@ -11,6 +10,7 @@
 #include "engine/scenes/standard_bed.hpp"
 #include "experiments/cli/bed_cache.hpp"
 #include "experiments/cli/commands.hpp"
+#include "experiments/cli/progress.hpp"
 
 namespace pendular::cli {
 
@@ -48,19 +48,19 @@ int run_bench(const BenchOptions& options) {
   } else {
     fmt::print(stderr, "bench: settling {} grains under gravity (once; cached in {})\n", spec.particles,
                cache_dir.string());
-    const auto start = std::chrono::steady_clock::now();
-    SettleSettings target;
+    ProgressLine progress;
     const SettleReport report = settle_standard_bed(scene, spec, [&](double t, double ratio) {
-      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      fmt::print(stderr, "\r  settling: {:.3f} s simulated, kinetic energy ratio {:.2e} (target {:.0e}), {:.0f} s wall ",
-                 t, ratio, target.kinetic_energy_ratio, wall);
+      progress.update(fmt::format("  settling: {:.3f} s simulated, kinetic energy ratio {:.2e} (settled below {:.0e}), {:.0f} s",
+                                  t, ratio, spec.settle.kinetic_energy_ratio, progress.elapsed()));
     });
-    fmt::print(stderr, "\n");
+    progress.finish();
     if (!report.settled) {
-      fmt::print(stderr, "bench: the bed did not settle within {} s simulated (kinetic ratio {:.2e})\n",
-                 target.max_time, report.kinetic_energy_ratio);
+      fmt::print(stderr, "bench: the bed did not settle within {} s simulated (kinetic energy ratio {:.2e})\n",
+                 spec.settle.max_time, report.kinetic_energy_ratio);
       return 1;
     }
+    fmt::print(stderr, "bench: settled after {:.3f} s simulated ({} steps) in {:.0f} s\n", report.time, report.steps,
+               progress.elapsed());
     save_bed(cache_file, spec, scene.particles);
   }
   sort_spatially(scene.particles, 2.0 * spec.mix.classes.back().diameter);
