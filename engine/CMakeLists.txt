@@ -1,6 +1,7 @@
 # The DEM core: depends on Eigen (and the compiler's OpenMP) only.
 add_library(pendular_engine
   particles.cpp
+  bridges.cpp
   neighbors.cpp
   walls.cpp
   simulation.cpp

@@ -49,4 +49,30 @@ double contacts_per_particle(const Simulation& simulation) {
   return n == 0 ? 0.0 : 2.0 * static_cast<double>(contacts) / static_cast<double>(n);
 }
 
+BondCounts bond_counts(const Simulation& simulation) {
+  BondCounts counts;
+  const LiquidBridges* bonds = simulation.liquid();
+  if (!bonds) return counts;
+  const auto& particles = simulation.particles();
+  const auto& list = simulation.neighbors();
+  const auto normal_force = simulation.pair_normal_force();
+  for (std::size_t p = 0; p < list.pair_count(); ++p) {
+    if (!(bonds->volume[p] > 0.0)) continue;
+    const Index i = list.owner[p], j = list.partner[p];
+    const double gap = list.frame().wrap(particles.position[j] - particles.position[i]).norm() -
+                       particles.radius[i] - particles.radius[j];
+    if (gap > 0.0)
+      ++counts.gap_bonds;
+    else if (normal_force[p] > 0.0)
+      ++counts.compressive_contacts;
+    else
+      ++counts.tensile_contacts;
+  }
+  const double per_grain = particles.size() ? 2.0 / static_cast<double>(particles.size()) : 0.0;
+  counts.z_contact_compressive = per_grain * static_cast<double>(counts.compressive_contacts);
+  counts.z_contact_tensile = per_grain * static_cast<double>(counts.tensile_contacts);
+  counts.z_gap = per_grain * static_cast<double>(counts.gap_bonds);
+  return counts;
+}
+
 }  // namespace pendular

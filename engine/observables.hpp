@@ -19,4 +19,19 @@ EnergyBudget energy_budget(const Simulation& simulation);
 // Touching grain pairs (delta_n < 0) per grain: 2 x contacts / grains.
 double contacts_per_particle(const Simulation& simulation);
 
+// Liquid bonds by class (paper Fig. 6-7 and 12): in contact with f_n > 0, in contact with f_n < 0,
+// across a gap; per grain, z = z^{c+} + z^{c-} + z^-. Uses the forces of the last step.
+struct BondCounts {
+  std::size_t compressive_contacts = 0;  // delta_n <= 0, f_n > 0
+  std::size_t tensile_contacts = 0;      // delta_n <= 0, f_n <= 0
+  std::size_t gap_bonds = 0;             // delta_n > 0
+  double z_contact_compressive = 0;      // z^{c+}
+  double z_contact_tensile = 0;          // z^{c-}
+  double z_gap = 0;                      // z^-
+  double z() const { return z_contact_compressive + z_contact_tensile + z_gap; }
+  std::size_t bonds() const { return compressive_contacts + tensile_contacts + gap_bonds; }
+  double gap_fraction() const { return bonds() ? static_cast<double>(gap_bonds) / static_cast<double>(bonds()) : 0.0; }
+};
+BondCounts bond_counts(const Simulation& simulation);
+
 }  // namespace pendular

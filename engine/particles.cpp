@@ -16,6 +16,7 @@ void Particles::reserve(std::size_t count) {
   inertia.reserve(count);
   material.reserve(count);
   free_liquid.reserve(count);
+  applied_force.reserve(count);
 }
 
 Index Particles::add(const Vec3& at, double grain_radius, double density, int material_index) {
@@ -32,6 +33,7 @@ Index Particles::add(const Vec3& at, double grain_radius, double density, int ma
   inertia.push_back(0.4 * grain_mass * grain_radius * grain_radius);
   material.push_back(material_index);
   free_liquid.push_back(0.0);
+  applied_force.push_back(Vec3::Zero());
   return static_cast<Index>(position.size() - 1);
 }
 
@@ -56,6 +58,7 @@ void Particles::permute(std::span<const Index> old_index_of_new) {
   apply_permutation(inertia, old_index_of_new);
   apply_permutation(material, old_index_of_new);
   apply_permutation(free_liquid, old_index_of_new);
+  apply_permutation(applied_force, old_index_of_new);
 }
 
 double Particles::total_mass() const {

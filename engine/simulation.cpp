@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <omp.h>
+
 #include <sstream>
 
 namespace pendular {
@@ -14,13 +16,6 @@ using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
-
-// Dry pairs: only touching pairs interact. The capillary part of the next room plugs in here as
-// another policy with the same shape, chosen at compile time.
-struct NoAdhesion {
-  static constexpr bool active = false;
-  double force(std::size_t /*pair*/, double /*gap*/) const { return 0.0; }
-};
 
 }  // namespace
 
@@ -67,10 +62,38 @@ void Simulation::set_grain_friction(double friction) {
 }
 
 void Simulation::rebuild_neighbors() {
+  // Method 2 keeps its bonds across the rebuild: remember them by grain pair, find them again after.
+  struct KeptBond {
+    Index i, j;
+    double volume;
+    CapillaryBridge bridge;
+  };
+  std::vector<KeptBond> kept;
+  if (liquid_ && liquid_->method == Redistribution::local)
+    for (std::size_t p = 0; p < liquid_->volume.size(); ++p)
+      if (liquid_->volume[p] > 0.0)
+        kept.push_back({neighbors_.owner[p], neighbors_.partner[p], liquid_->volume[p], liquid_->bridge[p]});
   NeighborSettings ns{settings_.skin, settings_.reach, settings_.periodic, settings_.periodic_box,
                       settings_.min_parallel_grains};
   neighbors_.build(particles_, ns);
+  force_rebuild_ = false;
   const std::size_t pairs = neighbors_.pair_count();
+  if (liquid_) {
+    liquid_->resize(pairs);
+    for (const KeptBond& bond : kept) {
+      const auto row_begin = neighbors_.partner.begin() + neighbors_.first[bond.i];
+      const auto row_end = neighbors_.partner.begin() + neighbors_.first[bond.i + 1];
+      const auto found = std::lower_bound(row_begin, row_end, bond.j);
+      if (found == row_end || *found != bond.j)
+        throw SimulationFault(steps_, {bond.i, bond.j},
+                              "step " + std::to_string(steps_) + ": the liquid bond between grains " +
+                                  std::to_string(bond.i) + " and " + std::to_string(bond.j) +
+                                  " fell out of the neighbor list at a rebuild (reach shorter than its rupture distance)");
+      const auto p = static_cast<std::size_t>(found - neighbors_.partner.begin());
+      liquid_->volume[p] = bond.volume;
+      liquid_->bridge[p] = bond.bridge;
+    }
+  }
   pair_force_.resize(pairs);
   pair_torque_axis_.resize(pairs);
   pair_normal_force_.resize(pairs);
@@ -84,15 +107,110 @@ void Simulation::rebuild_neighbors() {
         list.push_back(static_cast<Index>(i));
   }
   for (auto& wall : walls_) wall.displacement_at_build = wall.displacement;
+  if (liquid_ && liquid_->method == Redistribution::global) attribute_with_enough_reach();
+}
+
+void Simulation::attribute_with_enough_reach() {
+  // The list must hold every pair that can qualify; when it does not reach far enough, widen and redo.
+  for (std::size_t pass = 1;; ++pass) {
+    last_attribution_ = attribute_bonds(particles_, neighbors_, *liquid_);
+    last_attribution_.passes = pass;
+    if (last_attribution_.required_reach <= settings_.reach + settings_.skin) return;
+    if (pass == 6)
+      throw std::runtime_error("liquid attribution did not settle: the neighbor list still misses candidate pairs "
+                               "after 6 widenings (reach " + std::to_string(settings_.reach) + " m)");
+    settings_.reach = 1.25 * last_attribution_.required_reach;
+    NeighborSettings ns{settings_.skin, settings_.reach, settings_.periodic, settings_.periodic_box,
+                        settings_.min_parallel_grains};
+    neighbors_.build(particles_, ns);
+    liquid_->resize(neighbors_.pair_count());
+    pair_force_.resize(neighbors_.pair_count());
+    pair_torque_axis_.resize(neighbors_.pair_count());
+    pair_normal_force_.resize(neighbors_.pair_count());
+  }
+}
+
+AttributionReport Simulation::wet(double water_volume, const LiquidProperties& liquid, Redistribution method) {
+  if (!(water_volume >= 0.0) || !std::isfinite(water_volume))
+    throw std::invalid_argument("wet: the water volume must be finite and non-negative");
+  liquid_ = LiquidBridges{};
+  liquid_->liquid = liquid;
+  liquid_->method = method;
+  liquid_->water_volume = water_volume;
+  liquid_->resize(neighbors_.pair_count());
+  attribute_with_enough_reach();  // the initial distribution is the global procedure for both methods
+  const AttributionReport report = last_attribution_;
+  // Bonds must never outrun the list: it reaches at least their longest rupture distance.
+  if (report.largest_rupture_gap > settings_.reach) {
+    settings_.reach = 1.1 * report.largest_rupture_gap;
+    force_rebuild_ = true;
+  }
+  compute_forces();
+  return report;
+}
+
+std::size_t Simulation::remove_bonds_at_random(double fraction, std::uint64_t seed) {
+  if (!liquid_) throw std::logic_error("remove_bonds_at_random: the sample is dry");
+  const std::size_t removed = pendular::remove_bonds_at_random(particles_, neighbors_, *liquid_, fraction, seed);
+  compute_forces();
+  return removed;
+}
+
+void Simulation::update_bonds() {
+  LiquidBridges& bonds = *liquid_;
+  const auto& owner = neighbors_.owner;
+  const auto& partner = neighbors_.partner;
+  // Broken bonds: their liquid goes to the two grains (method 2's rule; method 1 collects it again at
+  // the next rebuild). Thread lists are in pair order, so this is the same for any thread count.
+  for (const auto& list : thread_broken_)
+    for (const Index p : list) {
+      release_to_grains(particles_, owner[p], partner[p], bonds.volume[p]);
+      bonds.volume[p] = 0.0;
+    }
+  if (bonds.method != Redistribution::local) return;
+  // Method 2, new contacts: each grain gives all its free liquid, split evenly over the contacts it
+  // made in this step (its last one takes the remainder, so nothing is lost to rounding), and the
+  // new bond holds what both grains give.
+  auto& count = new_contacts_of_grain_;
+  auto& even_share = even_share_of_grain_;
+  count.resize(particles_.size(), 0);
+  even_share.resize(particles_.size(), 0.0);
+  auto& free = particles_.free_liquid;
+  for (const auto& list : thread_touching_)
+    for (const Index p : list) ++count[owner[p]], ++count[partner[p]];
+  for (const auto& list : thread_touching_)
+    for (const Index p : list)
+      for (const Index g : {owner[p], partner[p]}) even_share[g] = free[g] / static_cast<double>(count[g]);
+  for (const auto& list : thread_touching_)
+    for (const Index p : list) {
+      double volume = 0.0;
+      for (const Index g : {owner[p], partner[p]}) {
+        const double share = count[g] == 1 ? free[g] : std::min(even_share[g], free[g]);
+        free[g] -= share;
+        --count[g];
+        volume += share;
+      }
+      if (!(volume > 0.0)) continue;
+      bonds.set_bond(p, volume, particles_.radius[owner[p]], particles_.radius[partner[p]]);
+      if (bonds.bridge[p].rupture_gap > settings_.reach) {  // the list must keep reaching this bond
+        settings_.reach = 1.1 * bonds.bridge[p].rupture_gap;
+        force_rebuild_ = true;
+      }
+    }
 }
 
 void Simulation::compute_forces() {
-  accumulate_pair_forces();
+  if (liquid_)
+    accumulate_pair_forces<true>();
+  else
+    accumulate_pair_forces<false>();
   accumulate_wall_forces();
 }
 
+// One kernel for dry and wet runs; the capillary part is compiled in only for Wet (no per-pair
+// dispatch). A wet pair interacts while its bond holds, in contact or across a gap.
+template <bool Wet>
 void Simulation::accumulate_pair_forces() {
-  const NoAdhesion adhesion;
   const std::size_t n = particles_.size();
   const auto& x = particles_.position;
   const auto& v = particles_.velocity;
@@ -105,11 +223,24 @@ void Simulation::accumulate_pair_forces() {
   const Vec3 gravity = settings_.gravity;
   const double drag = settings_.background_damping;
   double worst_overlap = 0.0;  // overlap over the smaller radius
+  LiquidBridges* bonds = Wet ? &*liquid_ : nullptr;
+  const bool local_redistribution = Wet && bonds->method == Redistribution::local;
+  const auto& free = particles_.free_liquid;
+  const int threads = omp_get_max_threads();
+  if constexpr (Wet) {
+    thread_broken_.resize(threads);
+    thread_touching_.resize(threads);
+    for (auto& list : thread_broken_) list.clear();
+    for (auto& list : thread_touching_) list.clear();
+  }
 
   // Pass 1, per grain over its own pairs: evaluate each pair once, keep it for the partner's gather.
-#pragma omp parallel for schedule(static) reduction(max : worst_overlap) if (n >= settings_.min_parallel_grains)
+#pragma omp parallel if (n >= settings_.min_parallel_grains)
+  {
+  [[maybe_unused]] const int thread = omp_get_thread_num();
+#pragma omp for schedule(static) reduction(max : worst_overlap)
   for (std::size_t i = 0; i < n; ++i) {
-    Vec3 force = m[i] * (gravity - drag * v[i]);
+    Vec3 force = m[i] * (gravity - drag * v[i]) + particles_.applied_force[i];
     Vec3 torque = Vec3::Zero();
     const Vec3 xi = x[i];
     const double ri = r[i];
@@ -119,7 +250,8 @@ void Simulation::accumulate_pair_forces() {
       const double rj = r[j];
       const double distance_sq = d.squaredNorm();
       const double touch = ri + rj;
-      if (!adhesion.active && distance_sq >= touch * touch) {
+      const bool bonded = Wet && bonds->volume[p] > 0.0;
+      if (!bonded && distance_sq >= touch * touch) {
         pair_force_[p].setZero();
         pair_torque_axis_[p].setZero();
         pair_normal_force_[p] = 0.0;
@@ -130,8 +262,20 @@ void Simulation::accumulate_pair_forces() {
       const double gap = distance - touch;
       const Vec3 relative_velocity = (v[j] - rj * w[j].cross(normal)) - (v[i] + ri * w[i].cross(normal));
       const double effective_mass = m[i] * m[j] / (m[i] + m[j]);
+      double capillary = 0.0;
+      if constexpr (Wet) {
+        if (bonded) {
+          const CapillaryBridge& bridge = bonds->bridge[p];
+          if (gap > bridge.rupture_gap)
+            thread_broken_[thread].push_back(p);  // breaks for good; its liquid is released after the pass
+          else
+            capillary = bridge.force(gap);  // Eq. cohesion-law
+        } else if (local_redistribution && gap < 0.0 && (free[i] > 0.0 || free[j] > 0.0)) {
+          thread_touching_[thread].push_back(p);
+        }
+      }
       const PairForce f = evaluate_contact(laws_[mat[i] * materials + mat[j]], effective_mass, normal, gap,
-                                           relative_velocity, adhesion.force(p, gap));
+                                           relative_velocity, capillary);
       worst_overlap = std::max(worst_overlap, -gap / std::min(ri, rj));
       pair_force_[p] = f.force_on_first;
       pair_torque_axis_[p] = f.torque_axis;
@@ -141,6 +285,7 @@ void Simulation::accumulate_pair_forces() {
     }
     particles_.force[i] = force;
     particles_.torque[i] = torque;
+  }
   }
   if (worst_overlap > settings_.overlap_bound) report_overlap(worst_overlap);
 
@@ -302,12 +447,19 @@ void Simulation::step() {
   start = Clock::now();
   double wall_motion = 0.0;
   for (const auto& wall : walls_) wall_motion = std::max(wall_motion, (wall.displacement - wall.displacement_at_build).norm());
-  if (neighbors_.needs_rebuild(particles_) || 2.0 * wall_motion > settings_.skin) rebuild_neighbors();
+  if (force_rebuild_ || neighbors_.needs_rebuild(particles_) || 2.0 * wall_motion > settings_.skin) rebuild_neighbors();
   times_.neighbors += seconds_since(start);
 
   start = Clock::now();
   compute_forces();
+  if (liquid_) update_bonds();
   times_.forces += seconds_since(start);
+  if (liquid_ && settings_.check_liquid_balance) {
+    const double error = liquid_balance_error(particles_, *liquid_);
+    if (error > 1e-12)
+      throw SimulationFault(steps_, {}, "step " + std::to_string(steps_) + ": liquid not conserved (bonds + free liquid "
+                                            "differ from the water volume by " + std::to_string(error) + " relative)");
+  }
 
   start = Clock::now();
   kick(0.5 * dt);

@@ -1,11 +1,13 @@
 #pragma once
 // The time loop: velocity Verlet over grains and walls, forces from the neighbor list.
 #include <array>
+#include <optional>
 #include <span>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "engine/bridges.hpp"
 #include "engine/contact_law.hpp"
 #include "engine/neighbors.hpp"
 #include "engine/particles.hpp"
@@ -35,6 +37,12 @@ struct SimulationSettings {
   double background_damping = 0.0;
   // Loops over fewer grains than this run on one thread: a parallel region costs more than it saves.
   std::size_t min_parallel_grains = 1000;
+  // Check bonds + free liquid = V_w (relative 1e-12) after every step; on by default in debug builds.
+#ifdef NDEBUG
+  bool check_liquid_balance = false;
+#else
+  bool check_liquid_balance = true;
+#endif
 };
 
 // Why a run stopped: the step, the grains involved and the likely cause, never a silent NaN.
@@ -87,6 +95,16 @@ class Simulation {
   // Forces must be recomputed after grains are edited from outside (placement, reordering).
   void refresh();
 
+  // Wets the current configuration: attributes `water_volume` (m^3) to bonds (the paper's initial
+  // distribution) and keeps it, redistributed by `method`, for the rest of the run.
+  AttributionReport wet(double water_volume, const LiquidProperties& liquid, Redistribution method);
+  // Paper Fig. 17: removes a fraction of the bonds at random, their liquid kept on their grains.
+  std::size_t remove_bonds_at_random(double fraction, std::uint64_t seed);
+  bool is_wet() const { return liquid_.has_value(); }
+  const LiquidBridges* liquid() const { return liquid_ ? &*liquid_ : nullptr; }
+  // The attribution of the last global (re)distribution.
+  const AttributionReport& last_attribution() const { return last_attribution_; }
+
   // Per pair of the current neighbor list, from the last force evaluation.
   std::span<const double> pair_normal_force() const { return pair_normal_force_; }
   std::span<const Vec3> pair_force() const { return pair_force_; }
@@ -94,7 +112,10 @@ class Simulation {
  private:
   void rebuild_neighbors();
   void compute_forces();
+  template <bool Wet>
   void accumulate_pair_forces();
+  void attribute_with_enough_reach();
+  void update_bonds();
   void accumulate_wall_forces();
   void kick(double half_dt);
   void drift(double dt);
@@ -111,6 +132,12 @@ class Simulation {
   std::vector<Vec3> wall_contribution_force_, wall_contribution_torque_;
   std::vector<Vec3> pair_force_, pair_torque_axis_;
   std::vector<double> pair_normal_force_;
+  std::optional<LiquidBridges> liquid_;
+  AttributionReport last_attribution_;
+  std::vector<std::vector<Index>> thread_broken_, thread_touching_;  // per thread, in pair order
+  std::vector<Index> new_contacts_of_grain_;
+  std::vector<double> even_share_of_grain_;
+  bool force_rebuild_ = false;
   PhaseTimes times_;
   double time_ = 0;
   std::size_t steps_ = 0;

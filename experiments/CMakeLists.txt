@@ -3,6 +3,7 @@ add_executable(pendular
   cli/main.cpp
   cli/bench_command.cpp
   cli/bed_cache.cpp
+  cli/capillary_command.cpp
 )
 target_link_libraries(pendular PRIVATE pendular_engine CLI11::CLI11 fmt::fmt pendular_warnings)
 # The program lands at build/pendular whatever the generator.

@@ -10,8 +10,11 @@
 int main(int argc, char** argv) {
   CLI::App app{"pendular: wet granular shear tests after Richefeu, El Youssoufi & Radjai, PRE 73, 051304 (2006)"};
   app.require_subcommand(1);
+  // One line per usage error, naming the option; --help still shows the full usage.
+  app.failure_message([](const CLI::App*, const CLI::Error& e) { return std::string("pendular: ") + e.what() + "\n"; });
   std::function<int()> run;
   pendular::cli::register_bench(app, run);
+  pendular::cli::register_capillary(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,78 @@
+#pragma once
+// The liquid bond set: which grain pairs hold a bridge and with what volume, the attribution of a
+// water content to bonds (PHYSICS.md, "Water content and bond volumes"), the two redistribution
+// methods, and the liquid budget. Bonds are stored aligned with the neighbor list's pairs.
+#include <cstdint>
+#include <vector>
+
+#include "engine/capillary_law.hpp"
+#include "engine/neighbors.hpp"
+#include "engine/particles.hpp"
+
+namespace pendular {
+
+enum class Redistribution {
+  global = 1,  // method 1: re-attribute all the water at every neighbor-list rebuild (paper default)
+  local = 2,   // method 2: a broken bond's liquid stays on its grains until they touch another grain
+};
+
+// Water volume of a water content w = m_w / m_s: V_w = w m_s / rho_w.
+inline double water_volume_for_content(double water_content, double grain_mass, double water_density) {
+  return water_content * grain_mass / water_density;
+}
+
+struct AttributionReport {
+  std::size_t bonds = 0;
+  std::size_t candidate_pairs = 0;  // pairs of the neighbor list examined
+  std::size_t passes = 0;           // attributions run (a pass repeats when the list had to reach further)
+  double lambda = 0;                // V_b = lambda d_i d_j l_ij, 1/m
+  double largest_rupture_gap = 0;   // m
+  double required_reach = 0;        // m, how far beyond contact the list must reach for this lambda
+  double coordination = 0;          // z = 2 bonds / grains
+};
+
+struct LiquidBridges {
+  LiquidProperties liquid;
+  Redistribution method = Redistribution::global;
+  double water_volume = 0;                // V_w, m^3, constant over a run
+  std::vector<double> volume;             // per neighbor pair; 0 = no bond
+  std::vector<CapillaryBridge> bridge;    // per neighbor pair, meaningful where volume > 0
+
+  void resize(std::size_t pairs) {
+    volume.assign(pairs, 0.0);
+    bridge.assign(pairs, CapillaryBridge{});
+  }
+  void set_bond(std::size_t pair, double bond_volume, double radius_i, double radius_j) {
+    volume[pair] = bond_volume;
+    bridge[pair] = make_capillary_bridge(radius_i, radius_j, bond_volume, liquid);
+  }
+  std::size_t bond_count() const;
+  double volume_in_bonds() const;
+  double largest_rupture_gap() const;
+};
+
+// Every pair of the list within its de-bonding distance gets a bond with V_b = lambda d_i d_j l_ij and
+// the bond volumes add up to all the water (free liquid is reset to zero). The set is the fixed
+// point of PHYSICS.md, found exactly: a pair joins once lambda >= its threshold (gap / c)^3, where
+// delta_max = c lambda^(1/3) and c = (1 + theta/2) (d_i d_j l_ij)^(1/3), so sorting the thresholds and
+// taking the longest prefix whose own lambda still covers its last member gives the largest
+// self-consistent set (every bond within its rupture distance, total volume V_w) in one pass.
+AttributionReport attribute_bonds(Particles& particles, const NeighborList& list, LiquidBridges& bridges);
+
+// Splits a released volume between two grains in proportion to their diameters (method 2's rule; also
+// where a broken bond's liquid waits for the next global re-attribution under method 1).
+inline void release_to_grains(Particles& particles, Index i, Index j, double released) {
+  const double share_i = released * particles.radius[i] / (particles.radius[i] + particles.radius[j]);
+  particles.free_liquid[i] += share_i;
+  particles.free_liquid[j] += released - share_i;
+}
+
+// Removes `fraction` of the bonds at random (paper Fig. 17); their liquid goes to their grains as free
+// liquid, so the water content is unchanged. Returns the number removed.
+std::size_t remove_bonds_at_random(Particles& particles, const NeighborList& list, LiquidBridges& bridges,
+                                   double fraction, std::uint64_t seed);
+
+// |bonds + free liquid - V_w| / V_w, summed with compensation so the check is exact to rounding.
+double liquid_balance_error(const Particles& particles, const LiquidBridges& bridges);
+
+}  // namespace pendular

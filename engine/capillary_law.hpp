@@ -1,0 +1,65 @@
+#pragma once
+// Capillary attraction of a liquid bridge between two spheres, the paper's Eq. cohesion-law
+// (Soulie et al.), with the rupture distance of Lian et al. Negative = attractive (the paper's sign).
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace pendular {
+
+struct LiquidProperties {
+  double surface_tension = 0.0728;  // gamma_s, N/m (water at 20 C)
+  double contact_angle = 0.0;       // theta, rad (the paper's simulations: 0)
+  double density = 1000.0;          // rho_w, kg/m^3
+};
+
+// The law's coefficients for one bridge, precomputed when the bridge's volume is set, so that the
+// force costs one exponential per step and nothing while grains touch.
+struct CapillaryBridge {
+  double contact_force = 0;   // f_c for delta_n <= 0 (constant in contact), N, <= 0
+  double scaled_exp_b = 0;    // -pi gamma_s sqrt(R1 R2) exp(B), N
+  double scaled_c = 0;        // -pi gamma_s sqrt(R1 R2) C, N
+  double decay = 0;           // A / R2, 1/m (A < 0)
+  double rupture_gap = 0;     // delta_max, m
+
+  // f_c(delta_n); zero beyond rupture.
+  double force(double gap) const {
+    if (gap <= 0.0) return contact_force;
+    if (gap > rupture_gap) return 0.0;
+    return scaled_exp_b * std::exp(decay * gap) + scaled_c;
+  }
+};
+
+// delta_max = (1 + 0.5 theta) V_b^(1/3) (Lian et al.)
+inline double rupture_distance(double volume, double contact_angle) {
+  return (1.0 + 0.5 * contact_angle) * std::cbrt(volume);
+}
+
+// Eq. cohesion-law: with R1 <= R2, V* = V_b / R2^3, delta* = delta_n / R2,
+//   A = -1.1 V*^-0.53, B = (-0.148 ln V* - 0.96) theta^2 - 0.0082 ln V* + 0.48, C = 0.0018 ln V* + 0.078,
+//   f_c = -pi gamma_s sqrt(R1 R2) (exp(A delta* + B) + C) for delta* > 0, (exp(B) + C) for delta* <= 0.
+inline CapillaryBridge make_capillary_bridge(double radius_a, double radius_b, double volume,
+                                             const LiquidProperties& liquid) {
+  const double r1 = std::min(radius_a, radius_b), r2 = std::max(radius_a, radius_b);
+  const double theta = liquid.contact_angle;
+  const double log_v = std::log(volume / (r2 * r2 * r2));
+  const double a = -1.1 * std::exp(-0.53 * log_v);
+  const double b = (-0.148 * log_v - 0.96) * theta * theta - 0.0082 * log_v + 0.48;
+  const double c = 0.0018 * log_v + 0.078;
+  const double scale = -std::numbers::pi * liquid.surface_tension * std::sqrt(r1 * r2);
+  CapillaryBridge bridge;
+  bridge.scaled_exp_b = scale * std::exp(b);
+  bridge.scaled_c = scale * c;
+  bridge.contact_force = bridge.scaled_exp_b + bridge.scaled_c;
+  bridge.decay = a / r2;
+  bridge.rupture_gap = rupture_distance(volume, theta);
+  return bridge;
+}
+
+// f_c at one gap, for tools and tests (the engine keeps bridges precomputed).
+inline double capillary_force(double gap, double radius_a, double radius_b, double volume,
+                              const LiquidProperties& liquid) {
+  return make_capillary_bridge(radius_a, radius_b, volume, liquid).force(gap);
+}
+
+}  // namespace pendular

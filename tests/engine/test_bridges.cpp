@@ -1,0 +1,267 @@
+#include <catch2/catch.hpp>
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "engine/observables.hpp"
+#include "engine/scenes/deposition.hpp"
+#include "helpers.hpp"
+
+using namespace pendular;
+using namespace pendular::testing;
+
+namespace {
+const ContactLawParameters glass{1e3, 0.3, 0.4, 1.0};
+
+// Two 1 mm-radius spheres just touching along x, no gravity, holding one bridge of 1e-11 m^3.
+Simulation bonded_pair(Redistribution method, double skin) {
+  Particles particles;
+  particles.add(Vec3(0, 0, 0), 1e-3, glass_density);
+  particles.add(Vec3(2e-3 - 1e-7, 0, 0), 1e-3, glass_density);
+  SimulationSettings settings;
+  settings.time_step = 1e-6;
+  settings.gravity = Vec3::Zero();
+  settings.skin = skin;
+  Simulation sim(std::move(particles), InteractionTable::uniform(glass), {}, settings);
+  sim.wet(1e-11, LiquidProperties{}, method);
+  return sim;
+}
+
+double pair_gap(const Simulation& sim) {
+  const auto& x = sim.particles().position;
+  return (x[1] - x[0]).norm() - 2e-3;
+}
+}  // namespace
+
+TEST_CASE("two bonded spheres pulled apart slowly separate when the load reaches f_0", "[bridges]") {
+  Simulation sim = bonded_pair(Redistribution::local, 1e-4);
+  REQUIRE(sim.liquid()->bond_count() == 1);
+  const double f0 = 3.997766484e-4;  // Eq. cohesion-law at contact for R = 1 mm, V = 1e-11 (see test_capillary_law)
+  // Load ramp from 0.9 f_0 to 1.1 f_0 over 40 ms: slow against the pair's period (0.14 ms), so the
+  // pair is in equilibrium, f_e = f_0 - F, and its contact opens when F passes f_0.
+  const double ramp_time = 0.04;
+  double load_at_separation = 0.0;
+  for (std::size_t s = 0; s < 40000 && load_at_separation == 0.0; ++s) {
+    const double load = f0 * (0.9 + 0.2 * sim.time() / ramp_time);
+    sim.particles().applied_force[0] = Vec3(-load, 0, 0);
+    sim.particles().applied_force[1] = Vec3(load, 0, 0);
+    sim.step();
+    // The contact opens (gap > 0) where f_e = f_0 - F reaches zero; across a gap the bond is unstable.
+    if (pair_gap(sim) > 0.0) load_at_separation = load;
+  }
+  CAPTURE(load_at_separation / f0);
+  CHECK(load_at_separation == Approx(f0).epsilon(0.01));
+}
+
+TEST_CASE("a bond ruptures exactly at delta_max, kept across many neighbor-list rebuilds", "[bridges]") {
+  for (const Redistribution method : {Redistribution::local, Redistribution::global}) {
+    CAPTURE(static_cast<int>(method));
+    // A skin of 5 um against a 215 um rupture distance: the list is rebuilt dozens of times while stretched.
+    Simulation sim = bonded_pair(method, 5e-6);
+    const double rupture = sim.liquid()->bridge[0].rupture_gap;
+    REQUIRE(rupture == Approx(2.15443469e-4));
+    const std::size_t builds_at_start = sim.neighbors().build_count();
+    // Pull with 1.5 f_0: the pair separates steadily through the whole range of the bridge.
+    sim.particles().applied_force[0] = Vec3(-6e-4, 0, 0);
+    sim.particles().applied_force[1] = Vec3(6e-4, 0, 0);
+    bool broke = false;
+    for (int s = 0; s < 200000 && !broke; ++s) {
+      sim.step();
+      const double gap = pair_gap(sim);
+      const bool bonded = sim.liquid()->bond_count() == 1;
+      if (gap <= rupture) {
+        REQUIRE(bonded);  // never lost early, whatever the rebuilds did
+        if (gap > 0.0) REQUIRE(sim.pair_normal_force()[0] < 0.0);  // attracts across the gap
+      } else {
+        REQUIRE_FALSE(bonded);  // breaks on the very step the gap passes delta_max
+        REQUIRE(sim.pair_normal_force()[0] == 0.0);
+        broke = true;
+      }
+    }
+    REQUIRE(broke);
+    CHECK(sim.neighbors().build_count() - builds_at_start > 20);
+    // Pushed back to a gap below delta_max (no contact), the broken bond does not come back by itself:
+    // method 2 never re-creates it without contact; method 1 only at a rebuild, by re-attribution.
+    sim.particles().applied_force[0].setZero();
+    sim.particles().applied_force[1].setZero();
+    sim.particles().velocity[0] = Vec3(0.01, 0, 0);
+    sim.particles().velocity[1] = Vec3(-0.01, 0, 0);
+    for (int s = 0; s < 200000 && pair_gap(sim) > 0.5 * rupture; ++s) {
+      const std::size_t builds = sim.neighbors().build_count();
+      const std::size_t bonds = sim.liquid()->bond_count();
+      sim.step();
+      if (sim.liquid()->bond_count() > bonds) {
+        REQUIRE(method == Redistribution::global);
+        REQUIRE(sim.neighbors().build_count() > builds);
+      }
+    }
+    REQUIRE(pair_gap(sim) > 0.0);
+    if (method == Redistribution::local) CHECK(sim.liquid()->bond_count() == 0);
+    if (method == Redistribution::local) {
+      // Method 2: the liquid waits on the grains, split by diameter (equal here).
+      CHECK(sim.particles().free_liquid[0] == Approx(0.5e-11));
+      CHECK(sim.particles().free_liquid[1] == Approx(0.5e-11));
+    }
+  }
+}
+
+namespace {
+// A bed of 1 mm and 2 mm grains (half the volume each) settled in a periodic box.
+Simulation settled_bimodal_bed(std::size_t count, std::uint64_t seed) {
+  const double side = 12e-3;
+  SizeDistribution bimodal{{{1e-3, 0.5}, {2e-3, 0.5}}, FractionBasis::volume};
+  const auto diameters = draw_diameters(bimodal, count, seed);
+  std::vector<double> radii;
+  for (double d : diameters) radii.push_back(0.5 * d);
+  PlacementRegion region;
+  region.box = {Vec3::Zero(), Vec3(side, side, 14e-3)};
+  const auto centers = place_without_overlap(radii, region, seed);
+  Particles particles;
+  for (std::size_t i = 0; i < count; ++i) particles.add(centers[i], radii[i], glass_density);
+  SimulationSettings settings = periodic_settings(side, 4e-6);
+  settings.background_damping = 50;
+  Simulation sim(std::move(particles), InteractionTable::uniform(glass),
+                 {Wall::make_plane(Vec3::Zero(), Vec3::UnitZ(), glass)}, settings);
+  settle(sim, {1e-4, 1.0, 1e-3});
+  sim.settings_mut().background_damping = 0;
+  sim.settings_mut().time_step = 2e-6;
+  return sim;
+}
+}  // namespace
+
+TEST_CASE("attribution: bond volumes span a factor 8 and rupture distances a factor 2 for 1 and 2 mm", "[bridges]") {
+  Simulation sim = settled_bimodal_bed(300, 41);
+  const double grain_mass = sim.particles().total_mass();
+  const AttributionReport report =
+      sim.wet(water_volume_for_content(0.01, grain_mass, 1000.0), LiquidProperties{}, Redistribution::global);
+  CAPTURE(report.bonds, report.coordination, report.passes);
+  REQUIRE(report.bonds > 100);
+  const auto& bonds = *sim.liquid();
+  const auto& list = sim.neighbors();
+  const auto& p = sim.particles();
+  double small_volume = 0, large_volume = 0, small_rupture = 0, large_rupture = 0;
+  for (std::size_t q = 0; q < list.pair_count(); ++q) {
+    if (!(bonds.volume[q] > 0.0)) continue;
+    const Index i = list.owner[q], j = list.partner[q];
+    const double gap = list.frame().wrap(p.position[j] - p.position[i]).norm() - p.radius[i] - p.radius[j];
+    // Every bond lies within its rupture distance (the fixed point is self-consistent).
+    REQUIRE(gap <= bonds.bridge[q].rupture_gap);
+    if (gap > 0.0) continue;  // compare touching pairs, whose l_ij = d_i/2 + d_j/2 up to a tiny overlap
+    if (p.radius[i] < 0.75e-3 && p.radius[j] < 0.75e-3) small_volume = bonds.volume[q], small_rupture = bonds.bridge[q].rupture_gap;
+    if (p.radius[i] > 0.75e-3 && p.radius[j] > 0.75e-3) large_volume = bonds.volume[q], large_rupture = bonds.bridge[q].rupture_gap;
+  }
+  REQUIRE(small_volume > 0.0);
+  REQUIRE(large_volume > 0.0);
+  // V_b = lambda d_i d_j l_ij: (2 * 2 * 2) / (1 * 1 * 1) = 8; delta_max ~ V_b^(1/3): 2. Overlaps are
+  // below 1e-4 of a diameter here, so 0.1 % covers them.
+  CHECK(large_volume / small_volume == Approx(8.0).epsilon(1e-3));
+  CHECK(large_rupture / small_rupture == Approx(2.0).epsilon(1e-3));
+  // All the water is in the bonds.
+  CHECK(bonds.volume_in_bonds() == Approx(bonds.water_volume).epsilon(1e-12));
+  // The set is the largest self-consistent one: no unbonded pair of the list is within the rupture
+  // distance it would have with this lambda.
+  for (std::size_t q = 0; q < list.pair_count(); ++q) {
+    if (bonds.volume[q] > 0.0) continue;
+    const Index i = list.owner[q], j = list.partner[q];
+    const double distance = list.frame().wrap(p.position[j] - p.position[i]).norm();
+    const double would_be = rupture_distance(report.lambda * 4 * p.radius[i] * p.radius[j] * distance, 0.0);
+    REQUIRE(distance - p.radius[i] - p.radius[j] > would_be);
+  }
+}
+
+namespace {
+// Shears the wet bed under a lid (about 300 Pa) driven along x at 0.05 m/s; returns mean tau on the lid
+// over the second half of the run, checking the liquid budget on the way.
+struct ShearOutcome {
+  double mean_tau = 0;
+  double tau_standard_error = 0;
+  std::size_t broken_or_formed = 0;
+};
+
+ShearOutcome shear_wet_bed(Redistribution method, std::size_t steps) {
+  Simulation bed = settled_bimodal_bed(300, 41);
+  double top = 0;
+  for (std::size_t i = 0; i < bed.particles().size(); ++i)
+    top = std::max(top, bed.particles().position[i].z() + bed.particles().radius[i]);
+  const double side = 12e-3, area = side * side;
+  Wall lid = Wall::make_plane(Vec3(0, 0, top), -Vec3::UnitZ(), {1e3, 0.3, 0.8, 1.0});
+  lid.drive = WallDrive::force_controlled;
+  lid.mass = 2e-3;
+  lid.applied_load = 300.0 * area;
+  lid.load_damping = 0.5;
+  lid.velocity = Vec3(0.05, 0, 0);
+  Particles grains = bed.particles();
+  std::vector<Wall> walls = bed.walls();
+  walls[0].law_parameters.friction = 0.8;  // rough floor and lid so the bed shears rather than slides
+  walls.push_back(lid);
+  SimulationSettings settings = bed.settings();
+  settings.check_liquid_balance = true;  // the invariant is checked after every step, in any build
+  Simulation sim(std::move(grains), bed.interactions(), walls, settings);
+  sim.wet(water_volume_for_content(0.01, sim.particles().total_mass(), 1000.0), LiquidProperties{}, method);
+  ShearOutcome out;
+  std::vector<double> tau;
+  std::size_t bonds_before = sim.liquid()->bond_count();
+  for (std::size_t s = 0; s < steps; ++s) {
+    sim.step();
+    if (s % 1000 == 0) {
+      const std::size_t bonds_now = sim.liquid()->bond_count();
+      out.broken_or_formed += bonds_now > bonds_before ? bonds_now - bonds_before : bonds_before - bonds_now;
+      bonds_before = bonds_now;
+    }
+    // The grains resist the lid's motion along +x: the driving shear stress is minus their force on it.
+    if (s >= steps / 2) tau.push_back(-sim.walls().back().force_from_grains.x() / area);
+  }
+  REQUIRE(liquid_balance_error(sim.particles(), *sim.liquid()) < 1e-12);
+  // Mean and a standard error from 20 block means (tau is strongly correlated step to step).
+  const std::size_t blocks = 20, per_block = tau.size() / blocks;
+  std::vector<double> means;
+  for (std::size_t b = 0; b < blocks; ++b) {
+    double sum = 0;
+    for (std::size_t k = 0; k < per_block; ++k) sum += tau[b * per_block + k];
+    means.push_back(sum / static_cast<double>(per_block));
+  }
+  for (double m : means) out.mean_tau += m / blocks;
+  double variance = 0;
+  for (double m : means) variance += (m - out.mean_tau) * (m - out.mean_tau) / (blocks - 1);
+  out.tau_standard_error = std::sqrt(variance / blocks);
+  return out;
+}
+}  // namespace
+
+TEST_CASE("liquid is conserved under shear, both methods, and they give nearly the same tau", "[bridges][shear]") {
+  // 30,000 steps of 2 us: the lid travels 3 mm, 2 grain diameters, past the initial rise.
+  const ShearOutcome global = shear_wet_bed(Redistribution::global, 30000);
+  const ShearOutcome local = shear_wet_bed(Redistribution::local, 30000);
+  CAPTURE(global.mean_tau, global.tau_standard_error, local.mean_tau, local.tau_standard_error);
+  CHECK(global.broken_or_formed > 0);
+  CHECK(local.broken_or_formed > 0);
+  CHECK(global.mean_tau > 0.0);
+  // "Nearly identical" (paper): the means agree within three combined standard errors of their block
+  // averages, the resolution a 300-grain cell sheared over two diameters allows.
+  const double combined = std::hypot(global.tau_standard_error, local.tau_standard_error);
+  CHECK(std::abs(global.mean_tau - local.mean_tau) < 3.0 * combined);
+}
+
+TEST_CASE("half the bonds removed at random keeps the water on the grains", "[bridges]") {
+  Simulation sim = settled_bimodal_bed(300, 41);
+  sim.wet(water_volume_for_content(0.01, sim.particles().total_mass(), 1000.0), LiquidProperties{}, Redistribution::local);
+  const std::size_t before = sim.liquid()->bond_count();
+  const std::size_t removed = sim.remove_bonds_at_random(0.5, 7);
+  CHECK(removed == (before + 1) / 2);
+  CHECK(sim.liquid()->bond_count() == before - removed);
+  CHECK(liquid_balance_error(sim.particles(), *sim.liquid()) < 1e-12);
+  double free = 0;
+  for (double f : sim.particles().free_liquid) free += f;
+  CHECK(free > 0.3 * sim.liquid()->water_volume);
+}
+
+TEST_CASE("bond classes: z = z^{c+} + z^{c-} + z^- counts every bond once", "[bridges]") {
+  Simulation sim = settled_bimodal_bed(300, 41);
+  sim.wet(water_volume_for_content(0.01, sim.particles().total_mass(), 1000.0), LiquidProperties{}, Redistribution::global);
+  sim.run(200);
+  const BondCounts counts = bond_counts(sim);
+  CHECK(counts.bonds() == sim.liquid()->bond_count());
+  CHECK(counts.z() == Approx(2.0 * static_cast<double>(counts.bonds()) / 300.0));
+  CHECK(counts.compressive_contacts > 0);
+  CHECK(counts.gap_bonds > 0);
+}
