@@ -18,3 +18,6 @@ add_executable(engine_tests
 target_link_libraries(engine_tests PRIVATE pendular_catch_main pendular_engine Catch2::Catch2 pendular_warnings)
 # Passive waiting: ctest runs tests side by side, and spinning OpenMP threads would starve each other.
 catch_discover_tests(engine_tests PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
+
+# The command-line program, driven as a user would.
+add_test(NAME cli.capillary COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/capillary_cli.sh $<TARGET_FILE:pendular>)

@@ -21,6 +21,8 @@ struct BenchOptions {
   std::size_t steps = 5000;
   int threads = 0;
   bool json = false;
+  bool wet = false;
+  double water_content = 0.01;
   std::uint64_t seed = 1;
   std::string cache_dir;
 };
@@ -66,6 +68,13 @@ int run_bench(const BenchOptions& options) {
   sort_spatially(scene.particles, 2.0 * spec.mix.classes.back().diameter);
 
   Simulation simulation(std::move(scene.particles), scene.interactions, scene.walls, scene.settings);
+  AttributionReport attribution;
+  if (options.wet) {
+    // Capillary bridges active in the timed phase: the paper's attribution at w, method 1 redistribution.
+    const double water = water_volume_for_content(options.water_content, simulation.particles().total_mass(),
+                                                  LiquidProperties{}.density);
+    attribution = simulation.wet(water, LiquidProperties{}, Redistribution::global);
+  }
   simulation.run(100);  // warm caches and the neighbor list before timing
   simulation.reset_phase_times();
   const std::size_t builds_before = simulation.neighbors().build_count();
@@ -81,12 +90,18 @@ int run_bench(const BenchOptions& options) {
     fmt::print(
         "{{\"particle_steps_per_s\": {:.6g}, \"particles\": {}, \"steps\": {}, \"threads\": {}, "
         "\"contacts_per_particle\": {:.4f}, \"seconds\": {:.4f}, \"neighbor_share\": {:.4f}, \"force_share\": {:.4f}, "
-        "\"integration_share\": {:.4f}, \"rebuilds\": {}, \"time_step_s\": {:g}, \"wet\": false}}\n",
+        "\"integration_share\": {:.4f}, \"rebuilds\": {}, \"time_step_s\": {:g}, \"wet\": {}, "
+        "\"water_content\": {:g}, \"bonds_per_particle\": {:.4f}}}\n",
         throughput, options.particles, options.steps, threads, contacts, seconds, t.neighbors / phases,
-        t.forces / phases, t.integration / phases, rebuilds, spec.time_step);
+        t.forces / phases, t.integration / phases, rebuilds, spec.time_step, options.wet,
+        options.wet ? options.water_content : 0.0, bond_counts(simulation).z());
   } else {
-    fmt::print("pendular bench: {} grains (standard settled bed, dry), {} steps at dt = {:g} s, {} thread(s)\n",
-               options.particles, options.steps, spec.time_step, threads);
+    fmt::print("pendular bench: {} grains (standard settled bed, {}), {} steps at dt = {:g} s, {} thread(s)\n",
+               options.particles, options.wet ? fmt::format("wet, w = {:g}", options.water_content) : "dry",
+               options.steps, spec.time_step, threads);
+    if (options.wet)
+      fmt::print("  liquid bonds per particle : {:.2f} at the start ({} bonds), {:.2f} at the end\n",
+                 attribution.coordination, attribution.bonds, bond_counts(simulation).z());
     fmt::print("  particle-steps per second : {:.3e}\n", throughput);
     fmt::print("  wall time                 : {:.2f} s\n", seconds);
     fmt::print("  contacts per particle     : {:.2f}\n", contacts);
@@ -108,6 +123,9 @@ void register_bench(CLI::App& app, std::function<int()>& run) {
   bench->add_option("--seed", options->seed, "Seed of the bed");
   bench->add_option("--cache-dir", options->cache_dir, "Where settled beds are kept (default: bench-cache beside the program)");
   bench->add_flag("--json", options->json, "Print one JSON object");
+  bench->add_flag("--wet", options->wet, "Attribute liquid bonds (method 1) before timing");
+  bench->add_option("--water-content", options->water_content, "w = m_w / m_s for --wet (default 0.01)")
+      ->check(CLI::Range(1e-6, 0.05));
   bench->callback([&run, options] { run = [options] { return run_bench(*options); }; });
 }
 

@@ -4,6 +4,8 @@ set -euo pipefail
 cd "$(dirname "$0")/../.."
 [ -x build/pendular ] || scripts/build.sh
 steps=${STEPS:-5000}
-for threads in 1 2; do
-  build/pendular bench --threads "$threads" --steps "$steps" --json
+for wet in "" --wet; do
+  for threads in 1 2; do
+    build/pendular bench --threads "$threads" --steps "$steps" --json $wet
+  done
 done

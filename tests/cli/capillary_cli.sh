@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# `pendular capillary`: CSV header and values, zero beyond rupture, and one-line usage errors (exit 2).
+set -u
+program=$1
+fail() { echo "FAIL: $*"; exit 1; }
+
+out=$("$program" capillary --r1 1e-3 --r2 1e-3 --volume 1e-11 --gaps 0:3e-4:4) || fail "good call exited $?"
+expected='gap_m,force_N,rupture_gap_m
+0,-0.000399776648,0.000215443469
+0.0001,-0.000124496468,0.000215443469
+0.0002,-4.66436233e-05,0.000215443469
+0.0003,0,0.000215443469'
+# Values derived in tests/engine/test_capillary_law.cpp (R = 1 mm, V = 1e-11 m^3): f_0 = -3.997766e-4 N.
+[ "$out" = "$expected" ] || fail "unexpected table:
+$out"
+
+out=$("$program" capillary --r1 1e-3 --r2 1e-3 --volume 1e-11 --gap -1e-6 5e-5) || fail "--gap list exited $?"
+[ "$(echo "$out" | sed -n 3p)" = "5e-05,-0.000220066592,0.000215443469" ] || fail "--gap list: $out"
+
+check_usage_error() {  # expected-word, then the arguments
+  local word=$1; shift
+  local err code
+  err=$("$program" capillary "$@" 2>&1 >/dev/null); code=$?
+  [ "$code" -eq 2 ] || fail "'$*' exited $code, expected 2"
+  [ "$(printf '%s\n' "$err" | wc -l)" -eq 1 ] || fail "'$*' printed more than one line: $err"
+  case "$err" in *"$word"*) ;; *) fail "'$*' error does not name $word: $err" ;; esac
+}
+check_usage_error --r1 --r1 -1e-3 --r2 1e-3 --volume 1e-11 --gap 0
+check_usage_error --volume --r1 1e-3 --r2 1e-3 --volume 0 --gap 0
+check_usage_error --gaps --r1 1e-3 --r2 1e-3 --volume 1e-11 --gaps 0:1e-4:0
+check_usage_error --gaps --r1 1e-3 --r2 1e-3 --volume 1e-11 --gaps 0:x:3
+check_usage_error --gap --r1 1e-3 --r2 1e-3 --volume 1e-11
+echo "capillary CLI: all checks passed"
