@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(pendular VERSION 0.1.0 LANGUAGES CXX)
+project(pendular VERSION 0.1.0 LANGUAGES C CXX)  # C: FindHDF5 probes with a C compile
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -27,6 +27,7 @@ if(PENDULAR_NATIVE)
 endif()
 
 add_subdirectory(engine)
+add_subdirectory(materials)
 add_subdirectory(experiments)
 
 include(CTest)

@@ -10,6 +10,7 @@ add_library(pendular_engine
   scenes/placement.cpp
   scenes/deposition.cpp
   scenes/standard_bed.cpp
+  scenes/shear_cell.cpp
 )
 target_include_directories(pendular_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(pendular_engine PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX

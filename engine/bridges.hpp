@@ -21,6 +21,12 @@ inline double water_volume_for_content(double water_content, double grain_mass, 
   return water_content * grain_mass / water_density;
 }
 
+// A bond by grain pair, independent of any neighbor list (for storing and restoring a sample).
+struct BondRecord {
+  Index i = 0, j = 0;  // i < j
+  double volume = 0;   // m^3
+};
+
 struct AttributionReport {
   std::size_t bonds = 0;
   std::size_t candidate_pairs = 0;  // pairs of the neighbor list examined

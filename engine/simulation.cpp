@@ -149,6 +149,42 @@ AttributionReport Simulation::wet(double water_volume, const LiquidProperties& l
   return report;
 }
 
+void Simulation::restore_liquid(double water_volume, const LiquidProperties& liquid, Redistribution method,
+                                const std::vector<BondRecord>& bonds) {
+  liquid_ = LiquidBridges{};
+  liquid_->liquid = liquid;
+  liquid_->method = method;
+  liquid_->water_volume = water_volume;
+  double longest = 0.0;
+  for (const auto& b : bonds) longest = std::max(longest, rupture_distance(b.volume, liquid.contact_angle));
+  settings_.reach = std::max(settings_.reach, 1.1 * longest);
+  const bool global = method == Redistribution::global;
+  liquid_->method = Redistribution::local;  // carry the stored bonds through this build as they are
+  rebuild_neighbors();
+  for (const auto& b : bonds) {
+    const auto row_begin = neighbors_.partner.begin() + neighbors_.first[b.i];
+    const auto row_end = neighbors_.partner.begin() + neighbors_.first[b.i + 1];
+    const auto found = std::lower_bound(row_begin, row_end, b.j);
+    if (found == row_end || *found != b.j)
+      throw std::runtime_error("restore_liquid: grains " + std::to_string(b.i) + " and " + std::to_string(b.j) +
+                               " are beyond reach of their stored bond");
+    liquid_->set_bond(static_cast<std::size_t>(found - neighbors_.partner.begin()), b.volume, particles_.radius[b.i],
+                      particles_.radius[b.j]);
+  }
+  liquid_->method = global ? Redistribution::global : Redistribution::local;
+  if (liquid_balance_error(particles_, *liquid_) > 1e-9)
+    throw std::runtime_error("restore_liquid: stored bonds and free liquid do not add up to the water volume");
+  compute_forces();
+}
+
+std::vector<BondRecord> Simulation::bond_records() const {
+  std::vector<BondRecord> out;
+  if (!liquid_) return out;
+  for (std::size_t p = 0; p < liquid_->volume.size(); ++p)
+    if (liquid_->volume[p] > 0.0) out.push_back({neighbors_.owner[p], neighbors_.partner[p], liquid_->volume[p]});
+  return out;
+}
+
 std::size_t Simulation::remove_bonds_at_random(double fraction, std::uint64_t seed) {
   if (!liquid_) throw std::logic_error("remove_bonds_at_random: the sample is dry");
   const std::size_t removed = pendular::remove_bonds_at_random(particles_, neighbors_, *liquid_, fraction, seed);

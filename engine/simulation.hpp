@@ -98,6 +98,11 @@ class Simulation {
   // Wets the current configuration: attributes `water_volume` (m^3) to bonds (the paper's initial
   // distribution) and keeps it, redistributed by `method`, for the rest of the run.
   AttributionReport wet(double water_volume, const LiquidProperties& liquid, Redistribution method);
+  // Restores stored bonds (grain pairs and volumes; free liquid is in the particles) with the given
+  // water volume; throws if liquid is not conserved by what is restored.
+  void restore_liquid(double water_volume, const LiquidProperties& liquid, Redistribution method,
+                      const std::vector<BondRecord>& bonds);
+  std::vector<BondRecord> bond_records() const;
   // Paper Fig. 17: removes a fraction of the bonds at random, their liquid kept on their grains.
   std::size_t remove_bonds_at_random(double fraction, std::uint64_t seed);
   bool is_wet() const { return liquid_.has_value(); }

@@ -1,10 +1,32 @@
-# The command-line program; later the orchestrator and the results store live here too.
+# The orchestrator, the results store and the command-line program.
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(Git QUIET)
+set(PENDULAR_GIT_REVISION "unknown")
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} describe --always --dirty
+                  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} OUTPUT_VARIABLE PENDULAR_GIT_REVISION
+                  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+endif()
+
+add_library(pendular_experiments
+  manifest.cpp
+  orchestrator.cpp
+  store/hdf5_file.cpp
+)
+target_include_directories(pendular_experiments PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(pendular_experiments PUBLIC pendular_materials hdf5::hdf5 fmt::fmt PRIVATE pendular_warnings)
+# Recorded in every result file (revision at configure time).
+target_compile_definitions(pendular_experiments PRIVATE
+  PENDULAR_GIT_REVISION="${PENDULAR_GIT_REVISION}"
+  PENDULAR_BUILD_FLAGS="${CMAKE_BUILD_TYPE} ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELEASE} native=${PENDULAR_NATIVE}")
+
 add_executable(pendular
   cli/main.cpp
   cli/bench_command.cpp
   cli/bed_cache.cpp
   cli/capillary_command.cpp
+  cli/run_command.cpp
 )
-target_link_libraries(pendular PRIVATE pendular_engine CLI11::CLI11 fmt::fmt pendular_warnings)
+target_link_libraries(pendular PRIVATE pendular_experiments pendular_engine CLI11::CLI11 fmt::fmt pendular_warnings)
 # The program lands at build/pendular whatever the generator.
 set_target_properties(pendular PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

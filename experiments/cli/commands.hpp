@@ -26,5 +26,6 @@ inline const CLI::Validator positive_number(
 // Adds `bench` to the app; the callback stored in `run` executes it after parsing.
 void register_bench(CLI::App& app, std::function<int()>& run);
 void register_capillary(CLI::App& app, std::function<int()>& run);
+void register_run(CLI::App& app, std::function<int()>& run);  // run and prepare
 
 }  // namespace pendular::cli

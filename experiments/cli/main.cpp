@@ -5,6 +5,7 @@
 #include <exception>
 
 #include "engine/simulation.hpp"
+#include "materials/config.hpp"
 #include "experiments/cli/commands.hpp"
 
 int main(int argc, char** argv) {
@@ -15,6 +16,7 @@ int main(int argc, char** argv) {
   std::function<int()> run;
   pendular::cli::register_bench(app, run);
   pendular::cli::register_capillary(app, run);
+  pendular::cli::register_run(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -23,6 +25,9 @@ int main(int argc, char** argv) {
   }
   try {
     return run ? run() : 0;
+  } catch (const pendular::config::ConfigError& e) {
+    fmt::print(stderr, "pendular: {}\n", e.what());
+    return 2;
   } catch (const pendular::SimulationFault& fault) {
     fmt::print(stderr, "pendular: the simulation stopped: {}\n", fault.what());
     return 3;

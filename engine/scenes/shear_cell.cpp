@@ -1,0 +1,228 @@
+#include "engine/scenes/shear_cell.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "engine/observables.hpp"
+#include "engine/scenes/placement.hpp"
+
+namespace pendular {
+
+double ShearCellGeometry::area() const { return std::numbers::pi * 0.25 * diameter * diameter; }
+
+namespace {
+
+// Walls in a fixed order: floor, lower ring, upper ring, lid.
+enum WallIndex : std::size_t { floor_wall = 0, lower_ring = 1, upper_ring = 2, lid_wall = 3 };
+
+std::vector<Wall> cell_walls(const PreparationSpec& spec, double lid_height, double lid_mass, double load) {
+  const ShearCellGeometry& g = spec.geometry;
+  ContactLawParameters wall_law = spec.material.grain_law;
+  wall_law.friction = spec.material.wall_friction;
+  const double radius = 0.5 * g.diameter;
+  std::vector<Wall> walls{
+      Wall::make_plane(Vec3::Zero(), Vec3::UnitZ(), wall_law),
+      Wall::make_cylinder(Vec3::Zero(), radius, 0.0, g.lower_height, wall_law),
+      Wall::make_cylinder(Vec3::Zero(), radius, g.lower_height, g.lower_height + g.upper_ring_height, wall_law),
+      Wall::make_plane(Vec3(0, 0, lid_height), -Vec3::UnitZ(), wall_law),
+  };
+  Wall& lid = walls[lid_wall];
+  lid.drive = WallDrive::force_controlled;  // Newtonian lid: its mass under the load and the grains' reaction
+  lid.mass = lid_mass;
+  lid.applied_load = load;
+  return walls;
+}
+
+double top_of_grains(const Particles& p) {
+  double top = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) top = std::max(top, p.position[i].z() + p.radius[i]);
+  return top;
+}
+
+double solids_volume(const Particles& p) {
+  double v = 0.0;
+  for (const double r : p.radius) v += 4.0 / 3.0 * std::numbers::pi * r * r * r;
+  return v;
+}
+
+double lid_height_of(const Simulation& sim) { return sim.walls()[lid_wall].plane.point.z(); }
+
+}  // namespace
+
+PreparedSample prepare_sample(const PreparationSpec& spec, const PhaseProgress& progress) {
+  const ShearCellGeometry& g = spec.geometry;
+  if (!(g.diameter > 0 && g.lower_height > 0 && g.upper_sample_height > 0 && g.upper_ring_height > g.upper_sample_height))
+    throw std::invalid_argument("shear cell: bad geometry");
+  const double area = g.area();
+  const std::size_t grains =
+      spec.grains > 0 ? spec.grains
+                      : static_cast<std::size_t>(std::llround(spec.target_solid_fraction * area *
+                                                              (g.lower_height + g.upper_sample_height) /
+                                                              spec.material.sizes.mean_grain_volume()));
+  // 1. Random placement without overlap, loosely, in the cylinder above the floor.
+  const auto diameters = draw_diameters(spec.material.sizes, grains, spec.seed);
+  std::vector<double> radii(diameters.size());
+  std::transform(diameters.begin(), diameters.end(), radii.begin(), [](double d) { return 0.5 * d; });
+  const double solids = static_cast<double>(grains) * spec.material.sizes.mean_grain_volume();
+  const double height = solids / (spec.placement_solid_fraction * area);
+  PlacementRegion region;
+  region.box = {Vec3(-0.5 * g.diameter, -0.5 * g.diameter, 0.0), Vec3(0.5 * g.diameter, 0.5 * g.diameter, height)};
+  region.cylinder_radius = 0.5 * g.diameter;
+  const auto centers = place_without_overlap(radii, region, spec.seed + 1);
+  Particles particles;
+  particles.reserve(grains);
+  for (std::size_t i = 0; i < grains; ++i) particles.add(centers[i], radii[i], spec.material.density);
+
+  const double grain_mass = particles.total_mass();
+  const double lid_mass = spec.lid_mass > 0 ? spec.lid_mass : grain_mass;
+  SimulationSettings settings;
+  settings.time_step = spec.time_step;
+  settings.skin = spec.skin_fraction * spec.material.sizes.number_mean_diameter();
+  settings.background_damping = spec.deposition_drag;
+
+  // 2. Dry deposition under gravity until the kinetic energy is negligible; the lid waits far above.
+  PreparedSample out;
+  ContactLawParameters law = spec.material.grain_law;
+  Simulation deposit(std::move(particles), InteractionTable::uniform(law),
+                     cell_walls(spec, g.lower_height + g.upper_ring_height, lid_mass, 0.0), settings);
+  deposit.walls()[lid_wall].drive = WallDrive::fixed;
+  const SettleReport settled = settle(deposit, spec.deposition, [&](double t, double ratio) {
+    if (progress) progress("deposition", t, ratio);
+  });
+  out.deposition_time = settled.time;
+
+  // 3. Bonds for the case's water content on the deposited packing.
+  Particles deposited = deposit.particles();
+  for (auto& v : deposited.velocity) v.setZero();
+  for (auto& w : deposited.spin) w.setZero();
+  settings.background_damping = 0.0;
+  out.water_volume = water_volume_for_content(spec.water_content, grain_mass, spec.material.liquid.density);
+
+  // 4. Frictionless consolidation under the lid until phi reaches the target, then friction on.
+  law.friction = 0.0;
+  const double top = top_of_grains(deposited);
+  Simulation sim(std::move(deposited), InteractionTable::uniform(law),
+                 cell_walls(spec, top + 0.02 * g.diameter, lid_mass, spec.consolidation_stress * area), settings);
+  if (out.water_volume > 0.0) out.attribution = sim.wet(out.water_volume, spec.material.liquid, Redistribution::global);
+  const double volume = solids_volume(sim.particles());
+  const auto steps_per_check = static_cast<std::size_t>(std::max(1.0, std::round(1e-4 / spec.time_step)));
+  double phi = 0.0;
+  while (sim.time() < spec.max_consolidation_time) {
+    sim.run(steps_per_check);
+    phi = volume / (area * lid_height_of(sim));
+    if (progress) progress("consolidation", sim.time(), phi);
+    if (phi >= spec.target_solid_fraction) {
+      out.reached_target = true;
+      break;
+    }
+  }
+  out.consolidation_time = sim.time();
+  sim.set_grain_friction(spec.material.grain_law.friction);
+  out.solid_fraction = phi;
+  out.lid_height = lid_height_of(sim);
+  out.coordination = sim.is_wet() ? bond_counts(sim).z() : 0.0;
+  out.bonds = sim.bond_records();
+  out.particles = sim.particles();
+  return out;
+}
+
+std::array<double, 6> contact_stress(const Simulation& simulation, double z0, double half_height, double radius) {
+  std::array<double, 6> s{};
+  const auto& p = simulation.particles();
+  const auto& list = simulation.neighbors();
+  const auto forces = simulation.pair_force();
+  for (std::size_t q = 0; q < list.pair_count(); ++q) {
+    const Vec3& f_first = forces[q];
+    if (f_first.squaredNorm() == 0.0) continue;
+    const Index i = list.owner[q], j = list.partner[q];
+    const Vec3 branch = list.frame().wrap(p.position[j] - p.position[i]);
+    const Vec3 middle = p.position[i] + 0.5 * branch;
+    if (std::abs(middle.z() - z0) > half_height || middle.head<2>().norm() > radius) continue;
+    const Vec3 f = -f_first;  // force on j, from i
+    s[0] += f.x() * branch.x();
+    s[1] += f.y() * branch.y();
+    s[2] += f.z() * branch.z();
+    s[3] += 0.5 * (f.x() * branch.y() + f.y() * branch.x());
+    s[4] += 0.5 * (f.x() * branch.z() + f.z() * branch.x());
+    s[5] += 0.5 * (f.y() * branch.z() + f.z() * branch.y());
+  }
+  const double volume = std::numbers::pi * radius * radius * 2.0 * half_height;
+  for (auto& c : s) c /= volume;
+  return s;
+}
+
+ShearSummary run_shear(const PreparedSample& sample, const PreparationSpec& preparation, const ShearSpec& spec,
+                       const ShearHooks& hooks) {
+  const ShearCellGeometry& g = preparation.geometry;
+  const double area = g.area();
+  const double load = spec.confining_stress * area;
+  const double lid_mass = preparation.lid_mass > 0 ? preparation.lid_mass : sample.particles.total_mass();
+  SimulationSettings settings;
+  settings.time_step = spec.time_step;
+  settings.skin = preparation.skin_fraction * preparation.material.sizes.number_mean_diameter();
+  Simulation sim(sample.particles, InteractionTable::uniform(preparation.material.grain_law),
+                 cell_walls(preparation, sample.lid_height, lid_mass, load), settings);
+  ShearSummary summary;
+  if (sample.water_volume > 0.0) {
+    sim.restore_liquid(sample.water_volume, preparation.material.liquid, spec.method, sample.bonds);
+    if (spec.bond_removal_fraction > 0.0) summary.bonds_removed = sim.remove_bonds_at_random(spec.bond_removal_fraction, spec.seed);
+  }
+  sim.run(static_cast<std::size_t>(std::llround(spec.relax_time / spec.time_step)));
+
+  const double mean_diameter = preparation.material.sizes.volume_mean_diameter();
+  summary.inertial_number = spec.velocity / (10.0 * mean_diameter) * mean_diameter *
+                            std::sqrt(preparation.material.density / spec.confining_stress);
+  const double half_height = spec.control_volume_half_height > 0 ? spec.control_volume_half_height : 2.0 * mean_diameter;
+  const double volume = solids_volume(sim.particles());
+  auto& walls = sim.walls();
+  walls[upper_ring].drive = WallDrive::velocity;
+  walls[upper_ring].velocity = Vec3(spec.velocity, 0, 0);
+  walls[lid_wall].velocity = Vec3(spec.velocity, 0, 0);  // prescribed across the lid's normal
+  const Vec3 ring_start = walls[upper_ring].displacement;
+  const double start_time = sim.time();
+  const double gravity = sim.settings().gravity.norm();
+  std::size_t next_snapshot = 0;
+  std::vector<double> snapshots = spec.snapshot_distances;
+  std::sort(snapshots.begin(), snapshots.end());
+  double next_record = 0.0;
+  const std::size_t first_step = sim.step_count();
+  for (;;) {
+    const double shear_distance = (walls[upper_ring].displacement - ring_start).x();
+    if (shear_distance >= next_record - 1e-12 || shear_distance >= spec.distance) {
+      ShearRecord r;
+      r.time = sim.time() - start_time;
+      r.shear_distance = shear_distance;
+      r.tau = -(walls[upper_ring].force_from_grains.x() + walls[lid_wall].force_from_grains.x()) / area;
+      double weight_above = 0.0;
+      const auto& p = sim.particles();
+      for (std::size_t i = 0; i < p.size(); ++i)
+        if (p.position[i].z() > g.lower_height) weight_above += p.mass[i] * gravity;
+      r.sigma = (load + weight_above) / area;
+      r.lid_height = lid_height_of(sim);
+      r.solid_fraction = volume / (area * r.lid_height);
+      r.kinetic_energy = energy_budget(sim).kinetic();
+      const BondCounts counts = bond_counts(sim);
+      r.z_contact_compressive = counts.z_contact_compressive;
+      r.z_contact_tensile = counts.z_contact_tensile;
+      r.z_gap = counts.z_gap;
+      r.gap_bond_fraction = counts.gap_fraction();
+      r.contact_stress = contact_stress(sim, g.lower_height, half_height, 0.5 * g.diameter - mean_diameter);
+      if (hooks.record) hooks.record(r);
+      if (hooks.progress) hooks.progress(shear_distance, r.tau);
+      ++summary.records;
+      next_record += spec.record_interval;
+    }
+    while (next_snapshot < snapshots.size() && shear_distance >= snapshots[next_snapshot]) {
+      if (hooks.snapshot) hooks.snapshot(sim, shear_distance);
+      ++next_snapshot;
+    }
+    if (shear_distance >= spec.distance) break;
+    sim.step();
+  }
+  summary.steps = sim.step_count() - first_step;
+  return summary;
+}
+
+}  // namespace pendular

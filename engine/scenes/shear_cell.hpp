@@ -1,0 +1,114 @@
+#pragma once
+// The paper's protocols in the split-cylinder direct shear cell (PHYSICS.md, "Sample preparation" and
+// "Direct shear cell"): a fixed lower ring on a floor, an upper ring above it, a rigid lid under a
+// constant vertical load. Plain descriptions in, records out through callbacks.
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "engine/bridges.hpp"
+#include "engine/scenes/deposition.hpp"
+#include "engine/scenes/size_distribution.hpp"
+#include "engine/simulation.hpp"
+
+namespace pendular {
+
+struct ShearCellGeometry {
+  double diameter = 46e-3;              // m, inner diameter (paper)
+  double lower_height = 15e-3;          // m, fixed lower ring; its top is the shear plane
+  double upper_sample_height = 10e-3;   // m, sample thickness above the shear plane (paper: about 10 mm)
+  double upper_ring_height = 25e-3;     // m, tall enough to hold the loose deposit
+  double area() const;
+};
+
+struct GrainMaterial {
+  SizeDistribution sizes;
+  double density = 2500;             // kg/m^3
+  ContactLawParameters grain_law;    // k_n, e_n, mu (mu = the shear value; consolidation runs at 0)
+  double wall_friction = 0.4;        // grain-wall
+  LiquidProperties liquid;
+};
+
+struct PreparationSpec {
+  ShearCellGeometry geometry;
+  GrainMaterial material;
+  double water_content = 0;           // w = m_w / m_s
+  double consolidation_stress = 300;  // Pa, on the lid while consolidating
+  double target_solid_fraction = 0.6;
+  double time_step = 1e-6;            // s
+  double skin_fraction = 0.05;        // Verlet skin over the number-mean diameter
+  std::uint64_t seed = 1;
+  std::size_t grains = 0;             // 0: as many as fill the sample height at the target solid fraction
+  double placement_solid_fraction = 0.35;
+  double deposition_drag = 50;        // 1/s, see SimulationSettings::background_damping
+  SettleSettings deposition{1e-4, 2.0, 1e-3};
+  double max_consolidation_time = 0.5;  // s
+  double lid_mass = 0;                // kg; 0: the grains' total mass
+};
+
+// What preparation leaves: the grains at rest under the lid, their bonds, and how it went.
+struct PreparedSample {
+  Particles particles;
+  std::vector<BondRecord> bonds;
+  double water_volume = 0;        // m^3
+  double lid_height = 0;          // m, lid above the floor
+  double solid_fraction = 0;      // between floor and lid
+  bool reached_target = false;    // phi >= target before max_consolidation_time
+  double coordination = 0;        // wet z after consolidation
+  AttributionReport attribution;  // at the attribution step, before consolidation
+  double deposition_time = 0, consolidation_time = 0;  // s simulated
+};
+
+using PhaseProgress = std::function<void(const char* phase, double simulated_time, double measure)>;
+
+PreparedSample prepare_sample(const PreparationSpec& spec, const PhaseProgress& progress = {});
+
+struct ShearSpec {
+  double confining_stress = 300;      // Pa, N / S on the lid
+  double velocity = 0.02;             // m/s of the upper ring and lid
+  double distance = 5e-3;             // m of shear displacement
+  double time_step = 1e-6;            // s
+  Redistribution method = Redistribution::global;
+  double bond_removal_fraction = 0;   // paper Fig. 17
+  std::uint64_t seed = 1;
+  double relax_time = 2e-3;           // s under the case's load before the ring moves
+  double record_interval = 2e-5;      // m of shear distance between records
+  std::vector<double> snapshot_distances;  // m
+  double control_volume_half_height = 0;   // m around the shear plane; 0: two mean diameters
+};
+
+// One row of the time series, measured at the walls as the experiments do (PHYSICS.md).
+struct ShearRecord {
+  double time = 0;              // s since the ring started
+  double shear_distance = 0;    // m, ring displacement
+  double tau = 0;               // Pa, -(F_x on ring + lid) / S
+  double sigma = 0;             // Pa, N / S + weight of the grains above the shear plane / S
+  double lid_height = 0;        // m
+  double solid_fraction = 0;
+  double kinetic_energy = 0;    // J
+  double z_contact_compressive = 0, z_contact_tensile = 0, z_gap = 0;
+  double gap_bond_fraction = 0;
+  std::array<double, 6> contact_stress{};  // Pa, xx yy zz xy xz yz over the control volume (Eq. stress_tensor)
+};
+
+struct ShearHooks {
+  std::function<void(const ShearRecord&)> record;
+  std::function<void(const Simulation&, double shear_distance)> snapshot;
+  std::function<void(double shear_distance, double tau)> progress;
+};
+
+struct ShearSummary {
+  std::size_t records = 0;
+  std::size_t steps = 0;
+  double inertial_number = 0;  // I = gamma_dot <d> sqrt(rho_s / sigma), gamma_dot = v / (10 <d>)
+  std::size_t bonds_removed = 0;
+};
+
+// Builds the cell around a prepared sample, relaxes it under the case's load, then shears.
+ShearSummary run_shear(const PreparedSample& sample, const PreparationSpec& preparation, const ShearSpec& spec,
+                       const ShearHooks& hooks);
+
+// Eq. stress_tensor over pairs whose branch midpoint lies in |z - z0| < half_height: 1/V sum f_i l_j.
+std::array<double, 6> contact_stress(const Simulation& simulation, double z0, double half_height, double radius);
+
+}  // namespace pendular

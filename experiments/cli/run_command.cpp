@@ -1,0 +1,56 @@
+// `pendular run` and `pendular prepare`: a manifest's cases, stored as HDF5.
+#include <fmt/core.h>
+#include <omp.h>
+
+#include <memory>
+
+#include "experiments/cli/commands.hpp"
+#include "experiments/orchestrator.hpp"
+
+namespace pendular::cli {
+
+namespace {
+struct RunCommandOptions {
+  std::string manifest;
+  std::string profile = "quick";
+  std::string out = "results";
+  int jobs = 1;
+};
+
+int run_command(const RunCommandOptions& o, bool prepare_only) {
+  const Manifest manifest = load_manifest(o.manifest, o.profile);
+  const auto cases = expand_cases(manifest);
+  fmt::print(stderr, "{}: {} ({}), profile {}, {} case(s), {} water content(s), {} job(s) x {} thread(s)\n",
+             manifest.experiment, manifest.paper, manifest.file, manifest.profile, cases.size(),
+             manifest.water_contents.size(), o.jobs, std::max(1, omp_get_max_threads() / o.jobs));
+  RunOptions options;
+  options.out = o.out;
+  options.jobs = o.jobs;
+  options.prepare_only = prepare_only;
+  const RunSummary s = run_manifest(manifest, options);
+  fmt::print(stderr,
+             "{}: {} sample(s) prepared, {} reused; {} case(s) run, {} reused, {} failed; {:.0f} s; results in {}\n",
+             manifest.experiment, s.samples_prepared, s.samples_reused, s.ran, s.reused, s.failed, s.wall_seconds, o.out);
+  return s.failed > 0 ? 3 : 0;
+}
+
+void add_common(CLI::App* cmd, const std::shared_ptr<RunCommandOptions>& o) {
+  cmd->add_option("manifest", o->manifest, "Experiment manifest (experiments/*.yaml)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--profile", o->profile, "quick (default) or paper")->check(CLI::IsMember({"quick", "paper"}));
+  cmd->add_option("--out", o->out, "Results directory (default: results)");
+  cmd->add_option("--jobs", o->jobs, "Cases run at once; threads are split among them")->check(CLI::Range(1, 256));
+}
+}  // namespace
+
+void register_run(CLI::App& app, std::function<int()>& run) {
+  auto o = std::make_shared<RunCommandOptions>();
+  CLI::App* cmd = app.add_subcommand("run", "Run every case of a manifest (prepared samples and finished cases are reused)");
+  add_common(cmd, o);
+  cmd->callback([&run, o] { run = [o] { return run_command(*o, false); }; });
+  auto p = std::make_shared<RunCommandOptions>();
+  CLI::App* prep = app.add_subcommand("prepare", "Only prepare the samples of a manifest");
+  add_common(prep, p);
+  prep->callback([&run, p] { run = [p] { return run_command(*p, true); }; });
+}
+
+}  // namespace pendular::cli

@@ -1,0 +1,170 @@
+#include "experiments/manifest.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+
+#include "engine/contact_law.hpp"
+#include "materials/config.hpp"
+
+namespace pendular {
+
+using config::ConfigError;
+using config::Quantity;
+using config::Section;
+
+namespace {
+
+// Deep merge: mappings merge key by key, anything else is replaced by the override.
+YAML::Node merged(const YAML::Node& base, const YAML::Node& overrides) {
+  if (!base.IsMap() || !overrides.IsMap()) return YAML::Clone(overrides);
+  YAML::Node out = YAML::Clone(base);
+  for (const auto& entry : overrides) {
+    const std::string key = entry.first.as<std::string>();
+    out[key] = out[key] ? merged(out[key], entry.second) : YAML::Clone(entry.second);
+  }
+  return out;
+}
+
+std::string format_number(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
+}  // namespace
+
+Manifest load_manifest(const std::filesystem::path& file, const std::string& profile) {
+  Section original = Section::load_file(file);
+  YAML::Node root = YAML::Clone(original.node());
+  Manifest m;
+  m.file = file.string();
+  m.profile = profile;
+  if (root["profiles"]) {
+    Section profiles(root["profiles"], m.file, "profiles");
+    if (!profiles.has(profile)) profiles.fail(profile, "no such profile in this manifest (expected quick or paper)");
+    const YAML::Node overrides = root["profiles"][profile];
+    if (overrides.IsMap()) root = merged(root, overrides);
+    root.remove("profiles");
+  } else if (profile != "paper") {
+    throw ConfigError(m.file, 0, "profiles", "the manifest defines no profiles, so only 'paper' runs it");
+  }
+  m.resolved_yaml = YAML::Dump(root);
+  Section s(root, m.file, "");
+
+  m.experiment = s.text("experiment");
+  m.paper = s.text("paper");
+  m.description = s.text_or("description", "");
+  const std::filesystem::path card = file.parent_path() / s.text("material");
+  if (!std::filesystem::exists(card)) s.fail("material", "no material card at " + card.string());
+  m.material = load_material_card(card);
+
+  PreparationSpec& prep = m.preparation;
+  prep.material.sizes = m.material.sizes;
+  prep.material.density = m.material.grain_density;
+  prep.material.liquid = m.material.liquid;
+  prep.material.grain_law.friction = m.material.grain_friction;
+
+  Section geometry = s.section("geometry");
+  prep.geometry.diameter = geometry.number("diameter", Quantity::length);
+  prep.geometry.lower_height = geometry.number("lower_height", Quantity::length);
+  prep.geometry.upper_sample_height = geometry.number("upper_sample_height", Quantity::length);
+  prep.geometry.upper_ring_height = geometry.number("upper_ring_height", Quantity::length);
+  const double largest = m.material.sizes.classes.empty() ? 0.0
+      : std::max_element(m.material.sizes.classes.begin(), m.material.sizes.classes.end(),
+                         [](auto a, auto b) { return a.diameter < b.diameter; })->diameter;
+  geometry.require(prep.geometry.diameter > 4.0 * largest, "diameter", "must exceed four of the largest grains (" +
+                   format_number(largest) + " m)");
+  geometry.require(prep.geometry.lower_height > 0.0, "lower_height", "must be positive");
+  geometry.require(prep.geometry.upper_sample_height > 0.0, "upper_sample_height", "must be positive");
+  geometry.require(prep.geometry.upper_ring_height > prep.geometry.upper_sample_height, "upper_ring_height",
+                   "must exceed upper_sample_height");
+  geometry.finish();
+
+  Section contact = s.section("contact");
+  prep.material.grain_law.normal_stiffness = contact.number("normal_stiffness", Quantity::stiffness);
+  contact.require(prep.material.grain_law.normal_stiffness > 0.0, "normal_stiffness", "must be positive");
+  prep.material.grain_law.restitution = contact.number("restitution");
+  contact.require(prep.material.grain_law.restitution > 0.0 && prep.material.grain_law.restitution <= 1.0,
+                  "restitution", "must lie in (0, 1]");
+  prep.material.grain_law.tangential_damping_ratio = contact.number_or("tangential_damping_ratio", 1.0);
+  contact.require(prep.material.grain_law.tangential_damping_ratio >= 0.0, "tangential_damping_ratio", "must be >= 0");
+  prep.material.wall_friction = contact.number("wall_friction");
+  contact.require(prep.material.wall_friction >= 0.0, "wall_friction", "must be >= 0");
+  contact.finish();
+
+  // dt against the guide of PHYSICS.md for the smallest pair of the card.
+  double smallest = largest;
+  for (const auto& c : m.material.sizes.classes) smallest = std::min(smallest, c.diameter);
+  const double smallest_mass = m.material.grain_density * std::numbers::pi / 6.0 * smallest * smallest * smallest;
+  const double guide = critical_time_step_guide(0.5 * smallest_mass, prep.material.grain_law.normal_stiffness);
+
+  Section preparation = s.section("preparation");
+  prep.seed = static_cast<std::uint64_t>(preparation.integer("seed"));
+  prep.consolidation_stress = preparation.number("consolidation_stress", Quantity::stress);
+  preparation.require(prep.consolidation_stress > 0.0, "consolidation_stress", "must be positive");
+  prep.target_solid_fraction = preparation.number_or("target_solid_fraction", 0.6);
+  preparation.require(prep.target_solid_fraction > 0.3 && prep.target_solid_fraction < 0.74, "target_solid_fraction",
+                      "must lie in (0.3, 0.74)");
+  prep.time_step = preparation.number("time_step", Quantity::time);
+  preparation.require(prep.time_step > 0.0 && prep.time_step <= guide, "time_step",
+                      "must be positive and at most the stability guide " + format_number(guide) + " s");
+  const long grains = preparation.integer_or("grains", 0);
+  preparation.require(grains >= 0, "grains", "must be >= 0 (0: fill the sample height)");
+  prep.grains = static_cast<std::size_t>(grains);
+  prep.max_consolidation_time = preparation.number_or("max_consolidation_time", 0.5, Quantity::time);
+  preparation.require(prep.max_consolidation_time > 0.0, "max_consolidation_time", "must be positive");
+  prep.lid_mass = preparation.number_or("lid_mass", 0.0);
+  preparation.require(prep.lid_mass >= 0.0, "lid_mass", "must be >= 0 kg (0: the grains' mass)");
+  preparation.finish();
+
+  Section shear = s.section("shear");
+  m.shear.velocity = shear.number("velocity", Quantity::velocity);
+  shear.require(m.shear.velocity > 0.0, "velocity", "must be positive");
+  m.shear.distance = shear.number("distance", Quantity::length);
+  shear.require(m.shear.distance > 0.0, "distance", "must be positive");
+  m.shear.time_step = shear.number("time_step", Quantity::time);
+  shear.require(m.shear.time_step > 0.0 && m.shear.time_step <= guide, "time_step",
+                "must be positive and at most the stability guide " + format_number(guide) + " s");
+  m.shear.method = shear.choice("redistribution", {"1", "2"}) == "1" ? Redistribution::global : Redistribution::local;
+  m.shear.bond_removal_fraction = shear.number_or("bond_removal_fraction", 0.0);
+  shear.require(m.shear.bond_removal_fraction >= 0.0 && m.shear.bond_removal_fraction < 1.0, "bond_removal_fraction",
+                "must lie in [0, 1)");
+  m.shear.relax_time = shear.number_or("relax_time", 2e-3, Quantity::time);
+  m.shear.seed = prep.seed;
+  shear.finish();
+
+  Section record = s.section("record");
+  m.shear.record_interval = record.number("interval", Quantity::length);
+  record.require(m.shear.record_interval > 0.0, "interval", "must be positive");
+  if (record.has("snapshots")) m.shear.snapshot_distances = record.numbers("snapshots", Quantity::length);
+  record.finish();
+
+  Section sweep = s.section("sweep");
+  m.confining_stresses = sweep.numbers("confining_stress", Quantity::stress);
+  for (double v : m.confining_stresses) sweep.require(v > 0.0, "confining_stress", "every value must be positive");
+  m.water_contents = sweep.numbers("water_content");
+  for (double w : m.water_contents)
+    sweep.require(w >= 0.0 && w < 0.05, "water_content",
+                  "every value must lie in the pendular range 0 <= w < 0.05, got " + format_number(w));
+  sweep.finish();
+
+  if (s.has("checks")) m.checks = s.strings("checks");
+  s.finish();
+  return m;
+}
+
+std::vector<ShearCase> expand_cases(const Manifest& manifest) {
+  std::vector<ShearCase> cases;
+  for (const double w : manifest.water_contents)
+    for (const double sigma : manifest.confining_stresses) {
+      std::ostringstream id;
+      id << "sigma-" << sigma << "Pa_w-" << w;
+      cases.push_back({id.str(), sigma, w});
+    }
+  return cases;
+}
+
+}  // namespace pendular

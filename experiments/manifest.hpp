@@ -1,0 +1,39 @@
+#pragma once
+// Experiment manifests (experiments/*.yaml): what one paper test runs, under a profile.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "engine/scenes/shear_cell.hpp"
+#include "materials/card.hpp"
+
+namespace pendular {
+
+struct Manifest {
+  std::string file;
+  std::string experiment;    // id, e.g. "stress-strain"
+  std::string paper;         // figure or table reproduced
+  std::string description;
+  std::string profile;       // "quick" or "paper"
+  MaterialCard material;
+  PreparationSpec preparation;  // water_content and consolidation set per case
+  ShearSpec shear;              // confining_stress set per case
+  std::vector<double> confining_stresses;  // Pa
+  std::vector<double> water_contents;
+  std::vector<std::string> checks;         // references into validation/
+  std::string resolved_yaml;               // the manifest after the profile's overrides
+};
+
+struct ShearCase {
+  std::string id;  // e.g. "sigma-300Pa_w-0.01"
+  double confining_stress = 0;
+  double water_content = 0;
+};
+
+// Loads, merges the profile's overrides into the base, and checks every value; throws
+// config::ConfigError naming file, line, key and what was expected.
+Manifest load_manifest(const std::filesystem::path& file, const std::string& profile);
+
+std::vector<ShearCase> expand_cases(const Manifest& manifest);
+
+}  // namespace pendular

@@ -1,0 +1,356 @@
+#include "experiments/orchestrator.hpp"
+
+#include <fmt/core.h>
+#include <omp.h>
+
+#include <atomic>
+#include <chrono>
+#include <fstream>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include "engine/simulation.hpp"
+#include "experiments/store/hdf5_file.hpp"
+
+#ifndef PENDULAR_GIT_REVISION
+#define PENDULAR_GIT_REVISION "unknown"
+#endif
+#ifndef PENDULAR_BUILD_FLAGS
+#define PENDULAR_BUILD_FLAGS "unknown"
+#endif
+
+namespace pendular {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::uint64_t fnv1a(const std::string& text) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (const unsigned char c : text) h = (h ^ c) * 0x100000001b3ull;
+  return h;
+}
+
+// Exactly the inputs that shape a prepared sample.
+std::string sample_identity(const Manifest& m, double water_content) {
+  const PreparationSpec& p = m.preparation;
+  std::ostringstream id;
+  id.precision(17);
+  id << "v1|" << read_text(m.material.file) << "|" << m.profile << "|" << p.seed << "|" << p.geometry.diameter << "|"
+     << p.geometry.lower_height << "|" << p.geometry.upper_sample_height << "|" << p.geometry.upper_ring_height << "|"
+     << water_content << "|" << p.consolidation_stress << "|" << p.target_solid_fraction << "|" << p.time_step << "|"
+     << p.grains << "|" << p.max_consolidation_time << "|" << p.lid_mass << "|" << p.material.grain_law.normal_stiffness
+     << "|" << p.material.grain_law.restitution << "|" << p.material.grain_law.tangential_damping_ratio << "|"
+     << p.material.wall_friction;
+  return id.str();
+}
+
+void write_provenance(const store::Group& root, const Manifest& m, int threads) {
+  root.attribute("pendular_git_revision", std::string(PENDULAR_GIT_REVISION));
+  root.attribute("compiler", std::string(__VERSION__));
+  root.attribute("build_flags", std::string(PENDULAR_BUILD_FLAGS));
+  root.attribute("threads", static_cast<std::int64_t>(threads));
+  root.attribute("seed", static_cast<std::int64_t>(m.preparation.seed));
+  root.attribute("experiment", m.experiment);
+  root.attribute("profile", m.profile);
+  root.attribute("manifest_file", m.file);
+  root.attribute("manifest_resolved", m.resolved_yaml);
+  root.attribute("material_card_file", m.material.file);
+  root.attribute("material_card", read_text(m.material.file));
+}
+
+// Written under a temporary name and renamed when complete: a file with the final name is whole.
+template <class Write>
+void write_atomically(const std::filesystem::path& target, Write&& write) {
+  std::filesystem::create_directories(target.parent_path());
+  const std::filesystem::path temporary = target.string() + ".partial";
+  {
+    store::File file = store::File::create(temporary);
+    write(file);
+    file.flush();
+  }
+  std::filesystem::rename(temporary, target);
+}
+
+void save_sample(const std::filesystem::path& path, const Manifest& m, double water_content, const PreparedSample& s,
+                 double wall_seconds, int threads) {
+  write_atomically(path, [&](store::File& file) {
+    write_provenance(file, m, threads);
+    file.attribute("sample_identity", sample_identity(m, water_content));
+    file.attribute("water_content", water_content);
+    file.attribute("water_volume_m3", s.water_volume);
+    file.attribute("lid_height_m", s.lid_height);
+    file.attribute("solid_fraction", s.solid_fraction);
+    file.attribute("reached_target_solid_fraction", static_cast<std::int64_t>(s.reached_target));
+    file.attribute("wet_coordination", s.coordination);
+    file.attribute("attribution_bonds", static_cast<std::int64_t>(s.attribution.bonds));
+    file.attribute("attribution_coordination", s.attribution.coordination);
+    file.attribute("deposition_time_s", s.deposition_time);
+    file.attribute("consolidation_time_s", s.consolidation_time);
+    file.attribute("preparation_wall_time_s", wall_seconds);
+    const auto& p = s.particles;
+    std::vector<double> position, radius(p.radius), free(p.free_liquid);
+    for (const auto& x : p.position) position.insert(position.end(), {x.x(), x.y(), x.z()});
+    file.write("position", position, 3, "m");
+    file.write("radius", radius, 1, "m");
+    file.write("free_liquid", free, 1, "m^3");
+    std::vector<std::int64_t> pairs;
+    std::vector<double> volume;
+    for (const auto& b : s.bonds) {
+      pairs.insert(pairs.end(), {b.i, b.j});
+      volume.push_back(b.volume);
+    }
+    file.write("bond_pairs", pairs, 2);
+    file.write("bond_volume", volume, 1, "m^3");
+  });
+}
+
+std::optional<PreparedSample> load_sample(const std::filesystem::path& path, const Manifest& m, double water_content) {
+  if (!std::filesystem::exists(path)) return std::nullopt;
+  store::File file = store::File::open(path);
+  if (file.string_attribute("sample_identity") != sample_identity(m, water_content)) return std::nullopt;
+  PreparedSample s;
+  s.water_volume = file.double_attribute("water_volume_m3");
+  s.lid_height = file.double_attribute("lid_height_m");
+  s.solid_fraction = file.double_attribute("solid_fraction");
+  s.coordination = file.double_attribute("wet_coordination");
+  const auto position = file.read_doubles("position");
+  const auto radius = file.read_doubles("radius");
+  const auto free = file.read_doubles("free_liquid");
+  for (std::size_t i = 0; i < radius.size(); ++i) {
+    s.particles.add(Vec3(position[3 * i], position[3 * i + 1], position[3 * i + 2]), radius[i], m.material.grain_density);
+    s.particles.free_liquid[i] = free[i];
+  }
+  const auto pairs = file.read_integers("bond_pairs");
+  const auto volume = file.read_doubles("bond_volume");
+  for (std::size_t b = 0; b < volume.size(); ++b)
+    s.bonds.push_back({static_cast<Index>(pairs[2 * b]), static_cast<Index>(pairs[2 * b + 1]), volume[b]});
+  return s;
+}
+
+// Progress lines from several workers, one at a time, at most every few seconds per case.
+class Board {
+ public:
+  void line(const std::string& text) {
+    std::lock_guard lock(mutex_);
+    fmt::print(stderr, "{}\n", text);
+  }
+
+ private:
+  std::mutex mutex_;
+};
+
+struct SeriesColumns {
+  std::vector<double> time, shear_distance, tau, sigma, lid_height, solid_fraction, kinetic_energy, z_cp, z_cm, z_gap,
+      gap_fraction, stress;
+};
+
+}  // namespace
+
+std::filesystem::path sample_file(const Manifest& manifest, double water_content, const std::filesystem::path& out) {
+  return out / "samples" / fmt::format("sample-{:016x}.h5", fnv1a(sample_identity(manifest, water_content)));
+}
+
+std::filesystem::path case_file(const Manifest& manifest, const ShearCase& shear_case, const std::filesystem::path& out) {
+  return out / manifest.experiment / (shear_case.id + ".h5");
+}
+
+RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
+  const auto start = Clock::now();
+  RunSummary summary;
+  const auto cases = expand_cases(manifest);
+  summary.cases = cases.size();
+  const int jobs = std::max(1, options.jobs);
+  const int threads_per_job = std::max(1, omp_get_max_threads() / jobs);
+  Board board;
+  std::mutex summary_mutex;
+
+  // Samples first, one per water content, in parallel.
+  std::vector<double> waters = manifest.water_contents;
+  std::vector<std::optional<PreparedSample>> samples(waters.size());
+  auto parallel_for = [&](std::size_t count, const std::function<void(std::size_t)>& body) {
+    std::atomic<std::size_t> next{0};
+    std::vector<std::thread> workers;
+    for (int w = 0; w < jobs; ++w)
+      workers.emplace_back([&] {
+        omp_set_num_threads(threads_per_job);
+        for (std::size_t k = next++; k < count; k = next++) body(k);
+      });
+    for (auto& t : workers) t.join();
+  };
+  parallel_for(waters.size(), [&](std::size_t k) {
+    const auto path = sample_file(manifest, waters[k], options.out);
+    if (auto cached = load_sample(path, manifest, waters[k])) {
+      samples[k] = std::move(cached);
+      std::lock_guard lock(summary_mutex);
+      ++summary.samples_reused;
+      board.line(fmt::format("sample w = {:g}: reused {}", waters[k], path.string()));
+      return;
+    }
+    PreparationSpec spec = manifest.preparation;
+    spec.water_content = waters[k];
+    const auto t0 = Clock::now();
+    auto last = t0;
+    PreparedSample s = prepare_sample(spec, [&](const char* phase, double t, double measure) {
+      if (Clock::now() - last < std::chrono::seconds(5)) return;
+      last = Clock::now();
+      board.line(fmt::format("sample w = {:g}: {} at {:.3f} s simulated ({} {:.4g})", waters[k], phase, t,
+                             std::string(phase) == "consolidation" ? "phi" : "kinetic energy ratio", measure));
+    });
+    const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
+    save_sample(path, manifest, waters[k], s, wall, threads_per_job);
+    board.line(fmt::format("sample w = {:g}: {} grains, phi = {:.4f}{}, wet z = {:.2f}, {:.0f} s -> {}", waters[k],
+                           s.particles.size(), s.solid_fraction,
+                           s.reached_target ? "" : " (target not reached: limited by the walls)", s.coordination, wall,
+                           path.string()));
+    samples[k] = std::move(s);
+    std::lock_guard lock(summary_mutex);
+    ++summary.samples_prepared;
+  });
+  if (options.prepare_only) {
+    summary.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    return summary;
+  }
+
+  parallel_for(cases.size(), [&](std::size_t k) {
+    const ShearCase& c = cases[k];
+    const auto target = case_file(manifest, c, options.out);
+    if (std::filesystem::exists(target)) {
+      std::lock_guard lock(summary_mutex);
+      ++summary.reused;
+      board.line(fmt::format("[{}/{}] {}: finished earlier, kept {}", k + 1, cases.size(), c.id, target.string()));
+      return;
+    }
+    const std::size_t w = static_cast<std::size_t>(
+        std::find(waters.begin(), waters.end(), c.water_content) - waters.begin());
+    const PreparedSample& sample = *samples[w];
+    ShearSpec spec = manifest.shear;
+    spec.confining_stress = c.confining_stress;
+    SeriesColumns series;
+    struct Snapshot {
+      double distance;
+      std::vector<double> position, velocity, radius, pair_volume, pair_gap, pair_normal_force, pair_force;
+      std::vector<std::int64_t> pairs;
+    };
+    std::vector<Snapshot> snapshots;
+    const auto t0 = Clock::now();
+    auto last = t0;
+    ShearHooks hooks;
+    hooks.record = [&](const ShearRecord& r) {
+      series.time.push_back(r.time);
+      series.shear_distance.push_back(r.shear_distance);
+      series.tau.push_back(r.tau);
+      series.sigma.push_back(r.sigma);
+      series.lid_height.push_back(r.lid_height);
+      series.solid_fraction.push_back(r.solid_fraction);
+      series.kinetic_energy.push_back(r.kinetic_energy);
+      series.z_cp.push_back(r.z_contact_compressive);
+      series.z_cm.push_back(r.z_contact_tensile);
+      series.z_gap.push_back(r.z_gap);
+      series.gap_fraction.push_back(r.gap_bond_fraction);
+      series.stress.insert(series.stress.end(), r.contact_stress.begin(), r.contact_stress.end());
+    };
+    hooks.progress = [&](double distance, double tau) {
+      if (Clock::now() - last < std::chrono::seconds(5)) return;
+      last = Clock::now();
+      const double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
+      const double eta = distance > 0 ? elapsed * (spec.distance - distance) / distance : 0.0;
+      board.line(fmt::format("[{}/{}] {}: shear {:.2f} of {:.2f} mm, tau {:.1f} Pa, ETA {:.0f} s", k + 1, cases.size(),
+                             c.id, distance * 1e3, spec.distance * 1e3, tau, eta));
+    };
+    hooks.snapshot = [&](const Simulation& sim, double distance) {
+      Snapshot snap;
+      snap.distance = distance;
+      const auto& p = sim.particles();
+      for (std::size_t i = 0; i < p.size(); ++i) {
+        snap.position.insert(snap.position.end(), {p.position[i].x(), p.position[i].y(), p.position[i].z()});
+        snap.velocity.insert(snap.velocity.end(), {p.velocity[i].x(), p.velocity[i].y(), p.velocity[i].z()});
+        snap.radius.push_back(p.radius[i]);
+      }
+      const auto& list = sim.neighbors();
+      const LiquidBridges* bonds = sim.liquid();
+      for (std::size_t q = 0; q < list.pair_count(); ++q) {
+        const Index i = list.owner[q], j = list.partner[q];
+        const double gap = list.frame().wrap(p.position[j] - p.position[i]).norm() - p.radius[i] - p.radius[j];
+        const double volume = bonds ? bonds->volume[q] : 0.0;
+        if (gap >= 0.0 && volume <= 0.0) continue;  // neither touching nor bonded
+        snap.pairs.insert(snap.pairs.end(), {i, j});
+        snap.pair_volume.push_back(volume);
+        snap.pair_gap.push_back(gap);
+        snap.pair_normal_force.push_back(sim.pair_normal_force()[q]);
+        const Vec3 f = sim.pair_force()[q];
+        snap.pair_force.insert(snap.pair_force.end(), {f.x(), f.y(), f.z()});
+      }
+      snapshots.push_back(std::move(snap));
+    };
+    try {
+      const ShearSummary result = run_shear(sample, manifest.preparation, spec, hooks);
+      const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
+      write_atomically(target, [&](store::File& file) {
+        write_provenance(file, manifest, threads_per_job);
+        file.attribute("case", c.id);
+        file.attribute("confining_stress_Pa", c.confining_stress);
+        file.attribute("water_content", c.water_content);
+        file.attribute("shear_velocity_m_per_s", spec.velocity);
+        file.attribute("shear_time_step_s", spec.time_step);
+        file.attribute("redistribution_method", static_cast<std::int64_t>(spec.method == Redistribution::global ? 1 : 2));
+        file.attribute("inertial_number", result.inertial_number);
+        file.attribute("bonds_removed", static_cast<std::int64_t>(result.bonds_removed));
+        file.attribute("grains", static_cast<std::int64_t>(sample.particles.size()));
+        file.attribute("sample_solid_fraction", sample.solid_fraction);
+        file.attribute("sample_wet_coordination", sample.coordination);
+        file.attribute("sample_file", sample_file(manifest, c.water_content, options.out).string());
+        file.attribute("steps", static_cast<std::int64_t>(result.steps));
+        file.attribute("wall_time_s", wall);
+        file.attribute("mean_diameter_m", manifest.material.sizes.volume_mean_diameter());
+        const store::Group s = file.create_group("series");
+        s.write("time", series.time, 1, "s");
+        s.write("shear_distance", series.shear_distance, 1, "m");
+        s.write("tau", series.tau, 1, "Pa");
+        s.write("sigma", series.sigma, 1, "Pa");
+        s.write("lid_height", series.lid_height, 1, "m");
+        s.write("solid_fraction", series.solid_fraction, 1, "1");
+        s.write("kinetic_energy", series.kinetic_energy, 1, "J");
+        s.write("z_contact_compressive", series.z_cp, 1, "bonds per grain");
+        s.write("z_contact_tensile", series.z_cm, 1, "bonds per grain");
+        s.write("z_gap", series.z_gap, 1, "bonds per grain");
+        s.write("gap_bond_fraction", series.gap_fraction, 1, "1");
+        s.write("contact_stress", series.stress, 6, "Pa (xx yy zz xy xz yz)");
+        const store::Group g = file.create_group("snapshots");
+        for (std::size_t n = 0; n < snapshots.size(); ++n) {
+          const Snapshot& snap = snapshots[n];
+          const store::Group one = g.create_group(fmt::format("{:03d}", n));
+          one.attribute("shear_distance_m", snap.distance);
+          one.write("position", snap.position, 3, "m");
+          one.write("velocity", snap.velocity, 3, "m/s");
+          one.write("radius", snap.radius, 1, "m");
+          one.write("pairs", snap.pairs, 2);
+          one.write("pair_bond_volume", snap.pair_volume, 1, "m^3");
+          one.write("pair_gap", snap.pair_gap, 1, "m");
+          one.write("pair_normal_force", snap.pair_normal_force, 1, "N (positive in compression)");
+          one.write("pair_force_on_first", snap.pair_force, 3, "N");
+        }
+      });
+      board.line(fmt::format("[{}/{}] {}: done in {:.0f} s ({} steps, I = {:.2g}) -> {}", k + 1, cases.size(), c.id, wall,
+                             result.steps, result.inertial_number, target.string()));
+      std::lock_guard lock(summary_mutex);
+      ++summary.ran;
+    } catch (const SimulationFault& fault) {
+      board.line(fmt::format("[{}/{}] {}: FAILED: {}", k + 1, cases.size(), c.id, fault.what()));
+      std::lock_guard lock(summary_mutex);
+      ++summary.failed;
+    }
+  });
+  summary.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  return summary;
+}
+
+}  // namespace pendular

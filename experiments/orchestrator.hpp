@@ -1,0 +1,32 @@
+#pragma once
+// Turns a manifest into finished, stored shear tests: prepares each distinct sample once (reused by
+// every case that shares material, seed, geometry, water content and profile), runs the cases in
+// parallel, and writes one HDF5 file per case (layout: experiments/README.md).
+#include <filesystem>
+#include <functional>
+#include <string>
+
+#include "experiments/manifest.hpp"
+
+namespace pendular {
+
+struct RunOptions {
+  std::filesystem::path out = "results";
+  int jobs = 1;
+  bool prepare_only = false;
+};
+
+struct RunSummary {
+  std::size_t cases = 0, ran = 0, reused = 0, samples_prepared = 0, samples_reused = 0, failed = 0;
+  double wall_seconds = 0;
+};
+
+// Writes progress to stderr; returns what was done. A case that fails (SimulationFault) is reported
+// and counted, the others go on.
+RunSummary run_manifest(const Manifest& manifest, const RunOptions& options);
+
+// Where a case's results live, and where the sample for a water content lives.
+std::filesystem::path case_file(const Manifest& manifest, const ShearCase& shear_case, const std::filesystem::path& out);
+std::filesystem::path sample_file(const Manifest& manifest, double water_content, const std::filesystem::path& out);
+
+}  // namespace pendular

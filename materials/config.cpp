@@ -1,0 +1,238 @@
+#include "materials/config.hpp"
+
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <sstream>
+
+namespace pendular::config {
+
+std::string ConfigError::format(const std::string& file, int line, const std::string& key, const std::string& message) {
+  std::ostringstream out;
+  out << file;
+  if (line > 0) out << ":" << line;
+  if (!key.empty()) out << ": " << key;
+  out << ": " << message;
+  return out.str();
+}
+
+namespace {
+const std::map<Quantity, std::vector<std::pair<std::string, double>>>& unit_table() {
+  static const std::map<Quantity, std::vector<std::pair<std::string, double>>> table{
+      {Quantity::dimensionless, {}},
+      {Quantity::length, {{"m", 1.0}, {"mm", 1e-3}, {"um", 1e-6}, {"cm", 1e-2}}},
+      {Quantity::stress, {{"Pa", 1.0}, {"kPa", 1e3}}},
+      {Quantity::density, {{"kg/m^3", 1.0}, {"g/cm^3", 1e3}}},
+      {Quantity::surface_tension, {{"N/m", 1.0}, {"mN/m", 1e-3}}},
+      {Quantity::angle, {{"rad", 1.0}, {"deg", std::numbers::pi / 180.0}}},
+      {Quantity::time, {{"s", 1.0}, {"ms", 1e-3}, {"us", 1e-6}}},
+      {Quantity::velocity, {{"m/s", 1.0}, {"mm/s", 1e-3}}},
+      {Quantity::stiffness, {{"N/m", 1.0}}},
+  };
+  return table;
+}
+}  // namespace
+
+std::string units_of(Quantity quantity) {
+  const auto& units = unit_table().at(quantity);
+  if (units.empty()) return "no unit";
+  std::string out;
+  for (const auto& [name, factor] : units) out += (out.empty() ? "" : ", ") + name;
+  return out;
+}
+
+double parse_quantity(const std::string& raw, Quantity quantity) {
+  std::size_t used = 0;
+  double value = 0.0;
+  const std::string text = raw.substr(0, raw.find_last_not_of(" \t") + 1);
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    throw std::invalid_argument("expected a number" + std::string(quantity == Quantity::dimensionless ? "" : " with a unit (" + units_of(quantity) + ")") +
+                                ", got '" + raw + "'");
+  }
+  // std::stod accepts "nan" and "inf": a physical value never is.
+  if (!std::isfinite(value)) throw std::invalid_argument("expected a finite number, got '" + raw + "'");
+  std::string unit = text.substr(used);
+  unit.erase(0, unit.find_first_not_of(" \t"));
+  if (unit.empty()) return value;  // plain numbers are SI
+  for (const auto& [name, factor] : unit_table().at(quantity))
+    if (unit == name) return value * factor;
+  if (quantity == Quantity::dimensionless) throw std::invalid_argument("expected a plain number, got '" + raw + "'");
+  throw std::invalid_argument("unknown unit '" + unit + "' (expected " + units_of(quantity) + ")");
+}
+
+Section::Section(YAML::Node node, std::string file, std::string path)
+    : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {
+  if (!node_.IsMap()) throw ConfigError(file_, node_.Mark().line + 1, path_, "expected a mapping of keys to values");
+}
+
+Section Section::load_file(const std::filesystem::path& file) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file.string());
+  } catch (const YAML::BadFile&) {
+    throw ConfigError(file.string(), 0, "", "cannot open the file");
+  } catch (const YAML::ParserException& e) {
+    throw ConfigError(file.string(), e.mark.line + 1, "", "YAML syntax error: " + e.msg);
+  }
+  if (!root.IsMap()) throw ConfigError(file.string(), 1, "", "expected a mapping of keys to values at the top level");
+  return Section(root, file.string(), "");
+}
+
+Section Section::load_string(const std::string& text, const std::string& name) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw ConfigError(name, e.mark.line + 1, "", "YAML syntax error: " + e.msg);
+  }
+  if (!root.IsMap()) throw ConfigError(name, 1, "", "expected a mapping of keys to values at the top level");
+  return Section(root, name, "");
+}
+
+bool Section::has(const std::string& key) const { return static_cast<bool>(node_[key]); }
+
+int Section::line_of(const std::string& key) const {
+  for (const auto& entry : node_)
+    if (entry.first.as<std::string>() == key) return entry.first.Mark().line + 1;
+  return node_.Mark().line + 1;
+}
+
+void Section::fail(const std::string& key, const std::string& message) const {
+  throw ConfigError(file_, line_of(key), full(key), message);
+}
+
+YAML::Node Section::child(const std::string& key) {
+  read_.insert(key);
+  const YAML::Node value = node_[key];
+  if (!value) throw ConfigError(file_, node_.Mark().line + 1, full(key), "missing required key");
+  return value;
+}
+
+std::string Section::scalar(const std::string& key, const YAML::Node& value) {
+  if (!value.IsScalar()) fail(key, "expected a single value");
+  return value.Scalar();
+}
+
+double Section::number(const std::string& key, Quantity quantity) {
+  const std::string text = scalar(key, child(key));
+  try {
+    return parse_quantity(text, quantity);
+  } catch (const std::invalid_argument& e) {
+    fail(key, e.what());
+  }
+}
+
+double Section::number_or(const std::string& key, double fallback, Quantity quantity) {
+  return has(key) ? number(key, quantity) : (read_.insert(key), fallback);
+}
+
+std::vector<double> Section::numbers(const std::string& key, Quantity quantity) {
+  const YAML::Node value = child(key);
+  std::vector<double> out;
+  auto parse = [&](const YAML::Node& item) {
+    if (!item.IsScalar()) fail(key, "expected numbers");
+    try {
+      out.push_back(parse_quantity(item.Scalar(), quantity));
+    } catch (const std::invalid_argument& e) {
+      throw ConfigError(file_, item.Mark().line + 1, full(key), e.what());
+    }
+  };
+  if (value.IsSequence()) {
+    for (const auto& item : value) parse(item);
+  } else {
+    parse(value);
+  }
+  if (out.empty()) fail(key, "expected at least one value");
+  return out;
+}
+
+std::string Section::text(const std::string& key) { return scalar(key, child(key)); }
+
+std::vector<std::string> Section::strings(const std::string& key) {
+  const YAML::Node value = child(key);
+  if (!value.IsSequence()) fail(key, "expected a list");
+  std::vector<std::string> out;
+  for (const auto& item : value) {
+    if (!item.IsScalar()) throw ConfigError(file_, item.Mark().line + 1, full(key), "expected plain values in the list");
+    out.push_back(item.Scalar());
+  }
+  return out;
+}
+
+std::string Section::text_or(const std::string& key, const std::string& fallback) {
+  return has(key) ? text(key) : (read_.insert(key), fallback);
+}
+
+std::string Section::choice(const std::string& key, const std::vector<std::string>& allowed) {
+  const std::string value = text(key);
+  for (const auto& a : allowed)
+    if (value == a) return value;
+  std::string list;
+  for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+  fail(key, "expected one of " + list + ", got '" + value + "'");
+}
+
+std::string Section::choice_or(const std::string& key, const std::vector<std::string>& allowed, const std::string& fallback) {
+  return has(key) ? choice(key, allowed) : (read_.insert(key), fallback);
+}
+
+long Section::integer(const std::string& key) {
+  const std::string value = text(key);
+  std::size_t used = 0;
+  long out = 0;
+  try {
+    out = std::stol(value, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != value.size() || value.empty()) fail(key, "expected a whole number, got '" + value + "'");
+  return out;
+}
+
+long Section::integer_or(const std::string& key, long fallback) {
+  return has(key) ? integer(key) : (read_.insert(key), fallback);
+}
+
+bool Section::flag_or(const std::string& key, bool fallback) {
+  if (!has(key)) return read_.insert(key), fallback;
+  const std::string value = text(key);
+  if (value == "true" || value == "yes") return true;
+  if (value == "false" || value == "no") return false;
+  fail(key, "expected true or false, got '" + value + "'");
+}
+
+Section Section::section(const std::string& key) {
+  const YAML::Node value = child(key);
+  if (!value.IsMap()) fail(key, "expected a mapping of keys to values");
+  return Section(value, file_, full(key));
+}
+
+std::optional<Section> Section::optional_section(const std::string& key) {
+  if (!has(key)) return read_.insert(key), std::nullopt;
+  return section(key);
+}
+
+std::vector<Section> Section::sections(const std::string& key) {
+  const YAML::Node value = child(key);
+  if (!value.IsSequence()) fail(key, "expected a list");
+  std::vector<Section> out;
+  std::size_t index = 0;
+  for (const auto& item : value) {
+    const std::string path = full(key) + "[" + std::to_string(index++) + "]";
+    if (!item.IsMap()) throw ConfigError(file_, item.Mark().line + 1, path, "expected a mapping of keys to values");
+    out.emplace_back(item, file_, path);
+  }
+  if (out.empty()) fail(key, "expected at least one entry");
+  return out;
+}
+
+void Section::finish() const {
+  for (const auto& entry : node_) {
+    const std::string key = entry.first.as<std::string>();
+    if (!read_.count(key)) throw ConfigError(file_, entry.first.Mark().line + 1, full(key), "unknown key");
+  }
+}
+
+}  // namespace pendular::config
