@@ -37,7 +37,12 @@ Simulation::Simulation(Particles particles, InteractionTable interactions, std::
     wall.law = ContactLaw::from(wall.law_parameters);
     if (wall.drive == WallDrive::force_controlled && (wall.shape != WallShapeKind::plane || !(wall.mass > 0.0)))
       throw std::invalid_argument("simulation: only a plane with a positive mass can be force-controlled");
+    if (wall.seam_partner >= 0 && (wall.shape != WallShapeKind::cylinder ||
+                                   wall.seam_partner >= static_cast<int>(walls_.size()) ||
+                                   walls_[wall.seam_partner].shape != WallShapeKind::cylinder))
+      throw std::invalid_argument("simulation: a seam joins two cylinders");
   }
+  sync_seams();
   refresh();
 }
 
@@ -439,6 +444,11 @@ void Simulation::kick(double half_dt) {
   }
 }
 
+void Simulation::sync_seams() {
+  for (auto& wall : walls_)
+    if (wall.seam_partner >= 0) wall.seam_shape = walls_[wall.seam_partner].cylinder;
+}
+
 void Simulation::drift(double dt) {
   const std::size_t n = particles_.size();
   auto& x = particles_.position;
@@ -447,6 +457,7 @@ void Simulation::drift(double dt) {
   for (std::size_t i = 0; i < n; ++i) x[i] += dt * v[i];
   for (auto& wall : walls_)
     if (wall.drive != WallDrive::fixed) wall.translate(dt * wall.current_velocity());
+  sync_seams();
 }
 
 void Simulation::check_finite() const {

@@ -125,6 +125,7 @@ class Simulation {
   void kick(double half_dt);
   void drift(double dt);
   void check_finite() const;
+  void sync_seams();
   [[noreturn]] void report_overlap(double worst) const;
 
   Particles particles_;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace pendular {
@@ -51,7 +52,7 @@ void Wall::translate(const Vec3& by) {
   }
 }
 
-WallProximity cylinder_proximity(const CylinderShape& cylinder, const Vec3& center) {
+WallProximity cylinder_proximity(const CylinderShape& cylinder, const Vec3& center, const CylinderShape* hidden_by) {
   const double dx = center.x() - cylinder.axis_point.x();
   const double dy = center.y() - cylinder.axis_point.y();
   const double r = std::hypot(dx, dy);
@@ -65,6 +66,15 @@ WallProximity cylinder_proximity(const CylinderShape& cylinder, const Vec3& cent
   const double uy = r > 0.0 ? dy / r : 0.0;
   const double distance = std::hypot(dr, dz);
   if (distance == 0.0) return {Vec3(ux, uy, 0.0), 0.0};  // center inside the solid
+  if (hidden_by && dz != 0.0) {
+    // The closest point is on an end face or rim edge: inside the partner's solid it is no surface.
+    const double px = cylinder.axis_point.x() + closest_r * ux - hidden_by->axis_point.x();
+    const double py = cylinder.axis_point.y() + closest_r * uy - hidden_by->axis_point.y();
+    const double tolerance = 1e-12 * cylinder.radius;
+    if (std::hypot(px, py) >= hidden_by->radius - tolerance && closest_z >= hidden_by->z_min - tolerance &&
+        closest_z <= hidden_by->z_max + tolerance)
+      return {Vec3(ux, uy, 0.0), std::numeric_limits<double>::infinity()};
+  }
   return {Vec3(ux * dr / distance, uy * dr / distance, dz / distance), distance};
 }
 

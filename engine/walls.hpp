@@ -40,6 +40,11 @@ struct Wall {
   double mass = 0;               // kg, force-controlled walls only
   double applied_load = 0;       // N, pushes along +normal (into the grains); the lid's total load N
   double load_damping = 0;       // N s/m, optional viscous damping of the controlled motion
+  // Split cells: another cylinder this one meets at an end. Its end faces and rim edges are hidden
+  // where they lie inside that partner's solid (the two rings form one wall there, with no seam);
+  // only the parts exposed by an offset act. The simulation keeps seam_shape in step with the partner.
+  int seam_partner = -1;
+  CylinderShape seam_shape;
   ContactLawParameters law_parameters;  // grain-wall law: its own friction coefficient
   ContactLaw law = ContactLaw::from(law_parameters);
 
@@ -69,11 +74,13 @@ inline WallProximity plane_proximity(const PlaneShape& plane, const Vec3& center
   return {-plane.normal, (center - plane.point).dot(plane.normal)};
 }
 
-WallProximity cylinder_proximity(const CylinderShape& cylinder, const Vec3& center);
+// `hidden_by`: a partner solid that covers this ring's end faces and edges where they overlap.
+WallProximity cylinder_proximity(const CylinderShape& cylinder, const Vec3& center,
+                                 const CylinderShape* hidden_by = nullptr);
 
 inline WallProximity wall_proximity(const Wall& wall, const Vec3& center) {
-  return wall.shape == WallShapeKind::plane ? plane_proximity(wall.plane, center)
-                                            : cylinder_proximity(wall.cylinder, center);
+  if (wall.shape == WallShapeKind::plane) return plane_proximity(wall.plane, center);
+  return cylinder_proximity(wall.cylinder, center, wall.seam_partner >= 0 ? &wall.seam_shape : nullptr);
 }
 
 }  // namespace pendular

@@ -17,15 +17,17 @@ using config::Section;
 
 namespace {
 
-// Deep merge: mappings merge key by key, anything else is replaced by the override.
-YAML::Node merged(const YAML::Node& base, const YAML::Node& overrides) {
-  if (!base.IsMap() || !overrides.IsMap()) return YAML::Clone(overrides);
-  YAML::Node out = YAML::Clone(base);
+// Deep merge in place: mappings merge key by key, anything else is replaced by the override. Done on
+// the loaded nodes (no clone), so keys and values keep their line numbers for error messages.
+void merge_into(YAML::Node base, const YAML::Node& overrides) {
   for (const auto& entry : overrides) {
     const std::string key = entry.first.as<std::string>();
-    out[key] = out[key] ? merged(out[key], entry.second) : YAML::Clone(entry.second);
+    const YAML::Node& view = base;
+    if (view[key] && view[key].IsMap() && entry.second.IsMap())
+      merge_into(base[key], entry.second);
+    else
+      base[key] = entry.second;
   }
-  return out;
 }
 
 std::string format_number(double value) {
@@ -37,8 +39,7 @@ std::string format_number(double value) {
 }  // namespace
 
 Manifest load_manifest(const std::filesystem::path& file, const std::string& profile) {
-  Section original = Section::load_file(file);
-  YAML::Node root = YAML::Clone(original.node());
+  YAML::Node root = Section::load_file(file).node();
   Manifest m;
   m.file = file.string();
   m.profile = profile;
@@ -46,7 +47,7 @@ Manifest load_manifest(const std::filesystem::path& file, const std::string& pro
     Section profiles(root["profiles"], m.file, "profiles");
     if (!profiles.has(profile)) profiles.fail(profile, "no such profile in this manifest (expected quick or paper)");
     const YAML::Node overrides = root["profiles"][profile];
-    if (overrides.IsMap()) root = merged(root, overrides);
+    if (overrides.IsMap()) merge_into(root, overrides);
     root.remove("profiles");
   } else if (profile != "paper") {
     throw ConfigError(m.file, 0, "profiles", "the manifest defines no profiles, so only 'paper' runs it");

@@ -149,7 +149,7 @@ class Board {
 };
 
 struct SeriesColumns {
-  std::vector<double> time, shear_distance, tau, sigma, lid_height, solid_fraction, kinetic_energy, z_cp, z_cm, z_gap,
+  std::vector<double> time, shear_distance, tau, sigma, lid_height, lid_stress, plane_stress, solid_fraction, kinetic_energy, z_cp, z_cm, z_gap,
       gap_fraction, stress;
 };
 
@@ -250,6 +250,8 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
       series.tau.push_back(r.tau);
       series.sigma.push_back(r.sigma);
       series.lid_height.push_back(r.lid_height);
+      series.lid_stress.push_back(r.lid_stress);
+      series.plane_stress.push_back(r.plane_stress);
       series.solid_fraction.push_back(r.solid_fraction);
       series.kinetic_energy.push_back(r.kinetic_energy);
       series.z_cp.push_back(r.z_contact_compressive);
@@ -304,6 +306,9 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
         file.attribute("redistribution_method", static_cast<std::int64_t>(spec.method == Redistribution::global ? 1 : 2));
         file.attribute("inertial_number", result.inertial_number);
         file.attribute("bonds_removed", static_cast<std::int64_t>(result.bonds_removed));
+        file.attribute("rest_sigma_Pa", result.rest_sigma);
+        file.attribute("rest_plane_stress_Pa", result.rest_plane_stress);
+        file.attribute("rest_lid_stress_Pa", result.rest_lid_stress);
         file.attribute("grains", static_cast<std::int64_t>(sample.particles.size()));
         file.attribute("sample_solid_fraction", sample.solid_fraction);
         file.attribute("sample_wet_coordination", sample.coordination);
@@ -317,6 +322,8 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
         s.write("tau", series.tau, 1, "Pa");
         s.write("sigma", series.sigma, 1, "Pa");
         s.write("lid_height", series.lid_height, 1, "m");
+        s.write("lid_stress", series.lid_stress, 1, "Pa");
+        s.write("plane_stress", series.plane_stress, 1, "Pa");
         s.write("solid_fraction", series.solid_fraction, 1, "1");
         s.write("kinetic_energy", series.kinetic_energy, 1, "J");
         s.write("z_contact_compressive", series.z_cp, 1, "bonds per grain");

@@ -19,5 +19,14 @@ target_link_libraries(engine_tests PRIVATE pendular_catch_main pendular_engine C
 # Passive waiting: ctest runs tests side by side, and spinning OpenMP threads would starve each other.
 catch_discover_tests(engine_tests PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
 
+add_executable(lab_tests
+  materials/test_cards.cpp
+  experiments/test_manifest.cpp
+  experiments/test_tiny_cell.cpp
+)
+target_link_libraries(lab_tests PRIVATE pendular_catch_main pendular_experiments Catch2::Catch2 pendular_warnings)
+target_compile_definitions(lab_tests PRIVATE PENDULAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+catch_discover_tests(lab_tests PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
+
 # The command-line program, driven as a user would.
 add_test(NAME cli.capillary COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/capillary_cli.sh $<TARGET_FILE:pendular>)

@@ -28,6 +28,8 @@ std::vector<Wall> cell_walls(const PreparationSpec& spec, double lid_height, dou
       Wall::make_cylinder(Vec3::Zero(), radius, g.lower_height, g.lower_height + g.upper_ring_height, wall_law),
       Wall::make_plane(Vec3(0, 0, lid_height), -Vec3::UnitZ(), wall_law),
   };
+  walls[lower_ring].seam_partner = upper_ring;  // one smooth bore until the ring is offset
+  walls[upper_ring].seam_partner = lower_ring;
   Wall& lid = walls[lid_wall];
   lid.drive = WallDrive::force_controlled;  // Newtonian lid: its mass under the load and the grains' reaction
   lid.mass = lid_mass;
@@ -76,7 +78,7 @@ PreparedSample prepare_sample(const PreparationSpec& spec, const PhaseProgress& 
   for (std::size_t i = 0; i < grains; ++i) particles.add(centers[i], radii[i], spec.material.density);
 
   const double grain_mass = particles.total_mass();
-  const double lid_mass = spec.lid_mass > 0 ? spec.lid_mass : grain_mass;
+  const double lid_mass = spec.lid_mass > 0 ? spec.lid_mass : 0.1 * grain_mass;
   SimulationSettings settings;
   settings.time_step = spec.time_step;
   settings.skin = spec.skin_fraction * spec.material.sizes.number_mean_diameter();
@@ -158,7 +160,7 @@ ShearSummary run_shear(const PreparedSample& sample, const PreparationSpec& prep
   const ShearCellGeometry& g = preparation.geometry;
   const double area = g.area();
   const double load = spec.confining_stress * area;
-  const double lid_mass = preparation.lid_mass > 0 ? preparation.lid_mass : sample.particles.total_mass();
+  const double lid_mass = preparation.lid_mass > 0 ? preparation.lid_mass : 0.1 * sample.particles.total_mass();
   SimulationSettings settings;
   settings.time_step = spec.time_step;
   settings.skin = preparation.skin_fraction * preparation.material.sizes.number_mean_diameter();
@@ -169,7 +171,38 @@ ShearSummary run_shear(const PreparedSample& sample, const PreparationSpec& prep
     sim.restore_liquid(sample.water_volume, preparation.material.liquid, spec.method, sample.bonds);
     if (spec.bond_removal_fraction > 0.0) summary.bonds_removed = sim.remove_bonds_at_random(spec.bond_removal_fraction, spec.seed);
   }
-  sim.run(static_cast<std::size_t>(std::llround(spec.relax_time / spec.time_step)));
+  const double gravity = sim.settings().gravity.norm();
+  struct WallStresses {
+    double sigma, plane, lid;
+  };
+  // sigma = (N + W_above) / S as the experiments define it; the plane's load from the floor and the
+  // lower ring's vertical reactions less the weight below; what the grains push the lid up with.
+  auto wall_stresses = [&] {
+    double weight_above = 0.0, weight_below = 0.0;
+    const auto& p = sim.particles();
+    for (std::size_t i = 0; i < p.size(); ++i)
+      (p.position[i].z() > g.lower_height ? weight_above : weight_below) += p.mass[i] * gravity;
+    const auto& w = sim.walls();
+    return WallStresses{(load + weight_above) / area,
+                        (-w[floor_wall].force_from_grains.z() - w[lower_ring].force_from_grains.z() - weight_below) / area,
+                        w[lid_wall].force_from_grains.z() / area};
+  };
+  const auto relax_steps = static_cast<std::size_t>(std::llround(spec.relax_time / spec.time_step));
+  std::size_t averaged = 0;
+  for (std::size_t s = 0; s < relax_steps; ++s) {
+    sim.step();
+    if (2 * s < relax_steps) continue;
+    const WallStresses now = wall_stresses();
+    summary.rest_sigma += now.sigma;
+    summary.rest_plane_stress += now.plane;
+    summary.rest_lid_stress += now.lid;
+    ++averaged;
+  }
+  if (averaged > 0) {
+    summary.rest_sigma /= static_cast<double>(averaged);
+    summary.rest_plane_stress /= static_cast<double>(averaged);
+    summary.rest_lid_stress /= static_cast<double>(averaged);
+  }
 
   const double mean_diameter = preparation.material.sizes.volume_mean_diameter();
   summary.inertial_number = spec.velocity / (10.0 * mean_diameter) * mean_diameter *
@@ -182,7 +215,6 @@ ShearSummary run_shear(const PreparedSample& sample, const PreparationSpec& prep
   walls[lid_wall].velocity = Vec3(spec.velocity, 0, 0);  // prescribed across the lid's normal
   const Vec3 ring_start = walls[upper_ring].displacement;
   const double start_time = sim.time();
-  const double gravity = sim.settings().gravity.norm();
   std::size_t next_snapshot = 0;
   std::vector<double> snapshots = spec.snapshot_distances;
   std::sort(snapshots.begin(), snapshots.end());
@@ -195,11 +227,10 @@ ShearSummary run_shear(const PreparedSample& sample, const PreparationSpec& prep
       r.time = sim.time() - start_time;
       r.shear_distance = shear_distance;
       r.tau = -(walls[upper_ring].force_from_grains.x() + walls[lid_wall].force_from_grains.x()) / area;
-      double weight_above = 0.0;
-      const auto& p = sim.particles();
-      for (std::size_t i = 0; i < p.size(); ++i)
-        if (p.position[i].z() > g.lower_height) weight_above += p.mass[i] * gravity;
-      r.sigma = (load + weight_above) / area;
+      const WallStresses stresses = wall_stresses();
+      r.sigma = stresses.sigma;
+      r.plane_stress = stresses.plane;
+      r.lid_stress = stresses.lid;
       r.lid_height = lid_height_of(sim);
       r.solid_fraction = volume / (area * r.lid_height);
       r.kinetic_energy = energy_budget(sim).kinetic();

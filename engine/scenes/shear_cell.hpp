@@ -43,7 +43,7 @@ struct PreparationSpec {
   double deposition_drag = 50;        // 1/s, see SimulationSettings::background_damping
   SettleSettings deposition{1e-4, 2.0, 1e-3};
   double max_consolidation_time = 0.5;  // s
-  double lid_mass = 0;                // kg; 0: the grains' total mass
+  double lid_mass = 0;                // kg; 0: a tenth of the grains' total mass (light enough to follow dilation)
 };
 
 // What preparation leaves: the grains at rest under the lid, their bonds, and how it went.
@@ -71,7 +71,7 @@ struct ShearSpec {
   Redistribution method = Redistribution::global;
   double bond_removal_fraction = 0;   // paper Fig. 17
   std::uint64_t seed = 1;
-  double relax_time = 2e-3;           // s under the case's load before the ring moves
+  double relax_time = 10e-3;          // s under the case's load before the ring moves
   double record_interval = 2e-5;      // m of shear distance between records
   std::vector<double> snapshot_distances;  // m
   double control_volume_half_height = 0;   // m around the shear plane; 0: two mean diameters
@@ -84,6 +84,8 @@ struct ShearRecord {
   double tau = 0;               // Pa, -(F_x on ring + lid) / S
   double sigma = 0;             // Pa, N / S + weight of the grains above the shear plane / S
   double lid_height = 0;        // m
+  double lid_stress = 0;        // Pa, what the grains push the lid up with, / S (equals N / S at rest)
+  double plane_stress = 0;      // Pa, (floor + lower-ring vertical reactions - weight below the plane) / S
   double solid_fraction = 0;
   double kinetic_energy = 0;    // J
   double z_contact_compressive = 0, z_contact_tensile = 0, z_gap = 0;
@@ -102,6 +104,8 @@ struct ShearSummary {
   std::size_t steps = 0;
   double inertial_number = 0;  // I = gamma_dot <d> sqrt(rho_s / sigma), gamma_dot = v / (10 <d>)
   std::size_t bonds_removed = 0;
+  // Means over the second half of the relaxation, before the ring moves (Pa).
+  double rest_sigma = 0, rest_plane_stress = 0, rest_lid_stress = 0;
 };
 
 // Builds the cell around a prepared sample, relaxes it under the case's load, then shears.

@@ -30,6 +30,23 @@ TEST_CASE("cylinder proximity: lateral surface, end face and rim edge", "[walls]
   }
 }
 
+TEST_CASE("split rings: the seam is hidden until the upper ring is offset", "[walls]") {
+  const CylinderShape lower{Vec3::Zero(), 10e-3, 0.0, 5e-3};
+  const CylinderShape upper{Vec3::Zero(), 10e-3, 5e-3, 15e-3};
+  // A grain pressed on the lower wall just below the seam: without the partner, the upper ring's rim
+  // edge at 0.3 mm out and 0.1 mm up would touch it; with the partner the edge is inside the lower ring.
+  const Vec3 grain(9.7e-3, 0, 4.9e-3);
+  CHECK(cylinder_proximity(upper, grain).distance == Approx(std::hypot(0.3e-3, 0.1e-3)));
+  CHECK(std::isinf(cylinder_proximity(upper, grain, &lower).distance));
+  // Offset the upper ring by 1 mm along +x: on the trailing side (-x) its bottom face overhangs the
+  // lower bore and acts on a grain below it, 0.2 mm under the face.
+  CylinderShape moved = upper;
+  moved.axis_point = Vec3(1e-3, 0, 0);
+  const WallProximity trailing = cylinder_proximity(moved, Vec3(-9.5e-3, 0, 4.8e-3), &lower);
+  CHECK(trailing.distance == Approx(0.2e-3));
+  CHECK(trailing.normal.isApprox(Vec3::UnitZ()));
+}
+
 namespace {
 // Grains settled on a floor in a box periodic in x and y: the floor carries all the weight.
 Simulation settled_periodic_bed(std::size_t count, std::vector<Wall> extra_walls = {}) {

@@ -1,0 +1,78 @@
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+
+#include "experiments/manifest.hpp"
+#include "materials/config.hpp"
+
+using namespace pendular;
+
+namespace {
+const std::filesystem::path root(PENDULAR_SOURCE_DIR);
+
+std::string read(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// Writes a variant of tests/lab/tiny-shear.yaml beside it (so the card's relative path holds).
+std::string manifest_error(const std::string& name, const std::string& from, const std::string& to,
+                           const std::string& profile = "quick") {
+  std::string text = read(root / "tests/lab/tiny-shear.yaml");
+  REQUIRE(text.find(from) != std::string::npos);
+  text.replace(text.find(from), from.size(), to);
+  const auto path = std::filesystem::temp_directory_path() / "pendular-manifests" / "tests" / "lab" / name;
+  std::filesystem::create_directories(path.parent_path());
+  std::filesystem::create_directories(path.parent_path().parent_path().parent_path() / "materials" / "cards");
+  std::filesystem::copy_file(root / "materials/cards/simulation-mix.yaml",
+                             path.parent_path().parent_path().parent_path() / "materials/cards/simulation-mix.yaml",
+                             std::filesystem::copy_options::overwrite_existing);
+  std::ofstream(path) << text;
+  try {
+    load_manifest(path, profile);
+  } catch (const config::ConfigError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+}  // namespace
+
+TEST_CASE("the repository's manifests load under both profiles", "[experiments]") {
+  for (const auto& entry : std::filesystem::directory_iterator(root / "experiments")) {
+    if (entry.path().extension() != ".yaml") continue;
+    for (const char* profile : {"quick", "paper"}) {
+      CAPTURE(entry.path().string(), profile);
+      const Manifest m = load_manifest(entry.path(), profile);
+      CHECK_FALSE(expand_cases(m).empty());
+    }
+  }
+}
+
+TEST_CASE("a profile overrides only what it names", "[experiments]") {
+  const Manifest paper = load_manifest(root / "experiments/stress-strain.yaml", "paper");
+  const Manifest quick = load_manifest(root / "experiments/stress-strain.yaml", "quick");
+  CHECK(paper.preparation.geometry.diameter == Approx(46e-3));
+  CHECK(quick.preparation.geometry.diameter == Approx(20e-3));
+  CHECK(quick.shear.velocity == paper.shear.velocity);
+  CHECK(expand_cases(paper).size() == 2);
+  CHECK(expand_cases(paper)[1].id == "sigma-300Pa_w-0.01");
+}
+
+TEST_CASE("bad manifests give errors naming file, line, key and what was expected", "[experiments]") {
+  CHECK_THAT(manifest_error("unknown.yaml", "paper: \"test\"", "paper: \"test\"\ncolour: red"),
+             Catch::Contains("unknown.yaml:4: colour: unknown key"));
+  CHECK_THAT(manifest_error("missing.yaml", "record: {interval: 0.05 mm, snapshots: [1 mm]}\n", ""),
+             Catch::Contains("record: missing required key"));
+  CHECK_THAT(manifest_error("unit.yaml", "velocity: 50 mm/s", "velocity: 50 mm"),
+             Catch::Contains("shear.velocity: unknown unit 'mm' (expected m/s, mm/s)"));
+  CHECK_THAT(manifest_error("stiffness.yaml", "normal_stiffness: 1000 N/m", "normal_stiffness: -1000 N/m"),
+             Catch::Contains("contact.normal_stiffness: must be positive"));
+  CHECK_THAT(manifest_error("water.yaml", "water_content: [0.01]", "water_content: [0.01, 0.08]"),
+             Catch::Contains("sweep.water_content: every value must lie in the pendular range 0 <= w < 0.05, got 0.08"));
+  CHECK_THAT(manifest_error("dt.yaml", "time_step: 2 us, max", "time_step: 50 us, max"),
+             Catch::Contains("preparation.time_step: must be positive and at most the stability guide"));
+  CHECK_THAT(manifest_error("card.yaml", "simulation-mix.yaml", "no-such-card.yaml"),
+             Catch::Contains("material: no material card at"));
+  CHECK_THAT(manifest_error("profile.yaml", "  quick: {}\n", "", "quick"),
+             Catch::Contains("profiles.quick: no such profile"));
+}

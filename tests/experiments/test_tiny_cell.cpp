@@ -1,0 +1,72 @@
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <filesystem>
+#include <numeric>
+
+#include "experiments/orchestrator.hpp"
+#include "experiments/store/hdf5_file.hpp"
+
+using namespace pendular;
+
+namespace {
+const std::filesystem::path root(PENDULAR_SOURCE_DIR);
+
+double mean(const std::vector<double>& v, std::size_t from, std::size_t to) {
+  return std::accumulate(v.begin() + from, v.begin() + to, 0.0) / static_cast<double>(to - from);
+}
+
+// Runs tests/lab/tiny-shear.yaml (558 grains, 14 mm cell) with the given water content.
+std::filesystem::path run_tiny(double water_content, const std::string& tag) {
+  Manifest m = load_manifest(root / "tests/lab/tiny-shear.yaml", "quick");
+  m.water_contents = {water_content};
+  RunOptions options;
+  options.out = std::filesystem::temp_directory_path() / ("pendular-tiny-" + tag);
+  std::filesystem::remove_all(options.out);
+  const RunSummary summary = run_manifest(m, options);
+  REQUIRE(summary.ran == 1);
+  REQUIRE(summary.failed == 0);
+  return case_file(m, expand_cases(m)[0], options.out);
+}
+}  // namespace
+
+TEST_CASE("a tiny wet shear cell runs end to end and stores every dataset", "[lab]") {
+  const auto path = run_tiny(0.01, "wet");
+  REQUIRE(std::filesystem::exists(path));
+  REQUIRE_FALSE(std::filesystem::exists(path.string() + ".partial"));
+  const store::File file = store::File::open(path);
+  CHECK(file.string_attribute("case") == "sigma-300Pa_w-0.01");
+  CHECK_FALSE(file.string_attribute("manifest_resolved").empty());
+  CHECK_FALSE(file.string_attribute("material_card").empty());
+  CHECK_FALSE(file.string_attribute("pendular_git_revision").empty());
+  const store::Group series = file.open_group("series");
+  for (const char* name : {"time", "shear_distance", "tau", "sigma", "lid_height", "lid_stress", "plane_stress",
+                           "solid_fraction", "kinetic_energy", "z_contact_compressive", "z_contact_tensile", "z_gap",
+                           "gap_bond_fraction", "contact_stress"})
+    CHECK(series.has(name));
+  const auto tau = series.read_doubles("tau");
+  const auto distance = series.read_doubles("shear_distance");
+  const auto lid = series.read_doubles("lid_stress");
+  REQUIRE(tau.size() == distance.size());
+  REQUIRE(tau.size() > 20);
+  CHECK(distance.back() == Approx(1.5e-3).margin(1e-5));
+  CHECK(mean(tau, tau.size() / 2, tau.size()) > 0.0);  // the sample resists the shear
+  // The Newtonian lid holds the confining stress on average over the run (2 %, the bound).
+  CHECK(mean(lid, 0, lid.size()) == Approx(300.0).epsilon(0.02));
+  CHECK(series.read_doubles("z_gap").front() > 0.0);  // wet: bonds across gaps exist
+  const store::Group snapshots = file.open_group("snapshots");
+  CHECK(snapshots.has("000"));
+  const store::Group snap = snapshots.open_group("000");
+  CHECK(snap.read_doubles("radius").size() == 558);
+  CHECK(snap.read_integers("pairs").size() == 2 * snap.read_doubles("pair_normal_force").size());
+}
+
+TEST_CASE("a tiny dry cell at rest: the plane carries N / S plus the weight above", "[lab]") {
+  const auto path = run_tiny(0.0, "dry");
+  const store::File file = store::File::open(path);
+  // Averaged over the second half of the 10 ms under the case's load, before the ring moves: the
+  // stress the floor and the lower ring measure through the plane equals sigma = N / S + W_above / S
+  // within 2 % (what friction on the upper ring takes from a 4 mm layer), and the lid carries N / S.
+  const double sigma = file.double_attribute("rest_sigma_Pa");
+  CHECK(file.double_attribute("rest_plane_stress_Pa") == Approx(sigma).epsilon(0.02));
+  CHECK(file.double_attribute("rest_lid_stress_Pa") == Approx(300.0).epsilon(0.02));
+}

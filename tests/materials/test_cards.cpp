@@ -1,0 +1,120 @@
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+
+#include "materials/card.hpp"
+#include "materials/config.hpp"
+
+using namespace pendular;
+
+namespace {
+const std::filesystem::path cards = std::filesystem::path(PENDULAR_SOURCE_DIR) / "materials" / "cards";
+
+std::filesystem::path write_temp(const std::string& name, const std::string& text) {
+  const auto path = std::filesystem::temp_directory_path() / ("pendular-test-" + name);
+  std::ofstream(path) << text;
+  return path;
+}
+
+const char* good_card = R"(name: test
+grains:
+  density: 2.5 g/cm^3
+  friction: 0.4
+  size_distribution:
+    basis: volume
+    classes:
+      - {diameter: 2 mm, fraction: 0.5}
+      - {diameter: 1 mm, fraction: 0.5}
+liquid:
+  surface_tension: 72.8 mN/m
+  contact_angle: 0 deg
+  density: 1000 kg/m^3
+)";
+}  // namespace
+
+TEST_CASE("every card in materials/cards loads", "[materials]") {
+  for (const char* name : {"simulation-mix.yaml", "sand.yaml", "gb1.yaml", "gb2.yaml", "gb3.yaml"}) {
+    CAPTURE(name);
+    const MaterialCard card = load_material_card(cards / name);
+    CHECK_FALSE(card.name.empty());
+    CHECK(card.grain_density > 1000.0);
+    CHECK(card.paper.saturated_cohesion.has_value());
+  }
+}
+
+TEST_CASE("units convert at parse time", "[materials]") {
+  const MaterialCard card = load_material_card(write_temp("good.yaml", good_card));
+  CHECK(card.grain_density == Approx(2500.0));
+  CHECK(card.liquid.surface_tension == Approx(0.0728));
+  CHECK(card.sizes.classes[0].diameter == Approx(2e-3));
+  CHECK(config::parse_quantity("30 deg", config::Quantity::angle) == Approx(0.5235987756));
+  CHECK(config::parse_quantity("1.5", config::Quantity::length) == 1.5);  // plain numbers are SI
+}
+
+TEST_CASE("polydispersity factor s from the cards matches Table II", "[materials]") {
+  // s = <d^1/2><d><d^3/2>/<d^3> over the number distribution (EXPERIMENTS.md): simulation mix 0.796,
+  // GB1 (uniform 0.4-0.5 mm) 0.989, GB2 (uniform 0.4-0.8 mm) 0.908, GB3 1, sand (reconstructed) 0.500.
+  CHECK(polydispersity_factor(load_material_card(cards / "simulation-mix.yaml").sizes) == Approx(0.796).margin(0.0015));
+  CHECK(polydispersity_factor(load_material_card(cards / "gb1.yaml").sizes) == Approx(0.989).margin(0.001));
+  CHECK(polydispersity_factor(load_material_card(cards / "gb2.yaml").sizes) == Approx(0.908).margin(0.001));
+  CHECK(polydispersity_factor(load_material_card(cards / "gb3.yaml").sizes) == Approx(1.0));
+  const MaterialCard sand = load_material_card(cards / "sand.yaml");
+  CHECK(sand.reconstructed_sizes);
+  CHECK(polydispersity_factor(sand.sizes) == Approx(0.50).margin(0.001));
+  CHECK(sand.sizes.number_mean_diameter() == Approx(0.16e-3).epsilon(1e-3));
+  // The simulation mix's <d> = 1.65 mm is the volume-weighted mean; its number mean is 1.30 mm.
+  const MaterialCard mix = load_material_card(cards / "simulation-mix.yaml");
+  CHECK(mix.sizes.volume_mean_diameter() == Approx(1.65e-3).epsilon(0.01));
+  CHECK(mix.sizes.number_mean_diameter() == Approx(1.30e-3).epsilon(0.01));
+}
+
+namespace {
+// Loads `text` as a card and returns the error message.
+std::string card_error(const std::string& name, const std::string& text) {
+  try {
+    load_material_card(write_temp(name, text));
+  } catch (const config::ConfigError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+std::string replace(std::string text, const std::string& from, const std::string& to) {
+  text.replace(text.find(from), from.size(), to);
+  return text;
+}
+}  // namespace
+
+TEST_CASE("bad cards give errors naming file, line, key and what was expected", "[materials]") {
+  SECTION("unknown key") {
+    const auto e = card_error("unknown.yaml", replace(good_card, "  friction: 0.4", "  friction: 0.4\n  colour: red"));
+    CHECK_THAT(e, Catch::Contains("pendular-test-unknown.yaml:5: grains.colour: unknown key"));
+  }
+  SECTION("missing key") {
+    const auto e = card_error("missing.yaml", replace(good_card, "  density: 1000 kg/m^3\n", ""));
+    CHECK_THAT(e, Catch::Contains("liquid.density: missing required key"));
+  }
+  SECTION("wrong unit") {
+    const auto e = card_error("unit.yaml", replace(good_card, "2.5 g/cm^3", "2.5 furlongs"));
+    CHECK_THAT(e, Catch::Contains(":3: grains.density: unknown unit 'furlongs' (expected kg/m^3, g/cm^3)"));
+  }
+  SECTION("negative value") {
+    const auto e = card_error("negative.yaml", replace(good_card, "2.5 g/cm^3", "-2.5 g/cm^3"));
+    CHECK_THAT(e, Catch::Contains("grains.density: must be positive"));
+  }
+  SECTION("not a number") {
+    const auto e = card_error("nan.yaml", replace(good_card, "friction: 0.4", "friction: nan"));
+    CHECK_THAT(e, Catch::Contains("grains.friction: expected a finite number, got 'nan'"));
+  }
+  SECTION("fractions that do not add up") {
+    const auto e = card_error("fractions.yaml", replace(good_card, "fraction: 0.5}\n      - {diameter: 1 mm", "fraction: 0.7}\n      - {diameter: 1 mm"));
+    CHECK_THAT(e, Catch::Contains("classes: fractions must add up to 1"));
+  }
+  SECTION("syntax error") {
+    const auto e = card_error("syntax.yaml", "name: [unclosed\n");
+    CHECK_THAT(e, Catch::Contains("YAML syntax error"));
+  }
+  SECTION("missing file") {
+    CHECK_THROWS_WITH(load_material_card("/nonexistent/card.yaml"), Catch::Contains("/nonexistent/card.yaml: cannot open the file"));
+  }
+}
