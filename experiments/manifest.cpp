@@ -150,6 +150,21 @@ Manifest load_manifest(const std::filesystem::path& file, const std::string& pro
   for (double w : m.water_contents)
     sweep.require(w >= 0.0 && w < 0.05, "water_content",
                   "every value must lie in the pendular range 0 <= w < 0.05, got " + format_number(w));
+  if (sweep.has("redistribution")) {
+    for (const double v : sweep.numbers("redistribution")) {
+      sweep.require(v == 1.0 || v == 2.0, "redistribution", "every value must be 1 or 2");
+      m.methods.push_back(v == 1.0 ? Redistribution::global : Redistribution::local);
+    }
+  } else {
+    m.methods = {m.shear.method};
+  }
+  if (sweep.has("bond_removal_fraction")) {
+    m.bond_removal_fractions = sweep.numbers("bond_removal_fraction");
+    for (double f : m.bond_removal_fractions)
+      sweep.require(f >= 0.0 && f < 1.0, "bond_removal_fraction", "every value must lie in [0, 1)");
+  } else {
+    m.bond_removal_fractions = {m.shear.bond_removal_fraction};
+  }
   sweep.finish();
 
   if (s.has("checks")) m.checks = s.strings("checks");
@@ -159,12 +174,20 @@ Manifest load_manifest(const std::filesystem::path& file, const std::string& pro
 
 std::vector<ShearCase> expand_cases(const Manifest& manifest) {
   std::vector<ShearCase> cases;
+  const bool methods_swept = manifest.methods.size() > 1;
+  const bool removal_swept = manifest.bond_removal_fractions.size() > 1;
   for (const double w : manifest.water_contents)
-    for (const double sigma : manifest.confining_stresses) {
-      std::ostringstream id;
-      id << "sigma-" << sigma << "Pa_w-" << w;
-      cases.push_back({id.str(), sigma, w});
-    }
+    for (const double sigma : manifest.confining_stresses)
+      for (const Redistribution method : manifest.methods)
+        for (const double removal : manifest.bond_removal_fractions) {
+          if (w == 0.0 && removal > 0.0) continue;  // a dry sample has no bond to remove
+          if (w == 0.0 && methods_swept && method != manifest.methods.front()) continue;  // nor liquid to move
+          std::ostringstream id;
+          id << "sigma-" << sigma << "Pa_w-" << w;
+          if (methods_swept) id << "_method-" << (method == Redistribution::global ? 1 : 2);
+          if (removal_swept) id << "_removed-" << removal;
+          cases.push_back({id.str(), sigma, w, method, removal});
+        }
   return cases;
 }
 

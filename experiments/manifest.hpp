@@ -20,14 +20,18 @@ struct Manifest {
   ShearSpec shear;              // confining_stress set per case
   std::vector<double> confining_stresses;  // Pa
   std::vector<double> water_contents;
+  std::vector<Redistribution> methods;           // default: the shear section's
+  std::vector<double> bond_removal_fractions;    // default: the shear section's
   std::vector<std::string> checks;         // references into validation/
   std::string resolved_yaml;               // the manifest after the profile's overrides
 };
 
 struct ShearCase {
-  std::string id;  // e.g. "sigma-300Pa_w-0.01"
+  std::string id;  // e.g. "sigma-300Pa_w-0.01", with "_method-2" or "_removed-0.5" when swept
   double confining_stress = 0;
   double water_content = 0;
+  Redistribution method = Redistribution::global;
+  double bond_removal_fraction = 0;
 };
 
 // Loads, merges the profile's overrides into the base, and checks every value; throws

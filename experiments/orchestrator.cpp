@@ -4,6 +4,7 @@
 #include <omp.h>
 
 #include <atomic>
+#include <exception>
 #include <chrono>
 #include <fstream>
 #include <mutex>
@@ -179,12 +180,20 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
   auto parallel_for = [&](std::size_t count, const std::function<void(std::size_t)>& body) {
     std::atomic<std::size_t> next{0};
     std::vector<std::thread> workers;
+    std::vector<std::exception_ptr> errors(jobs);
     for (int w = 0; w < jobs; ++w)
-      workers.emplace_back([&] {
+      workers.emplace_back([&, w] {
         omp_set_num_threads(threads_per_job);
-        for (std::size_t k = next++; k < count; k = next++) body(k);
+        try {
+          for (std::size_t k = next++; k < count; k = next++) body(k);
+        } catch (...) {
+          errors[w] = std::current_exception();  // rethrown on the main thread once all have stopped
+          next = count;
+        }
       });
     for (auto& t : workers) t.join();
+    for (auto& e : errors)
+      if (e) std::rethrow_exception(e);
   };
   parallel_for(waters.size(), [&](std::size_t k) {
     const auto path = sample_file(manifest, waters[k], options.out);
@@ -199,12 +208,17 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
     spec.water_content = waters[k];
     const auto t0 = Clock::now();
     auto last = t0;
-    PreparedSample s = prepare_sample(spec, [&](const char* phase, double t, double measure) {
+    PreparedSample s;
+    try {
+      s = prepare_sample(spec, [&](const char* phase, double t, double measure) {
       if (Clock::now() - last < std::chrono::seconds(5)) return;
       last = Clock::now();
       board.line(fmt::format("sample w = {:g}: {} at {:.3f} s simulated ({} {:.4g})", waters[k], phase, t,
                              std::string(phase) == "consolidation" ? "phi" : "kinetic energy ratio", measure));
-    });
+      });
+    } catch (const SimulationFault& fault) {
+      throw std::runtime_error(fmt::format("preparing the sample for w = {:g} failed: {}", waters[k], fault.what()));
+    }
     const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
     save_sample(path, manifest, waters[k], s, wall, threads_per_job);
     board.line(fmt::format("sample w = {:g}: {} grains, phi = {:.4f}{}, wet z = {:.2f}, {:.0f} s -> {}", waters[k],
@@ -234,6 +248,8 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
     const PreparedSample& sample = *samples[w];
     ShearSpec spec = manifest.shear;
     spec.confining_stress = c.confining_stress;
+    spec.method = c.method;
+    spec.bond_removal_fraction = c.bond_removal_fraction;
     SeriesColumns series;
     struct Snapshot {
       double distance;
@@ -306,6 +322,7 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
         file.attribute("redistribution_method", static_cast<std::int64_t>(spec.method == Redistribution::global ? 1 : 2));
         file.attribute("inertial_number", result.inertial_number);
         file.attribute("bonds_removed", static_cast<std::int64_t>(result.bonds_removed));
+        file.attribute("bond_removal_fraction", spec.bond_removal_fraction);
         file.attribute("rest_sigma_Pa", result.rest_sigma);
         file.attribute("rest_plane_stress_Pa", result.rest_plane_stress);
         file.attribute("rest_lid_stress_Pa", result.rest_lid_stress);

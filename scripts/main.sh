@@ -1,9 +1,16 @@
 #!/usr/bin/env bash
-# The main job: install what is missing, build, and run the default reproduction.
-# The shear cell does not exist yet, so the main job is the engine benchmark on the standard bed.
+# The main job: install what is missing, build, and run the default reproduction (quick profile).
+# The analysis and the report (the `reproduce` command) are not written yet: for now the main job runs
+# every experiment manifest with the quick profile and leaves the HDF5 results in results/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
 scripts/build.sh
-echo "main job: the direct shear cell is not built yet; running the engine benchmark (standard settled bed)"
-build/pendular bench "$@"
+out=${PENDULAR_OUT:-results}
+jobs=$(nproc 2>/dev/null || echo 2)
+echo "main job: every manifest of experiments/ with the quick profile, results in $out/ (no report yet)"
+start=$SECONDS
+for manifest in experiments/*.yaml; do
+  build/pendular run "$manifest" --profile quick --out "$out" --jobs "$jobs" "$@"
+done
+echo "main job: done in $((SECONDS - start)) s; results in $out/ (layout: experiments/README.md)"

@@ -106,7 +106,7 @@ PreparedSample prepare_sample(const PreparationSpec& spec, const PhaseProgress& 
   law.friction = 0.0;
   const double top = top_of_grains(deposited);
   Simulation sim(std::move(deposited), InteractionTable::uniform(law),
-                 cell_walls(spec, top + 0.02 * g.diameter, lid_mass, spec.consolidation_stress * area), settings);
+                 cell_walls(spec, top, lid_mass, spec.consolidation_stress * area), settings);  // lid resting on the top grain
   if (out.water_volume > 0.0) out.attribution = sim.wet(out.water_volume, spec.material.liquid, Redistribution::global);
   const double volume = solids_volume(sim.particles());
   const auto steps_per_check = static_cast<std::size_t>(std::max(1.0, std::round(1e-4 / spec.time_step)));

@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# `pendular run` as a user drives it: a tiny manifest runs, its file opens with h5dump, a second run
+# reuses the finished case, and a bad manifest is refused with exit code 2 naming file, line and key.
+set -u
+program=$1
+source_dir=$2
+fail() { echo "FAIL: $*"; exit 1; }
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+
+"$program" run "$source_dir/tests/lab/tiny-shear.yaml" --out "$out/results" --jobs 1 2> "$out/log" || fail "run exited $?: $(cat "$out/log")"
+case_file="$out/results/tiny-shear/sigma-300Pa_w-0.01.h5"
+[ -f "$case_file" ] || fail "no case file"
+ls "$out/results/tiny-shear/" | grep -q partial && fail "a .partial file was left behind"
+if command -v h5dump > /dev/null; then
+  h5dump -H "$case_file" > "$out/dump" || fail "h5dump cannot read the case file"
+  grep -q 'DATASET "tau"' "$out/dump" || fail "h5dump shows no tau dataset"
+fi
+"$program" run "$source_dir/tests/lab/tiny-shear.yaml" --out "$out/results" --jobs 1 2> "$out/log2" || fail "second run exited $?"
+grep -q "0 case(s) run, 1 reused" "$out/log2" || fail "the finished case was not reused: $(tail -1 "$out/log2")"
+grep -q "0 sample(s) prepared, 1 reused" "$out/log2" || fail "the sample was not reused: $(tail -1 "$out/log2")"
+
+mkdir -p "$out/tree/tests/lab" "$out/tree/materials/cards"  # same relative path to the card
+cp "$source_dir/materials/cards/simulation-mix.yaml" "$out/tree/materials/cards/"
+sed 's/water_content: \[0.01\]/water_content: [0.07]/' "$source_dir/tests/lab/tiny-shear.yaml" > "$out/tree/tests/lab/bad-water.yaml"
+err=$("$program" run "$out/tree/tests/lab/bad-water.yaml" --out "$out/bad" 2>&1); code=$?
+[ "$code" -eq 2 ] || fail "bad manifest exited $code, expected 2"
+case "$err" in *"bad-water.yaml:10: sweep.water_content: every value must lie in the pendular range"*) ;; *) fail "unexpected error: $err" ;; esac
+"$program" run /nonexistent.yaml > /dev/null 2>&1; [ $? -eq 2 ] || fail "a missing manifest must exit 2"
+echo "run CLI: all checks passed"
