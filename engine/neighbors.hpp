@@ -41,6 +41,8 @@ class NeighborList {
 
   std::size_t pair_count() const { return partner.size(); }
   std::size_t build_count() const { return builds_; }
+  // Positions at the last build: the reference of the rebuild criterion (part of a checkpoint).
+  const std::vector<Vec3>& reference_positions() const { return position_at_build_; }
   const PeriodicFrame& frame() const { return frame_; }
   const NeighborSettings& settings() const { return settings_; }
 

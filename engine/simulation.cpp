@@ -46,6 +46,81 @@ Simulation::Simulation(Particles particles, InteractionTable interactions, std::
   refresh();
 }
 
+Simulation::Simulation(const SimulationState& state, InteractionTable interactions)
+    : particles_(state.particles), interactions_(std::move(interactions)), walls_(state.walls), settings_(state.settings) {
+  for (const auto& p : interactions_.parameters) laws_.push_back(ContactLaw::from(p));
+  for (auto& wall : walls_) wall.law = ContactLaw::from(wall.law_parameters);
+  time_ = state.time;
+  steps_ = state.steps;
+  if (state.reference_positions.size() != particles_.size())
+    throw std::invalid_argument("simulation state: reference positions do not match the grains");
+  if (state.wet) {
+    liquid_ = LiquidBridges{};
+    liquid_->liquid = state.liquid;
+    liquid_->method = state.method;
+    liquid_->water_volume = state.water_volume;
+  }
+  // Rebuild the list as it was built: at the reference positions, with the walls where they stood.
+  std::vector<Vec3> current = particles_.position;
+  const std::vector<double> free_liquid = particles_.free_liquid;
+  particles_.position = state.reference_positions;
+  std::vector<Vec3> wall_shift;
+  for (auto& wall : walls_) {
+    wall_shift.push_back(wall.displacement - wall.displacement_at_build);
+    const Vec3 keep = wall.displacement_at_build;
+    wall.translate(-wall_shift.back());
+    wall.displacement_at_build = keep;
+  }
+  sync_seams();
+  const double reach = settings_.reach;
+  rebuild_neighbors();  // re-attribution (method 1) happens here as it did; overwritten below
+  if (settings_.reach != reach)
+    throw std::runtime_error("simulation state: the neighbor list needed a wider reach than at capture");
+  particles_.position.swap(current);
+  for (std::size_t w = 0; w < walls_.size(); ++w) {
+    const Vec3 keep = walls_[w].displacement_at_build;
+    walls_[w].translate(wall_shift[w]);
+    walls_[w].displacement_at_build = keep;
+    walls_[w].force_from_grains = state.walls[w].force_from_grains;
+    walls_[w].torque_from_grains = state.walls[w].torque_from_grains;
+  }
+  sync_seams();
+  particles_.free_liquid = free_liquid;
+  if (liquid_) {
+    std::fill(liquid_->volume.begin(), liquid_->volume.end(), 0.0);
+    for (const auto& b : state.bonds) {
+      const auto row_begin = neighbors_.partner.begin() + neighbors_.first[b.i];
+      const auto row_end = neighbors_.partner.begin() + neighbors_.first[b.i + 1];
+      const auto found = std::lower_bound(row_begin, row_end, b.j);
+      if (found == row_end || *found != b.j)
+        throw std::runtime_error("simulation state: a stored bond is not in the rebuilt neighbor list");
+      liquid_->set_bond(static_cast<std::size_t>(found - neighbors_.partner.begin()), b.volume, particles_.radius[b.i],
+                        particles_.radius[b.j]);
+    }
+  }
+  force_rebuild_ = state.force_rebuild;
+  // Forces and torques are the captured ones (evaluated with half-step velocities), not recomputed.
+}
+
+SimulationState Simulation::capture() const {
+  SimulationState state;
+  state.particles = particles_;
+  state.walls = walls_;
+  state.settings = settings_;
+  state.time = time_;
+  state.steps = steps_;
+  state.force_rebuild = force_rebuild_;
+  state.reference_positions = neighbors_.reference_positions();
+  if (liquid_) {
+    state.wet = true;
+    state.liquid = liquid_->liquid;
+    state.method = liquid_->method;
+    state.water_volume = liquid_->water_volume;
+    state.bonds = bond_records();
+  }
+  return state;
+}
+
 void Simulation::refresh() {
   rebuild_neighbors();
   compute_forces();

@@ -58,6 +58,25 @@ class SimulationFault : public std::runtime_error {
   std::vector<Index> particles_;
 };
 
+// Everything a run needs to continue bit for bit from where it was captured (a checkpoint): the
+// grains with their forces, the walls with their measured loads, the clock, the settings that evolve
+// (reach), the neighbor list's reference positions (so rebuilds happen on the same steps, which
+// matters for method 1's re-attribution) and the liquid state.
+struct SimulationState {
+  Particles particles;
+  std::vector<Wall> walls;
+  SimulationSettings settings;
+  double time = 0;
+  std::size_t steps = 0;
+  bool force_rebuild = false;
+  std::vector<Vec3> reference_positions;
+  bool wet = false;
+  LiquidProperties liquid;
+  Redistribution method = Redistribution::global;
+  double water_volume = 0;
+  std::vector<BondRecord> bonds;
+};
+
 // Wall time spent in each phase of the step, seconds.
 struct PhaseTimes {
   double neighbors = 0;
@@ -68,6 +87,9 @@ struct PhaseTimes {
 class Simulation {
  public:
   Simulation(Particles particles, InteractionTable interactions, std::vector<Wall> walls, SimulationSettings settings);
+  // Continues a captured run: the next step() is the step the original would have taken.
+  Simulation(const SimulationState& state, InteractionTable interactions);
+  SimulationState capture() const;
 
   // One velocity Verlet step: half kick, drift, (rebuild), forces, half kick.
   void step();

@@ -12,6 +12,7 @@ add_library(pendular_experiments
   manifest.cpp
   orchestrator.cpp
   store/hdf5_file.cpp
+  store/state_io.cpp
 )
 target_include_directories(pendular_experiments PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(pendular_experiments PUBLIC pendular_materials hdf5::hdf5 fmt::fmt PRIVATE pendular_warnings)

@@ -8,11 +8,13 @@
 #include <chrono>
 #include <fstream>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <thread>
 
 #include "engine/simulation.hpp"
 #include "experiments/store/hdf5_file.hpp"
+#include "experiments/store/state_io.hpp"
 
 #ifndef PENDULAR_GIT_REVISION
 #define PENDULAR_GIT_REVISION "unknown"
@@ -149,16 +151,115 @@ class Board {
   std::mutex mutex_;
 };
 
+// The time series of a case, column by column, with the names and units of the results layout.
 struct SeriesColumns {
-  std::vector<double> time, shear_distance, tau, sigma, lid_height, lid_stress, plane_stress, solid_fraction, kinetic_energy, z_cp, z_cm, z_gap,
-      gap_fraction, stress;
+  std::vector<double> time, shear_distance, tau, sigma, lid_height, lid_stress, plane_stress, solid_fraction,
+      kinetic_energy, z_cp, z_cm, z_gap, gap_fraction, stress;
+  struct Column {
+    const char* name;
+    std::vector<double> SeriesColumns::*values;
+    std::size_t width;
+    const char* units;
+  };
+  static constexpr Column columns[] = {
+      {"time", &SeriesColumns::time, 1, "s"},
+      {"shear_distance", &SeriesColumns::shear_distance, 1, "m"},
+      {"tau", &SeriesColumns::tau, 1, "Pa"},
+      {"sigma", &SeriesColumns::sigma, 1, "Pa"},
+      {"lid_height", &SeriesColumns::lid_height, 1, "m"},
+      {"lid_stress", &SeriesColumns::lid_stress, 1, "Pa"},
+      {"plane_stress", &SeriesColumns::plane_stress, 1, "Pa"},
+      {"solid_fraction", &SeriesColumns::solid_fraction, 1, "1"},
+      {"kinetic_energy", &SeriesColumns::kinetic_energy, 1, "J"},
+      {"z_contact_compressive", &SeriesColumns::z_cp, 1, "bonds per grain"},
+      {"z_contact_tensile", &SeriesColumns::z_cm, 1, "bonds per grain"},
+      {"z_gap", &SeriesColumns::z_gap, 1, "bonds per grain"},
+      {"gap_bond_fraction", &SeriesColumns::gap_fraction, 1, "1"},
+      {"contact_stress", &SeriesColumns::stress, 6, "Pa (xx yy zz xy xz yz)"},
+  };
+  void add(const ShearRecord& r) {
+    time.push_back(r.time);
+    shear_distance.push_back(r.shear_distance);
+    tau.push_back(r.tau);
+    sigma.push_back(r.sigma);
+    lid_height.push_back(r.lid_height);
+    lid_stress.push_back(r.lid_stress);
+    plane_stress.push_back(r.plane_stress);
+    solid_fraction.push_back(r.solid_fraction);
+    kinetic_energy.push_back(r.kinetic_energy);
+    z_cp.push_back(r.z_contact_compressive);
+    z_cm.push_back(r.z_contact_tensile);
+    z_gap.push_back(r.z_gap);
+    gap_fraction.push_back(r.gap_bond_fraction);
+    stress.insert(stress.end(), r.contact_stress.begin(), r.contact_stress.end());
+  }
+  void write(const store::Group& g) const {
+    for (const auto& c : columns) g.write(c.name, this->*c.values, c.width, c.units);
+  }
+  void read(const store::Group& g) {
+    for (const auto& c : columns) this->*c.values = g.read_doubles(c.name);
+  }
 };
+
+struct Snapshot {
+  double distance = 0;
+  std::vector<double> position, velocity, radius, pair_volume, pair_gap, pair_normal_force, pair_force;
+  std::vector<std::int64_t> pairs;
+  void write(const store::Group& g) const {
+    g.attribute("shear_distance_m", distance);
+    g.write("position", position, 3, "m");
+    g.write("velocity", velocity, 3, "m/s");
+    g.write("radius", radius, 1, "m");
+    g.write("pairs", pairs, 2);
+    g.write("pair_bond_volume", pair_volume, 1, "m^3");
+    g.write("pair_gap", pair_gap, 1, "m");
+    g.write("pair_normal_force", pair_normal_force, 1, "N (positive in compression)");
+    g.write("pair_force_on_first", pair_force, 3, "N");
+  }
+  void read(const store::Group& g) {
+    distance = g.double_attribute("shear_distance_m");
+    position = g.read_doubles("position");
+    velocity = g.read_doubles("velocity");
+    radius = g.read_doubles("radius");
+    pairs = g.read_integers("pairs");
+    pair_volume = g.read_doubles("pair_bond_volume");
+    pair_gap = g.read_doubles("pair_gap");
+    pair_normal_force = g.read_doubles("pair_normal_force");
+    pair_force = g.read_doubles("pair_force_on_first");
+  }
+};
+
+void write_snapshots(const store::Group& parent, const std::vector<Snapshot>& snapshots) {
+  const store::Group g = parent.create_group("snapshots");
+  for (std::size_t n = 0; n < snapshots.size(); ++n) snapshots[n].write(g.create_group(fmt::format("{:03d}", n)));
+}
+
+void write_summary(const store::Group& g, const ShearSummary& s) {
+  g.write("summary", std::vector<double>{static_cast<double>(s.records), static_cast<double>(s.steps), s.inertial_number,
+                                         static_cast<double>(s.bonds_removed), s.rest_sigma, s.rest_plane_stress,
+                                         s.rest_lid_stress});
+}
+
+ShearSummary read_summary(const store::Group& g) {
+  const auto v = g.read_doubles("summary");
+  ShearSummary s;
+  s.records = static_cast<std::size_t>(v.at(0));
+  s.steps = static_cast<std::size_t>(v.at(1));
+  s.inertial_number = v.at(2);
+  s.bonds_removed = static_cast<std::size_t>(v.at(3));
+  s.rest_sigma = v.at(4);
+  s.rest_plane_stress = v.at(5);
+  s.rest_lid_stress = v.at(6);
+  return s;
+}
 
 }  // namespace
 
 std::filesystem::path sample_file(const Manifest& manifest, double water_content, const std::filesystem::path& out) {
   return out / "samples" / fmt::format("sample-{:016x}.h5", fnv1a(sample_identity(manifest, water_content)));
 }
+
+std::filesystem::path checkpoint_file(const std::filesystem::path& case_path) { return case_path.string() + ".checkpoint"; }
 
 std::filesystem::path case_file(const Manifest& manifest, const ShearCase& shear_case, const std::filesystem::path& out) {
   return out / manifest.experiment / (shear_case.id + ".h5");
@@ -196,6 +297,7 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
       if (e) std::rethrow_exception(e);
   };
   parallel_for(waters.size(), [&](std::size_t k) {
+    if (options.stop && options.stop->load()) return;
     const auto path = sample_file(manifest, waters[k], options.out);
     if (auto cached = load_sample(path, manifest, waters[k])) {
       samples[k] = std::move(cached);
@@ -229,12 +331,18 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
     std::lock_guard lock(summary_mutex);
     ++summary.samples_prepared;
   });
+  if (options.stop && options.stop->load()) {
+    summary.interrupted = 1;
+    summary.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    return summary;
+  }
   if (options.prepare_only) {
     summary.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
     return summary;
   }
 
   parallel_for(cases.size(), [&](std::size_t k) {
+    if (options.stop && options.stop->load()) return;  // interrupted: start nothing new
     const ShearCase& c = cases[k];
     const auto target = case_file(manifest, c, options.out);
     if (std::filesystem::exists(target)) {
@@ -251,31 +359,49 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
     spec.method = c.method;
     spec.bond_removal_fraction = c.bond_removal_fraction;
     SeriesColumns series;
-    struct Snapshot {
-      double distance;
-      std::vector<double> position, velocity, radius, pair_volume, pair_gap, pair_normal_force, pair_force;
-      std::vector<std::int64_t> pairs;
-    };
     std::vector<Snapshot> snapshots;
+    const auto checkpoint_path = checkpoint_file(target);
+    std::optional<ShearProgress> resume_from;
+    if (options.resume && std::filesystem::exists(checkpoint_path)) {
+      const store::File file = store::File::open(checkpoint_path);
+      ShearProgress progress;
+      progress.simulation = store::read_state(file.open_group("state"), manifest.material.grain_density);
+      const auto loop = file.read_doubles("loop");
+      progress.next_record = loop.at(0);
+      progress.next_snapshot = static_cast<std::size_t>(loop.at(1));
+      progress.ring_start = Vec3(loop.at(2), loop.at(3), loop.at(4));
+      progress.start_time = loop.at(5);
+      progress.first_step = static_cast<std::size_t>(loop.at(6));
+      progress.summary = read_summary(file);
+      series.read(file.open_group("series"));
+      const store::Group stored = file.open_group("snapshots");
+      for (std::size_t n = 0; stored.has(fmt::format("{:03d}", n)); ++n) snapshots.emplace_back().read(stored.open_group(fmt::format("{:03d}", n)));
+      resume_from = std::move(progress);
+      board.line(fmt::format("[{}/{}] {}: resuming from {} ({} records so far)", k + 1, cases.size(), c.id,
+                             checkpoint_path.string(), series.time.size()));
+    }
     const auto t0 = Clock::now();
     auto last = t0;
+    auto last_checkpoint = t0;
     ShearHooks hooks;
-    hooks.record = [&](const ShearRecord& r) {
-      series.time.push_back(r.time);
-      series.shear_distance.push_back(r.shear_distance);
-      series.tau.push_back(r.tau);
-      series.sigma.push_back(r.sigma);
-      series.lid_height.push_back(r.lid_height);
-      series.lid_stress.push_back(r.lid_stress);
-      series.plane_stress.push_back(r.plane_stress);
-      series.solid_fraction.push_back(r.solid_fraction);
-      series.kinetic_energy.push_back(r.kinetic_energy);
-      series.z_cp.push_back(r.z_contact_compressive);
-      series.z_cm.push_back(r.z_contact_tensile);
-      series.z_gap.push_back(r.z_gap);
-      series.gap_fraction.push_back(r.gap_bond_fraction);
-      series.stress.insert(series.stress.end(), r.contact_stress.begin(), r.contact_stress.end());
+    hooks.record = [&](const ShearRecord& r) { series.add(r); };
+    hooks.checkpoint_due = [&] {
+      return std::chrono::duration<double>(Clock::now() - last_checkpoint).count() >= options.checkpoint_interval;
     };
+    hooks.checkpoint = [&](const ShearProgress& progress) {
+      write_atomically(checkpoint_path, [&](store::File& file) {
+        write_provenance(file, manifest, threads_per_job);
+        store::write_state(file.create_group("state"), progress.simulation);
+        file.write("loop", std::vector<double>{progress.next_record, static_cast<double>(progress.next_snapshot),
+                                               progress.ring_start.x(), progress.ring_start.y(), progress.ring_start.z(),
+                                               progress.start_time, static_cast<double>(progress.first_step)});
+        write_summary(file, progress.summary);
+        series.write(file.create_group("series"));
+        write_snapshots(file, snapshots);
+      });
+      last_checkpoint = Clock::now();
+    };
+    if (options.stop) hooks.stop_requested = [&] { return options.stop->load(); };
     hooks.progress = [&](double distance, double tau) {
       if (Clock::now() - last < std::chrono::seconds(5)) return;
       last = Clock::now();
@@ -310,7 +436,8 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
       snapshots.push_back(std::move(snap));
     };
     try {
-      const ShearSummary result = run_shear(sample, manifest.preparation, spec, hooks);
+      const ShearSummary result =
+          run_shear(sample, manifest.preparation, spec, hooks, resume_from ? &*resume_from : nullptr);
       const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
       write_atomically(target, [&](store::File& file) {
         write_provenance(file, manifest, threads_per_job);
@@ -333,40 +460,21 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
         file.attribute("steps", static_cast<std::int64_t>(result.steps));
         file.attribute("wall_time_s", wall);
         file.attribute("mean_diameter_m", manifest.material.sizes.volume_mean_diameter());
-        const store::Group s = file.create_group("series");
-        s.write("time", series.time, 1, "s");
-        s.write("shear_distance", series.shear_distance, 1, "m");
-        s.write("tau", series.tau, 1, "Pa");
-        s.write("sigma", series.sigma, 1, "Pa");
-        s.write("lid_height", series.lid_height, 1, "m");
-        s.write("lid_stress", series.lid_stress, 1, "Pa");
-        s.write("plane_stress", series.plane_stress, 1, "Pa");
-        s.write("solid_fraction", series.solid_fraction, 1, "1");
-        s.write("kinetic_energy", series.kinetic_energy, 1, "J");
-        s.write("z_contact_compressive", series.z_cp, 1, "bonds per grain");
-        s.write("z_contact_tensile", series.z_cm, 1, "bonds per grain");
-        s.write("z_gap", series.z_gap, 1, "bonds per grain");
-        s.write("gap_bond_fraction", series.gap_fraction, 1, "1");
-        s.write("contact_stress", series.stress, 6, "Pa (xx yy zz xy xz yz)");
-        const store::Group g = file.create_group("snapshots");
-        for (std::size_t n = 0; n < snapshots.size(); ++n) {
-          const Snapshot& snap = snapshots[n];
-          const store::Group one = g.create_group(fmt::format("{:03d}", n));
-          one.attribute("shear_distance_m", snap.distance);
-          one.write("position", snap.position, 3, "m");
-          one.write("velocity", snap.velocity, 3, "m/s");
-          one.write("radius", snap.radius, 1, "m");
-          one.write("pairs", snap.pairs, 2);
-          one.write("pair_bond_volume", snap.pair_volume, 1, "m^3");
-          one.write("pair_gap", snap.pair_gap, 1, "m");
-          one.write("pair_normal_force", snap.pair_normal_force, 1, "N (positive in compression)");
-          one.write("pair_force_on_first", snap.pair_force, 3, "N");
-        }
+        file.attribute("resumed", static_cast<std::int64_t>(resume_from.has_value()));
+        series.write(file.create_group("series"));
+        write_snapshots(file, snapshots);
       });
+      std::filesystem::remove(checkpoint_path);
       board.line(fmt::format("[{}/{}] {}: done in {:.0f} s ({} steps, I = {:.2g}) -> {}", k + 1, cases.size(), c.id, wall,
                              result.steps, result.inertial_number, target.string()));
       std::lock_guard lock(summary_mutex);
       ++summary.ran;
+      if (resume_from) ++summary.resumed;
+    } catch (const ShearInterrupted& stop) {
+      board.line(fmt::format("[{}/{}] {}: {}; checkpoint {}", k + 1, cases.size(), c.id, stop.what(),
+                             checkpoint_path.string()));
+      std::lock_guard lock(summary_mutex);
+      ++summary.interrupted;
     } catch (const SimulationFault& fault) {
       board.line(fmt::format("[{}/{}] {}: FAILED: {}", k + 1, cases.size(), c.id, fault.what()));
       std::lock_guard lock(summary_mutex);

@@ -2,6 +2,7 @@
 // Turns a manifest into finished, stored shear tests: prepares each distinct sample once (reused by
 // every case that shares material, seed, geometry, water content and profile), runs the cases in
 // parallel, and writes one HDF5 file per case (layout: experiments/README.md).
+#include <atomic>
 #include <filesystem>
 #include <functional>
 #include <string>
@@ -14,10 +15,14 @@ struct RunOptions {
   std::filesystem::path out = "results";
   int jobs = 1;
   bool prepare_only = false;
+  bool resume = false;                // continue cases from their checkpoints
+  double checkpoint_interval = 60.0;  // s of wall time between checkpoints of a running case
+  const std::atomic<bool>* stop = nullptr;  // set by SIGINT/SIGTERM: checkpoint and stop
 };
 
 struct RunSummary {
-  std::size_t cases = 0, ran = 0, reused = 0, samples_prepared = 0, samples_reused = 0, failed = 0;
+  std::size_t cases = 0, ran = 0, reused = 0, resumed = 0, samples_prepared = 0, samples_reused = 0, failed = 0,
+              interrupted = 0;
   double wall_seconds = 0;
 };
 
@@ -28,5 +33,6 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options);
 // Where a case's results live, and where the sample for a water content lives.
 std::filesystem::path case_file(const Manifest& manifest, const ShearCase& shear_case, const std::filesystem::path& out);
 std::filesystem::path sample_file(const Manifest& manifest, double water_content, const std::filesystem::path& out);
+std::filesystem::path checkpoint_file(const std::filesystem::path& case_path);
 
 }  // namespace pendular

@@ -31,3 +31,4 @@ catch_discover_tests(lab_tests PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
 # The command-line program, driven as a user would.
 add_test(NAME cli.capillary COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/capillary_cli.sh $<TARGET_FILE:pendular>)
 add_test(NAME cli.run COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli.sh $<TARGET_FILE:pendular> ${PROJECT_SOURCE_DIR})
+add_test(NAME cli.resume COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/resume_cli.sh $<TARGET_FILE:pendular> ${PROJECT_SOURCE_DIR})

@@ -127,6 +127,12 @@ PreparedSample prepare_sample(const PreparationSpec& spec, const PhaseProgress& 
   out.coordination = sim.is_wet() ? bond_counts(sim).z() : 0.0;
   out.bonds = sim.bond_records();
   out.particles = sim.particles();
+  // Stored samples keep positions, radii and liquid only, so the sample handed on is that: at rest,
+  // whether it comes from this call or from its file.
+  for (auto& v : out.particles.velocity) v.setZero();
+  for (auto& w : out.particles.spin) w.setZero();
+  for (auto& f : out.particles.force) f.setZero();
+  for (auto& t : out.particles.torque) t.setZero();
   return out;
 }
 
@@ -156,7 +162,7 @@ std::array<double, 6> contact_stress(const Simulation& simulation, double z0, do
 }
 
 ShearSummary run_shear(const PreparedSample& sample, const PreparationSpec& preparation, const ShearSpec& spec,
-                       const ShearHooks& hooks) {
+                       const ShearHooks& hooks, const ShearProgress* resume) {
   const ShearCellGeometry& g = preparation.geometry;
   const double area = g.area();
   const double load = spec.confining_stress * area;
@@ -164,10 +170,12 @@ ShearSummary run_shear(const PreparedSample& sample, const PreparationSpec& prep
   SimulationSettings settings;
   settings.time_step = spec.time_step;
   settings.skin = preparation.skin_fraction * preparation.material.sizes.number_mean_diameter();
-  Simulation sim(sample.particles, InteractionTable::uniform(preparation.material.grain_law),
-                 cell_walls(preparation, sample.lid_height, lid_mass, load), settings);
-  ShearSummary summary;
-  if (sample.water_volume > 0.0) {
+  const InteractionTable interactions = InteractionTable::uniform(preparation.material.grain_law);
+  Simulation sim = resume ? Simulation(resume->simulation, interactions)
+                          : Simulation(sample.particles, interactions, cell_walls(preparation, sample.lid_height, lid_mass, load),
+                                       settings);
+  ShearSummary summary = resume ? resume->summary : ShearSummary{};
+  if (sample.water_volume > 0.0 && !resume) {
     sim.restore_liquid(sample.water_volume, preparation.material.liquid, spec.method, sample.bonds);
     if (spec.bond_removal_fraction > 0.0) summary.bonds_removed = sim.remove_bonds_at_random(spec.bond_removal_fraction, spec.seed);
   }
@@ -187,7 +195,7 @@ ShearSummary run_shear(const PreparedSample& sample, const PreparationSpec& prep
                         (-w[floor_wall].force_from_grains.z() - w[lower_ring].force_from_grains.z() - weight_below) / area,
                         w[lid_wall].force_from_grains.z() / area};
   };
-  const auto relax_steps = static_cast<std::size_t>(std::llround(spec.relax_time / spec.time_step));
+  const auto relax_steps = resume ? 0 : static_cast<std::size_t>(std::llround(spec.relax_time / spec.time_step));
   std::size_t averaged = 0;
   for (std::size_t s = 0; s < relax_steps; ++s) {
     sim.step();
@@ -213,13 +221,24 @@ ShearSummary run_shear(const PreparedSample& sample, const PreparationSpec& prep
   walls[upper_ring].drive = WallDrive::velocity;
   walls[upper_ring].velocity = Vec3(spec.velocity, 0, 0);
   walls[lid_wall].velocity = Vec3(spec.velocity, 0, 0);  // prescribed across the lid's normal
-  const Vec3 ring_start = walls[upper_ring].displacement;
-  const double start_time = sim.time();
-  std::size_t next_snapshot = 0;
+  const Vec3 ring_start = resume ? resume->ring_start : walls[upper_ring].displacement;
+  const double start_time = resume ? resume->start_time : sim.time();
+  std::size_t next_snapshot = resume ? resume->next_snapshot : 0;
   std::vector<double> snapshots = spec.snapshot_distances;
   std::sort(snapshots.begin(), snapshots.end());
-  double next_record = 0.0;
-  const std::size_t first_step = sim.step_count();
+  double next_record = resume ? resume->next_record : 0.0;
+  const std::size_t first_step = resume ? resume->first_step : sim.step_count();
+  auto progress_state = [&] {
+    ShearProgress state;
+    state.simulation = sim.capture();
+    state.next_record = next_record;
+    state.next_snapshot = next_snapshot;
+    state.ring_start = ring_start;
+    state.start_time = start_time;
+    state.first_step = first_step;
+    state.summary = summary;
+    return state;
+  };
   for (;;) {
     const double shear_distance = (walls[upper_ring].displacement - ring_start).x();
     if (shear_distance >= next_record - 1e-12 || shear_distance >= spec.distance) {
@@ -250,6 +269,9 @@ ShearSummary run_shear(const PreparedSample& sample, const PreparationSpec& prep
       ++next_snapshot;
     }
     if (shear_distance >= spec.distance) break;
+    const bool stop = hooks.stop_requested && hooks.stop_requested();
+    if (hooks.checkpoint && (stop || (hooks.checkpoint_due && hooks.checkpoint_due()))) hooks.checkpoint(progress_state());
+    if (stop) throw ShearInterrupted("interrupted at a shear distance of " + std::to_string(shear_distance * 1e3) + " mm");
     sim.step();
   }
   summary.steps = sim.step_count() - first_step;

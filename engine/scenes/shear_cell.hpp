@@ -93,12 +93,6 @@ struct ShearRecord {
   std::array<double, 6> contact_stress{};  // Pa, xx yy zz xy xz yz over the control volume (Eq. stress_tensor)
 };
 
-struct ShearHooks {
-  std::function<void(const ShearRecord&)> record;
-  std::function<void(const Simulation&, double shear_distance)> snapshot;
-  std::function<void(double shear_distance, double tau)> progress;
-};
-
 struct ShearSummary {
   std::size_t records = 0;
   std::size_t steps = 0;
@@ -108,9 +102,36 @@ struct ShearSummary {
   double rest_sigma = 0, rest_plane_stress = 0, rest_lid_stress = 0;
 };
 
-// Builds the cell around a prepared sample, relaxes it under the case's load, then shears.
+// Where a shear run stands between two steps: enough to continue it bit for bit.
+struct ShearProgress {
+  SimulationState simulation;
+  double next_record = 0;          // m of shear distance
+  std::size_t next_snapshot = 0;
+  Vec3 ring_start = Vec3::Zero();  // ring displacement when it started to move
+  double start_time = 0;           // s, simulation time when it started to move
+  std::size_t first_step = 0;
+  ShearSummary summary;
+};
+
+// Thrown when `stop_requested` said so; the last checkpoint was written just before.
+class ShearInterrupted : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct ShearHooks {
+  std::function<void(const ShearRecord&)> record;
+  std::function<void(const Simulation&, double shear_distance)> snapshot;
+  std::function<void(double shear_distance, double tau)> progress;
+  std::function<bool()> checkpoint_due;                  // asked between steps
+  std::function<void(const ShearProgress&)> checkpoint;  // writes it
+  std::function<bool()> stop_requested;                  // SIGINT/SIGTERM: checkpoint, then ShearInterrupted
+};
+
+// Builds the cell around a prepared sample, relaxes it under the case's load, then shears; or, with
+// `resume`, continues a run from its checkpoint (records and snapshots already delivered are not repeated).
 ShearSummary run_shear(const PreparedSample& sample, const PreparationSpec& preparation, const ShearSpec& spec,
-                       const ShearHooks& hooks);
+                       const ShearHooks& hooks, const ShearProgress* resume = nullptr);
 
 // Eq. stress_tensor over pairs whose branch midpoint lies in |z - z0| < half_height: 1/V sum f_i l_j.
 std::array<double, 6> contact_stress(const Simulation& simulation, double z0, double half_height, double radius);

@@ -1,7 +1,9 @@
 // `pendular run` and `pendular prepare`: a manifest's cases, stored as HDF5.
 #include <fmt/core.h>
+#include <atomic>
 #include <omp.h>
 
+#include <csignal>
 #include <memory>
 
 #include "experiments/cli/commands.hpp"
@@ -15,7 +17,16 @@ struct RunCommandOptions {
   std::string profile = "quick";
   std::string out = "results";
   int jobs = 1;
+  bool resume = false;
+  double checkpoint_every = 60.0;
 };
+
+// SIGINT/SIGTERM ask the running cases to write a checkpoint and stop; a second signal kills at once.
+std::atomic<bool> stop_requested{false};
+extern "C" void request_stop(int signal_number) {
+  stop_requested = true;
+  std::signal(signal_number, SIG_DFL);
+}
 
 int run_command(const RunCommandOptions& o, bool prepare_only) {
   const Manifest manifest = load_manifest(o.manifest, o.profile);
@@ -27,10 +38,22 @@ int run_command(const RunCommandOptions& o, bool prepare_only) {
   options.out = o.out;
   options.jobs = o.jobs;
   options.prepare_only = prepare_only;
+  options.resume = o.resume;
+  options.checkpoint_interval = o.checkpoint_every;
+  options.stop = &stop_requested;
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
   const RunSummary s = run_manifest(manifest, options);
   fmt::print(stderr,
-             "{}: {} sample(s) prepared, {} reused; {} case(s) run, {} reused, {} failed; {:.0f} s; results in {}\n",
-             manifest.experiment, s.samples_prepared, s.samples_reused, s.ran, s.reused, s.failed, s.wall_seconds, o.out);
+             "{}: {} sample(s) prepared, {} reused; {} case(s) run ({} resumed), {} reused, {} failed, {} interrupted; "
+             "{:.0f} s; results in {}\n",
+             manifest.experiment, s.samples_prepared, s.samples_reused, s.ran, s.resumed, s.reused, s.failed,
+             s.interrupted, s.wall_seconds, o.out);
+  if (s.interrupted > 0) {
+    fmt::print(stderr, "{}: interrupted; continue with: pendular run {} --profile {} --out {} --resume\n",
+               manifest.experiment, o.manifest, o.profile, o.out);
+    return 4;
+  }
   return s.failed > 0 ? 3 : 0;
 }
 
@@ -39,6 +62,9 @@ void add_common(CLI::App* cmd, const std::shared_ptr<RunCommandOptions>& o) {
   cmd->add_option("--profile", o->profile, "quick (default) or paper")->check(CLI::IsMember({"quick", "paper"}));
   cmd->add_option("--out", o->out, "Results directory (default: results)");
   cmd->add_option("--jobs", o->jobs, "Cases run at once; threads are split among them")->check(CLI::Range(1, 256));
+  cmd->add_flag("--resume", o->resume, "Continue interrupted cases from their checkpoints");
+  cmd->add_option("--checkpoint-every", o->checkpoint_every, "Seconds of wall time between checkpoints (default 60)")
+      ->check(positive_number);
 }
 }  // namespace
 

@@ -3,6 +3,8 @@
 
 #include <cstring>
 
+#include "engine/bridges.hpp"
+
 #include "helpers.hpp"
 
 using namespace pendular;
@@ -48,4 +50,35 @@ TEST_CASE("runs are bit-identical for a given thread count, and across thread co
   // Forces are gathered per grain in a fixed pair order, never reduced across threads: the thread
   // count does not change a single bit either.
   CHECK(bit_identical(one_a, two_a));
+}
+
+TEST_CASE("a captured state continues bit for bit, dry and wet with either method", "[determinism][checkpoint]") {
+  for (const int mode : {0, 1, 2}) {
+    CAPTURE(mode);
+    const double side = 10e-3;
+    const ContactLawParameters law{1e3, 0.3, 0.4, 1.0};
+    SimulationSettings settings;
+    settings.time_step = 4e-6;
+    settings.skin = 5e-5;  // small, so that rebuilds (and method 1's re-attributions) happen often
+    settings.background_damping = 30;
+    std::vector<Wall> walls{Wall::make_plane(Vec3::Zero(), Vec3::UnitZ(), law),
+                            Wall::make_plane(Vec3::Zero(), Vec3::UnitX(), law),
+                            Wall::make_plane(Vec3(side, 0, 0), -Vec3::UnitX(), law),
+                            Wall::make_plane(Vec3::Zero(), Vec3::UnitY(), law),
+                            Wall::make_plane(Vec3(0, side, 0), -Vec3::UnitY(), law)};
+    Simulation original(random_grains(200, side, 20e-3, 35), InteractionTable::uniform(law), walls, settings);
+    original.run(3000);  // a settling heap
+    if (mode > 0)
+      original.wet(water_volume_for_content(0.01, original.particles().total_mass(), 1000.0), LiquidProperties{},
+                   mode == 1 ? Redistribution::global : Redistribution::local);
+    original.run(500);
+    const SimulationState state = original.capture();
+    original.run(2000);
+    Simulation resumed(state, InteractionTable::uniform(law));
+    resumed.run(2000);
+    CHECK(bit_identical(original.particles().position, resumed.particles().position));
+    CHECK(bit_identical(original.particles().velocity, resumed.particles().velocity));
+    CHECK(original.neighbors().build_count() - 1 > 0);
+    if (mode > 0) CHECK(original.bond_records().size() == resumed.bond_records().size());
+  }
 }

@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# A case killed with SIGKILL mid-shear and continued with --resume ends with the same series, bit for
+# bit, as an uninterrupted run; SIGTERM writes a checkpoint and exits with code 4 and a resume hint.
+set -u
+program=$1
+source_dir=$2
+fail() { echo "FAIL: $*"; exit 1; }
+command -v h5dump > /dev/null || { echo "h5dump missing (install hdf5-tools)"; exit 1; }
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+manifest="$source_dir/tests/lab/tiny-shear.yaml"
+series() { h5dump -d /series/tau -d /series/shear_distance -d /series/z_gap "$1" | grep -v HDF5; }
+
+# Reference: uninterrupted.
+"$program" run "$manifest" --out "$out/straight" 2> /dev/null || fail "uninterrupted run failed"
+ref="$out/straight/tiny-shear/sigma-300Pa_w-0.01.h5"
+
+# Killed: prepare first (so the kill lands in the shear), then shear with frequent checkpoints.
+"$program" prepare "$manifest" --out "$out/killed" 2> /dev/null || fail "prepare failed"
+"$program" run "$manifest" --out "$out/killed" --checkpoint-every 0.3 2> "$out/log" &
+pid=$!
+checkpoint="$out/killed/tiny-shear/sigma-300Pa_w-0.01.h5.checkpoint"
+for _ in $(seq 1 200); do [ -f "$checkpoint" ] && break; sleep 0.05; done
+[ -f "$checkpoint" ] || fail "no checkpoint appeared"
+sleep 0.5
+kill -9 "$pid"; wait "$pid" 2> /dev/null
+[ -f "$out/killed/tiny-shear/sigma-300Pa_w-0.01.h5" ] && fail "the killed run finished before the kill; nothing tested"
+"$program" run "$manifest" --out "$out/killed" --resume 2> "$out/log2" || fail "resume failed: $(tail -3 "$out/log2")"
+grep -q "resuming from" "$out/log2" || fail "did not resume from the checkpoint"
+resumed="$out/killed/tiny-shear/sigma-300Pa_w-0.01.h5"
+[ -f "$resumed" ] || fail "no result after resume"
+[ -f "$checkpoint" ] && fail "the checkpoint was left behind"
+[ "$(series "$ref")" = "$(series "$resumed")" ] || fail "resumed series differ from the uninterrupted run"
+
+# SIGTERM: a clean stop with a checkpoint and a hint.
+"$program" prepare "$manifest" --out "$out/term" 2> /dev/null
+"$program" run "$manifest" --out "$out/term" --checkpoint-every 1000 2> "$out/log3" &
+pid=$!
+sleep 2.5
+kill -TERM "$pid"; wait "$pid"; code=$?
+if [ -f "$out/term/tiny-shear/sigma-300Pa_w-0.01.h5" ]; then
+  echo "note: the SIGTERM run finished before the signal; the stop path was not exercised"
+else
+  [ "$code" -eq 4 ] || fail "SIGTERM exit code $code, expected 4"
+  grep -q -- "--resume" "$out/log3" || fail "no resume hint"
+  [ -f "$out/term/tiny-shear/sigma-300Pa_w-0.01.h5.checkpoint" ] || fail "SIGTERM left no checkpoint"
+  "$program" run "$manifest" --out "$out/term" --resume 2> /dev/null || fail "resume after SIGTERM failed"
+  [ "$(series "$ref")" = "$(series "$out/term/tiny-shear/sigma-300Pa_w-0.01.h5")" ] || fail "series after SIGTERM differ"
+fi
+echo "resume CLI: all checks passed"
