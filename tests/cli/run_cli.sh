@@ -17,7 +17,7 @@ if command -v h5dump > /dev/null; then
   grep -q 'DATASET "tau"' "$out/dump" || fail "h5dump shows no tau dataset"
 fi
 "$program" run "$source_dir/tests/lab/tiny-shear.yaml" --out "$out/results" --jobs 1 2> "$out/log2" || fail "second run exited $?"
-grep -q "0 case(s) run, 1 reused" "$out/log2" || fail "the finished case was not reused: $(tail -1 "$out/log2")"
+grep -q "0 case(s) run (0 resumed), 1 reused" "$out/log2" || fail "the finished case was not reused: $(tail -1 "$out/log2")"
 grep -q "0 sample(s) prepared, 1 reused" "$out/log2" || fail "the sample was not reused: $(tail -1 "$out/log2")"
 
 mkdir -p "$out/tree/tests/lab" "$out/tree/materials/cards"  # same relative path to the card
