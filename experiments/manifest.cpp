@@ -58,9 +58,34 @@ Manifest load_manifest(const std::filesystem::path& file, const std::string& pro
   m.experiment = s.text("experiment");
   m.paper = s.text("paper");
   m.description = s.text_or("description", "");
+  const std::string kind = s.choice_or("kind", {"shear", "capillary-law", "bond-attribution"}, "shear");
+  m.kind = kind == "shear" ? ManifestKind::shear
+           : kind == "capillary-law" ? ManifestKind::capillary_law : ManifestKind::bond_attribution;
   const std::filesystem::path card = file.parent_path() / s.text("material");
   if (!std::filesystem::exists(card)) s.fail("material", "no material card at " + card.string());
   m.material = load_material_card(card);
+  if (s.has("checks")) m.checks = s.strings("checks");
+
+  if (m.kind == ManifestKind::capillary_law) {
+    Section c = s.section("capillary");
+    const auto radii = c.numbers("radii", Quantity::length);
+    c.require(radii.size() == 2 && radii[0] > 0.0 && radii[1] > 0.0, "radii", "expected two positive radii");
+    m.capillary.radius_1 = radii[0];
+    m.capillary.radius_2 = radii[1];
+    m.capillary.volumes = c.numbers("volumes", Quantity::volume);
+    for (double v : m.capillary.volumes) c.require(v > 0.0, "volumes", "every volume must be positive");
+    Section gaps = c.section("gaps");
+    m.capillary.gap_from = gaps.number("from", Quantity::length);
+    m.capillary.gap_to = gaps.number("to", Quantity::length);
+    const long count = gaps.integer("count");
+    gaps.require(count >= 2 && count <= 100000, "count", "must lie in 2 .. 100000");
+    gaps.require(m.capillary.gap_to > m.capillary.gap_from, "to", "must exceed from");
+    m.capillary.gap_count = static_cast<std::size_t>(count);
+    gaps.finish();
+    c.finish();
+    s.finish();
+    return m;
+  }
 
   PreparationSpec& prep = m.preparation;
   prep.material.sizes = m.material.sizes;
@@ -121,6 +146,17 @@ Manifest load_manifest(const std::filesystem::path& file, const std::string& pro
   preparation.require(prep.lid_mass >= 0.0, "lid_mass", "must be >= 0 kg (0: the grains' mass)");
   preparation.finish();
 
+  if (m.kind == ManifestKind::bond_attribution) {
+    Section sweep = s.section("sweep");
+    m.water_contents = sweep.numbers("water_content");
+    for (double w : m.water_contents)
+      sweep.require(w > 0.0 && w < 0.05, "water_content",
+                    "every value must lie in the pendular range 0 < w < 0.05, got " + format_number(w));
+    sweep.finish();
+    s.finish();
+    return m;
+  }
+
   Section shear = s.section("shear");
   m.shear.velocity = shear.number("velocity", Quantity::velocity);
   shear.require(m.shear.velocity > 0.0, "velocity", "must be positive");
@@ -167,13 +203,13 @@ Manifest load_manifest(const std::filesystem::path& file, const std::string& pro
   }
   sweep.finish();
 
-  if (s.has("checks")) m.checks = s.strings("checks");
   s.finish();
   return m;
 }
 
 std::vector<ShearCase> expand_cases(const Manifest& manifest) {
   std::vector<ShearCase> cases;
+  if (manifest.kind != ManifestKind::shear) return cases;
   const bool methods_swept = manifest.methods.size() > 1;
   const bool removal_swept = manifest.bond_removal_fractions.size() > 1;
   for (const double w : manifest.water_contents)

@@ -9,8 +9,21 @@
 
 namespace pendular {
 
+// What a manifest runs: shear tests in the cell, the capillary law alone (Fig. 8), or the bond
+// attribution on a prepared dry sample over a range of water contents (Fig. 16).
+enum class ManifestKind { shear, capillary_law, bond_attribution };
+
+struct CapillaryCurves {
+  double radius_1 = 0, radius_2 = 0;  // m
+  std::vector<double> volumes;        // m^3
+  double gap_from = 0, gap_to = 0;    // m
+  std::size_t gap_count = 0;
+};
+
 struct Manifest {
   std::string file;
+  ManifestKind kind = ManifestKind::shear;
+  CapillaryCurves capillary;  // capillary_law only
   std::string experiment;    // id, e.g. "stress-strain"
   std::string paper;         // figure or table reproduced
   std::string description;

@@ -6,6 +6,7 @@
 #include <atomic>
 #include <exception>
 #include <chrono>
+#include <cmath>
 #include <fstream>
 #include <mutex>
 #include <optional>
@@ -265,7 +266,45 @@ std::filesystem::path case_file(const Manifest& manifest, const ShearCase& shear
   return out / manifest.experiment / (shear_case.id + ".h5");
 }
 
+namespace {
+
+// Fig. 8: f_c(gap) for each bridge volume, with rupture distance, f_0 and kappa = f_0 / sqrt(R1 R2).
+RunSummary run_capillary_law(const Manifest& m, const RunOptions& options) {
+  const auto start = Clock::now();
+  const CapillaryCurves& c = m.capillary;
+  std::vector<double> gaps, forces, ruptures, f0, kappa;
+  for (std::size_t k = 0; k < c.gap_count; ++k)
+    gaps.push_back(c.gap_from + (c.gap_to - c.gap_from) * static_cast<double>(k) / static_cast<double>(c.gap_count - 1));
+  for (const double volume : c.volumes) {
+    const CapillaryBridge bridge = make_capillary_bridge(c.radius_1, c.radius_2, volume, m.material.liquid);
+    for (const double gap : gaps) forces.push_back(bridge.force(gap));
+    ruptures.push_back(bridge.rupture_gap);
+    f0.push_back(-bridge.contact_force);
+    kappa.push_back(-bridge.contact_force / std::sqrt(c.radius_1 * c.radius_2));
+  }
+  const auto target = options.out / m.experiment / "curves.h5";
+  write_atomically(target, [&](store::File& file) {
+    write_provenance(file, m, 1);
+    file.attribute("radius_1_m", c.radius_1);
+    file.attribute("radius_2_m", c.radius_2);
+    file.write("gap", gaps, 1, "m");
+    file.write("volume", c.volumes, 1, "m^3");
+    file.write("force", forces, gaps.size(), "N (rows: volumes, columns: gaps; negative = attractive)");
+    file.write("rupture_gap", ruptures, 1, "m");
+    file.write("f0", f0, 1, "N");
+    file.write("kappa", kappa, 1, "N/m");
+  });
+  fmt::print(stderr, "{}: {} curves of {} gaps -> {}\n", m.experiment, c.volumes.size(), gaps.size(), target.string());
+  RunSummary summary;
+  summary.cases = summary.ran = 1;
+  summary.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  return summary;
+}
+
+}  // namespace
+
 RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
+  if (manifest.kind == ManifestKind::capillary_law) return run_capillary_law(manifest, options);
   const auto start = Clock::now();
   RunSummary summary;
   const auto cases = expand_cases(manifest);
@@ -276,7 +315,9 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
   std::mutex summary_mutex;
 
   // Samples first, one per water content, in parallel.
-  std::vector<double> waters = manifest.water_contents;
+  // Fig. 16 attributes every water content on one dry sample; shear tests need one sample per w.
+  const bool attribution = manifest.kind == ManifestKind::bond_attribution;
+  std::vector<double> waters = attribution ? std::vector<double>{0.0} : manifest.water_contents;
   std::vector<std::optional<PreparedSample>> samples(waters.size());
   auto parallel_for = [&](std::size_t count, const std::function<void(std::size_t)>& body) {
     std::atomic<std::size_t> next{0};
@@ -337,6 +378,42 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
     return summary;
   }
   if (options.prepare_only) {
+    summary.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    return summary;
+  }
+  if (attribution) {
+    // The paper's attribution on the prepared (consolidated, dry) sample, for each water content.
+    const PreparedSample& dry = *samples[0];
+    SimulationSettings settings;
+    settings.skin = manifest.preparation.skin_fraction * manifest.material.sizes.number_mean_diameter();
+    std::vector<double> z, bonds, lambda, rupture, passes;
+    for (const double w : manifest.water_contents) {
+      Simulation sim(dry.particles, InteractionTable::uniform(manifest.preparation.material.grain_law), {}, settings);
+      const double water = water_volume_for_content(w, sim.particles().total_mass(), manifest.material.liquid.density);
+      const AttributionReport report = sim.wet(water, manifest.material.liquid, Redistribution::global);
+      z.push_back(report.coordination);
+      bonds.push_back(static_cast<double>(report.bonds));
+      lambda.push_back(report.lambda);
+      rupture.push_back(report.largest_rupture_gap);
+      passes.push_back(static_cast<double>(report.passes));
+      board.line(fmt::format("{}: w = {:g}: z = {:.3f} ({} bonds, {} pass(es))", manifest.experiment, w,
+                             report.coordination, report.bonds, report.passes));
+    }
+    const auto target = options.out / manifest.experiment / "attribution.h5";
+    write_atomically(target, [&](store::File& file) {
+      write_provenance(file, manifest, omp_get_max_threads());
+      file.attribute("grains", static_cast<std::int64_t>(dry.particles.size()));
+      file.attribute("sample_solid_fraction", dry.solid_fraction);
+      file.attribute("sample_file", sample_file(manifest, 0.0, options.out).string());
+      file.write("water_content", manifest.water_contents, 1, "1");
+      file.write("coordination", z, 1, "bonds per grain");
+      file.write("bonds", bonds, 1, "1");
+      file.write("lambda", lambda, 1, "1/m (V_b = lambda d_i d_j l_ij)");
+      file.write("largest_rupture_gap", rupture, 1, "m");
+      file.write("passes", passes, 1, "1");
+    });
+    board.line(fmt::format("{}: {} water contents -> {}", manifest.experiment, manifest.water_contents.size(), target.string()));
+    summary.cases = summary.ran = 1;
     summary.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
     return summary;
   }

@@ -28,6 +28,7 @@ const std::map<Quantity, std::vector<std::pair<std::string, double>>>& unit_tabl
       {Quantity::time, {{"s", 1.0}, {"ms", 1e-3}, {"us", 1e-6}}},
       {Quantity::velocity, {{"m/s", 1.0}, {"mm/s", 1e-3}}},
       {Quantity::stiffness, {{"N/m", 1.0}}},
+      {Quantity::volume, {{"m^3", 1.0}, {"mm^3", 1e-9}}},
   };
   return table;
 }

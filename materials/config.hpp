@@ -14,7 +14,7 @@
 namespace pendular::config {
 
 // What a value measures; selects the units it may be written in.
-enum class Quantity { dimensionless, length, stress, density, surface_tension, angle, time, velocity, stiffness };
+enum class Quantity { dimensionless, length, stress, density, surface_tension, angle, time, velocity, stiffness, volume };
 
 class ConfigError : public std::runtime_error {
  public:

@@ -31,9 +31,12 @@ extern "C" void request_stop(int signal_number) {
 int run_command(const RunCommandOptions& o, bool prepare_only) {
   const Manifest manifest = load_manifest(o.manifest, o.profile);
   const auto cases = expand_cases(manifest);
-  fmt::print(stderr, "{}: {} ({}), profile {}, {} case(s), {} water content(s), {} job(s) x {} thread(s)\n",
-             manifest.experiment, manifest.paper, manifest.file, manifest.profile, cases.size(),
-             manifest.water_contents.size(), o.jobs, std::max(1, omp_get_max_threads() / o.jobs));
+  if (manifest.kind == ManifestKind::shear)
+    fmt::print(stderr, "{}: {} ({}), profile {}, {} case(s), {} water content(s), {} job(s) x {} thread(s)\n",
+               manifest.experiment, manifest.paper, manifest.file, manifest.profile, cases.size(),
+               manifest.water_contents.size(), o.jobs, std::max(1, omp_get_max_threads() / o.jobs));
+  else
+    fmt::print(stderr, "{}: {} ({}), profile {}\n", manifest.experiment, manifest.paper, manifest.file, manifest.profile);
   RunOptions options;
   options.out = o.out;
   options.jobs = o.jobs;

@@ -70,3 +70,28 @@ TEST_CASE("a tiny dry cell at rest: the plane carries N / S plus the weight abov
   CHECK(file.double_attribute("rest_plane_stress_Pa") == Approx(sigma).epsilon(0.02));
   CHECK(file.double_attribute("rest_lid_stress_Pa") == Approx(300.0).epsilon(0.02));
 }
+
+TEST_CASE("the capillary-law manifest tabulates Fig. 8 with rupture distances and kappa", "[lab]") {
+  const Manifest m = load_manifest(root / "experiments/capillary-law.yaml", "quick");
+  RunOptions options;
+  options.out = std::filesystem::temp_directory_path() / "pendular-capillary-law";
+  std::filesystem::remove_all(options.out);
+  run_manifest(m, options);
+  const store::File file = store::File::open(options.out / "capillary-law" / "curves.h5");
+  const auto volume = file.read_doubles("volume");
+  const auto rupture = file.read_doubles("rupture_gap");
+  const auto kappa = file.read_doubles("kappa");
+  const auto force = file.read_doubles("force");
+  const auto gap = file.read_doubles("gap");
+  REQUIRE(volume.size() == 5);
+  REQUIRE(force.size() == volume.size() * gap.size());
+  for (std::size_t v = 0; v < volume.size(); ++v) {
+    CHECK(rupture[v] == Approx(std::cbrt(volume[v])));  // theta = 0: delta_max = V_b^(1/3)
+    CHECK(kappa[v] == Approx(0.40).epsilon(0.032));      // Eq. kappa (see test_capillary_law)
+    for (std::size_t k = 1; k < gap.size(); ++k) {
+      const double before = force[v * gap.size() + k - 1], now = force[v * gap.size() + k];
+      if (gap[k] <= rupture[v]) CHECK(now >= before);  // attraction weakens with the gap
+      else CHECK(now == 0.0);                          // and vanishes beyond rupture
+    }
+  }
+}
