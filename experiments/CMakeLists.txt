@@ -27,7 +27,11 @@ add_executable(pendular
   cli/bed_cache.cpp
   cli/capillary_command.cpp
   cli/run_command.cpp
+  cli/theory_command.cpp
+  cli/analyze_command.cpp
 )
-target_link_libraries(pendular PRIVATE pendular_experiments pendular_engine CLI11::CLI11 fmt::fmt pendular_warnings)
+target_link_libraries(pendular PRIVATE pendular_experiments pendular_validation pendular_engine CLI11::CLI11 fmt::fmt
+  pendular_warnings)
+target_compile_definitions(pendular PRIVATE PENDULAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The program lands at build/pendular whatever the generator.
 set_target_properties(pendular PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

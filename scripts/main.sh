@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The main job: install what is missing, build, and run the default reproduction (quick profile).
-# The analysis and the report (the `reproduce` command) are not written yet: for now the main job runs
-# every experiment manifest with the quick profile and leaves the HDF5 results in results/.
+# The report (the `reproduce` command) is not written yet: for now the main job runs every experiment
+# manifest with the quick profile, leaves the HDF5 results in results/, and prints the shear strengths,
+# Mohr-Coulomb fits and Table II computed from the cards.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
@@ -13,4 +14,6 @@ start=$SECONDS
 for manifest in experiments/*.yaml; do
   build/pendular run "$manifest" --profile quick --out "$out" --jobs "$jobs" "$@"
 done
-echo "main job: done in $((SECONDS - start)) s; results in $out/ (layout: experiments/README.md)"
+build/pendular analyze "$out"
+build/pendular theory
+echo "main job: done in $((SECONDS - start)) s; results in $out/ (layout: experiments/README.md), analysis in $out/analysis/"

@@ -23,8 +23,11 @@ add_executable(lab_tests
   materials/test_cards.cpp
   experiments/test_manifest.cpp
   experiments/test_tiny_cell.cpp
+  validation/test_cohesion_model.cpp
+  validation/test_fits.cpp
 )
-target_link_libraries(lab_tests PRIVATE pendular_catch_main pendular_experiments Catch2::Catch2 pendular_warnings)
+target_link_libraries(lab_tests PRIVATE pendular_catch_main pendular_experiments pendular_validation Catch2::Catch2
+  pendular_warnings)
 target_compile_definitions(lab_tests PRIVATE PENDULAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 catch_discover_tests(lab_tests PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
 

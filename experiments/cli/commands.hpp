@@ -27,5 +27,7 @@ inline const CLI::Validator positive_number(
 void register_bench(CLI::App& app, std::function<int()>& run);
 void register_capillary(CLI::App& app, std::function<int()>& run);
 void register_run(CLI::App& app, std::function<int()>& run);  // run and prepare
+void register_theory(CLI::App& app, std::function<int()>& run);
+void register_analyze(CLI::App& app, std::function<int()>& run);
 
 }  // namespace pendular::cli

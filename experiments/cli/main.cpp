@@ -17,6 +17,8 @@ int main(int argc, char** argv) {
   pendular::cli::register_bench(app, run);
   pendular::cli::register_capillary(app, run);
   pendular::cli::register_run(app, run);
+  pendular::cli::register_theory(app, run);
+  pendular::cli::register_analyze(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -20,6 +20,12 @@ fi
 grep -q "0 case(s) run (0 resumed), 1 reused" "$out/log2" || fail "the finished case was not reused: $(tail -1 "$out/log2")"
 grep -q "0 sample(s) prepared, 1 reused" "$out/log2" || fail "the sample was not reused: $(tail -1 "$out/log2")"
 
+# The tiny run stops at 1.5 mm, short of <d> = 1.65 mm: analyze says it has no steady state.
+"$program" analyze "$out/results" > "$out/analysis.md" 2> /dev/null || fail "analyze exited $?"
+grep -q "skipped sigma-300Pa_w-0.01.h5: steady_state: no record beyond the start of the steady state" "$out/analysis.md" \
+  || fail "analyze did not report the short run: $(cat "$out/analysis.md")"
+[ -f "$out/results/analysis/cases.csv" ] || fail "analyze wrote no cases.csv"
+
 mkdir -p "$out/tree/tests/lab" "$out/tree/materials/cards"  # same relative path to the card
 cp "$source_dir/materials/cards/simulation-mix.yaml" "$out/tree/materials/cards/"
 sed 's/water_content: \[0.01\]/water_content: [0.07]/' "$source_dir/tests/lab/tiny-shear.yaml" > "$out/tree/tests/lab/bad-water.yaml"

@@ -1,0 +1,89 @@
+#include "validation/results_analysis.hpp"
+
+#include <algorithm>
+#include <map>
+
+#include "experiments/store/hdf5_file.hpp"
+
+namespace pendular {
+
+namespace {
+double steady_mean(const std::vector<double>& distance, const std::vector<double>& values, double start) {
+  return steady_state(distance, values, start).mean;
+}
+
+CaseStrength read_case(const std::filesystem::path& file) {
+  const store::File h5 = store::File::open(file);
+  CaseStrength c;
+  c.file = file;
+  c.experiment = h5.string_attribute("experiment");
+  c.id = h5.string_attribute("case");
+  c.confining_stress = h5.double_attribute("confining_stress_Pa");
+  c.water_content = h5.double_attribute("water_content");
+  c.method = static_cast<int>(h5.double_attribute("redistribution_method"));
+  c.bond_removal_fraction = h5.double_attribute("bond_removal_fraction");
+  c.mean_diameter = h5.double_attribute("mean_diameter_m");
+  const store::Group series = h5.open_group("series");
+  const auto distance = series.read_doubles("shear_distance");
+  // PHYSICS.md: tau_m is the mean over the steady state, delta_l >= <d>, to the end of the run.
+  c.tau = steady_state(distance, series.read_doubles("tau"), c.mean_diameter);
+  c.sigma = steady_mean(distance, series.read_doubles("sigma"), c.mean_diameter);
+  c.z_gap = steady_mean(distance, series.read_doubles("z_gap"), c.mean_diameter);
+  c.z_contact_tensile = steady_mean(distance, series.read_doubles("z_contact_tensile"), c.mean_diameter);
+  c.z_contact_compressive = steady_mean(distance, series.read_doubles("z_contact_compressive"), c.mean_diameter);
+  c.gap_fraction = steady_mean(distance, series.read_doubles("gap_bond_fraction"), c.mean_diameter);
+  return c;
+}
+}  // namespace
+
+std::vector<ExperimentAnalysis> analyze_results(const std::filesystem::path& results) {
+  std::vector<ExperimentAnalysis> out;
+  std::vector<std::filesystem::path> dirs;
+  for (const auto& entry : std::filesystem::directory_iterator(results))
+    if (entry.is_directory() && entry.path().filename() != "samples") dirs.push_back(entry.path());
+  std::sort(dirs.begin(), dirs.end());
+  for (const auto& dir : dirs) {
+    ExperimentAnalysis a;
+    a.experiment = dir.filename().string();
+    std::vector<std::filesystem::path> files;
+    for (const auto& entry : std::filesystem::directory_iterator(dir))
+      if (entry.path().extension() == ".h5" && entry.path().filename().string().rfind("sigma-", 0) == 0)
+        files.push_back(entry.path());
+    std::sort(files.begin(), files.end());
+    for (const auto& f : files) {
+      try {
+        a.cases.push_back(read_case(f));
+      } catch (const std::exception& e) {  // e.g. a run shorter than <d> has no steady state
+        a.skipped.push_back(f.filename().string() + ": " + e.what());
+      }
+    }
+    if (a.cases.empty() && a.skipped.empty()) continue;
+    // Mohr-Coulomb per water content and method (all bonds kept), over two or more confining stresses.
+    struct Points {
+      std::vector<double> sigma, tau, load;
+    };
+    std::map<std::pair<double, int>, Points> groups;
+    for (const auto& c : a.cases)
+      if (c.bond_removal_fraction == 0.0) {
+        Points& g = groups[{c.water_content, c.method}];
+        g.sigma.push_back(c.sigma);
+        g.tau.push_back(c.tau.mean);
+        if (std::find(g.load.begin(), g.load.end(), c.confining_stress) == g.load.end()) g.load.push_back(c.confining_stress);
+      }
+    std::vector<double> water, cohesion;
+    for (const auto& [key, g] : groups) {
+      if (g.load.size() < 2) continue;
+      a.cohesion.push_back({key.first, key.second, fit_line(g.sigma, g.tau)});
+      water.push_back(key.first);
+      cohesion.push_back(a.cohesion.back().fit.intercept);
+    }
+    if (!water.empty()) {
+      a.saturated_cohesion = *std::max_element(cohesion.begin(), cohesion.end());
+      a.saturation_water_content = saturation_water_content(water, cohesion);
+    }
+    out.push_back(std::move(a));
+  }
+  return out;
+}
+
+}  // namespace pendular

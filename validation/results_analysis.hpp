@@ -1,0 +1,43 @@
+#pragma once
+// Reads a results directory (the HDF5 store) and reduces each shear case to its shear strength, and
+// each water content of a sweep to its Mohr-Coulomb line.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "validation/fits.hpp"
+
+namespace pendular {
+
+struct CaseStrength {
+  std::string experiment, id;
+  std::filesystem::path file;
+  double confining_stress = 0;  // Pa, N / S
+  double sigma = 0;             // Pa, mean of (N + W_above) / S over the steady state
+  double water_content = 0;
+  int method = 1;
+  double bond_removal_fraction = 0;
+  double mean_diameter = 0;     // m, start of the steady state
+  SteadyState tau;              // tau_m = tau.mean
+  double z_gap = 0, z_contact_tensile = 0, z_contact_compressive = 0, gap_fraction = 0;  // steady means
+};
+
+struct CohesionPoint {
+  double water_content = 0;
+  int method = 1;
+  LineFit fit;  // slope mu, intercept c (Pa)
+};
+
+struct ExperimentAnalysis {
+  std::string experiment;
+  std::vector<CaseStrength> cases;
+  std::vector<CohesionPoint> cohesion;  // when a water content has 2 or more confining stresses
+  double saturated_cohesion = 0;        // c_m: the largest c
+  double saturation_water_content = 0;  // w_m: smallest w with c >= 0.9 c_m
+  std::vector<std::string> skipped;     // case files that could not be reduced, with the reason
+};
+
+// Every experiment directory under `results` that holds case files (samples/ is skipped).
+std::vector<ExperimentAnalysis> analyze_results(const std::filesystem::path& results);
+
+}  // namespace pendular
