@@ -16,4 +16,6 @@ for manifest in experiments/*.yaml; do
 done
 build/pendular analyze "$out"
 build/pendular theory
+# Verdicts against the paper; a failing check is a finding to read, not a failure of the job.
+build/pendular validate "$out" || echo "main job: some checks fail against the paper (verdicts above)"
 echo "main job: done in $((SECONDS - start)) s; results in $out/ (layout: experiments/README.md), analysis in $out/analysis/"

@@ -33,4 +33,9 @@ err=$("$program" run "$out/tree/tests/lab/bad-water.yaml" --out "$out/bad" 2>&1)
 [ "$code" -eq 2 ] || fail "bad manifest exited $code, expected 2"
 case "$err" in *"bad-water.yaml:10: sweep.water_content: every value must lie in the pendular range"*) ;; *) fail "unexpected error: $err" ;; esac
 "$program" run /nonexistent.yaml > /dev/null 2>&1; [ $? -eq 2 ] || fail "a missing manifest must exit 2"
+# validate: exit 0 when nothing fails, 1 when a check fails.
+"$program" validate "$out/results" > "$out/verdicts.md" || fail "validate on the tiny results exited $? (nothing there can fail)"
+grep -q "not run" "$out/verdicts.md" || fail "validate reported no check as not run"
+sed 's/tolerance: 0.015/tolerance: 0.000001/' "$source_dir/validation/references.yaml" > "$out/strict.yaml"
+"$program" validate "$out/results" --references "$out/strict.yaml" > /dev/null; [ $? -eq 1 ] || fail "a failing check must exit 1"
 echo "run CLI: all checks passed"

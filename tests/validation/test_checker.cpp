@@ -1,0 +1,57 @@
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+
+#include "experiments/store/hdf5_file.hpp"
+#include "validation/checker.hpp"
+
+using namespace pendular;
+
+namespace {
+const std::filesystem::path root(PENDULAR_SOURCE_DIR);
+
+// A results directory holding only a capillary-law file with the given kappa values.
+std::filesystem::path crafted_results(const std::string& name, const std::vector<double>& kappa) {
+  const auto dir = std::filesystem::temp_directory_path() / ("pendular-crafted-" + name);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir / "capillary-law");
+  const store::File file = store::File::create(dir / "capillary-law" / "curves.h5");
+  file.write("kappa", kappa, 1, "N/m");
+  return dir;
+}
+
+std::filesystem::path references() {
+  const auto path = std::filesystem::temp_directory_path() / "pendular-crafted-references.yaml";
+  std::ofstream(path) << R"(references:
+  - {id: kappa, quantity: kappa, source: test, why: test, measure: capillary-law.kappa_mean, compare: relative, value: 0.4, tolerance: 0.03}
+  - {id: methods, quantity: methods, source: test, why: test, measure: method-compare.relative_difference, compare: below, value: 0.1}
+)";
+  return path;
+}
+}  // namespace
+
+TEST_CASE("checker: a passing value passes, a failing one fails, a missing one is not run", "[validation][checker]") {
+  const auto cards = root / "materials" / "cards";
+  const auto good = check_results(crafted_results("good", {0.39, 0.41}), references(), cards);
+  REQUIRE(good.size() == 2);
+  CHECK(good[0].verdict == Verdict::pass);
+  CHECK(good[0].measured == Approx(0.40));
+  CHECK(good[0].margin == Approx(0.03));  // |0.40 - 0.4| / 0.4 = 0 against 3 %
+  CHECK(good[1].verdict == Verdict::not_run);
+
+  const auto bad = check_results(crafted_results("bad", {0.5}), references(), cards);
+  CHECK(bad[0].verdict == Verdict::fail);
+  CHECK(bad[0].margin == Approx(0.03 - 0.25));  // 25 % off against 3 %
+}
+
+TEST_CASE("the repository's references load and every measurement exists", "[validation][checker]") {
+  const auto checks = check_results(std::filesystem::temp_directory_path() / "pendular-no-results",
+                                    root / "validation" / "references.yaml", root / "materials" / "cards");
+  CHECK(checks.size() >= 10);
+  for (const auto& c : checks) {
+    CAPTURE(c.id);
+    // Only Table II needs no run (it comes from the cards); it passes from the cards alone.
+    if (c.measure == "theory.c_th") CHECK(c.verdict == Verdict::pass);
+    else CHECK(c.verdict == Verdict::not_run);
+  }
+}

@@ -1,0 +1,243 @@
+#include "validation/checker.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <map>
+#include <optional>
+#include <sstream>
+
+#include "experiments/store/hdf5_file.hpp"
+#include "materials/config.hpp"
+#include "validation/cohesion_model.hpp"
+#include "validation/results_analysis.hpp"
+
+namespace pendular {
+
+namespace {
+
+struct Measurement {
+  double value = 0;
+  std::vector<double> x, y;  // for trends
+  std::string detail;
+};
+
+// Lazily analyzed results, shared by the measurements.
+class Results {
+ public:
+  Results(std::filesystem::path root, std::filesystem::path cards) : root_(std::move(root)), cards_(std::move(cards)) {}
+  const ExperimentAnalysis* experiment(const std::string& name) {
+    if (!analyzed_) {
+      analyzed_ = true;
+      if (std::filesystem::is_directory(root_))
+        for (auto& a : analyze_results(root_)) analyses_.push_back(std::move(a));
+    }
+    for (const auto& a : analyses_)
+      if (a.experiment == name && !a.cases.empty()) return &a;
+    return nullptr;
+  }
+  std::optional<store::File> file(const std::string& relative) const {
+    const auto path = root_ / relative;
+    if (!std::filesystem::exists(path)) return std::nullopt;
+    return store::File::open(path);
+  }
+  const std::filesystem::path& cards() const { return cards_; }
+  const std::filesystem::path& root() const { return root_; }
+
+ private:
+  std::filesystem::path root_, cards_;
+  bool analyzed_ = false;
+  std::vector<ExperimentAnalysis> analyses_;
+};
+
+using Measure = std::function<std::optional<Measurement>(Results&)>;
+
+std::string format(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+
+const std::map<std::string, Measure>& measures() {
+  static const std::map<std::string, Measure> table{
+      {"capillary-law.kappa_mean",
+       [](Results& r) -> std::optional<Measurement> {
+         auto f = r.file("capillary-law/curves.h5");
+         if (!f) return std::nullopt;
+         const auto kappa = f->read_doubles("kappa");
+         double sum = 0;
+         for (double k : kappa) sum += k;
+         return Measurement{sum / static_cast<double>(kappa.size()), {}, {}, "capillary-law/curves.h5, " + std::to_string(kappa.size()) + " volumes"};
+       }},
+      {"capillary-law.rupture_error",
+       [](Results& r) -> std::optional<Measurement> {
+         auto f = r.file("capillary-law/curves.h5");
+         if (!f) return std::nullopt;
+         const auto volume = f->read_doubles("volume"), rupture = f->read_doubles("rupture_gap");
+         double worst = 0;
+         for (std::size_t k = 0; k < volume.size(); ++k)
+           worst = std::max(worst, std::abs(rupture[k] - std::cbrt(volume[k])) / std::cbrt(volume[k]));
+         return Measurement{worst, {}, {}, "capillary-law/curves.h5"};
+       }},
+      {"bond-attribution.z_curve",
+       [](Results& r) -> std::optional<Measurement> {
+         auto f = r.file("bond-attribution/attribution.h5");
+         if (!f) return std::nullopt;
+         return Measurement{0, f->read_doubles("water_content"), f->read_doubles("coordination"), "bond-attribution/attribution.h5"};
+       }},
+      {"bond-attribution.z_at_0.01",
+       [](Results& r) -> std::optional<Measurement> {
+         auto f = r.file("bond-attribution/attribution.h5");
+         if (!f) return std::nullopt;
+         const auto w = f->read_doubles("water_content"), z = f->read_doubles("coordination");
+         for (std::size_t k = 1; k < w.size(); ++k)
+           if (w[k - 1] <= 0.01 && w[k] >= 0.01) {  // interpolated in log w
+             const double t = (std::log(0.01) - std::log(w[k - 1])) / (std::log(w[k]) - std::log(w[k - 1]));
+             return Measurement{z[k - 1] + t * (z[k] - z[k - 1]), {}, {}, "bond-attribution/attribution.h5"};
+           }
+         return std::nullopt;
+       }},
+      {"stress-strain.wet_peak_ratio",
+       [](Results& r) -> std::optional<Measurement> {
+         const ExperimentAnalysis* a = r.experiment("stress-strain");
+         if (!a) return std::nullopt;
+         for (const auto& c : a->cases)
+           if (c.water_content > 0) return Measurement{c.tau.peak / c.tau.mean, {}, {}, c.id};
+         return std::nullopt;
+       }},
+      {"yield-loci.c_m",
+       [](Results& r) -> std::optional<Measurement> {
+         const ExperimentAnalysis* a = r.experiment("yield-loci");
+         if (!a || a->cohesion.empty()) return std::nullopt;
+         return Measurement{a->saturated_cohesion, {}, {}, std::to_string(a->cohesion.size()) + " Mohr-Coulomb lines"};
+       }},
+      {"yield-loci.mu_mean",
+       [](Results& r) -> std::optional<Measurement> {
+         const ExperimentAnalysis* a = r.experiment("yield-loci");
+         if (!a || a->cohesion.empty()) return std::nullopt;
+         double sum = 0;
+         for (const auto& p : a->cohesion) sum += p.fit.slope;
+         return Measurement{sum / static_cast<double>(a->cohesion.size()), {}, {}, std::to_string(a->cohesion.size()) + " lines"};
+       }},
+      {"yield-loci.w_m",
+       [](Results& r) -> std::optional<Measurement> {
+         const ExperimentAnalysis* a = r.experiment("yield-loci");
+         if (!a || a->cohesion.empty()) return std::nullopt;
+         return Measurement{a->saturation_water_content, {}, {}, "c_m = " + format(a->saturated_cohesion) + " Pa"};
+       }},
+      {"yield-loci.gap_fraction_max",
+       [](Results& r) -> std::optional<Measurement> {
+         const ExperimentAnalysis* a = r.experiment("yield-loci");
+         if (!a) return std::nullopt;
+         double worst = 0;
+         std::string where;
+         for (const auto& c : a->cases)
+           if (c.gap_fraction > worst) worst = c.gap_fraction, where = c.id;
+         return Measurement{worst, {}, {}, "largest in " + where};
+       }},
+      {"yield-loci.z_gap_mean",
+       [](Results& r) -> std::optional<Measurement> {
+         const ExperimentAnalysis* a = r.experiment("yield-loci");
+         if (!a) return std::nullopt;
+         double sum = 0;
+         for (const auto& c : a->cases) sum += c.z_gap;
+         return Measurement{sum / static_cast<double>(a->cases.size()), {}, {}, std::to_string(a->cases.size()) + " cases"};
+       }},
+      {"method-compare.relative_difference",
+       [](Results& r) -> std::optional<Measurement> {
+         const ExperimentAnalysis* a = r.experiment("method-compare");
+         if (!a) return std::nullopt;
+         const CaseStrength *one = nullptr, *two = nullptr;
+         for (const auto& c : a->cases) (c.method == 1 ? one : two) = &c;
+         if (!one || !two) return std::nullopt;
+         return Measurement{std::abs(one->tau.mean - two->tau.mean) / one->tau.mean, {}, {},
+                            "tau_m " + format(one->tau.mean) + " and " + format(two->tau.mean) + " Pa"};
+       }},
+      {"theory.c_th",
+       [](Results& r) -> std::optional<Measurement> {
+         double worst = 0;
+         std::string detail;
+         for (const auto& entry : std::filesystem::directory_iterator(r.cards())) {
+           if (entry.path().extension() != ".yaml") continue;
+           const CohesionModelRow row = cohesion_model_row(load_material_card(entry.path()));
+           const double deviation = std::abs(row.c_th - row.paper_c_th) / row.paper_c_th;
+           worst = std::max(worst, deviation);
+           detail += (detail.empty() ? "" : ", ") + row.material + " " + format(std::round(row.c_th * 10) / 10) + "/" +
+                     format(row.paper_c_th);
+         }
+         return Measurement{worst, {}, {}, detail};
+       }},
+  };
+  return table;
+}
+
+}  // namespace
+
+const char* verdict_name(Verdict verdict) {
+  return verdict == Verdict::pass ? "pass" : verdict == Verdict::fail ? "fail" : "not run";
+}
+
+std::vector<CheckResult> check_results(const std::filesystem::path& results, const std::filesystem::path& references,
+                                       const std::filesystem::path& cards) {
+  config::Section root = config::Section::load_file(references);
+  Results data(results, cards);
+  std::vector<CheckResult> out;
+  for (config::Section entry : root.sections("references")) {
+    CheckResult c;
+    c.id = entry.text("id");
+    c.quantity = entry.text("quantity");
+    c.source = entry.text("source");
+    c.why = entry.text("why");
+    c.measure = entry.text("measure");
+    c.compare = entry.choice("compare", {"relative", "absolute", "below", "above", "rises-then-saturates", "card"});
+    const bool needs_value = c.compare != "rises-then-saturates" && c.compare != "card";
+    c.reference = needs_value ? entry.number("value") : entry.number_or("value", 0.0);
+    const bool needs_tolerance = c.compare == "relative" || c.compare == "absolute" || c.compare == "card";
+    c.tolerance = needs_tolerance ? entry.number("tolerance") : entry.number_or("tolerance", 0.0);
+    entry.require(measures().count(c.measure) == 1, "measure", "unknown measurement '" + c.measure + "'");
+    entry.finish();
+    std::optional<Measurement> m;
+    try {
+      m = measures().at(c.measure)(data);
+    } catch (const std::exception& e) {
+      c.detail = std::string("could not measure: ") + e.what();
+    }
+    if (!m) {
+      c.verdict = Verdict::not_run;
+      if (c.detail.empty()) c.detail = "no result for it under " + results.string();
+      out.push_back(c);
+      continue;
+    }
+    c.detail = m->detail;
+    c.measured = m->value;
+    if (c.compare == "relative") c.margin = c.tolerance - std::abs(m->value - c.reference) / std::abs(c.reference);
+    if (c.compare == "absolute") c.margin = c.tolerance - std::abs(m->value - c.reference);
+    if (c.compare == "below") c.margin = c.reference - m->value;
+    if (c.compare == "above") c.margin = m->value - c.reference;
+    if (c.compare == "card") c.margin = c.tolerance - m->value;
+    if (c.compare == "rises-then-saturates") {
+      // Rises overall, and the rise over the last decade of w is under a third of the first decade's.
+      const auto& w = m->x;
+      const auto& z = m->y;
+      auto z_at = [&](double target) {
+        for (std::size_t k = 1; k < w.size(); ++k)
+          if (w[k] >= target) {
+            const double t = (std::log(target) - std::log(w[k - 1])) / (std::log(w[k]) - std::log(w[k - 1]));
+            return z[k - 1] + t * (z[k] - z[k - 1]);
+          }
+        return z.back();
+      };
+      const double first = z_at(w.front() * 10) - z.front(), last = z.back() - z_at(w.back() / 10);
+      c.measured = first > 0 ? last / first : INFINITY;
+      c.reference = 1.0 / 3.0;
+      c.margin = z.back() > z.front() ? c.reference - c.measured : -1.0;
+      c.detail += ", last-decade rise / first-decade rise";
+    }
+    c.verdict = c.margin >= 0 ? Verdict::pass : Verdict::fail;
+    out.push_back(c);
+  }
+  root.finish();
+  return out;
+}
+
+}  // namespace pendular

@@ -1,0 +1,95 @@
+# Reference values of the paper (EXPERIMENTS.md) with their tolerances. Each names the measurement
+# that yields our value (validation/checker.cpp), how to compare, the source in the paper, and why
+# the tolerance is what it is. Table II's rows live in the material cards and are read from there
+# (compare: card); no reference number is repeated in code.
+references:
+  - id: fig8.kappa
+    quantity: kappa = f_0 / sqrt(R1 R2), mean over the Fig. 8 volumes (N/m)
+    source: Eq. kappa
+    measure: capillary-law.kappa_mean
+    compare: relative
+    value: 0.4
+    tolerance: 0.032
+    why: the law itself gives -1.6 % to +3.2 % of 0.4 N/m over V* = 1e-1 .. 1e-4
+  - id: fig8.rupture_distance
+    quantity: "largest |delta_max - V_b^(1/3)| / V_b^(1/3) over the Fig. 8 volumes (theta = 0)"
+    source: Lian et al., as used by the paper
+    measure: capillary-law.rupture_error
+    compare: below
+    value: 1.0e-12
+    why: the same formula, so only rounding separates them
+  - id: fig16.z_rises_then_saturates
+    quantity: wet coordination z(w) from the attribution, w = 1e-4 .. 0.05
+    source: Fig. 16
+    measure: bond-attribution.z_curve
+    compare: rises-then-saturates
+    why: the paper's curve rises steeply and flattens; we ask the last decade's rise to be under a third of the first's
+  - id: fig16.z_at_0.01
+    quantity: z at w = 0.01 after attribution
+    source: Sample preparation, Fig. 16 (Table II lists 9)
+    measure: bond-attribution.z_at_0.01
+    compare: absolute
+    value: 8
+    tolerance: 1.0
+    why: the text gives 8 and Table II 9; a band of 1 covers both and the cell size
+  - id: fig9.no_wet_peak
+    quantity: wet (w = 0.01) tau peak over tau_m, 300 Pa
+    source: Fig. 9 ("no stress peak in the wet case")
+    measure: stress-strain.wet_peak_ratio
+    compare: below
+    value: 1.35
+    why: the steady state fluctuates by 10 to 15 % in cells of 10^3 to 10^4 grains; a peak means a clear excess over that
+  - id: fig10.c_m
+    quantity: saturated Coulomb cohesion c_m (Pa)
+    source: Fig. 10, Table II
+    measure: yield-loci.c_m
+    compare: relative
+    value: 120
+    tolerance: 0.3
+    why: Mohr-Coulomb intercepts from three stresses carry 10 to 20 Pa of standard error at these sizes
+  - id: fig10.mu
+    quantity: internal friction mu, mean over the water contents
+    source: Table II (Simulations)
+    measure: yield-loci.mu_mean
+    compare: absolute
+    value: 0.48
+    tolerance: 0.08
+    why: the slopes scatter by about 0.05 between water contents; 0.08 is that and the wall stresses' bias
+  - id: fig10.w_m
+    quantity: saturation water content w_m (smallest w with c >= 0.9 c_m)
+    source: Fig. 10 ("saturation at w_m ~ 0.001")
+    measure: yield-loci.w_m
+    compare: below
+    value: 0.0011
+    why: the sweep's water contents are 2e-4, 5e-4, 1e-3, 1e-2, 2e-2; saturation by 1e-3 means w_m <= 1e-3
+  - id: fig12.gap_fraction
+    quantity: largest steady fraction of bonds across a gap
+    source: Capillary law section, Fig. 12 ("always below 15 %")
+    measure: yield-loci.gap_fraction_max
+    compare: below
+    value: 0.15
+    why: the paper's bound
+  - id: fig12.z_gap
+    quantity: z^- in the steady state, mean over the cases
+    source: Fig. 12 ("only about one bond per particle")
+    measure: yield-loci.z_gap_mean
+    compare: absolute
+    value: 1.0
+    tolerance: 0.5
+    why: "about one"
+  - id: text.methods_nearly_identical
+    quantity: "|tau_m(method 1) - tau_m(method 2)| / tau_m(method 1)"
+    source: Simulations, liquid redistribution ("nearly identical results")
+    measure: method-compare.relative_difference
+    compare: below
+    value: 0.1
+    why: the two runs' steady states fluctuate by 5 to 10 %; more than 10 % apart is not "nearly identical"
+  - id: table2.c_th
+    quantity: c_th by Eq. cth from each card against Table II
+    source: Table II
+    measure: theory.c_th
+    compare: card
+    tolerance: 0.015
+    why: >-
+      Eq. cth is linear in s, and the cards' s match Table II's two-digit values within 0.8 % (0.796 for
+      0.79); Table II also rounds c_th to three digits (118 for the 118.5 that s = 0.79 gives): 1.5 %
