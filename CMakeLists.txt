@@ -29,6 +29,7 @@ endif()
 add_subdirectory(engine)
 add_subdirectory(materials)
 add_subdirectory(experiments)
+add_subdirectory(render)
 add_subdirectory(validation)
 
 include(CTest)

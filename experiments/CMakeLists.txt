@@ -30,6 +30,7 @@ add_executable(pendular
   cli/theory_command.cpp
   cli/analyze_command.cpp
   cli/validate_command.cpp
+  cli/reproduce_command.cpp
 )
 target_link_libraries(pendular PRIVATE pendular_experiments pendular_validation pendular_engine CLI11::CLI11 fmt::fmt
   pendular_warnings)

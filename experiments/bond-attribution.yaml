@@ -28,3 +28,7 @@ profiles:
   quick:
     geometry: {diameter: 20 mm, lower_height: 6 mm, upper_sample_height: 4 mm, upper_ring_height: 12 mm}
     preparation: {time_step: 2 us}
+  test:
+    geometry: {diameter: 14 mm, lower_height: 5 mm, upper_sample_height: 4 mm, upper_ring_height: 12 mm}
+    preparation: {time_step: 2 us, max_consolidation_time: 50 ms}
+    sweep: {water_content: [0.0001, 0.001, 0.01, 0.049]}

@@ -13,3 +13,4 @@ checks: [fig8.rupture_distance, fig8.kappa, fig8.monotone_decay]
 profiles:
   quick: {}
   paper: {}
+  test: {}

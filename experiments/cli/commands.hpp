@@ -30,5 +30,6 @@ void register_run(CLI::App& app, std::function<int()>& run);  // run and prepare
 void register_theory(CLI::App& app, std::function<int()>& run);
 void register_analyze(CLI::App& app, std::function<int()>& run);
 void register_validate(CLI::App& app, std::function<int()>& run);
+void register_reproduce(CLI::App& app, std::function<int()>& run);
 
 }  // namespace pendular::cli

@@ -62,7 +62,7 @@ int run_command(const RunCommandOptions& o, bool prepare_only) {
 
 void add_common(CLI::App* cmd, const std::shared_ptr<RunCommandOptions>& o) {
   cmd->add_option("manifest", o->manifest, "Experiment manifest (experiments/*.yaml)")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--profile", o->profile, "quick (default) or paper")->check(CLI::IsMember({"quick", "paper"}));
+  cmd->add_option("--profile", o->profile, "quick (default), paper, or test (a tiny cell, for the tests)")->check(CLI::IsMember({"quick", "paper", "test"}));
   cmd->add_option("--out", o->out, "Results directory (default: results)");
   cmd->add_option("--jobs", o->jobs, "Cases run at once; threads are split among them")->check(CLI::Range(1, 256));
   cmd->add_flag("--resume", o->resume, "Continue interrupted cases from their checkpoints");

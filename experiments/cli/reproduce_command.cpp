@@ -1,0 +1,86 @@
+// `pendular reproduce`: every manifest, then the analysis, the verdicts and the report.
+#include <fmt/core.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <memory>
+
+#include "experiments/cli/commands.hpp"
+#include "experiments/orchestrator.hpp"
+#include "validation/report.hpp"
+
+#ifndef PENDULAR_SOURCE_DIR
+#define PENDULAR_SOURCE_DIR "."
+#endif
+
+namespace pendular::cli {
+
+namespace {
+struct ReproduceOptions {
+  std::string profile = "quick";
+  std::string out = "results";
+  int jobs = 0;
+  bool resume = true;
+};
+
+std::atomic<bool> stop_reproduce{false};
+extern "C" void request_reproduce_stop(int signal_number) {
+  stop_reproduce = true;
+  std::signal(signal_number, SIG_DFL);
+}
+
+int run_reproduce(const ReproduceOptions& o) {
+  const std::filesystem::path source(PENDULAR_SOURCE_DIR);
+  std::vector<std::filesystem::path> manifests;
+  for (const auto& entry : std::filesystem::directory_iterator(source / "experiments"))
+    if (entry.path().extension() == ".yaml") manifests.push_back(entry.path());
+  std::sort(manifests.begin(), manifests.end());
+  std::signal(SIGINT, request_reproduce_stop);
+  std::signal(SIGTERM, request_reproduce_stop);
+  ReportInputs inputs;
+  inputs.results = o.out;
+  inputs.references = source / "validation" / "references.yaml";
+  inputs.cards = source / "materials" / "cards";
+  inputs.profile = o.profile;
+  inputs.threads = omp_get_max_threads();
+  const int jobs = o.jobs > 0 ? o.jobs : omp_get_max_threads();
+  const auto start = std::chrono::steady_clock::now();
+  std::size_t failed = 0;
+  for (std::size_t k = 0; k < manifests.size(); ++k) {
+    const Manifest manifest = load_manifest(manifests[k], o.profile);
+    fmt::print(stderr, "reproduce [{}/{}]: {} ({})\n", k + 1, manifests.size(), manifest.experiment, manifest.paper);
+    RunOptions options;
+    options.out = o.out;
+    options.jobs = jobs;
+    options.resume = o.resume;
+    options.stop = &stop_reproduce;
+    const RunSummary s = run_manifest(manifest, options);
+    inputs.timings.push_back({manifest.experiment, s.wall_seconds, s.cases, s.failed});
+    failed += s.failed;
+    if (s.interrupted > 0 || stop_reproduce) {
+      fmt::print(stderr, "reproduce: interrupted; run the same command again to continue from the checkpoints\n");
+      return 4;
+    }
+  }
+  const ReportSummary report = write_report(inputs);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  fmt::print(stderr, "reproduce: {:.0f} s; checks {} passed, {} failed, {} not run; {} figures\n  report: {}\n          {}\n", wall,
+             report.passed, report.failed, report.not_run, report.figures, report.markdown.string(), report.html.string());
+  return failed > 0 ? 3 : 0;
+}
+}  // namespace
+
+void register_reproduce(CLI::App& app, std::function<int()>& run) {
+  auto o = std::make_shared<ReproduceOptions>();
+  CLI::App* cmd = app.add_subcommand("reproduce", "Run every manifest, then the analysis, the verdicts and the report");
+  cmd->add_option("--profile", o->profile, "quick (default), paper, or test (a tiny cell, for the tests)")->check(CLI::IsMember({"quick", "paper", "test"}));
+  cmd->add_option("--out", o->out, "Results directory (default: results)");
+  cmd->add_option("--jobs", o->jobs, "Cases run at once (default: one per core)")->check(CLI::Range(1, 256));
+  cmd->callback([&run, o] { run = [o] { return run_reproduce(*o); }; });
+}
+
+}  // namespace pendular::cli

@@ -1,0 +1,73 @@
+#include "render/plots.hpp"
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace pendular::plots {
+
+namespace {
+std::string quoted(const std::string& text) {
+  std::string out = "\"";
+  for (char c : text) out += (c == '"' ? std::string("\\\"") : std::string(1, c));
+  return out + "\"";
+}
+
+void write_file(const std::filesystem::path& path, const std::string& text) {
+  std::filesystem::create_directories(path.parent_path());
+  const auto temporary = std::filesystem::path(path.string() + ".partial");
+  {
+    std::ofstream out(temporary);
+    out << text;
+    if (!out.flush()) throw std::runtime_error("cannot write " + temporary.string() + " (disk full?)");
+  }
+  std::filesystem::rename(temporary, path);
+}
+}  // namespace
+
+void write_csv(const std::filesystem::path& path, const std::string& header, const std::vector<std::vector<double>>& rows) {
+  std::ostringstream out;
+  out.precision(10);
+  out << header << "\n";
+  for (const auto& row : rows) {
+    for (std::size_t k = 0; k < row.size(); ++k) out << (k ? "," : "") << row[k];
+    out << "\n";
+  }
+  write_file(path, out.str());
+}
+
+void draw(const Figure& f) {
+  std::ostringstream body;
+  body << "set datafile separator ','\nset key top left box opaque\nset grid\n";
+  body << "set title " << quoted(f.title) << "\nset xlabel " << quoted(f.x_label) << "\nset ylabel " << quoted(f.y_label) << "\n";
+  if (f.log_x) body << "set logscale x\nset format x '10^{%L}'\n";
+  body << "plot ";
+  bool first = true;
+  for (const auto& c : f.curves) {
+    body << (first ? "" : ", \\\n     ") << quoted(c.data.filename().string()) << " every ::1 using " << c.x_column << ":"
+         << c.y_column << " with " << c.style << " title " << quoted(c.title) << " noenhanced";
+    first = false;
+  }
+  for (const auto& r : f.references) {
+    body << (first ? "" : ", \\\n     ") << r.y << " with lines dashtype 2 linewidth 2 title " << quoted(r.title) << " noenhanced";
+    first = false;
+  }
+  body << "\n";
+  const std::string name = f.output.filename().string();
+  std::ostringstream script;
+  script << "# " << f.title << ": run `gnuplot " << name << ".gp` in this folder to redraw.\n";
+  script << "set terminal pngcairo size 900,600 enhanced font 'DejaVu Sans,11'\nset output " << quoted(name + ".png") << "\n"
+         << body.str();
+  script << "set terminal svg size 900,600 enhanced font 'DejaVu Sans,11'\nset output " << quoted(name + ".svg") << "\nreplot\n";
+  write_file(f.output.string() + ".gp", script.str());
+  // gnuplot runs in the figure's folder so the script and its CSVs refer to each other by name.
+  const std::string command = "cd " + quoted(f.output.parent_path().string()) + " && gnuplot " + quoted(name + ".gp") +
+                              " > " + quoted(name + ".gnuplot.log") + " 2>&1";
+  const int status = std::system(command.c_str());
+  if (status != 0)
+    throw std::runtime_error("gnuplot failed on " + f.output.string() + ".gp (see " + name + ".gnuplot.log); is gnuplot-nox installed?");
+  std::filesystem::remove(f.output.parent_path() / (name + ".gnuplot.log"));
+}
+
+}  // namespace pendular::plots

@@ -1,0 +1,36 @@
+#pragma once
+// Figures drawn with gnuplot (Debian's gnuplot-nox): each figure is a CSV per curve, a gnuplot
+// script beside it, and the PNG and SVG it draws, so a reader can redraw or restyle any of them.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace pendular::plots {
+
+struct Curve {
+  std::filesystem::path data;  // CSV with a header line
+  int x_column = 1, y_column = 2;  // 1-based
+  std::string title;
+  std::string style = "linespoints";  // gnuplot "with" clause: lines, points, linespoints
+};
+
+struct ReferenceLine {  // a horizontal line for a value the paper states
+  double y = 0;
+  std::string title;
+};
+
+struct Figure {
+  std::filesystem::path output;  // without extension: .png, .svg and .gp are written
+  std::string title, x_label, y_label;
+  bool log_x = false;
+  std::vector<Curve> curves;
+  std::vector<ReferenceLine> references;
+};
+
+// Writes the script and runs gnuplot; throws with gnuplot's exit status if it fails.
+void draw(const Figure& figure);
+
+// Writes a CSV (header + rows) atomically.
+void write_csv(const std::filesystem::path& path, const std::string& header, const std::vector<std::vector<double>>& rows);
+
+}  // namespace pendular::plots

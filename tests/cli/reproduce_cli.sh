@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# A tiny end-to-end reproduce (the manifests' `test` profile): every manifest runs, the report is
+# written in Markdown and HTML, every file the report links exists, and it holds the verdicts.
+set -u
+program=$1
+fail() { echo "FAIL: $*"; exit 1; }
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+"$program" reproduce --profile test --out "$out/results" --jobs 2 2> "$out/log" || fail "reproduce exited $?: $(tail -5 "$out/log")"
+report="$out/results/report"
+[ -s "$report/report.md" ] || fail "no report.md"
+[ -s "$report/report.html" ] || fail "no report.html"
+links=$(grep -o '](\([^)]*\))' "$report/report.md" | sed 's/^](//; s/)$//' | sort -u)
+[ -n "$links" ] || fail "the report links nothing"
+for f in $links; do [ -s "$report/$f" ] || fail "the report links $f, which is missing"; done
+for figure in fig8 fig9 fig10a fig10b fig12 fig16 fig17; do
+  [ -s "$report/$figure.png" ] && [ -s "$report/$figure.svg" ] && [ -s "$report/$figure.gp" ] || fail "$figure is incomplete"
+done
+grep -q "^| table2.c_th | pass" "$report/report.md" || fail "no Table II verdict"
+grep -q "data:image/png;base64," "$report/report.html" || fail "the HTML does not embed its figures"
+grep -q "checks: \*\*" "$report/report.md" || fail "no summary line"
+echo "reproduce CLI: all checks passed ($(grep -c '^| ' "$report/report.md") table rows)"

@@ -1,0 +1,316 @@
+#include "validation/report.hpp"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "experiments/store/hdf5_file.hpp"
+#include "render/plots.hpp"
+#include "validation/checker.hpp"
+#include "validation/cohesion_model.hpp"
+#include "validation/results_analysis.hpp"
+
+namespace pendular {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string num(double v, int digits = 4) {
+  std::ostringstream out;
+  out.precision(digits);
+  out << v;
+  return out.str();
+}
+
+std::string read_binary(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+std::string base64(const std::string& bytes) {
+  static const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  std::size_t k = 0;
+  for (; k + 2 < bytes.size(); k += 3) {
+    const unsigned v = (static_cast<unsigned char>(bytes[k]) << 16) | (static_cast<unsigned char>(bytes[k + 1]) << 8) |
+                       static_cast<unsigned char>(bytes[k + 2]);
+    out += {table[v >> 18], table[(v >> 12) & 63], table[(v >> 6) & 63], table[v & 63]};
+  }
+  if (k + 1 == bytes.size()) {
+    const unsigned v = static_cast<unsigned char>(bytes[k]) << 16;
+    out += {table[v >> 18], table[(v >> 12) & 63], '=', '='};
+  } else if (k + 2 == bytes.size()) {
+    const unsigned v = (static_cast<unsigned char>(bytes[k]) << 16) | (static_cast<unsigned char>(bytes[k + 1]) << 8);
+    out += {table[v >> 18], table[(v >> 12) & 63], table[(v >> 6) & 63], '='};
+  }
+  return out;
+}
+
+std::string escape(const std::string& text) {
+  std::string out;
+  for (char c : text) out += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '&' ? "&amp;" : std::string(1, c);
+  return out;
+}
+
+// A figure of the report: where it is, what it shows, the CSVs it was drawn from.
+struct ReportFigure {
+  std::string paper, caption;
+  fs::path png;
+  std::vector<fs::path> data;
+};
+
+double reference_of(const std::vector<CheckResult>& checks, const std::string& id, double fallback) {
+  for (const auto& c : checks)
+    if (c.id == id) return c.reference;
+  return fallback;
+}
+
+// Series of one case file as CSV rows: shear distance over <d>, then the named columns.
+fs::path case_series_csv(const fs::path& case_file, const fs::path& out, const std::vector<std::string>& columns) {
+  const store::File f = store::File::open(case_file);
+  const double d = f.double_attribute("mean_diameter_m");
+  const store::Group s = f.open_group("series");
+  const auto distance = s.read_doubles("shear_distance");
+  std::vector<std::vector<double>> data;
+  for (const auto& c : columns) data.push_back(s.read_doubles(c));
+  std::vector<std::vector<double>> rows;
+  for (std::size_t k = 0; k < distance.size(); ++k) {
+    std::vector<double> row{distance[k] / d};
+    for (const auto& column : data) row.push_back(column[k]);
+    rows.push_back(row);
+  }
+  std::string header = "shear_distance_over_d";
+  for (const auto& c : columns) header += "," + c;
+  plots::write_csv(out, header, rows);
+  return out;
+}
+
+std::vector<ReportFigure> draw_figures(const fs::path& results, const fs::path& dir, const std::vector<ExperimentAnalysis>& analyses,
+                                       const std::vector<CheckResult>& checks) {
+  std::vector<ReportFigure> figures;
+  auto analysis_of = [&](const std::string& name) -> const ExperimentAnalysis* {
+    for (const auto& a : analyses)
+      if (a.experiment == name) return &a;
+    return nullptr;
+  };
+  // Fig. 8: capillary force against the gap.
+  if (fs::exists(results / "capillary-law" / "curves.h5")) {
+    const store::File f = store::File::open(results / "capillary-law" / "curves.h5");
+    const auto gap = f.read_doubles("gap"), volume = f.read_doubles("volume"), force = f.read_doubles("force");
+    plots::Figure fig{dir / "fig8", "Fig. 8: capillary force against the gap (R = 1 mm)", "gap (mm)", "f_n^c (mN)", false, {}, {}};
+    ReportFigure rf{"Fig. 8", "Eq. cohesion-law for increasing bridge volumes; each curve stops at its rupture distance.", dir / "fig8.png", {}};
+    for (std::size_t v = 0; v < volume.size(); ++v) {
+      std::vector<std::vector<double>> rows;
+      for (std::size_t k = 0; k < gap.size(); ++k)
+        if (force[v * gap.size() + k] != 0.0) rows.push_back({gap[k] * 1e3, force[v * gap.size() + k] * 1e3});
+      const fs::path csv = dir / ("fig8_volume" + std::to_string(v) + ".csv");
+      plots::write_csv(csv, "gap_mm,force_mN", rows);
+      fig.curves.push_back({csv, 1, 2, "V_b = " + num(volume[v] * 1e9, 3) + " mm^3", "lines"});
+      rf.data.push_back(csv);
+    }
+    plots::draw(fig);
+    figures.push_back(rf);
+  }
+  // Fig. 9 and Fig. 17: tau against the shear distance.
+  for (const auto& [name, paper, caption] :
+       {std::tuple{"stress-strain", "Fig. 9", "tau against delta_l / <d> at 300 Pa, dry and wet (paper: common initial rise to about 75 Pa, steady state by <d>, no wet peak)."},
+        std::tuple{"half-bonds", "Fig. 17", "tau against delta_l / <d>: dry, wet, and wet with half the bonds removed (method 2)."}}) {
+    const ExperimentAnalysis* a = analysis_of(name);
+    if (!a || a->cases.empty()) continue;
+    plots::Figure fig{dir / (name == std::string("stress-strain") ? "fig9" : "fig17"), std::string(paper) + ": shear stress against shear distance",
+                      "delta_l / <d>", "tau (Pa)", false, {}, {}};
+    ReportFigure rf{paper, caption, fig.output.string() + ".png", {}};
+    for (const auto& c : a->cases) {
+      const fs::path csv = case_series_csv(c.file, fig.output.string() + "_" + c.id + ".csv", {"tau"});
+      fig.curves.push_back({csv, 1, 2, c.id, "lines"});
+      rf.data.push_back(csv);
+    }
+    if (name == std::string("stress-strain")) fig.references.push_back({75.0, "paper: end of the initial rise, ~75 Pa"});
+    plots::draw(fig);
+    figures.push_back(rf);
+  }
+  // Fig. 10: yield loci and c(w).
+  if (const ExperimentAnalysis* a = analysis_of("yield-loci"); a && !a->cohesion.empty()) {
+    plots::Figure loci{dir / "fig10a", "Fig. 10(a): yield loci", "sigma (Pa)", "tau_m (Pa)", false, {}, {}};
+    ReportFigure ra{"Fig. 10(a)", "Steady shear strength against the normal stress at the walls, one line per water content (least squares).",
+                    dir / "fig10a.png", {}};
+    for (const auto& p : a->cohesion) {
+      std::vector<std::vector<double>> rows;
+      for (const auto& c : a->cases)
+        if (c.water_content == p.water_content && c.method == p.method) rows.push_back({c.sigma, c.tau.mean, c.tau.standard_deviation});
+      const fs::path csv = dir / ("fig10a_w" + num(p.water_content) + ".csv");
+      plots::write_csv(csv, "sigma_Pa,tau_m_Pa,tau_sd_Pa", rows);
+      const fs::path line = dir / ("fig10a_w" + num(p.water_content) + "_fit.csv");
+      plots::write_csv(line, "sigma_Pa,tau_fit_Pa", {{0.0, p.fit.intercept}, {rows.back()[0] * 1.1, p.fit.intercept + p.fit.slope * rows.back()[0] * 1.1}});
+      loci.curves.push_back({csv, 1, 2, "w = " + num(p.water_content), "points pointsize 1.5"});
+      loci.curves.push_back({line, 1, 2, "fit: mu = " + num(p.fit.slope, 3) + ", c = " + num(p.fit.intercept, 3) + " Pa", "lines"});
+      ra.data.push_back(csv);
+    }
+    plots::draw(loci);
+    figures.push_back(ra);
+    std::vector<std::vector<double>> rows;
+    for (const auto& p : a->cohesion) rows.push_back({p.water_content, p.fit.intercept, p.fit.intercept_error});
+    const fs::path csv = dir / "fig10b.csv";
+    plots::write_csv(csv, "water_content,c_Pa,c_error_Pa", rows);
+    plots::Figure cw{dir / "fig10b", "Fig. 10(b): Coulomb cohesion against water content", "w", "c (Pa)", true,
+                     {{csv, 1, 2, "c(w), Mohr-Coulomb intercepts", "linespoints pointsize 1.5"}},
+                     {{reference_of(checks, "fig10.c_m", 120.0), "paper: c_m = 120 Pa"}}};
+    plots::draw(cw);
+    figures.push_back({"Fig. 10(b)", "Coulomb cohesion c(w); the paper saturates at c_m = 120 Pa by w_m ~ 0.001.", dir / "fig10b.png", {csv}});
+    // Fig. 12: partial coordination numbers for the w = 0.01 case at the middle stress.
+    const CaseStrength* pick = nullptr;
+    for (const auto& c : a->cases)
+      if (c.water_content == 0.01 && (!pick || std::abs(c.confining_stress - 400) < std::abs(pick->confining_stress - 400))) pick = &c;
+    if (pick) {
+      const fs::path z = case_series_csv(pick->file, dir / "fig12.csv", {"z_contact_compressive", "z_contact_tensile", "z_gap"});
+      plots::Figure fig{dir / "fig12", "Fig. 12: partial coordination numbers (" + pick->id + ")", "delta_l / <d>", "bonds per grain", false,
+                        {{z, 1, 2, "z c+ (contact, compressive)", "lines"}, {z, 1, 3, "z c- (contact, tensile)", "lines"}, {z, 1, 4, "z- (across a gap)", "lines"}},
+                        {{reference_of(checks, "fig12.z_gap", 1.0), "paper: z^- about 1"}}};
+      plots::draw(fig);
+      figures.push_back({"Fig. 12", "z^{c+}, z^{c-}, z^- during shear (paper: z^- about 1, z^{c-} falls, z^{c+} about constant).", dir / "fig12.png", {z}});
+    }
+  }
+  // Fig. 16: z(w) from the attribution.
+  if (fs::exists(results / "bond-attribution" / "attribution.h5")) {
+    const store::File f = store::File::open(results / "bond-attribution" / "attribution.h5");
+    const auto w = f.read_doubles("water_content"), z = f.read_doubles("coordination");
+    std::vector<std::vector<double>> rows;
+    for (std::size_t k = 0; k < w.size(); ++k) rows.push_back({w[k], z[k]});
+    const fs::path csv = dir / "fig16.csv";
+    plots::write_csv(csv, "water_content,z", rows);
+    plots::Figure fig{dir / "fig16", "Fig. 16: initial wet coordination number", "w", "z", true,
+                      {{csv, 1, 2, "z(w) after attribution", "linespoints pointsize 1.5"}},
+                      {{reference_of(checks, "fig16.z_at_0.01", 8.0), "paper: z = 8 at w = 0.01"}}};
+    plots::draw(fig);
+    figures.push_back({"Fig. 16", "Wet coordination number after the attribution alone (paper: rises and saturates; 8 at w = 0.01).", dir / "fig16.png", {csv}});
+  }
+  return figures;
+}
+
+std::string machine_line(int threads) {
+  char host[256] = {0};
+  gethostname(host, sizeof host - 1);
+  return std::to_string(sysconf(_SC_NPROCESSORS_ONLN)) + " cores, " + std::to_string(threads) + " thread(s) used";
+}
+
+}  // namespace
+
+ReportSummary write_report(const ReportInputs& in) {
+  const fs::path dir = in.results / "report";
+  fs::create_directories(dir);
+  const auto checks = check_results(in.results, in.references, in.cards);
+  const auto analyses = analyze_results(in.results);
+  const auto figures = draw_figures(in.results, dir, analyses, checks);
+  std::vector<CohesionModelRow> table;
+  for (const auto& entry : fs::directory_iterator(in.cards))
+    if (entry.path().extension() == ".yaml") table.push_back(cohesion_model_row(load_material_card(entry.path())));
+  std::sort(table.begin(), table.end(), [](auto& a, auto& b) { return a.material < b.material; });
+
+  ReportSummary summary;
+  for (const auto& c : checks) (c.verdict == Verdict::pass ? summary.passed : c.verdict == Verdict::fail ? summary.failed : summary.not_run)++;
+  summary.figures = figures.size();
+
+  // Markdown and HTML are built side by side from the same pieces.
+  std::ostringstream md, html;
+  const char* colour_pass = "#c8f0c8";
+  const char* colour_fail = "#f5c0c0";
+  const char* colour_none = "#e8e8e8";
+  html << "<!DOCTYPE html><html><head><meta charset='utf-8'><title>pendular: reproduction report</title><style>"
+          "body{font-family:sans-serif;max-width:1100px;margin:2em auto;line-height:1.4}table{border-collapse:collapse;margin:1em 0}"
+          "td,th{border:1px solid #999;padding:3px 8px;font-size:90%}img{max-width:100%;border:1px solid #ccc}</style></head><body>";
+  md << "# pendular: reproduction of Richefeu, El Youssoufi & Radjai, PRE 73, 051304 (2006)\n\n";
+  html << "<h1>pendular: reproduction of Richefeu, El Youssoufi &amp; Radjai, PRE 73, 051304 (2006)</h1>";
+  std::ostringstream head;
+  head << "Profile **" << in.profile << "**; checks: **" << summary.passed << " passed, " << summary.failed << " failed, "
+       << summary.not_run << " not run**; machine: " << machine_line(in.threads) << ".";
+  md << head.str() << "\n\n";
+  html << "<p>Profile <b>" << in.profile << "</b>; checks: <b>" << summary.passed << " passed, " << summary.failed << " failed, "
+       << summary.not_run << " not run</b>; machine: " << machine_line(in.threads) << ".</p>";
+
+  md << "## Wall time per experiment\n\n| experiment | cases | failed | wall time (s) |\n| --- | --- | --- | --- |\n";
+  html << "<h2>Wall time per experiment</h2><table><tr><th>experiment</th><th>cases</th><th>failed</th><th>wall time (s)</th></tr>";
+  for (const auto& t : in.timings) {
+    md << "| " << t.experiment << " | " << t.cases << " | " << t.failed << " | " << num(t.wall_seconds, 4) << " |\n";
+    html << "<tr><td>" << t.experiment << "</td><td>" << t.cases << "</td><td>" << t.failed << "</td><td>" << num(t.wall_seconds, 4) << "</td></tr>";
+  }
+  html << "</table>";
+
+  md << "\n## Verdicts\n\n| check | verdict | measured | reference | margin | source | why this tolerance |\n| --- | --- | --- | --- | --- | --- | --- |\n";
+  html << "<h2>Verdicts</h2><table><tr><th>check</th><th>verdict</th><th>measured</th><th>reference</th><th>margin</th><th>source</th><th>why this tolerance</th></tr>";
+  for (const auto& c : checks) {
+    const std::string reference = c.compare == "relative" ? num(c.reference) + " +- " + num(100 * c.tolerance) + " %"
+                                  : c.compare == "absolute" ? num(c.reference) + " +- " + num(c.tolerance)
+                                  : c.compare == "below"    ? "< " + num(c.reference)
+                                  : c.compare == "above"    ? "> " + num(c.reference)
+                                  : c.compare == "card"     ? "Table II, " + num(100 * c.tolerance) + " %"
+                                                            : "rises then saturates";
+    const std::string measured = c.verdict == Verdict::not_run ? "" : num(c.measured);
+    const std::string margin = c.verdict == Verdict::not_run ? "" : num(c.margin, 3);
+    md << "| " << c.id << " | " << verdict_name(c.verdict) << " | " << measured << " | " << reference << " | " << margin << " | "
+       << c.source << " | " << c.why << " |\n";
+    html << "<tr style='background:" << (c.verdict == Verdict::pass ? colour_pass : c.verdict == Verdict::fail ? colour_fail : colour_none)
+         << "'><td>" << c.id << "</td><td>" << verdict_name(c.verdict) << "</td><td>" << measured << "</td><td>" << escape(reference)
+         << "</td><td>" << margin << "</td><td>" << escape(c.source) << "</td><td>" << escape(c.why) << "</td></tr>";
+  }
+  html << "</table>";
+
+  md << "\n## Table II: the cohesion model (Eq. cth), ours beside the paper's\n\n| material | <d> (mm) | s (paper) | z | phi | mu | c_th (Pa) (paper) | c_m paper (Pa) |\n| --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  html << "<h2>Table II: the cohesion model (Eq. cth), ours beside the paper's</h2><table><tr><th>material</th><th>&lt;d&gt; (mm)</th><th>s (paper)</th><th>z</th><th>phi</th><th>mu</th><th>c_th (Pa) (paper)</th><th>c_m paper (Pa)</th></tr>";
+  for (const auto& r : table) {
+    const double d = r.mean_used == "volume" ? r.d_mean_volume : r.d_mean_number;
+    const bool s_ok = std::abs(r.s - r.paper_s) / r.paper_s < 0.01, c_ok = std::abs(r.c_th - r.paper_c_th) / r.paper_c_th < 0.015;
+    md << "| " << r.material << " | " << num(d * 1e3, 3) << " (" << r.mean_used << " mean) | " << num(r.s, 3) << " (" << r.paper_s << ") | "
+       << r.z << " | " << r.phi << " | " << r.mu << " | " << num(r.c_th, 4) << " (" << r.paper_c_th << ") | " << r.paper_c_m << " |\n";
+    html << "<tr><td>" << r.material << "</td><td>" << num(d * 1e3, 3) << " (" << r.mean_used << " mean)</td><td style='background:"
+         << (s_ok ? colour_pass : colour_fail) << "'>" << num(r.s, 3) << " (" << r.paper_s << ")</td><td>" << r.z << "</td><td>" << r.phi
+         << "</td><td>" << r.mu << "</td><td style='background:" << (c_ok ? colour_pass : colour_fail) << "'>" << num(r.c_th, 4) << " ("
+         << r.paper_c_th << ")</td><td>" << r.paper_c_m << "</td></tr>";
+  }
+  html << "</table>";
+
+  md << "\n## Figures\n\n";
+  html << "<h2>Figures</h2>";
+  for (const auto& f : figures) {
+    md << "### " << f.paper << "\n\n![" << f.paper << "](" << f.png.filename().string() << ")\n\n" << f.caption << " Data:";
+    html << "<h3>" << f.paper << "</h3><img alt='" << f.paper << "' src='data:image/png;base64," << base64(read_binary(f.png)) << "'><p>"
+         << escape(f.caption) << " Data:";
+    for (const auto& d : f.data) {
+      md << " [" << d.filename().string() << "](" << d.filename().string() << ")";
+      html << " <a href='" << d.filename().string() << "'>" << d.filename().string() << "</a>";
+    }
+    md << " (SVG: [" << f.png.stem().string() << ".svg](" << f.png.stem().string() << ".svg))\n\n";
+    html << "</p>";
+  }
+
+  const std::string notes = R"(## Replication notes
+- **s and <d> of the simulation mix.** Table II's s = 0.79 is what the number distribution of 50/30/20 % by volume of 2/1.5/1 mm gives (0.796), while its <d> = 1.65 mm is the volume-weighted mean; with the number mean (1.30 mm) c_th would be 151 Pa instead of 119 Pa.
+- **z = 8 versus 9.** The text gives z = 8 at w = 0.01 after attribution, Table II z = 9; c_th scales with z, so 8 would give 106 Pa.
+- **The sand gradation is reconstructed.** No smooth distribution on 0.1-0.4 mm gives both <d> = 0.16 mm and s = 0.50; the card's three-class gradation does (materials/cards/sand.yaml).
+- **kappa.** Eq. cohesion-law gives kappa = 0.393 to 0.413 N/m over V* = 1e-1 .. 1e-4; Table II's column uses 0.4.
+
+## Parameters the paper leaves open, and the values used
+Shear velocity 20 mm/s (inertial number 4e-3 to 7e-3 with gamma_dot = v / (10 <d>)); restitution e_n = 0.3; tangential damping = normal damping; wall friction 0.4; a Newtonian lid of a tenth of the grains' mass under the constant load; consolidation at 300 Pa, frictionless until phi = 0.6; 10 ms of rest under the case's load before shearing; glass density 2500 kg/m^3; the three confining stresses 200, 400, 600 Pa and the water contents of Fig. 10 (see experiments/yield-loci.yaml). The quick profile shrinks the cell to 20 mm (about 1,300 grains), dt to 2 us and the shear distance to 4 mm; it has not yet been chosen by the speed/accuracy study.
+)";
+  md << notes;
+  std::string notes_html = escape(notes);
+  html << "<pre style='white-space:pre-wrap'>" << notes_html << "</pre></body></html>\n";
+
+  summary.markdown = dir / "report.md";
+  summary.html = dir / "report.html";
+  for (const auto& [path, text] : {std::pair{summary.markdown, md.str()}, std::pair{summary.html, html.str()}}) {
+    const fs::path temporary = path.string() + ".partial";
+    {
+      std::ofstream out(temporary);
+      out << text;
+      if (!out.flush()) throw std::runtime_error("cannot write " + temporary.string());
+    }
+    fs::rename(temporary, path);
+  }
+  return summary;
+}
+
+}  // namespace pendular

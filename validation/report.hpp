@@ -1,0 +1,33 @@
+#pragma once
+// The reproduction report: a Markdown page and a self-contained HTML twin (figures embedded), with
+// our figures beside the paper's stated values, Table II, the verdicts, the replication notes and
+// the parameters the paper leaves open. Every figure links to the CSV it was drawn from.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace pendular {
+
+struct ExperimentTiming {
+  std::string experiment;
+  double wall_seconds = 0;
+  std::size_t cases = 0, failed = 0;
+};
+
+struct ReportInputs {
+  std::filesystem::path results;
+  std::filesystem::path references;
+  std::filesystem::path cards;
+  std::string profile;
+  int threads = 1;
+  std::vector<ExperimentTiming> timings;
+};
+
+struct ReportSummary {
+  std::size_t passed = 0, failed = 0, not_run = 0, figures = 0;
+  std::filesystem::path markdown, html;
+};
+
+ReportSummary write_report(const ReportInputs& inputs);
+
+}  // namespace pendular
