@@ -3,6 +3,7 @@
 // than reach + skin at build time, so it stays complete for pairs within `reach` of contact until a
 // grain has moved half the skin. `reach` is how far beyond contact a pair can interact (liquid bridges
 // act across a gap up to their rupture distance).
+#include <algorithm>
 #include <array>
 #include <vector>
 
@@ -40,6 +41,13 @@ class NeighborList {
   double max_displacement(const Particles& particles) const;
 
   std::size_t pair_count() const { return partner.size(); }
+  // Index of the pair (i, j), i < j, or npos when the list does not hold it (rows are sorted by j).
+  static constexpr std::size_t npos = static_cast<std::size_t>(-1);
+  std::size_t find(Index i, Index j) const {
+    const auto row_begin = partner.begin() + first[i], row_end = partner.begin() + first[i + 1];
+    const auto found = std::lower_bound(row_begin, row_end, j);
+    return found == row_end || *found != j ? npos : static_cast<std::size_t>(found - partner.begin());
+  }
   std::size_t build_count() const { return builds_; }
   // Positions at the last build: the reference of the rebuild criterion (part of a checkpoint).
   const std::vector<Vec3>& reference_positions() const { return position_at_build_; }

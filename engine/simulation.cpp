@@ -89,13 +89,10 @@ Simulation::Simulation(const SimulationState& state, InteractionTable interactio
   if (liquid_) {
     std::fill(liquid_->volume.begin(), liquid_->volume.end(), 0.0);
     for (const auto& b : state.bonds) {
-      const auto row_begin = neighbors_.partner.begin() + neighbors_.first[b.i];
-      const auto row_end = neighbors_.partner.begin() + neighbors_.first[b.i + 1];
-      const auto found = std::lower_bound(row_begin, row_end, b.j);
-      if (found == row_end || *found != b.j)
+      const std::size_t p = neighbors_.find(b.i, b.j);
+      if (p == NeighborList::npos)
         throw std::runtime_error("simulation state: a stored bond is not in the rebuilt neighbor list");
-      liquid_->set_bond(static_cast<std::size_t>(found - neighbors_.partner.begin()), b.volume, particles_.radius[b.i],
-                        particles_.radius[b.j]);
+      liquid_->set_bond(p, b.volume, particles_.radius[b.i], particles_.radius[b.j]);
     }
   }
   force_rebuild_ = state.force_rebuild;
@@ -161,15 +158,12 @@ void Simulation::rebuild_neighbors() {
   if (liquid_) {
     liquid_->resize(pairs);
     for (const KeptBond& bond : kept) {
-      const auto row_begin = neighbors_.partner.begin() + neighbors_.first[bond.i];
-      const auto row_end = neighbors_.partner.begin() + neighbors_.first[bond.i + 1];
-      const auto found = std::lower_bound(row_begin, row_end, bond.j);
-      if (found == row_end || *found != bond.j)
+      const std::size_t p = neighbors_.find(bond.i, bond.j);
+      if (p == NeighborList::npos)
         throw SimulationFault(steps_, {bond.i, bond.j},
                               "step " + std::to_string(steps_) + ": the liquid bond between grains " +
                                   std::to_string(bond.i) + " and " + std::to_string(bond.j) +
                                   " fell out of the neighbor list at a rebuild (reach shorter than its rupture distance)");
-      const auto p = static_cast<std::size_t>(found - neighbors_.partner.begin());
       liquid_->volume[p] = bond.volume;
       liquid_->bridge[p] = bond.bridge;
     }
@@ -242,14 +236,11 @@ void Simulation::restore_liquid(double water_volume, const LiquidProperties& liq
   liquid_->method = Redistribution::local;  // carry the stored bonds through this build as they are
   rebuild_neighbors();
   for (const auto& b : bonds) {
-    const auto row_begin = neighbors_.partner.begin() + neighbors_.first[b.i];
-    const auto row_end = neighbors_.partner.begin() + neighbors_.first[b.i + 1];
-    const auto found = std::lower_bound(row_begin, row_end, b.j);
-    if (found == row_end || *found != b.j)
+    const std::size_t p = neighbors_.find(b.i, b.j);
+    if (p == NeighborList::npos)
       throw std::runtime_error("restore_liquid: grains " + std::to_string(b.i) + " and " + std::to_string(b.j) +
                                " are beyond reach of their stored bond");
-    liquid_->set_bond(static_cast<std::size_t>(found - neighbors_.partner.begin()), b.volume, particles_.radius[b.i],
-                      particles_.radius[b.j]);
+    liquid_->set_bond(p, b.volume, particles_.radius[b.i], particles_.radius[b.j]);
   }
   liquid_->method = global ? Redistribution::global : Redistribution::local;
   if (liquid_balance_error(particles_, *liquid_) > 1e-9)

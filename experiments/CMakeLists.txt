@@ -32,7 +32,7 @@ add_executable(pendular
   cli/validate_command.cpp
   cli/reproduce_command.cpp
 )
-target_link_libraries(pendular PRIVATE pendular_experiments pendular_validation pendular_engine CLI11::CLI11 fmt::fmt
+target_link_libraries(pendular PRIVATE pendular_experiments pendular_validation pendular_render pendular_engine CLI11::CLI11 fmt::fmt
   pendular_warnings)
 target_compile_definitions(pendular PRIVATE PENDULAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The program lands at build/pendular whatever the generator.

@@ -14,7 +14,9 @@ std::string quoted(const std::string& text) {
   return out + "\"";
 }
 
-void write_file(const std::filesystem::path& path, const std::string& text) {
+}  // namespace
+
+void write_text(const std::filesystem::path& path, const std::string& text) {
   std::filesystem::create_directories(path.parent_path());
   const auto temporary = std::filesystem::path(path.string() + ".partial");
   {
@@ -24,7 +26,6 @@ void write_file(const std::filesystem::path& path, const std::string& text) {
   }
   std::filesystem::rename(temporary, path);
 }
-}  // namespace
 
 void write_csv(const std::filesystem::path& path, const std::string& header, const std::vector<std::vector<double>>& rows) {
   std::ostringstream out;
@@ -34,7 +35,7 @@ void write_csv(const std::filesystem::path& path, const std::string& header, con
     for (std::size_t k = 0; k < row.size(); ++k) out << (k ? "," : "") << row[k];
     out << "\n";
   }
-  write_file(path, out.str());
+  write_text(path, out.str());
 }
 
 void draw(const Figure& f) {
@@ -60,7 +61,7 @@ void draw(const Figure& f) {
   script << "set terminal pngcairo size 900,600 enhanced font 'DejaVu Sans,11'\nset output " << quoted(name + ".png") << "\n"
          << body.str();
   script << "set terminal svg size 900,600 enhanced font 'DejaVu Sans,11'\nset output " << quoted(name + ".svg") << "\nreplot\n";
-  write_file(f.output.string() + ".gp", script.str());
+  write_text(f.output.string() + ".gp", script.str());
   // gnuplot runs in the figure's folder so the script and its CSVs refer to each other by name.
   const std::string command = "cd " + quoted(f.output.parent_path().string()) + " && gnuplot " + quoted(name + ".gp") +
                               " > " + quoted(name + ".gnuplot.log") + " 2>&1";

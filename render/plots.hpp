@@ -30,6 +30,9 @@ struct Figure {
 // Writes the script and runs gnuplot; throws with gnuplot's exit status if it fails.
 void draw(const Figure& figure);
 
+// Writes a text file under a temporary name and renames it: a file with its final name is whole.
+void write_text(const std::filesystem::path& path, const std::string& text);
+
 // Writes a CSV (header + rows) atomically.
 void write_csv(const std::filesystem::path& path, const std::string& header, const std::vector<std::vector<double>>& rows);
 

@@ -301,15 +301,8 @@ Shear velocity 20 mm/s (inertial number 4e-3 to 7e-3 with gamma_dot = v / (10 <d
 
   summary.markdown = dir / "report.md";
   summary.html = dir / "report.html";
-  for (const auto& [path, text] : {std::pair{summary.markdown, md.str()}, std::pair{summary.html, html.str()}}) {
-    const fs::path temporary = path.string() + ".partial";
-    {
-      std::ofstream out(temporary);
-      out << text;
-      if (!out.flush()) throw std::runtime_error("cannot write " + temporary.string());
-    }
-    fs::rename(temporary, path);
-  }
+  plots::write_text(summary.markdown, md.str());
+  plots::write_text(summary.html, html.str());
   return summary;
 }
 

@@ -7,22 +7,12 @@
 #include <memory>
 
 #include "experiments/cli/commands.hpp"
+#include "render/plots.hpp"
 #include "validation/results_analysis.hpp"
 
 namespace pendular::cli {
 
 namespace {
-void write_text(const std::filesystem::path& path, const std::string& text) {
-  std::filesystem::create_directories(path.parent_path());
-  const auto temporary = std::filesystem::path(path.string() + ".partial");
-  {
-    std::ofstream out(temporary);
-    out << text;
-    if (!out.flush()) throw std::runtime_error("cannot write " + temporary.string() + " (disk full?)");
-  }
-  std::filesystem::rename(temporary, path);
-}
-
 int run_analyze(const std::string& results) {
   const auto analyses = analyze_results(results);
   if (analyses.empty()) {
@@ -58,8 +48,8 @@ int run_analyze(const std::string& results) {
     }
     fmt::print("\n");
   }
-  write_text(std::filesystem::path(results) / "analysis" / "cases.csv", cases_csv);
-  write_text(std::filesystem::path(results) / "analysis" / "cohesion.csv", cohesion_csv);
+  plots::write_text(std::filesystem::path(results) / "analysis" / "cases.csv", cases_csv);
+  plots::write_text(std::filesystem::path(results) / "analysis" / "cohesion.csv", cohesion_csv);
   fmt::print(stderr, "analyze: CSV in {}/analysis/ (cases.csv, cohesion.csv)\n", results);
   return 0;
 }
