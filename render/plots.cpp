@@ -43,6 +43,7 @@ void draw(const Figure& f) {
   body << "set datafile separator ','\nset key top left box opaque\nset grid\n";
   body << "set title " << quoted(f.title) << "\nset xlabel " << quoted(f.x_label) << "\nset ylabel " << quoted(f.y_label) << "\n";
   if (f.log_x) body << "set logscale x\nset format x '10^{%L}'\n";
+  if (f.log_y) body << "set logscale y\nset format y '10^{%L}'\n";
   body << "plot ";
   bool first = true;
   for (const auto& c : f.curves) {

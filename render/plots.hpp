@@ -25,6 +25,7 @@ struct Figure {
   bool log_x = false;
   std::vector<Curve> curves;
   std::vector<ReferenceLine> references;
+  bool log_y = false;
 };
 
 // Writes the script and runs gnuplot; throws with gnuplot's exit status if it fails.

@@ -26,6 +26,7 @@ add_executable(lab_tests
   validation/test_cohesion_model.cpp
   validation/test_fits.cpp
   validation/test_checker.cpp
+  validation/test_force_pdf.cpp
 )
 target_link_libraries(lab_tests PRIVATE pendular_catch_main pendular_experiments pendular_validation Catch2::Catch2
   pendular_warnings)

@@ -10,6 +10,7 @@
 #include "experiments/store/hdf5_file.hpp"
 #include "materials/config.hpp"
 #include "validation/cohesion_model.hpp"
+#include "validation/force_pdf.hpp"
 #include "validation/results_analysis.hpp"
 
 namespace pendular {
@@ -56,6 +57,23 @@ std::string format(double v) {
   std::ostringstream out;
   out << v;
   return out.str();
+}
+
+// One exponent of Eq. force_pdf from the last snapshot of the Fig. 13 case.
+std::optional<Measurement> pdf_piece(Results& r, PieceFit ForcePdfFit::*piece) {
+  const ExperimentAnalysis* a = r.experiment("yield-loci");
+  if (!a) return std::nullopt;
+  const CaseStrength* c = force_pdf_case(*a);
+  if (!c) return std::nullopt;
+  const SnapshotForces s = last_snapshot_forces(c->file);
+  if (s.normal_force.size() < 100) return std::nullopt;
+  double mean = 0;
+  for (double f : s.normal_force) mean += f;
+  mean /= static_cast<double>(s.normal_force.size());
+  const PieceFit fit = fit_force_pdf(s.normal_force, mean).*piece;
+  if (fit.bins < 3) return std::nullopt;
+  return Measurement{fit.value, {}, {}, c->id + " at " + format(s.shear_distance * 1e3) + " mm, " +
+                                            std::to_string(s.normal_force.size()) + " forces, +- " + format(fit.error)};
 }
 
 const std::map<std::string, Measure>& measures() {
@@ -153,6 +171,9 @@ const std::map<std::string, Measure>& measures() {
          return Measurement{std::abs(one->tau.mean - two->tau.mean) / one->tau.mean, {}, {},
                             "tau_m " + format(one->tau.mean) + " and " + format(two->tau.mean) + " Pa"};
        }},
+      {"yield-loci.pdf_alpha", [](Results& r) { return pdf_piece(r, &ForcePdfFit::alpha); }},
+      {"yield-loci.pdf_beta", [](Results& r) { return pdf_piece(r, &ForcePdfFit::beta); }},
+      {"yield-loci.pdf_gamma", [](Results& r) { return pdf_piece(r, &ForcePdfFit::gamma); }},
       {"theory.c_th",
        [](Results& r) -> std::optional<Measurement> {
          double worst = 0;

@@ -77,6 +77,30 @@ references:
     value: 1.0
     tolerance: 0.5
     why: "about one"
+  - id: fig13.alpha
+    quantity: power-law exponent alpha of P(f_n) for 0.1 <f> < f_n < <f>
+    source: Eq. force_pdf, Fig. 13
+    measure: yield-loci.pdf_alpha
+    compare: absolute
+    value: 0.4
+    tolerance: 0.15
+    why: the paper gives one digit ("~0.4"); a snapshot of a few thousand bonds fits it to +-0.05
+  - id: fig13.beta
+    quantity: exponential decay beta of P(f_n) for f_n > <f>
+    source: Eq. force_pdf, Fig. 13
+    measure: yield-loci.pdf_beta
+    compare: absolute
+    value: 0.16
+    tolerance: 0.15
+    why: the paper gives one digit ("~0.16"); a snapshot of a few thousand bonds fits it to +-0.05
+  - id: fig13.gamma
+    quantity: slope gamma of P(f_n) in f_n / <f> over the tensile range
+    source: Eq. force_pdf, Fig. 13
+    measure: yield-loci.pdf_gamma
+    compare: absolute
+    value: 0.15
+    tolerance: 0.15
+    why: the paper gives one digit ("~0.15"); the tensile window holds the fewest forces
   - id: text.methods_nearly_identical
     quantity: "|tau_m(method 1) - tau_m(method 2)| / tau_m(method 1)"
     source: Simulations, liquid redistribution ("nearly identical results")

@@ -11,6 +11,7 @@
 #include "render/plots.hpp"
 #include "validation/checker.hpp"
 #include "validation/cohesion_model.hpp"
+#include "validation/force_pdf.hpp"
 #include "validation/results_analysis.hpp"
 
 namespace pendular {
@@ -161,6 +162,42 @@ std::vector<ReportFigure> draw_figures(const fs::path& results, const fs::path& 
                      {{reference_of(checks, "fig10.c_m", 120.0), "paper: c_m = 120 Pa"}}};
     plots::draw(cw);
     figures.push_back({"Fig. 10(b)", "Coulomb cohesion c(w); the paper saturates at c_m = 120 Pa by w_m ~ 0.001.", dir / "fig10b.png", {csv}});
+    // Fig. 13: the normal force distribution of the last snapshot, on three scales.
+    if (const CaseStrength* c = force_pdf_case(*a)) {
+      const SnapshotForces s = last_snapshot_forces(c->file);
+      if (s.normal_force.size() >= 100) {
+        double mean = 0, lowest = 0, highest = 0;
+        for (double f : s.normal_force) mean += f, lowest = std::min(lowest, f), highest = std::max(highest, f);
+        mean /= static_cast<double>(s.normal_force.size());
+        const Histogram linear = force_histogram(s.normal_force, mean, lowest / mean, highest / mean, 40, false);
+        const Histogram logarithmic = force_histogram(s.normal_force, mean, 0.01, std::max(1.1, highest / mean), 30, true);
+        std::vector<std::vector<double>> pdf_rows, log_rows;
+        for (std::size_t k = 0; k < linear.center.size(); ++k)
+          if (linear.count[k] > 0) pdf_rows.push_back({linear.center[k], linear.density[k]});
+        for (std::size_t k = 0; k < logarithmic.center.size(); ++k)
+          if (logarithmic.count[k] > 0) log_rows.push_back({logarithmic.center[k], logarithmic.density[k]});
+        const fs::path pdf_csv = dir / "fig13.csv", log_csv = dir / "fig13_logbins.csv";
+        plots::write_csv(pdf_csv, "f_over_mean,P", pdf_rows);
+        plots::write_csv(log_csv, "f_over_mean,P", log_rows);
+        const ForcePdfFit fit = fit_force_pdf(s.normal_force, mean);
+        const std::string fits = "alpha = " + num(fit.alpha.value, 3) + ", beta = " + num(fit.beta.value, 3) + ", gamma = " + num(fit.gamma.value, 3);
+        plots::Figure lin{dir / "fig13a", "Fig. 13(a): P(f_n / <f_n>), linear (" + c->id + ")", "f_n / <f_n>", "P", false,
+                          {{pdf_csv, 1, 2, "P, " + std::to_string(s.normal_force.size()) + " forces", "linespoints"}}, {}};
+        plots::draw(lin);
+        plots::Figure loglin = lin;
+        loglin.output = dir / "fig13b";
+        loglin.title = "Fig. 13(b): log-linear (" + fits + ")";
+        loglin.log_y = true;
+        plots::draw(loglin);
+        plots::Figure loglog{dir / "fig13c", "Fig. 13(c): log-log, f_n > 0", "f_n / <f_n>", "P", true,
+                             {{log_csv, 1, 2, "P over log bins", "linespoints"}}, {}, true};
+        plots::draw(loglog);
+        figures.push_back({"Fig. 13", "Normal force distribution of the last snapshot of " + c->id + " (" + fits +
+                                          "; paper: alpha ~ 0.4, beta ~ 0.16, gamma ~ 0.15).", dir / "fig13a.png", {pdf_csv, log_csv}});
+        figures.push_back({"Fig. 13 (log-linear)", "The same distribution on a log-linear scale: the exponential tail for f_n > <f_n>.", dir / "fig13b.png", {pdf_csv}});
+        figures.push_back({"Fig. 13 (log-log)", "The same distribution over log-spaced bins, positive forces: the power law below <f_n>.", dir / "fig13c.png", {log_csv}});
+      }
+    }
     // Fig. 12: partial coordination numbers for the w = 0.01 case at the middle stress.
     const CaseStrength* pick = nullptr;
     for (const auto& c : a->cases)

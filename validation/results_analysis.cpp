@@ -1,6 +1,8 @@
 #include "validation/results_analysis.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <map>
 
 #include "experiments/store/hdf5_file.hpp"
@@ -8,6 +10,12 @@
 namespace pendular {
 
 namespace {
+std::string fmt_index(int n) {
+  char name[16];
+  std::snprintf(name, sizeof name, "%03d", n);
+  return name;
+}
+
 double steady_mean(const std::vector<double>& distance, const std::vector<double>& values, double start) {
   return steady_state(distance, values, start).mean;
 }
@@ -35,6 +43,27 @@ CaseStrength read_case(const std::filesystem::path& file) {
   return c;
 }
 }  // namespace
+
+SnapshotForces last_snapshot_forces(const std::filesystem::path& case_file) {
+  const store::File h5 = store::File::open(case_file);
+  SnapshotForces out;
+  if (!h5.has("snapshots")) return out;
+  const store::Group snapshots = h5.open_group("snapshots");
+  std::string last;
+  for (int n = 0; snapshots.has(fmt_index(n)); ++n) last = fmt_index(n);
+  if (last.empty()) return out;
+  const store::Group snap = snapshots.open_group(last);
+  out.normal_force = snap.read_doubles("pair_normal_force");
+  out.shear_distance = snap.double_attribute("shear_distance_m");
+  return out;
+}
+
+const CaseStrength* force_pdf_case(const ExperimentAnalysis& a) {
+  const CaseStrength* pick = nullptr;
+  for (const auto& c : a.cases)
+    if (c.water_content == 0.01 && (!pick || std::abs(c.confining_stress - 400) < std::abs(pick->confining_stress - 400))) pick = &c;
+  return pick;
+}
 
 std::vector<ExperimentAnalysis> analyze_results(const std::filesystem::path& results) {
   std::vector<ExperimentAnalysis> out;

@@ -37,6 +37,17 @@ struct ExperimentAnalysis {
   std::vector<std::string> skipped;     // case files that could not be reduced, with the reason
 };
 
+// Normal forces (positive in compression) of every touching or bonded pair in the last snapshot of a
+// case file, and the snapshot's shear distance; empty when the case has no snapshot.
+struct SnapshotForces {
+  std::vector<double> normal_force;
+  double shear_distance = 0;
+};
+SnapshotForces last_snapshot_forces(const std::filesystem::path& case_file);
+
+// The case used for the force distribution (Fig. 13): w = 0.01 at the stress nearest 400 Pa.
+const CaseStrength* force_pdf_case(const ExperimentAnalysis& yield_loci);
+
 // Every experiment directory under `results` that holds case files (samples/ is skipped).
 std::vector<ExperimentAnalysis> analyze_results(const std::filesystem::path& results);
 
