@@ -45,4 +45,4 @@ profiles:
     preparation: {time_step: 2 us, max_consolidation_time: 50 ms}
     shear: {velocity: 50 mm/s, distance: 2.5 mm, time_step: 2 us}
     record: {interval: 0.05 mm, snapshots: [2 mm]}
-    sweep: {confining_stress: [200 Pa, 400 Pa], water_content: [0.001, 0.01]}
+    sweep: {confining_stress: [200 Pa, 400 Pa], water_content: [0.001, 0.02]}

@@ -26,6 +26,7 @@ struct Figure {
   std::vector<Curve> curves;
   std::vector<ReferenceLine> references;
   bool log_y = false;
+  bool polar = false;  // x column: angle in degrees, y column: radius
 };
 
 // Writes the script and runs gnuplot; throws with gnuplot's exit status if it fails.

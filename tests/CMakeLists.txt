@@ -27,6 +27,7 @@ add_executable(lab_tests
   validation/test_fits.cpp
   validation/test_checker.cpp
   validation/test_force_pdf.cpp
+  validation/test_fabric.cpp
 )
 target_link_libraries(lab_tests PRIVATE pendular_catch_main pendular_experiments pendular_validation Catch2::Catch2
   pendular_warnings)

@@ -10,6 +10,7 @@
 #include "experiments/store/hdf5_file.hpp"
 #include "materials/config.hpp"
 #include "validation/cohesion_model.hpp"
+#include "validation/fabric.hpp"
 #include "validation/force_pdf.hpp"
 #include "validation/results_analysis.hpp"
 
@@ -74,6 +75,23 @@ std::optional<Measurement> pdf_piece(Results& r, PieceFit ForcePdfFit::*piece) {
   if (fit.bins < 3) return std::nullopt;
   return Measurement{fit.value, {}, {}, c->id + " at " + format(s.shear_distance * 1e3) + " mm, " +
                                             std::to_string(s.normal_force.size()) + " forces, +- " + format(fit.error)};
+}
+
+// Fig. 14's fabric at the end of the w = 0.02 run; `pick` turns the four classes into one number.
+std::optional<Measurement> fabric_measure(Results& r, const std::function<double(const std::vector<FabricClass>&)>& pick) {
+  const ExperimentAnalysis* a = r.experiment("yield-loci");
+  if (!a) return std::nullopt;
+  const CaseStrength* c = force_pdf_case(*a, 0.02);
+  if (!c) return std::nullopt;
+  const SnapshotForces s = last_snapshot_forces(c->file);
+  if (s.normal_force.size() < 100) return std::nullopt;
+  const auto classes = bond_fabric(s.branch, s.normal_force);
+  return Measurement{pick(classes), {}, {}, c->id + " at " + format(s.shear_distance * 1e3) + " mm"};
+}
+
+double folded(double degrees) {  // angle between two directions, in [0, 90]
+  double d = std::fmod(std::abs(degrees), 180.0);
+  return d > 90.0 ? 180.0 - d : d;
 }
 
 const std::map<std::string, Measure>& measures() {
@@ -174,6 +192,14 @@ const std::map<std::string, Measure>& measures() {
       {"yield-loci.pdf_alpha", [](Results& r) { return pdf_piece(r, &ForcePdfFit::alpha); }},
       {"yield-loci.pdf_beta", [](Results& r) { return pdf_piece(r, &ForcePdfFit::beta); }},
       {"yield-loci.pdf_gamma", [](Results& r) { return pdf_piece(r, &ForcePdfFit::gamma); }},
+      {"yield-loci.fabric_strong_axis",
+       [](Results& r) { return fabric_measure(r, [](const auto& k) { return folded(k[1].vertical_angle); }); }},
+      {"yield-loci.fabric_tensile_to_strong",
+       [](Results& r) { return fabric_measure(r, [](const auto& k) { return folded(k[3].vertical_angle - k[1].vertical_angle); }); }},
+      {"yield-loci.fabric_weak_over_strong",
+       [](Results& r) { return fabric_measure(r, [](const auto& k) { return k[2].vertical_anisotropy / k[1].vertical_anisotropy; }); }},
+      {"yield-loci.fabric_shear_plane_over_vertical",
+       [](Results& r) { return fabric_measure(r, [](const auto& k) { return k[0].horizontal_anisotropy / k[0].vertical_anisotropy; }); }},
       {"theory.c_th",
        [](Results& r) -> std::optional<Measurement> {
          double worst = 0;

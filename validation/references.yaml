@@ -101,6 +101,36 @@ references:
     value: 0.15
     tolerance: 0.15
     why: the paper gives one digit ("~0.15"); the tensile window holds the fewest forces
+  - id: fig14.strong_axis
+    quantity: angle of the strong bonds' principal direction to the horizontal, vertical plane along the shear (deg)
+    source: Fig. 14(b) ("longest axis oriented at 45 deg to the horizontal")
+    measure: yield-loci.fabric_strong_axis
+    compare: absolute
+    value: 45
+    tolerance: 15
+    why: read off a polar diagram; 15 deg is a bin and a half of the paper's plot and the scatter of one snapshot
+  - id: fig14.tensile_perpendicular
+    quantity: angle between the tensile and the strong bonds' principal directions (deg)
+    source: Fig. 14(b) ("perpendicular to that of strong compressive bonds")
+    measure: yield-loci.fabric_tensile_to_strong
+    compare: absolute
+    value: 90
+    tolerance: 20
+    why: as above, for two axes
+  - id: fig14.weak_isotropic
+    quantity: anisotropy of weak bonds over that of strong bonds (vertical plane)
+    source: Fig. 14(b) ("weak compressive bonds have a nearly isotropic distribution")
+    measure: yield-loci.fabric_weak_over_strong
+    compare: below
+    value: 0.5
+    why: '"nearly isotropic" against "pronounced anisotropy": at most half as anisotropic'
+  - id: fig14.shear_plane_isotropic
+    quantity: anisotropy of all bonds in the shear plane over that in the vertical plane
+    source: Fig. 14(a) ("nearly isotropic along the shear plane")
+    measure: yield-loci.fabric_shear_plane_over_vertical
+    compare: below
+    value: 0.5
+    why: as above
   - id: text.methods_nearly_identical
     quantity: "|tau_m(method 1) - tau_m(method 2)| / tau_m(method 1)"
     source: Simulations, liquid redistribution ("nearly identical results")

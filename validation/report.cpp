@@ -11,6 +11,7 @@
 #include "render/plots.hpp"
 #include "validation/checker.hpp"
 #include "validation/cohesion_model.hpp"
+#include "validation/fabric.hpp"
 #include "validation/force_pdf.hpp"
 #include "validation/results_analysis.hpp"
 
@@ -196,6 +197,47 @@ std::vector<ReportFigure> draw_figures(const fs::path& results, const fs::path& 
                                           "; paper: alpha ~ 0.4, beta ~ 0.16, gamma ~ 0.15).", dir / "fig13a.png", {pdf_csv, log_csv}});
         figures.push_back({"Fig. 13 (log-linear)", "The same distribution on a log-linear scale: the exponential tail for f_n > <f_n>.", dir / "fig13b.png", {pdf_csv}});
         figures.push_back({"Fig. 13 (log-log)", "The same distribution over log-spaced bins, positive forces: the power law below <f_n>.", dir / "fig13c.png", {log_csv}});
+      }
+    }
+    // Fig. 14: polar diagrams of bond directions at the end of the w = 0.02 run.
+    if (const CaseStrength* c = force_pdf_case(*a, 0.02)) {
+      const SnapshotForces s = last_snapshot_forces(c->file);
+      if (s.normal_force.size() >= 100) {
+        const auto classes = bond_fabric(s.branch, s.normal_force);
+        auto polar_csv = [&](const std::string& name, const std::vector<double>& h) {
+          std::vector<std::vector<double>> turn_rows;  // a direction histogram over [0, 180), drawn over the full turn
+          const double width = 180.0 / static_cast<double>(h.size());
+          for (int turn = 0; turn < 2; ++turn)
+            for (std::size_t k = 0; k < h.size(); ++k) turn_rows.push_back({turn * 180.0 + (static_cast<double>(k) + 0.5) * width, h[k]});
+          turn_rows.push_back(turn_rows.front());
+          const fs::path path = dir / ("fig14_" + name + ".csv");
+          plots::write_csv(path, "angle_deg,probability_over_mean", turn_rows);
+          return path;
+        };
+        plots::Figure vertical{dir / "fig14b", "Fig. 14(b): bond directions in the vertical plane along the shear (x right, z up)", "", "", false, {}, {}};
+        vertical.polar = true;
+        ReportFigure rb{"Fig. 14(b)", "", dir / "fig14b.png", {}};
+        std::string angles;
+        for (const auto& k : classes) {
+          if (k.name == "all") continue;
+          const fs::path class_csv = polar_csv("vertical_" + k.name, k.vertical_histogram);
+          vertical.curves.push_back({class_csv, 1, 2, k.name + " (" + std::to_string(k.bonds) + ")", "lines linewidth 2"});
+          rb.data.push_back(class_csv);
+          angles += (angles.empty() ? "" : "; ") + k.name + ": axis " + num(k.vertical_angle, 3) + " deg, anisotropy " + num(k.vertical_anisotropy, 2);
+        }
+        plots::draw(vertical);
+        rb.caption = "Strong, weak and tensile bonds at the end of " + c->id + " (" + angles +
+                     "; paper: strong at 45 deg, tensile perpendicular, weak nearly isotropic).";
+        const fs::path shear_plane = polar_csv("horizontal_all", classes[0].horizontal_histogram);
+        const fs::path vertical_all = polar_csv("vertical_all", classes[0].vertical_histogram);
+        plots::Figure all{dir / "fig14a", "Fig. 14(a): all bond directions, vertical plane and shear plane", "", "", false,
+                          {{vertical_all, 1, 2, "vertical plane (xz)", "lines linewidth 2"}, {shear_plane, 1, 2, "shear plane (xy)", "lines linewidth 2"}}, {}};
+        all.polar = true;
+        plots::draw(all);
+        figures.push_back({"Fig. 14(a)", "All bonds: anisotropic in the vertical plane (anisotropy " + num(classes[0].vertical_anisotropy, 2) +
+                                             "), nearly isotropic in the shear plane (" + num(classes[0].horizontal_anisotropy, 2) + ").",
+                           dir / "fig14a.png", {vertical_all, shear_plane}});
+        figures.push_back(rb);
       }
     }
     // Fig. 12: partial coordination numbers for the w = 0.01 case at the middle stress.

@@ -55,13 +55,19 @@ SnapshotForces last_snapshot_forces(const std::filesystem::path& case_file) {
   const store::Group snap = snapshots.open_group(last);
   out.normal_force = snap.read_doubles("pair_normal_force");
   out.shear_distance = snap.double_attribute("shear_distance_m");
+  const auto position = snap.read_doubles("position");
+  const auto pairs = snap.read_integers("pairs");
+  for (std::size_t p = 0; p < out.normal_force.size(); ++p)
+    for (int a = 0; a < 3; ++a)
+      out.branch.push_back(position[3 * static_cast<std::size_t>(pairs[2 * p + 1]) + a] -
+                           position[3 * static_cast<std::size_t>(pairs[2 * p]) + a]);
   return out;
 }
 
-const CaseStrength* force_pdf_case(const ExperimentAnalysis& a) {
+const CaseStrength* force_pdf_case(const ExperimentAnalysis& a, double water_content) {
   const CaseStrength* pick = nullptr;
   for (const auto& c : a.cases)
-    if (c.water_content == 0.01 && (!pick || std::abs(c.confining_stress - 400) < std::abs(pick->confining_stress - 400))) pick = &c;
+    if (c.water_content == water_content && (!pick || std::abs(c.confining_stress - 400) < std::abs(pick->confining_stress - 400))) pick = &c;
   return pick;
 }
 

@@ -41,12 +41,14 @@ struct ExperimentAnalysis {
 // case file, and the snapshot's shear distance; empty when the case has no snapshot.
 struct SnapshotForces {
   std::vector<double> normal_force;
+  std::vector<double> branch;  // x y z per pair, from the first grain's center to the second's
   double shear_distance = 0;
 };
 SnapshotForces last_snapshot_forces(const std::filesystem::path& case_file);
 
-// The case used for the force distribution (Fig. 13): w = 0.01 at the stress nearest 400 Pa.
-const CaseStrength* force_pdf_case(const ExperimentAnalysis& yield_loci);
+// The case used for the force distribution (Fig. 13): w = 0.01 at the stress nearest 400 Pa; and for
+// the fabric (Fig. 14, "at the end of shearing for w = 0.02"): w = 0.02 at the stress nearest 400 Pa.
+const CaseStrength* force_pdf_case(const ExperimentAnalysis& yield_loci, double water_content = 0.01);
 
 // Every experiment directory under `results` that holds case files (samples/ is skipped).
 std::vector<ExperimentAnalysis> analyze_results(const std::filesystem::path& results);

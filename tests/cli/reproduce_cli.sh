@@ -13,7 +13,7 @@ report="$out/results/report"
 links=$(grep -o '](\([^)]*\))' "$report/report.md" | sed 's/^](//; s/)$//' | sort -u)
 [ -n "$links" ] || fail "the report links nothing"
 for f in $links; do [ -s "$report/$f" ] || fail "the report links $f, which is missing"; done
-for figure in fig8 fig9 fig10a fig10b fig12 fig13a fig13b fig13c fig16 fig17; do
+for figure in fig8 fig9 fig10a fig10b fig12 fig13a fig13b fig13c fig14a fig14b fig16 fig17; do
   [ -s "$report/$figure.png" ] && [ -s "$report/$figure.svg" ] && [ -s "$report/$figure.gp" ] || fail "$figure is incomplete"
 done
 grep -q "^| table2.c_th | pass" "$report/report.md" || fail "no Table II verdict"
