@@ -241,10 +241,7 @@ std::vector<ReportFigure> draw_figures(const fs::path& results, const fs::path& 
       }
     }
     // Fig. 12: partial coordination numbers for the w = 0.01 case at the middle stress.
-    const CaseStrength* pick = nullptr;
-    for (const auto& c : a->cases)
-      if (c.water_content == 0.01 && (!pick || std::abs(c.confining_stress - 400) < std::abs(pick->confining_stress - 400))) pick = &c;
-    if (pick) {
+    if (const CaseStrength* pick = force_pdf_case(*a, 0.01)) {
       const fs::path z = case_series_csv(pick->file, dir / "fig12.csv", {"z_contact_compressive", "z_contact_tensile", "z_gap"});
       plots::Figure fig{dir / "fig12", "Fig. 12: partial coordination numbers (" + pick->id + ")", "delta_l / <d>", "bonds per grain", false,
                         {{z, 1, 2, "z c+ (contact, compressive)", "lines"}, {z, 1, 3, "z c- (contact, tensile)", "lines"}, {z, 1, 4, "z- (across a gap)", "lines"}},

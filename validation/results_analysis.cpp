@@ -65,9 +65,14 @@ SnapshotForces last_snapshot_forces(const std::filesystem::path& case_file) {
 }
 
 const CaseStrength* force_pdf_case(const ExperimentAnalysis& a, double water_content) {
+  // The water content nearest the target (on a log scale), then the stress nearest 400 Pa.
   const CaseStrength* pick = nullptr;
+  auto distance = [&](const CaseStrength& c) {
+    const double dw = c.water_content > 0 ? std::abs(std::log(c.water_content / water_content)) : 1e9;
+    return std::pair{dw, std::abs(c.confining_stress - 400.0)};
+  };
   for (const auto& c : a.cases)
-    if (c.water_content == water_content && (!pick || std::abs(c.confining_stress - 400) < std::abs(pick->confining_stress - 400))) pick = &c;
+    if (c.bond_removal_fraction == 0.0 && (!pick || distance(c) < distance(*pick))) pick = &c;
   return pick;
 }
 

@@ -46,8 +46,8 @@ struct SnapshotForces {
 };
 SnapshotForces last_snapshot_forces(const std::filesystem::path& case_file);
 
-// The case used for the force distribution (Fig. 13): w = 0.01 at the stress nearest 400 Pa; and for
-// the fabric (Fig. 14, "at the end of shearing for w = 0.02"): w = 0.02 at the stress nearest 400 Pa.
+// The case used for the force distribution (Fig. 13): w nearest 0.01 at the stress nearest 400 Pa; and
+// for the fabric (Fig. 14, "at the end of shearing for w = 0.02"): w nearest 0.02, same stress rule.
 const CaseStrength* force_pdf_case(const ExperimentAnalysis& yield_loci, double water_content = 0.01);
 
 // Every experiment directory under `results` that holds case files (samples/ is skipped).
