@@ -66,13 +66,13 @@ struct PairForce {
 // normal: unit vector from the first body to the second; gap: delta_n (negative = overlap);
 // relative_velocity: velocity of the second body's surface point minus the first's, at the contact.
 // adhesive_force: f_c (<= 0), already evaluated by the caller's adhesive part.
-inline PairForce evaluate_contact(const ContactLaw& law, double effective_mass, const Vec3& normal, double gap,
-                                  const Vec3& relative_velocity, double adhesive_force) {
+// `damping`: gamma_n of the pair, law.normal_damping(m_eff), which callers may precompute per pair.
+inline PairForce evaluate_contact_damped(const ContactLaw& law, double damping, const Vec3& normal, double gap,
+                                         const Vec3& relative_velocity, double adhesive_force) {
   PairForce out;
   const double normal_speed = relative_velocity.dot(normal);  // > 0 when separating
   double normal_force = adhesive_force;
   if (gap < 0.0) {
-    const double damping = law.normal_damping(effective_mass);
     out.elastic_force = -law.normal_stiffness * gap;  // f_e = k_n max(0, -delta_n)
     normal_force += out.elastic_force - damping * normal_speed;  // f_d = -gamma_n v_n
     const Vec3 sliding = relative_velocity - normal_speed * normal;
@@ -90,6 +90,11 @@ inline PairForce evaluate_contact(const ContactLaw& law, double effective_mass, 
   out.normal_force = normal_force;
   out.force_on_first -= normal_force * normal;
   return out;
+}
+
+inline PairForce evaluate_contact(const ContactLaw& law, double effective_mass, const Vec3& normal, double gap,
+                                  const Vec3& relative_velocity, double adhesive_force) {
+  return evaluate_contact_damped(law, law.normal_damping(effective_mass), normal, gap, relative_velocity, adhesive_force);
 }
 
 }  // namespace pendular

@@ -155,6 +155,7 @@ void Simulation::rebuild_neighbors() {
   neighbors_.build(particles_, ns);
   force_rebuild_ = false;
   const std::size_t pairs = neighbors_.pair_count();
+  compute_pair_damping();
   if (liquid_) {
     liquid_->resize(pairs);
     for (const KeptBond& bond : kept) {
@@ -198,6 +199,7 @@ void Simulation::attribute_with_enough_reach() {
                         settings_.min_parallel_grains};
     neighbors_.build(particles_, ns);
     liquid_->resize(neighbors_.pair_count());
+    compute_pair_damping();
     pair_force_.resize(neighbors_.pair_count());
     pair_torque_axis_.resize(neighbors_.pair_count());
     pair_normal_force_.resize(neighbors_.pair_count());
@@ -306,6 +308,16 @@ void Simulation::update_bonds() {
     }
 }
 
+void Simulation::compute_pair_damping() {
+  const auto& m = particles_.mass;
+  const auto& mat = particles_.material;
+  pair_damping_.resize(neighbors_.pair_count());
+  for (std::size_t p = 0; p < pair_damping_.size(); ++p) {
+    const Index i = neighbors_.owner[p], j = neighbors_.partner[p];
+    pair_damping_[p] = laws_[mat[i] * interactions_.materials + mat[j]].normal_damping(m[i] * m[j] / (m[i] + m[j]));
+  }
+}
+
 void Simulation::compute_forces() {
   if (liquid_)
     accumulate_pair_forces<true>();
@@ -329,7 +341,8 @@ void Simulation::accumulate_pair_forces() {
   const int materials = interactions_.materials;
   const Vec3 gravity = settings_.gravity;
   const double drag = settings_.background_damping;
-  double worst_overlap = 0.0;  // overlap over the smaller radius
+  double worst_excess = -1.0;  // largest overlap beyond the bound, m (> 0: a fault); no division per pair
+  const double bound = settings_.overlap_bound;
   LiquidBridges* bonds = Wet ? &*liquid_ : nullptr;
   const bool local_redistribution = Wet && bonds->method == Redistribution::local;
   const auto& free = particles_.free_liquid;
@@ -345,7 +358,7 @@ void Simulation::accumulate_pair_forces() {
 #pragma omp parallel if (n >= settings_.min_parallel_grains)
   {
   [[maybe_unused]] const int thread = omp_get_thread_num();
-#pragma omp for schedule(static) reduction(max : worst_overlap)
+#pragma omp for schedule(static) reduction(max : worst_excess)
   for (std::size_t i = 0; i < n; ++i) {
     Vec3 force = m[i] * (gravity - drag * v[i]) + particles_.applied_force[i];
     Vec3 torque = Vec3::Zero();
@@ -368,7 +381,6 @@ void Simulation::accumulate_pair_forces() {
       const Vec3 normal = d / distance;
       const double gap = distance - touch;
       const Vec3 relative_velocity = (v[j] - rj * w[j].cross(normal)) - (v[i] + ri * w[i].cross(normal));
-      const double effective_mass = m[i] * m[j] / (m[i] + m[j]);
       double capillary = 0.0;
       if constexpr (Wet) {
         if (bonded) {
@@ -381,9 +393,9 @@ void Simulation::accumulate_pair_forces() {
           thread_touching_[thread].push_back(p);
         }
       }
-      const PairForce f = evaluate_contact(laws_[mat[i] * materials + mat[j]], effective_mass, normal, gap,
-                                           relative_velocity, capillary);
-      worst_overlap = std::max(worst_overlap, -gap / std::min(ri, rj));
+      const PairForce f = evaluate_contact_damped(laws_[mat[i] * materials + mat[j]], pair_damping_[p], normal, gap,
+                                                  relative_velocity, capillary);
+      worst_excess = std::max(worst_excess, -gap - bound * std::min(ri, rj));
       pair_force_[p] = f.force_on_first;
       pair_torque_axis_[p] = f.torque_axis;
       pair_normal_force_[p] = f.normal_force;
@@ -394,7 +406,7 @@ void Simulation::accumulate_pair_forces() {
     particles_.torque[i] = torque;
   }
   }
-  if (worst_overlap > settings_.overlap_bound) report_overlap(worst_overlap);
+  if (worst_excess > 0.0) report_overlap();
 
   // Pass 2, per grain over the pairs where it is the partner, in pair order: Newton's third law.
 #pragma omp parallel for schedule(static) if (n >= settings_.min_parallel_grains)
@@ -465,17 +477,19 @@ void Simulation::accumulate_wall_forces() {
   }
 }
 
-void Simulation::report_overlap(double worst) const {
+void Simulation::report_overlap() const {
+  // Find the worst pair (the kernel only kept the largest excess over the bound).
   std::vector<Index> culprits;
+  double worst = 0.0;
   const auto& x = particles_.position;
   const auto& r = particles_.radius;
-  for (std::size_t i = 0; i < particles_.size() && culprits.empty(); ++i)
+  for (std::size_t i = 0; i < particles_.size(); ++i)
     for (Index p = neighbors_.first[i]; p < neighbors_.first[i + 1]; ++p) {
       const Index j = neighbors_.partner[p];
-      const double gap = neighbors_.frame().wrap(x[j] - x[i]).norm() - r[i] - r[j];
-      if (-gap / std::min(r[i], r[j]) > settings_.overlap_bound) {
+      const double overlap = -(neighbors_.frame().wrap(x[j] - x[i]).norm() - r[i] - r[j]) / std::min(r[i], r[j]);
+      if (overlap > settings_.overlap_bound && overlap > worst) {
+        worst = overlap;
         culprits = {static_cast<Index>(i), j};
-        break;
       }
     }
   std::ostringstream what;
@@ -515,16 +529,6 @@ void Simulation::sync_seams() {
     if (wall.seam_partner >= 0) wall.seam_shape = walls_[wall.seam_partner].cylinder;
 }
 
-void Simulation::drift(double dt) {
-  const std::size_t n = particles_.size();
-  auto& x = particles_.position;
-  const auto& v = particles_.velocity;
-#pragma omp parallel for schedule(static) if (n >= settings_.min_parallel_grains)
-  for (std::size_t i = 0; i < n; ++i) x[i] += dt * v[i];
-  for (auto& wall : walls_)
-    if (wall.drive != WallDrive::fixed) wall.translate(dt * wall.current_velocity());
-  sync_seams();
-}
 
 void Simulation::check_finite() const {
   const std::size_t n = particles_.size();
@@ -549,18 +553,53 @@ void Simulation::check_finite() const {
   throw SimulationFault(steps_, {culprit}, what.str());
 }
 
+double Simulation::kick_and_drift(double dt) {
+  const std::size_t n = particles_.size();
+  auto& x = particles_.position;
+  auto& v = particles_.velocity;
+  auto& w = particles_.spin;
+  const auto& f = particles_.force;
+  const auto& t = particles_.torque;
+  const auto& m = particles_.mass;
+  const auto& inertia = particles_.inertia;
+  const auto& reference = neighbors_.reference_positions();
+  const PeriodicFrame& frame = neighbors_.frame();
+  const double half_dt = 0.5 * dt;
+  const bool tracked = reference.size() == n;
+  double max_sq = 0.0;
+  bool bad = false;
+#pragma omp parallel for schedule(static) reduction(max : max_sq) reduction(|| : bad) if (n >= settings_.min_parallel_grains)
+  for (std::size_t i = 0; i < n; ++i) {
+    v[i] += (half_dt / m[i]) * f[i];
+    w[i] += (half_dt / inertia[i]) * t[i];
+    x[i] += dt * v[i];
+    bad = bad || !x[i].allFinite() || !v[i].allFinite() || !w[i].allFinite();
+    if (tracked) max_sq = std::max(max_sq, frame.wrap(x[i] - reference[i]).squaredNorm());
+  }
+  for (auto& wall : walls_) {  // the walls' own half kick and drift
+    if (wall.drive == WallDrive::force_controlled) {
+      const double push = wall.applied_load + wall.force_from_grains.dot(wall.plane.normal) -
+                          wall.load_damping * wall.normal_velocity;
+      wall.normal_velocity += half_dt * push / wall.mass;
+    }
+    if (wall.drive != WallDrive::fixed) wall.translate(dt * wall.current_velocity());
+  }
+  sync_seams();
+  if (bad) check_finite();  // names the grain: before a non-finite position reaches the forces or the cells
+  return tracked ? std::sqrt(max_sq) : std::numeric_limits<double>::infinity();
+}
+
 void Simulation::step() {
   const double dt = settings_.time_step;
   auto start = Clock::now();
-  kick(0.5 * dt);
-  drift(dt);
-  check_finite();  // before a non-finite position spreads through the forces or is binned into a cell
+  const double moved = kick_and_drift(dt);
   times_.integration += seconds_since(start);
 
   start = Clock::now();
   double wall_motion = 0.0;
   for (const auto& wall : walls_) wall_motion = std::max(wall_motion, (wall.displacement - wall.displacement_at_build).norm());
-  if (force_rebuild_ || neighbors_.needs_rebuild(particles_) || 2.0 * wall_motion > settings_.skin) rebuild_neighbors();
+  // Rebuild once a grain or a wall has moved more than half the skin since the last build.
+  if (force_rebuild_ || 2.0 * moved > settings_.skin || 2.0 * wall_motion > settings_.skin) rebuild_neighbors();
   times_.neighbors += seconds_since(start);
 
   start = Clock::now();

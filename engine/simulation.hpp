@@ -138,6 +138,7 @@ class Simulation {
 
  private:
   void rebuild_neighbors();
+  void compute_pair_damping();
   void compute_forces();
   template <bool Wet>
   void accumulate_pair_forces();
@@ -145,10 +146,12 @@ class Simulation {
   void update_bonds();
   void accumulate_wall_forces();
   void kick(double half_dt);
-  void drift(double dt);
+  // Half kick, drift and the checks on the new positions in one pass; returns the largest
+  // displacement since the last neighbor-list build.
+  double kick_and_drift(double dt);
   void check_finite() const;
   void sync_seams();
-  [[noreturn]] void report_overlap(double worst) const;
+  [[noreturn]] void report_overlap() const;
 
   Particles particles_;
   InteractionTable interactions_;
@@ -159,6 +162,7 @@ class Simulation {
   std::vector<std::vector<Index>> wall_candidates_;
   std::vector<Vec3> wall_contribution_force_, wall_contribution_torque_;
   std::vector<Vec3> pair_force_, pair_torque_axis_;
+  std::vector<double> pair_damping_;  // gamma_n of each listed pair, fixed between builds
   std::vector<double> pair_normal_force_;
   std::optional<LiquidBridges> liquid_;
   AttributionReport last_attribution_;

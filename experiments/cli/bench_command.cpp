@@ -2,7 +2,9 @@
 #include <fmt/core.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
+#include <fstream>
 #include <filesystem>
 #include <memory>
 
@@ -25,7 +27,23 @@ struct BenchOptions {
   double water_content = 0.01;
   std::uint64_t seed = 1;
   std::string cache_dir;
+  std::string export_bed;  // a LAMMPS data file of the settled bed, for the peer comparison
 };
+
+// The settled bed as a LAMMPS data file (atom_style sphere: id type diameter density x y z).
+void export_lammps_bed(const std::string& path, const Particles& p, const StandardBedSpec& spec) {
+  double top = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) top = std::max(top, p.position[i].z() + p.radius[i]);
+  std::string text = fmt::format("pendular standard bed: {} spheres settled in a {} m box\n\n{} atoms\n1 atom types\n\n"
+                                 "0 {} xlo xhi\n0 {} ylo yhi\n0 {} zlo zhi\n\nAtoms # sphere\n\n",
+                                 p.size(), spec.box_side, p.size(), spec.box_side, spec.box_side, 2.0 * top);
+  for (std::size_t i = 0; i < p.size(); ++i)
+    text += fmt::format("{} 1 {:.17g} {:.17g} {:.17g} {:.17g} {:.17g}\n", i + 1, 2.0 * p.radius[i], spec.density,
+                        p.position[i].x(), p.position[i].y(), p.position[i].z());
+  std::ofstream out(path);
+  out << text;
+  if (!out.flush()) throw std::runtime_error("cannot write " + path);
+}
 
 std::filesystem::path executable_dir() {
   std::error_code ec;
@@ -66,6 +84,10 @@ int run_bench(const BenchOptions& options) {
     save_bed(cache_file, spec, scene.particles);
   }
   sort_spatially(scene.particles, 2.0 * spec.mix.classes.back().diameter);
+  if (!options.export_bed.empty()) {
+    export_lammps_bed(options.export_bed, scene.particles, spec);
+    fmt::print(stderr, "bench: settled bed written to {} (LAMMPS data, atom_style sphere)\n", options.export_bed);
+  }
 
   Simulation simulation(std::move(scene.particles), scene.interactions, scene.walls, scene.settings);
   AttributionReport attribution;
@@ -123,6 +145,7 @@ void register_bench(CLI::App& app, std::function<int()>& run) {
   bench->add_option("--seed", options->seed, "Seed of the bed");
   bench->add_option("--cache-dir", options->cache_dir, "Where settled beds are kept (default: bench-cache beside the program)");
   bench->add_flag("--json", options->json, "Print one JSON object");
+  bench->add_option("--export-bed", options->export_bed, "Also write the settled bed as a LAMMPS data file");
   bench->add_flag("--wet", options->wet, "Attribute liquid bonds (method 1) before timing");
   bench->add_option("--water-content", options->water_content, "w = m_w / m_s for --wet (default 0.01)")
       ->check(CLI::Range(1e-6, 0.05));
