@@ -9,8 +9,20 @@
 
 namespace pendular {
 
-Scene make_standard_bed(const StandardBedSpec& spec) {
+Scene make_standard_bed(const StandardBedSpec& spec, bool place_grains) {
   Scene scene;
+  scene.interactions = InteractionTable::uniform(spec.law);
+  const double side = spec.box_side;
+  scene.walls = {
+      Wall::make_plane(Vec3::Zero(), Vec3::UnitZ(), spec.law),
+      Wall::make_plane(Vec3::Zero(), Vec3::UnitX(), spec.law),
+      Wall::make_plane(Vec3(side, 0, 0), -Vec3::UnitX(), spec.law),
+      Wall::make_plane(Vec3::Zero(), Vec3::UnitY(), spec.law),
+      Wall::make_plane(Vec3(0, side, 0), -Vec3::UnitY(), spec.law),
+  };
+  scene.settings.time_step = spec.time_step;
+  scene.settings.skin = spec.skin_fraction * spec.mix.number_mean_diameter();
+  if (!place_grains) return scene;
   const auto diameters = draw_diameters(spec.mix, spec.particles, spec.seed);
   std::vector<double> radii(diameters.size());
   std::transform(diameters.begin(), diameters.end(), radii.begin(), [](double d) { return 0.5 * d; });
@@ -23,18 +35,6 @@ Scene make_standard_bed(const StandardBedSpec& spec) {
 
   scene.particles.reserve(radii.size());
   for (std::size_t i = 0; i < radii.size(); ++i) scene.particles.add(centers[i], radii[i], spec.density);
-
-  scene.interactions = InteractionTable::uniform(spec.law);
-  const double side = spec.box_side;
-  scene.walls = {
-      Wall::make_plane(Vec3::Zero(), Vec3::UnitZ(), spec.law),
-      Wall::make_plane(Vec3::Zero(), Vec3::UnitX(), spec.law),
-      Wall::make_plane(Vec3(side, 0, 0), -Vec3::UnitX(), spec.law),
-      Wall::make_plane(Vec3::Zero(), Vec3::UnitY(), spec.law),
-      Wall::make_plane(Vec3(0, side, 0), -Vec3::UnitY(), spec.law),
-  };
-  scene.settings.time_step = spec.time_step;
-  scene.settings.skin = spec.skin_fraction * spec.mix.number_mean_diameter();
   return scene;
 }
 

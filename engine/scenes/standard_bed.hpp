@@ -20,7 +20,7 @@ struct StandardBedSpec {
   std::uint64_t seed = 1;
   double placement_solid_fraction = 0.35;  // how loosely grains are dropped
   double time_step = 1e-6;                // s, the timed phase (paper)
-  double skin_fraction = 0.05;            // Verlet skin over the mean diameter
+  double skin_fraction = 0.02;           // Verlet skin over the mean diameter (tuned: tests/bench/README.md)
   // Settling only: a time step at this fraction of the stability guide, and a drag capping the fall
   // speed at g / settle_drag (about 0.2 m/s) so that impacts stay well inside the overlap bound.
   double settle_time_step_fraction = 0.5;
@@ -38,7 +38,8 @@ struct Scene {
 };
 
 // Grains placed at random without overlap above the floor, at rest; settings for the timed phase.
-Scene make_standard_bed(const StandardBedSpec& spec);
+// Without `place_grains` only the walls, law and settings are made (for a bed loaded from a cache).
+Scene make_standard_bed(const StandardBedSpec& spec, bool place_grains = true);
 
 // Settles the scene (dt and drag for settling, restored afterwards) and returns the report.
 SettleReport settle_standard_bed(Scene& scene, const StandardBedSpec& spec, const SettleProgress& progress = {});

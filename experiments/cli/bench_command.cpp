@@ -61,8 +61,9 @@ int run_bench(const BenchOptions& options) {
   const std::filesystem::path cache_dir =
       options.cache_dir.empty() ? executable_dir() / "bench-cache" : std::filesystem::path(options.cache_dir);
   const auto cache_file = cache_dir / fmt::format("bed-{:016x}.bin", bed_key(spec));
-  Scene scene = make_standard_bed(spec);
-  if (auto cached = load_bed(cache_file, spec)) {
+  auto cached = load_bed(cache_file, spec);
+  Scene scene = make_standard_bed(spec, !cached.has_value());
+  if (cached) {
     scene.particles = std::move(*cached);
     if (!options.json) fmt::print(stderr, "bench: settled bed from the cache {}\n", cache_file.string());
   } else {

@@ -11,12 +11,16 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 ours=$(build/pendular bench --threads 1 --steps "$steps" --json --export-bed "$work/bed.data")
 ours_rate=$(echo "$ours" | sed 's/.*"particle_steps_per_s": \([0-9.e+]*\).*/\1/')
-(cd "$work" && OMP_NUM_THREADS=1 lmp -in "$OLDPWD/tests/bench/peers/lammps_bed.in" -var bed bed.data -var steps "$steps" -log none > lammps.out)
-loop=$(grep "^Loop time" "$work/lammps.out" | tail -1)  # "Loop time of T on 1 procs for N steps with M atoms"
-lammps_seconds=$(echo "$loop" | awk '{print $4}')
-atoms=$(echo "$loop" | awk '{print $12}')
-lammps_rate=$(awk -v n="$atoms" -v s="$steps" -v t="$lammps_seconds" 'BEGIN {printf "%.4g", n * s / t}')
-echo "pendular (1 thread):         $ours_rate particle-steps/s"
-echo "LAMMPS gran/hooke (1 rank):  $lammps_rate particle-steps/s  ($loop)"
-awk -v a="$ours_rate" -v b="$lammps_rate" 'BEGIN {printf "ratio pendular / LAMMPS:     %.2f\n", a / b}'
+# LAMMPS at pendular's skin (0.02 <d>_number = 2.6e-5 m) and at the wider one it does best with here.
+best=0
+for skin in 2.6e-5 6.5e-5; do
+  (cd "$work" && OMP_NUM_THREADS=1 lmp -in "$OLDPWD/tests/bench/peers/lammps_bed.in" -var bed bed.data -var steps "$steps" \
+     -var skin "$skin" -log none > lammps.out)
+  loop=$(grep "^Loop time" "$work/lammps.out" | tail -1)  # "Loop time of T on 1 procs for N steps with M atoms"
+  rate=$(echo "$loop" | awk -v s="$steps" '{printf "%.4g", $12 * s / $4}')
+  echo "LAMMPS gran/hooke (1 rank, skin $skin m): $rate particle-steps/s  ($loop)"
+  best=$(awk -v a="$best" -v b="$rate" 'BEGIN {print (b > a) ? b : a}')
+done
+echo "pendular (1 thread, skin 2.6e-5 m):       $ours_rate particle-steps/s"
+awk -v a="$ours_rate" -v b="$best" 'BEGIN {printf "ratio pendular / best LAMMPS: %.2f\n", a / b}'
 lmp -h | sed -n 's/^Large-scale Atomic\/Molecular Massively Parallel Simulator - \(.*\)/LAMMPS version: \1/p' | head -1
