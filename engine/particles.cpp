@@ -14,6 +14,8 @@ void Particles::reserve(std::size_t count) {
   radius.reserve(count);
   mass.reserve(count);
   inertia.reserve(count);
+  inverse_mass.reserve(count);
+  inverse_inertia.reserve(count);
   material.reserve(count);
   free_liquid.reserve(count);
   applied_force.reserve(count);
@@ -31,6 +33,8 @@ Index Particles::add(const Vec3& at, double grain_radius, double density, int ma
   radius.push_back(grain_radius);
   mass.push_back(grain_mass);
   inertia.push_back(0.4 * grain_mass * grain_radius * grain_radius);
+  inverse_mass.push_back(1.0 / grain_mass);
+  inverse_inertia.push_back(1.0 / inertia.back());
   material.push_back(material_index);
   free_liquid.push_back(0.0);
   applied_force.push_back(Vec3::Zero());
@@ -56,6 +60,8 @@ void Particles::permute(std::span<const Index> old_index_of_new) {
   apply_permutation(radius, old_index_of_new);
   apply_permutation(mass, old_index_of_new);
   apply_permutation(inertia, old_index_of_new);
+  apply_permutation(inverse_mass, old_index_of_new);
+  apply_permutation(inverse_inertia, old_index_of_new);
   apply_permutation(material, old_index_of_new);
   apply_permutation(free_liquid, old_index_of_new);
   apply_permutation(applied_force, old_index_of_new);

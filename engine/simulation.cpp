@@ -378,7 +378,7 @@ void Simulation::accumulate_pair_forces() {
         continue;
       }
       const double distance = std::sqrt(distance_sq);
-      const Vec3 normal = d / distance;
+      const Vec3 normal = (1.0 / distance) * d;  // one division, not three
       const double gap = distance - touch;
       const Vec3 relative_velocity = (v[j] - rj * w[j].cross(normal)) - (v[i] + ri * w[i].cross(normal));
       double capillary = 0.0;
@@ -509,12 +509,12 @@ void Simulation::kick(double half_dt) {
   auto& w = particles_.spin;
   const auto& f = particles_.force;
   const auto& t = particles_.torque;
-  const auto& m = particles_.mass;
-  const auto& inertia = particles_.inertia;
+  const auto& inv_m = particles_.inverse_mass;
+  const auto& inv_inertia = particles_.inverse_inertia;
 #pragma omp parallel for schedule(static) if (n >= settings_.min_parallel_grains)
   for (std::size_t i = 0; i < n; ++i) {
-    v[i] += (half_dt / m[i]) * f[i];
-    w[i] += (half_dt / inertia[i]) * t[i];
+    v[i] += (half_dt * inv_m[i]) * f[i];
+    w[i] += (half_dt * inv_inertia[i]) * t[i];
   }
   for (auto& wall : walls_) {
     if (wall.drive != WallDrive::force_controlled) continue;
@@ -560,8 +560,8 @@ double Simulation::kick_and_drift(double dt) {
   auto& w = particles_.spin;
   const auto& f = particles_.force;
   const auto& t = particles_.torque;
-  const auto& m = particles_.mass;
-  const auto& inertia = particles_.inertia;
+  const auto& inv_m = particles_.inverse_mass;
+  const auto& inv_inertia = particles_.inverse_inertia;
   const auto& reference = neighbors_.reference_positions();
   const PeriodicFrame& frame = neighbors_.frame();
   const double half_dt = 0.5 * dt;
@@ -570,8 +570,8 @@ double Simulation::kick_and_drift(double dt) {
   bool bad = false;
 #pragma omp parallel for schedule(static) reduction(max : max_sq) reduction(|| : bad) if (n >= settings_.min_parallel_grains)
   for (std::size_t i = 0; i < n; ++i) {
-    v[i] += (half_dt / m[i]) * f[i];
-    w[i] += (half_dt / inertia[i]) * t[i];
+    v[i] += (half_dt * inv_m[i]) * f[i];
+    w[i] += (half_dt * inv_inertia[i]) * t[i];
     x[i] += dt * v[i];
     bad = bad || !x[i].allFinite() || !v[i].allFinite() || !w[i].allFinite();
     if (tracked) max_sq = std::max(max_sq, frame.wrap(x[i] - reference[i]).squaredNorm());
