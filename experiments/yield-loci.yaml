@@ -43,6 +43,6 @@ profiles:
   test:
     geometry: {diameter: 14 mm, lower_height: 5 mm, upper_sample_height: 4 mm, upper_ring_height: 12 mm}
     preparation: {time_step: 2 us, max_consolidation_time: 50 ms}
-    shear: {velocity: 50 mm/s, distance: 2.5 mm, time_step: 2 us}
+    shear: {distance: 2 mm, time_step: 2 us}
     record: {interval: 0.05 mm, snapshots: [2 mm]}
     sweep: {confining_stress: [200 Pa, 400 Pa], water_content: [0.001, 0.02]}

@@ -307,6 +307,15 @@ ReportSummary write_report(const ReportInputs& in) {
   html << "<p>Profile <b>" << in.profile << "</b>; checks: <b>" << summary.passed << " passed, " << summary.failed << " failed, "
        << summary.not_run << " not run</b>; machine: " << machine_line(in.threads) << ".</p>";
 
+  std::size_t stopped = 0;
+  for (const auto& t : in.timings) stopped += t.failed;
+  if (stopped > 0) {
+    md << "**" << stopped << " case(s) stopped on the engine's fault checks** (overlap bound or non-finite state); "
+       << "their files are missing and the checks that need them are not run or use fewer points. The run log names them.\n\n";
+    html << "<p style='background:" << colour_fail << "'><b>" << stopped << " case(s) stopped on the engine's fault checks</b> "
+         << "(overlap bound or non-finite state); their files are missing and the checks that need them are not run or use "
+         << "fewer points. The run log names them.</p>";
+  }
   md << "## Wall time per experiment\n\n| experiment | cases | failed | wall time (s) |\n| --- | --- | --- | --- |\n";
   html << "<h2>Wall time per experiment</h2><table><tr><th>experiment</th><th>cases</th><th>failed</th><th>wall time (s)</th></tr>";
   for (const auto& t : in.timings) {

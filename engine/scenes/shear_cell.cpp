@@ -197,7 +197,12 @@ ShearSummary run_shear(const PreparedSample& sample, const PreparationSpec& prep
   };
   const auto relax_steps = resume ? 0 : static_cast<std::size_t>(std::llround(spec.relax_time / spec.time_step));
   std::size_t averaged = 0;
+  // The sample was consolidated under consolidation_stress: move the lid's load to the case's over the
+  // first half of the relaxation, so a light lid does not hammer the grains with a sudden step in load.
+  const double start_load = preparation.consolidation_stress * area;
   for (std::size_t s = 0; s < relax_steps; ++s) {
+    const double ramp = std::min(1.0, 2.0 * static_cast<double>(s + 1) / static_cast<double>(relax_steps));
+    sim.walls()[lid_wall].applied_load = start_load + ramp * (load - start_load);
     sim.step();
     if (2 * s < relax_steps) continue;
     const WallStresses now = wall_stresses();
