@@ -516,6 +516,11 @@ void Simulation::kick(double half_dt) {
     v[i] += (half_dt * inv_m[i]) * f[i];
     w[i] += (half_dt * inv_inertia[i]) * t[i];
   }
+  kick_walls(half_dt);
+}
+
+void Simulation::kick_walls(double half_dt) {
+  // Force-controlled walls: Newtonian along their normal under the applied load and the grains' push.
   for (auto& wall : walls_) {
     if (wall.drive != WallDrive::force_controlled) continue;
     const double push = wall.applied_load + wall.force_from_grains.dot(wall.plane.normal) -
@@ -576,14 +581,9 @@ double Simulation::kick_and_drift(double dt) {
     bad = bad || !x[i].allFinite() || !v[i].allFinite() || !w[i].allFinite();
     if (tracked) max_sq = std::max(max_sq, frame.wrap(x[i] - reference[i]).squaredNorm());
   }
-  for (auto& wall : walls_) {  // the walls' own half kick and drift
-    if (wall.drive == WallDrive::force_controlled) {
-      const double push = wall.applied_load + wall.force_from_grains.dot(wall.plane.normal) -
-                          wall.load_damping * wall.normal_velocity;
-      wall.normal_velocity += half_dt * push / wall.mass;
-    }
+  kick_walls(half_dt);
+  for (auto& wall : walls_)
     if (wall.drive != WallDrive::fixed) wall.translate(dt * wall.current_velocity());
-  }
   sync_seams();
   if (bad) check_finite();  // names the grain: before a non-finite position reaches the forces or the cells
   return tracked ? std::sqrt(max_sq) : std::numeric_limits<double>::infinity();

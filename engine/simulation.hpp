@@ -146,6 +146,7 @@ class Simulation {
   void update_bonds();
   void accumulate_wall_forces();
   void kick(double half_dt);
+  void kick_walls(double half_dt);
   // Half kick, drift and the checks on the new positions in one pass; returns the largest
   // displacement since the last neighbor-list build.
   double kick_and_drift(double dt);
