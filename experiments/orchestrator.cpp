@@ -106,14 +106,7 @@ void save_sample(const std::filesystem::path& path, const Manifest& m, double wa
     file.write("position", position, 3, "m");
     file.write("radius", radius, 1, "m");
     file.write("free_liquid", free, 1, "m^3");
-    std::vector<std::int64_t> pairs;
-    std::vector<double> volume;
-    for (const auto& b : s.bonds) {
-      pairs.insert(pairs.end(), {b.i, b.j});
-      volume.push_back(b.volume);
-    }
-    file.write("bond_pairs", pairs, 2);
-    file.write("bond_volume", volume, 1, "m^3");
+    store::write_bonds(file, s.bonds);
   });
 }
 
@@ -133,10 +126,7 @@ std::optional<PreparedSample> load_sample(const std::filesystem::path& path, con
     s.particles.add(Vec3(position[3 * i], position[3 * i + 1], position[3 * i + 2]), radius[i], m.material.grain_density);
     s.particles.free_liquid[i] = free[i];
   }
-  const auto pairs = file.read_integers("bond_pairs");
-  const auto volume = file.read_doubles("bond_volume");
-  for (std::size_t b = 0; b < volume.size(); ++b)
-    s.bonds.push_back({static_cast<Index>(pairs[2 * b]), static_cast<Index>(pairs[2 * b + 1]), volume[b]});
+  s.bonds = store::read_bonds(file);
   return s;
 }
 

@@ -114,14 +114,27 @@ void write_state(const Group& g, const SimulationState& s) {
   g.attribute("wet", static_cast<std::int64_t>(s.wet));
   g.write("liquid", std::vector<double>{s.liquid.surface_tension, s.liquid.contact_angle, s.liquid.density,
                                          s.method == Redistribution::global ? 1.0 : 2.0, s.water_volume});
+  write_bonds(g, s.bonds);
+}
+
+void write_bonds(const Group& g, const std::vector<BondRecord>& bonds) {
   std::vector<std::int64_t> pairs;
   std::vector<double> volume;
-  for (const auto& b : s.bonds) {
+  for (const auto& b : bonds) {
     pairs.insert(pairs.end(), {b.i, b.j});
     volume.push_back(b.volume);
   }
   g.write("bond_pairs", pairs, 2);
   g.write("bond_volume", volume, 1, "m^3");
+}
+
+std::vector<BondRecord> read_bonds(const Group& g) {
+  const auto pairs = g.read_integers("bond_pairs");
+  const auto volume = g.read_doubles("bond_volume");
+  std::vector<BondRecord> bonds;
+  for (std::size_t b = 0; b < volume.size(); ++b)
+    bonds.push_back({static_cast<Index>(pairs[2 * b]), static_cast<Index>(pairs[2 * b + 1]), volume[b]});
+  return bonds;
 }
 
 SimulationState read_state(const Group& g, double density) {
@@ -164,10 +177,7 @@ SimulationState read_state(const Group& g, double density) {
   s.liquid.density = liquid.next();
   s.method = liquid.next() == 1.0 ? Redistribution::global : Redistribution::local;
   s.water_volume = liquid.next();
-  const auto pairs = g.read_integers("bond_pairs");
-  const auto volume = g.read_doubles("bond_volume");
-  for (std::size_t b = 0; b < volume.size(); ++b)
-    s.bonds.push_back({static_cast<Index>(pairs[2 * b]), static_cast<Index>(pairs[2 * b + 1]), volume[b]});
+  s.bonds = read_bonds(g);
   return s;
 }
 
