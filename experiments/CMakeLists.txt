@@ -13,6 +13,7 @@ add_library(pendular_experiments
   orchestrator.cpp
   store/hdf5_file.cpp
   store/state_io.cpp
+  store/snapshot_scene.cpp
 )
 target_include_directories(pendular_experiments PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(pendular_experiments PUBLIC pendular_materials hdf5::hdf5 fmt::fmt PRIVATE pendular_warnings)
@@ -31,6 +32,7 @@ add_executable(pendular
   cli/analyze_command.cpp
   cli/validate_command.cpp
   cli/reproduce_command.cpp
+  cli/render_command.cpp
 )
 target_link_libraries(pendular PRIVATE pendular_experiments pendular_validation pendular_render pendular_engine CLI11::CLI11 fmt::fmt
   pendular_warnings)

@@ -527,6 +527,10 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
         file.attribute("steps", static_cast<std::int64_t>(result.steps));
         file.attribute("wall_time_s", wall);
         file.attribute("mean_diameter_m", manifest.material.sizes.volume_mean_diameter());
+        // The cell, for renders and readers that do not parse the manifest.
+        file.attribute("cell_diameter_m", manifest.preparation.geometry.diameter);
+        file.attribute("cell_lower_height_m", manifest.preparation.geometry.lower_height);
+        file.attribute("cell_upper_ring_height_m", manifest.preparation.geometry.upper_ring_height);
         file.attribute("resumed", static_cast<std::int64_t>(resume_from.has_value()));
         series.write(file.create_group("series"));
         write_snapshots(file, snapshots);

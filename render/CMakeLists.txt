@@ -1,4 +1,10 @@
-# Figures (gnuplot) now; off-screen OSMesa renders of grains and force networks come with their issue.
-add_library(pendular_render plots.cpp)
+# Figures (gnuplot) and off-screen renders (OSMesa, libpng). Only this room links OpenGL.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(PNG REQUIRED)
+find_path(STB_INCLUDE_DIR stb/stb_easy_font.h REQUIRED)  # Debian libstb-dev
+
+add_library(pendular_render plots.cpp image.cpp canvas.cpp renders.cpp)
 target_include_directories(pendular_render PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(pendular_render PRIVATE pendular_warnings)
+target_include_directories(pendular_render SYSTEM PRIVATE ${STB_INCLUDE_DIR})
+target_link_libraries(pendular_render PUBLIC Eigen3::Eigen PRIVATE PkgConfig::OSMESA PNG::PNG fmt::fmt pendular_warnings)

@@ -2,7 +2,7 @@
 # Installs the Debian 12 packages pendular needs, only those missing (run as root).
 set -euo pipefail
 packages=(cmake g++ make libeigen3-dev libyaml-cpp-dev libhdf5-dev libosmesa6-dev libfmt-dev catch2 libcli11-dev
-          libpng-dev gnuplot-nox hdf5-tools)
+          libpng-dev libstb-dev pkg-config gnuplot-nox hdf5-tools)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -34,8 +34,19 @@ target_link_libraries(lab_tests PRIVATE pendular_catch_main pendular_experiments
 target_compile_definitions(lab_tests PRIVATE PENDULAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 catch_discover_tests(lab_tests PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
 
+add_executable(render_tests render/test_render.cpp)
+target_link_libraries(render_tests PRIVATE pendular_catch_main pendular_render pendular_experiments Catch2::Catch2 pendular_warnings)
+target_compile_definitions(render_tests PRIVATE PENDULAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+catch_discover_tests(render_tests PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
+
 # The command-line program, driven as a user would.
 add_test(NAME cli.capillary COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/capillary_cli.sh $<TARGET_FILE:pendular>)
 add_test(NAME cli.run COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli.sh $<TARGET_FILE:pendular> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.resume COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/resume_cli.sh $<TARGET_FILE:pendular> ${PROJECT_SOURCE_DIR})
+add_test(NAME cli.render COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_cli.sh $<TARGET_FILE:pendular> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.reproduce COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/reproduce_cli.sh $<TARGET_FILE:pendular>)
+
+# Benchmarks: built with the tests, run by hand (tests/bench/README.md); never pass/fail.
+add_executable(render_bench bench/render_bench.cpp)
+target_link_libraries(render_bench PRIVATE pendular_render fmt::fmt pendular_warnings)
+set_target_properties(render_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests/bench)

@@ -8,7 +8,10 @@
 #include <sstream>
 
 #include "experiments/store/hdf5_file.hpp"
+#include "experiments/store/snapshot_scene.hpp"
+#include "render/image.hpp"
 #include "render/plots.hpp"
+#include "render/renders.hpp"
 #include "validation/checker.hpp"
 #include "validation/cohesion_model.hpp"
 #include "validation/fabric.hpp"
@@ -63,7 +66,43 @@ struct ReportFigure {
   std::string paper, caption;
   fs::path png;
   std::vector<fs::path> data;
+  bool has_svg = true;  // gnuplot figures; the OSMesa renders are PNG only
 };
+
+// Fig. 11: the compressive and tensile networks of a case's last snapshot in a thin vertical layer
+// (two mean diameters around the cell's axis), with the bonds drawn listed beside them.
+void render_fig11(const CaseStrength& c, const fs::path& dir, std::vector<ReportFigure>& figures) {
+  const render::SnapshotScene scene = store::load_snapshot_scene(c.file);
+  double mean_radius = 0;
+  for (const double r : scene.radius) mean_radius += r;
+  mean_radius /= double(std::max<std::size_t>(scene.radius.size(), 1));
+  render::ViewOptions view;
+  view.slab = render::Slab{0.0, 4 * mean_radius};
+  std::vector<std::vector<double>> rows;
+  for (std::size_t q = 0; q < scene.pairs.size(); ++q) {
+    const auto& a = scene.position[std::size_t(scene.pairs[q][0])];
+    const auto& b = scene.position[std::size_t(scene.pairs[q][1])];
+    if (view.slab->contains(0.5 * (a.y() + b.y())))
+      rows.push_back({a.x() * 1e3, a.z() * 1e3, b.x() * 1e3, b.z() * 1e3, scene.normal_force[q]});
+  }
+  const fs::path csv = dir / "fig11_slab_bonds.csv";
+  plots::write_csv(csv, "x1_mm,z1_mm,x2_mm,z2_mm,normal_force_N", rows);
+  const std::pair<render::NetworkKind, const char*> kinds[2] = {{render::NetworkKind::compressive, "a"}, {render::NetworkKind::tensile, "b"}};
+  for (const auto& [kind, letter] : kinds) {
+    render::NetworkOptions network;
+    network.kind = kind;
+    render::RenderStats stats;
+    const fs::path png = dir / (std::string("fig11") + letter + ".png");
+    render::write_png(png, render::render_network(scene, network, view, &stats));
+    const std::string what = kind == render::NetworkKind::compressive ? "Compressive" : "Tensile";
+    figures.push_back({std::string("Fig. 11(") + letter + ")",
+                       what + " force network of " + c.id + " at the end of shearing (" + num(scene.shear_distance * 1e3, 3) +
+                           " mm), in a vertical layer " + num(4e3 * mean_radius, 2) + " mm thick around the cell's axis; bonds below the mean force of their kind are left out, as the paper leaves out the weak forces (" +
+                           std::to_string(stats.bonds_drawn) + " drawn, " + std::to_string(stats.bonds_left_out) +
+                           " left out). Off-screen OSMesa render.",
+                       png, {csv}, false});
+  }
+}
 
 double reference_of(const std::vector<CheckResult>& checks, const std::string& id, double fallback) {
   for (const auto& c : checks)
@@ -197,6 +236,11 @@ std::vector<ReportFigure> draw_figures(const fs::path& results, const fs::path& 
                                           "; paper: alpha ~ 0.4, beta ~ 0.16, gamma ~ 0.15).", dir / "fig13a.png", {pdf_csv, log_csv}});
         figures.push_back({"Fig. 13 (log-linear)", "The same distribution on a log-linear scale: the exponential tail for f_n > <f_n>.", dir / "fig13b.png", {pdf_csv}});
         figures.push_back({"Fig. 13 (log-log)", "The same distribution over log-spaced bins, positive forces: the power law below <f_n>.", dir / "fig13c.png", {log_csv}});
+      }
+      try {
+        render_fig11(*c, dir, figures);
+      } catch (const std::exception& e) {  // a render is an illustration: its failure is reported, not fatal
+        figures.push_back({"Fig. 11", std::string("not rendered: ") + e.what(), fs::path(), {}, false});
       }
     }
     // Fig. 14: polar diagrams of bond directions at the end of the w = 0.02 run.
@@ -360,6 +404,11 @@ ReportSummary write_report(const ReportInputs& in) {
   md << "\n## Figures\n\n";
   html << "<h2>Figures</h2>";
   for (const auto& f : figures) {
+    if (f.png.empty()) {  // a figure that could not be drawn says why
+      md << "### " << f.paper << "\n\n" << f.caption << "\n\n";
+      html << "<h3>" << f.paper << "</h3><p>" << escape(f.caption) << "</p>";
+      continue;
+    }
     md << "### " << f.paper << "\n\n![" << f.paper << "](" << f.png.filename().string() << ")\n\n" << f.caption << " Data:";
     html << "<h3>" << f.paper << "</h3><img alt='" << f.paper << "' src='data:image/png;base64," << base64(read_binary(f.png)) << "'><p>"
          << escape(f.caption) << " Data:";
@@ -367,7 +416,8 @@ ReportSummary write_report(const ReportInputs& in) {
       md << " [" << d.filename().string() << "](" << d.filename().string() << ")";
       html << " <a href='" << d.filename().string() << "'>" << d.filename().string() << "</a>";
     }
-    md << " (SVG: [" << f.png.stem().string() << ".svg](" << f.png.stem().string() << ".svg))\n\n";
+    if (f.has_svg) md << " (SVG: [" << f.png.stem().string() << ".svg](" << f.png.stem().string() << ".svg))";
+    md << "\n\n";
     html << "</p>";
   }
 

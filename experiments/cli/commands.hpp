@@ -31,5 +31,6 @@ void register_theory(CLI::App& app, std::function<int()>& run);
 void register_analyze(CLI::App& app, std::function<int()>& run);
 void register_validate(CLI::App& app, std::function<int()>& run);
 void register_reproduce(CLI::App& app, std::function<int()>& run);
+void register_render(CLI::App& app, std::function<int()>& run);
 
 }  // namespace pendular::cli

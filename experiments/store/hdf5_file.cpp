@@ -51,6 +51,7 @@ Group Group::open_group(const std::string& name) const {
 }
 
 bool Group::has(const std::string& name) const { return H5Lexists(id_, name.c_str(), H5P_DEFAULT) > 0; }
+bool Group::has_attribute(const std::string& name) const { return H5Aexists(id_, name.c_str()) > 0; }
 
 namespace {
 void write_string_attribute(hid_t owner, const std::string& file, const std::string& path, const std::string& name,

@@ -27,6 +27,7 @@ class Group {
   Group create_group(const std::string& name) const;
   Group open_group(const std::string& name) const;
   bool has(const std::string& name) const;
+  bool has_attribute(const std::string& name) const;
 
   // Row-major datasets: `columns` = 1 for a series, 3 for vectors.
   void write(const std::string& name, const std::vector<double>& values, std::size_t columns = 1,
