@@ -589,6 +589,28 @@ double Simulation::kick_and_drift(double dt) {
   return tracked ? std::sqrt(max_sq) : std::numeric_limits<double>::infinity();
 }
 
+void Simulation::check_liquid() const {
+  const double error = liquid_balance_error(particles_, *liquid_);
+  if (error <= 1e-12) return;
+  // Name a grain or bond holding a negative volume when there is one: the likely place of the loss.
+  std::vector<Index> culprits;
+  std::string where;
+  for (std::size_t i = 0; i < particles_.size() && culprits.empty(); ++i)
+    if (particles_.free_liquid[i] < 0) {
+      culprits = {static_cast<Index>(i)};
+      where = "; grain " + std::to_string(i) + " holds " + std::to_string(particles_.free_liquid[i]) + " m^3 of free liquid";
+    }
+  for (std::size_t p = 0; p < liquid_->volume.size() && culprits.empty(); ++p)
+    if (liquid_->volume[p] < 0) {
+      culprits = {neighbors_.owner[p], neighbors_.partner[p]};
+      where = "; the bond of grains " + std::to_string(culprits[0]) + " and " + std::to_string(culprits[1]) + " holds a negative volume";
+    }
+  throw SimulationFault(steps_, culprits,
+                        "step " + std::to_string(steps_) + ": liquid not conserved: bonds + free liquid differ from the water volume by " +
+                            std::to_string(error) + " (relative)" + where +
+                            "; likely cause: liquid edited between steps, or a redistribution bug (please report it with the case file)");
+}
+
 void Simulation::step() {
   const double dt = settings_.time_step;
   auto start = Clock::now();
@@ -606,12 +628,7 @@ void Simulation::step() {
   compute_forces();
   if (liquid_) update_bonds();
   times_.forces += seconds_since(start);
-  if (liquid_ && settings_.check_liquid_balance) {
-    const double error = liquid_balance_error(particles_, *liquid_);
-    if (error > 1e-12)
-      throw SimulationFault(steps_, {}, "step " + std::to_string(steps_) + ": liquid not conserved (bonds + free liquid "
-                                            "differ from the water volume by " + std::to_string(error) + " relative)");
-  }
+  if (liquid_ && settings_.liquid_check_interval > 0 && steps_ % settings_.liquid_check_interval == 0) check_liquid();
 
   start = Clock::now();
   kick(0.5 * dt);

@@ -37,11 +37,13 @@ struct SimulationSettings {
   double background_damping = 0.0;
   // Loops over fewer grains than this run on one thread: a parallel region costs more than it saves.
   std::size_t min_parallel_grains = 1000;
-  // Check bonds + free liquid = V_w (relative 1e-12) after every step; on by default in debug builds.
+  // Check bonds + free liquid = V_w (relative 1e-12) every this many steps (0: never): every step in
+  // debug builds, every 100 in release builds (an O(N + bonds) sum; lost liquid stays lost, so a
+  // later check still catches it, at most 99 steps late).
 #ifdef NDEBUG
-  bool check_liquid_balance = false;
+  std::size_t liquid_check_interval = 100;
 #else
-  bool check_liquid_balance = true;
+  std::size_t liquid_check_interval = 1;
 #endif
 };
 
@@ -93,6 +95,9 @@ class Simulation {
 
   // One velocity Verlet step: half kick, drift, (rebuild), forces, half kick.
   void step();
+  // Bonds + free liquid against the water volume (relative 1e-12); throws SimulationFault naming a
+  // grain or bond with a negative volume when there is one. step() calls it every liquid_check_interval.
+  void check_liquid() const;
   void run(std::size_t steps);
 
   Particles& particles() { return particles_; }

@@ -14,6 +14,7 @@ add_library(pendular_experiments
   store/hdf5_file.cpp
   store/state_io.cpp
   store/snapshot_scene.cpp
+  store/output_lock.cpp
 )
 target_include_directories(pendular_experiments PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(pendular_experiments PUBLIC pendular_materials hdf5::hdf5 fmt::fmt PRIVATE pendular_warnings)

@@ -74,14 +74,21 @@ void write_provenance(const store::Group& root, const Manifest& m, int threads) 
 // Written under a temporary name and renamed when complete: a file with the final name is whole.
 template <class Write>
 void write_atomically(const std::filesystem::path& target, Write&& write) {
-  std::filesystem::create_directories(target.parent_path());
+  std::error_code ec;
+  std::filesystem::create_directories(target.parent_path(), ec);
+  if (ec) throw store::Hdf5Error("cannot create the directory " + target.parent_path().string() + ": " + ec.message());
   const std::filesystem::path temporary = target.string() + ".partial";
-  {
+  try {
     store::File file = store::File::create(temporary);
     write(file);
     file.flush();
+    file.close();
+  } catch (...) {  // nothing half-written stays behind; what was there before is untouched
+    std::filesystem::remove(temporary, ec);
+    throw;
   }
-  std::filesystem::rename(temporary, target);
+  std::filesystem::rename(temporary, target, ec);
+  if (ec) throw store::Hdf5Error("cannot rename " + temporary.string() + " to " + target.string() + ": " + ec.message());
 }
 
 void save_sample(const std::filesystem::path& path, const Manifest& m, double water_content, const PreparedSample& s,
@@ -550,6 +557,7 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
       board.line(fmt::format("[{}/{}] {}: FAILED: {}", k + 1, cases.size(), c.id, fault.what()));
       std::lock_guard lock(summary_mutex);
       ++summary.failed;
+      summary.failures.push_back(c.id + ": " + fault.what());
     }
   });
   summary.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();

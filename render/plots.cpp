@@ -1,6 +1,8 @@
 #include "render/plots.hpp"
 
 #include <cstdlib>
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -17,14 +19,24 @@ std::string quoted(const std::string& text) {
 }  // namespace
 
 void write_text(const std::filesystem::path& path, const std::string& text) {
-  std::filesystem::create_directories(path.parent_path());
+  std::error_code ec;
+  std::filesystem::create_directories(path.parent_path(), ec);
+  if (ec) throw std::runtime_error("cannot create the directory " + path.parent_path().string() + ": " + ec.message());
   const auto temporary = std::filesystem::path(path.string() + ".partial");
+  bool written = false;
   {
     std::ofstream out(temporary);
+    if (!out) throw std::runtime_error("cannot write " + temporary.string() + ": " + std::strerror(errno));
     out << text;
-    if (!out.flush()) throw std::runtime_error("cannot write " + temporary.string() + " (disk full?)");
+    out.close();
+    written = !out.fail();
   }
-  std::filesystem::rename(temporary, path);
+  if (!written) {  // nothing half-written stays behind
+    std::filesystem::remove(temporary, ec);
+    throw std::runtime_error("cannot write " + path.string() + " (disk full?)");
+  }
+  std::filesystem::rename(temporary, path, ec);
+  if (ec) throw std::runtime_error("cannot rename " + temporary.string() + " to " + path.string() + ": " + ec.message());
 }
 
 void write_csv(const std::filesystem::path& path, const std::string& header, const std::vector<std::vector<double>>& rows) {

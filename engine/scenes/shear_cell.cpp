@@ -1,5 +1,11 @@
 #include "engine/scenes/shear_cell.hpp"
 
+#include <sstream>
+
+#include <numeric>
+
+#include <deque>
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -244,6 +250,21 @@ ShearSummary run_shear(const PreparedSample& sample, const PreparationSpec& prep
     state.summary = summary;
     return state;
   };
+  std::deque<double> lid_window;
+  auto check_lid_load = [&](const ShearRecord& r) {
+    lid_window.push_back(r.lid_stress);
+    if (lid_window.size() > spec.lid_check_records) lid_window.pop_front();
+    if (lid_window.size() < spec.lid_check_records) return;
+    const double mean = std::accumulate(lid_window.begin(), lid_window.end(), 0.0) / static_cast<double>(lid_window.size());
+    if (std::abs(mean - spec.confining_stress) <= spec.lid_stress_margin * spec.confining_stress) return;
+    std::ostringstream what;
+    what << "step " << sim.step_count() << ": the lid lost the confining stress: the grains push it with " << mean
+         << " Pa on average over the last " << lid_window.size() << " records (to a shear distance of "
+         << r.shear_distance * 1e3 << " mm) under a load of " << spec.confining_stress << " Pa, beyond the "
+         << spec.lid_stress_margin * 100 << " % margin; likely cause: a shear too fast for the load (inertial number "
+         << summary.inertial_number << "), grains escaping the cell, or a lid too light to follow the sample";
+    throw SimulationFault(sim.step_count(), {}, what.str());
+  };
   for (;;) {
     const double shear_distance = (walls[upper_ring].displacement - ring_start).x();
     if (shear_distance >= next_record - 1e-12 || shear_distance >= spec.distance) {
@@ -264,6 +285,7 @@ ShearSummary run_shear(const PreparedSample& sample, const PreparationSpec& prep
       r.z_gap = counts.z_gap;
       r.gap_bond_fraction = counts.gap_fraction();
       r.contact_stress = contact_stress(sim, g.lower_height, half_height, 0.5 * g.diameter - mean_diameter);
+      check_lid_load(r);
       if (hooks.record) hooks.record(r);
       if (hooks.progress) hooks.progress(shear_distance, r.tau);
       ++summary.records;

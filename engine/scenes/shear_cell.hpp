@@ -75,6 +75,11 @@ struct ShearSpec {
   double record_interval = 2e-5;      // m of shear distance between records
   std::vector<double> snapshot_distances;  // m
   double control_volume_half_height = 0;   // m around the shear plane; 0: two mean diameters
+  // The run stops (SimulationFault) when the grains' push on the lid, averaged over the last
+  // `lid_check_records` records, differs from N / S by more than this fraction. Every quick-profile
+  // case stays within 1 % over 10 records; 10 % means the lid no longer carries the load.
+  double lid_stress_margin = 0.10;
+  std::size_t lid_check_records = 10;
 };
 
 // One row of the time series, measured at the walls as the experiments do (PHYSICS.md).

@@ -11,6 +11,7 @@
 
 #include "experiments/cli/commands.hpp"
 #include "experiments/orchestrator.hpp"
+#include "experiments/store/output_lock.hpp"
 #include "validation/report.hpp"
 
 #ifndef PENDULAR_SOURCE_DIR
@@ -39,6 +40,7 @@ int run_reproduce(const ReproduceOptions& o) {
   for (const auto& entry : std::filesystem::directory_iterator(source / "experiments"))
     if (entry.path().extension() == ".yaml") manifests.push_back(entry.path());
   std::sort(manifests.begin(), manifests.end());
+  const store::OutputLock lock(o.out, "reproduce --profile " + o.profile + " --out " + o.out);
   std::signal(SIGINT, request_reproduce_stop);
   std::signal(SIGTERM, request_reproduce_stop);
   ReportInputs inputs;

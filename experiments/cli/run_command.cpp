@@ -8,6 +8,7 @@
 
 #include "experiments/cli/commands.hpp"
 #include "experiments/orchestrator.hpp"
+#include "experiments/store/output_lock.hpp"
 
 namespace pendular::cli {
 
@@ -31,6 +32,7 @@ extern "C" void request_stop(int signal_number) {
 int run_command(const RunCommandOptions& o, bool prepare_only) {
   const Manifest manifest = load_manifest(o.manifest, o.profile);
   const auto cases = expand_cases(manifest);
+  const store::OutputLock lock(o.out, std::string(prepare_only ? "prepare " : "run ") + o.manifest);
   if (manifest.kind == ManifestKind::shear)
     fmt::print(stderr, "{}: {} ({}), profile {}, {} case(s), {} water content(s), {} job(s) x {} thread(s)\n",
                manifest.experiment, manifest.paper, manifest.file, manifest.profile, cases.size(),

@@ -6,8 +6,15 @@ namespace pendular::store {
 
 namespace {
 // Silences HDF5's own stack printout: errors are reported once, by us, with context.
+// (HDF5 keeps that setting per thread, so every entry point below repeats it for its thread.) And
+// no atexit clean-up: after a failed close (a full disk) HDF5's own exit handler retries the close
+// and crashes; every file is closed explicitly here instead.
+void quiet_errors() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
 struct QuietErrors {
-  QuietErrors() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+  QuietErrors() {
+    H5dont_atexit();
+    quiet_errors();
+  }
 } const quiet;
 
 hid_t check(hid_t id, const std::string& what) {
@@ -154,18 +161,27 @@ double Group::double_attribute(const std::string& name) const {
 }
 
 File File::create(const std::filesystem::path& path) {
+  quiet_errors();
   const hid_t id = check(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT),
                          "cannot create " + path.string() + " (is the directory writable?)");
   return File(id, path.string(), "");
 }
 
 File File::open(const std::filesystem::path& path) {
+  quiet_errors();
   const hid_t id = check(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), "cannot open " + path.string());
   return File(id, path.string(), "");
 }
 
 void File::flush() const {
-  check_status(H5Fflush(id_, H5F_SCOPE_GLOBAL), "cannot flush " + file_ + " (disk full?)");
+  check_status(H5Fflush(id_, H5F_SCOPE_GLOBAL), "cannot write " + file_ + " (disk full?)");
+}
+
+void File::close() {
+  if (id_ < 0) return;
+  const hid_t id = id_;
+  id_ = -1;  // a failed close is not retried by the destructor
+  check_status(H5Fclose(id), "cannot write " + file_ + " (disk full?)");
 }
 
 }  // namespace pendular::store

@@ -53,6 +53,7 @@ class File : public Group {
   static File create(const std::filesystem::path& path);  // truncates
   static File open(const std::filesystem::path& path);    // read-only
   void flush() const;
+  void close();  // throws when the data cannot reach the disk; the destructor closes silently
   File(File&&) = default;
 
  private:

@@ -106,7 +106,7 @@ void write_state(const Group& g, const SimulationState& s) {
   put(settings, t.periodic_box.lower);
   put(settings, t.periodic_box.upper);
   settings.insert(settings.end(), {t.overlap_bound, t.background_damping, static_cast<double>(t.min_parallel_grains),
-                                   static_cast<double>(t.check_liquid_balance)});
+                                   static_cast<double>(t.liquid_check_interval)});
   g.write("settings", settings);
   g.attribute("time", s.time);
   g.attribute("steps", static_cast<std::int64_t>(s.steps));
@@ -166,7 +166,7 @@ SimulationState read_state(const Group& g, double density) {
   st.overlap_bound = t.next();
   st.background_damping = t.next();
   st.min_parallel_grains = static_cast<std::size_t>(t.next());
-  st.check_liquid_balance = t.next() != 0.0;
+  st.liquid_check_interval = static_cast<std::size_t>(t.next());
   s.time = g.double_attribute("time");
   s.steps = static_cast<std::size_t>(g.double_attribute("steps"));
   s.force_rebuild = g.double_attribute("force_rebuild") != 0.0;

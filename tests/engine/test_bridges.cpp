@@ -195,7 +195,7 @@ ShearOutcome shear_wet_bed(Redistribution method, std::size_t steps) {
   walls[0].law_parameters.friction = 0.8;  // rough floor and lid so the bed shears rather than slides
   walls.push_back(lid);
   SimulationSettings settings = bed.settings();
-  settings.check_liquid_balance = true;  // the invariant is checked after every step, in any build
+  settings.liquid_check_interval = 1;  // the invariant is checked after every step, in any build
   Simulation sim(std::move(grains), bed.interactions(), walls, settings);
   sim.wet(water_volume_for_content(0.01, sim.particles().total_mass(), 1000.0), LiquidProperties{}, method);
   ShearOutcome out;
@@ -264,4 +264,21 @@ TEST_CASE("bond classes: z = z^{c+} + z^{c-} + z^- counts every bond once", "[br
   CHECK(counts.z() == Approx(2.0 * static_cast<double>(counts.bonds()) / 300.0));
   CHECK(counts.compressive_contacts > 0);
   CHECK(counts.gap_bonds > 0);
+}
+
+TEST_CASE("liquid lost between steps stops the run, naming the step and the grain", "[bridges][faults]") {
+  Simulation sim = settled_bimodal_bed(300, 41);
+  sim.wet(water_volume_for_content(0.01, sim.particles().total_mass(), 1000.0), LiquidProperties{}, Redistribution::local);
+  for (int s = 0; s < 150; ++s) sim.step();  // a healthy run passes its checks
+  // Liquid that vanished from grain 17 (as a corrupted restart or a redistribution bug would lose it).
+  sim.particles().free_liquid[17] = -1e-3 * sim.liquid()->water_volume;
+  try {
+    for (int s = 0; s < 100; ++s) sim.step();
+    FAIL("the loss was not detected within the check interval");
+  } catch (const SimulationFault& fault) {
+    CHECK_THAT(fault.what(), Catch::Contains("liquid not conserved"));
+    CHECK_THAT(fault.what(), Catch::Contains("grain 17"));
+    CHECK(fault.particles() == std::vector<Index>{17});
+    CHECK(fault.step() % sim.settings().liquid_check_interval == 0);
+  }
 }

@@ -95,3 +95,20 @@ TEST_CASE("the capillary-law manifest tabulates Fig. 8 with rupture distances an
     }
   }
 }
+
+TEST_CASE("a lid that no longer carries the confining stress stops the case with the step and the cause", "[lab][faults]") {
+  // Provoked by a margin tighter than the lid's own fluctuations (about 1 % over 10 records): the
+  // check must fire, name the stresses and mark the case failed without a result file.
+  Manifest m = load_manifest(root / "tests/lab/tiny-shear.yaml", "quick");
+  m.shear.lid_stress_margin = 1e-6;
+  RunOptions options;
+  options.out = std::filesystem::temp_directory_path() / "pendular-tiny-lid-fault";
+  std::filesystem::remove_all(options.out);
+  const RunSummary summary = run_manifest(m, options);
+  REQUIRE(summary.failed == 1);
+  REQUIRE(summary.failures.size() == 1);
+  CHECK_THAT(summary.failures[0], Catch::Contains("the lid lost the confining stress"));
+  CHECK_THAT(summary.failures[0], Catch::Contains("under a load of 300 Pa"));
+  CHECK_THAT(summary.failures[0], Catch::Contains("step "));
+  CHECK_FALSE(std::filesystem::exists(case_file(m, expand_cases(m)[0], options.out)));
+}
