@@ -11,6 +11,8 @@ endif()
 
 option(PENDULAR_NATIVE "Tune for the building machine's CPU (-march=native)" ON)
 option(PENDULAR_WERROR "Treat warnings in project code as errors" ON)
+# A separate configuration (clang) that builds only the loaders' libFuzzer target: tests/fuzz/run_fuzz.sh.
+option(PENDULAR_FUZZ "Build only the libFuzzer target of the card and manifest loaders (needs clang)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED)
@@ -26,8 +28,19 @@ if(PENDULAR_NATIVE)
   target_compile_options(pendular_tuning INTERFACE -march=native)
 endif()
 
+if(PENDULAR_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "PENDULAR_FUZZ needs clang (libFuzzer): configure with CXX=clang++ CC=clang")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -g)
+endif()
+
 add_subdirectory(engine)
 add_subdirectory(materials)
+if(PENDULAR_FUZZ)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 add_subdirectory(experiments)
 add_subdirectory(render)
 add_subdirectory(validation)

@@ -177,6 +177,10 @@ Manifest load_manifest(const std::filesystem::path& file, const std::string& pro
   m.shear.record_interval = record.number("interval", Quantity::length);
   record.require(m.shear.record_interval > 0.0, "interval", "must be positive");
   if (record.has("snapshots")) m.shear.snapshot_distances = record.numbers("snapshots", Quantity::length);
+  for (double d : m.shear.snapshot_distances)
+    record.require(d >= 0.0 && d <= m.shear.distance, "snapshots",
+                   "every snapshot must lie within the shear distance (0 to " + format_number(m.shear.distance * 1e3) +
+                       " mm), got " + format_number(d * 1e3) + " mm");
   record.finish();
 
   Section sweep = s.section("sweep");

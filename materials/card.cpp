@@ -78,7 +78,7 @@ MaterialCard load_material_card(const std::filesystem::path& file) {
   liquid.require(card.liquid.surface_tension > 0.0, "surface_tension", "must be positive");
   card.liquid.contact_angle = liquid.number("contact_angle", Quantity::angle);
   liquid.require(card.liquid.contact_angle >= 0.0 && card.liquid.contact_angle < std::acos(0.0), "contact_angle",
-                 "must lie in [0, 90 deg)");
+                 "must lie in [0, 90 deg) (a bare number is in radians)");
   card.liquid.density = liquid.number("density", Quantity::density);
   liquid.require(card.liquid.density > 0.0, "density", "must be positive");
   liquid.finish();

@@ -1,11 +1,38 @@
 #include "materials/config.hpp"
 
+#include <algorithm>
+
 #include <cmath>
 #include <map>
 #include <numbers>
 #include <sstream>
 
 namespace pendular::config {
+
+namespace {
+// Levenshtein distance, for "did you mean" hints on short keys.
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t k = 0; k <= b.size(); ++k) row[k] = k;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t k = 1; k <= b.size(); ++k) {
+      const std::size_t up = row[k];
+      row[k] = std::min({row[k] + 1, row[k - 1] + 1, diagonal + (a[i - 1] == b[k - 1] ? 0 : 1)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+// 1-based line of a mapping entry; a key merged in from a profile has no mark of its own, its value does.
+template <class Entry>
+int line_of_entry(const Entry& entry) {
+  const int key_line = entry.first.Mark().line;
+  return (key_line >= 0 ? key_line : entry.second.Mark().line) + 1;
+}
+}  // namespace
 
 std::string ConfigError::format(const std::string& file, int line, const std::string& key, const std::string& message) {
   std::ostringstream out;
@@ -42,10 +69,20 @@ std::string units_of(Quantity quantity) {
   return out;
 }
 
+std::string Section::with_value(const std::string& key, const std::string& message) const {
+  if (message.find(", got ") != std::string::npos || !node_.IsMap()) return message;
+  const YAML::Node value = node_[key];
+  if (!value || !value.IsScalar()) return message;
+  return message + ", got '" + value.Scalar() + "'";
+}
+
 double parse_quantity(const std::string& raw, Quantity quantity) {
   std::size_t used = 0;
   double value = 0.0;
   const std::string text = raw.substr(0, raw.find_last_not_of(" \t") + 1);
+  // YAML's own spellings of the non-finite values, which std::stod does not read.
+  for (const char* special : {".nan", ".NaN", ".NAN", ".inf", ".Inf", ".INF", "+.inf", "-.inf", "+.Inf", "-.Inf"})
+    if (text == special) throw std::invalid_argument("expected a finite number, got '" + raw + "'");
   try {
     value = std::stod(text, &used);
   } catch (const std::exception&) {
@@ -107,7 +144,19 @@ void Section::fail(const std::string& key, const std::string& message) const {
 YAML::Node Section::child(const std::string& key) {
   read_.insert(key);
   const YAML::Node value = node_[key];
-  if (!value) throw ConfigError(file_, node_.Mark().line + 1, full(key), "missing required key");
+  if (!value) {
+    // A sibling spelled nearly the same is most likely the key, mistyped: say so.
+    std::string hint;
+    if (node_.IsMap())
+      for (const auto& entry : node_) {
+        const std::string other = entry.first.as<std::string>();
+        if (!read_.count(other) && edit_distance(other, key) <= 2) {
+          hint = " (found '" + other + "' on line " + std::to_string(line_of_entry(entry)) + ": a misspelling?)";
+          break;
+        }
+      }
+    throw ConfigError(file_, node_.Mark().line + 1, full(key), "missing required key" + hint);
+  }
   return value;
 }
 
@@ -232,7 +281,7 @@ std::vector<Section> Section::sections(const std::string& key) {
 void Section::finish() const {
   for (const auto& entry : node_) {
     const std::string key = entry.first.as<std::string>();
-    if (!read_.count(key)) throw ConfigError(file_, entry.first.Mark().line + 1, full(key), "unknown key");
+    if (!read_.count(key)) throw ConfigError(file_, line_of_entry(entry), full(key), "unknown key");
   }
 }
 

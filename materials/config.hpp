@@ -66,14 +66,17 @@ class Section {
   const std::string& path() const { return path_; }
   YAML::Node node() const { return node_; }
   // Enforces a condition on a value that was read, with the same context as a parse error.
+  // The message gets ", got '<value as written>'" when the key holds a scalar and the message does
+  // not already quote it.
   void require(bool condition, const std::string& key, const std::string& message) const {
-    if (!condition) fail(key, message);
+    if (!condition) fail(key, with_value(key, message));
   }
 
  private:
   YAML::Node child(const std::string& key);
   std::string full(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
   int line_of(const std::string& key) const;
+  std::string with_value(const std::string& key, const std::string& message) const;
   std::string scalar(const std::string& key, const YAML::Node& value);
 
   YAML::Node node_;

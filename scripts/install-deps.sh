@@ -1,8 +1,13 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages pendular needs, only those missing (run as root).
+# Usage: install-deps.sh [--tests]   (--tests adds what the test suite needs beyond the build)
 set -euo pipefail
 packages=(cmake g++ make libeigen3-dev libyaml-cpp-dev libhdf5-dev libosmesa6-dev libfmt-dev catch2 libcli11-dev
           libpng-dev libstb-dev pkg-config gnuplot-nox hdf5-tools)
+# The tests also fuzz the YAML loaders with libFuzzer, which comes with clang.
+if [ "${1:-}" = "--tests" ]; then
+  packages+=(clang libclang-rt-14-dev libomp-14-dev)
+fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

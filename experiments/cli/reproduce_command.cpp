@@ -26,6 +26,7 @@ struct ReproduceOptions {
   std::string out = "results";
   int jobs = 0;
   bool resume = true;
+  double checkpoint_every = 60.0;
 };
 
 std::atomic<bool> stop_reproduce{false};
@@ -59,6 +60,7 @@ int run_reproduce(const ReproduceOptions& o) {
     options.out = o.out;
     options.jobs = jobs;
     options.resume = o.resume;
+    options.checkpoint_interval = o.checkpoint_every;
     options.stop = &stop_reproduce;
     const RunSummary s = run_manifest(manifest, options);
     inputs.timings.push_back({manifest.experiment, s.wall_seconds, s.cases, s.failed});
@@ -86,6 +88,8 @@ void register_reproduce(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--profile", o->profile, "quick (default), paper, or test (a tiny cell, for the tests)")->check(CLI::IsMember({"quick", "paper", "test"}));
   cmd->add_option("--out", o->out, "Results directory (default: results)");
   cmd->add_option("--jobs", o->jobs, "Cases run at once (default: one per core)")->check(CLI::Range(1, 256));
+  cmd->add_option("--checkpoint-every", o->checkpoint_every, "Seconds of wall time between checkpoints of a running case (default 60)")
+      ->check(positive_number);
   cmd->callback([&run, o] { run = [o] { return run_reproduce(*o); }; });
 }
 

@@ -1,0 +1,44 @@
+# The text's check: redistribution method 1 and method 2 give nearly identical results, on one case.
+experiment: method-compare
+paper: "Simulations, liquid redistribution (text)"
+description: method 1 versus method 2 at w = 0.01, 300 Pa
+material: ../materials/cards/simulation-mix.yaml
+geometry:                      # the paper's cell
+  diameter: 46 mm
+  lower_height: 15 mm
+  upper_sample_height: 10 mm
+  upper_ring_height: 25 mm
+contact:
+  normal_stiffness: 1000 N/m   # paper
+  restitution: 0.3             # PHYSICS.md default (the paper: "adjusted")
+  wall_friction: 0.4           # not given by the paper; grain-wall as grain-grain
+preparation:
+  seed: 1
+  consolidation_stress: 300 Pa
+  target_solid_fraction: 0.6
+  time_step: 1 us              # paper
+shear:
+  velocity: 20 mm/s            # not given by the paper: I = 6e-3 at 300 Pa (quasi-static range)
+  distance: 5 mm               # three mean diameters: steady state from about one
+  time_step: 1 us
+  redistribution: 1            # the paper's default
+record:
+  interval: 0.02 mm
+  snapshots: [1.65 mm, 5 mm]
+sweep:
+  confining_stress: [300 Pa]
+  water_content: [0.01]
+  redistribution: [1, 2]
+checks: [text.methods_nearly_identical]
+profiles:
+  paper: {}
+  quick:                       # a smaller cell, to be replaced by the speed/accuracy study's choice
+    geometry: {diameter: 20 mm, lower_height: 6 mm, upper_sample_height: 4 mm, upper_ring_height: 12 mm}
+    preparation: {time_step: 2 us}
+    shear: {distance: 4 mm, time_step: 2 us}
+    record: {snapshots: [1.65 mm, 4 mm]}
+  test:
+    geometry: {diameter: 14 mm, lower_height: 5 mm, upper_sample_height: 4 mm, upper_ring_height: 12 mm}
+    preparation: {time_step: 2 us, max_consolidation_time: 50 ms}
+    shear: {distance: 2 mm, time_step: 2 us}
+    record: {interval: 0.05 mm, snapshots: [2 mm]}

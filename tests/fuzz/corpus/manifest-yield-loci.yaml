@@ -1,0 +1,48 @@
+# Fig. 10: yield loci tau_m(sigma) from 3 confining stresses x 5 water contents = 15 shear runs; the
+# Mohr-Coulomb fit per water content gives c(w) and its saturation c_m. The paper states neither its
+# stresses nor its water contents: the stresses span the experiments' 200-800 Pa range, the water
+# contents bracket the paper's saturation at w_m ~ 0.001 and reach the w = 0.02 of Fig. 14.
+# Figs. 12 (coordination) and 13 (force PDF) are analyses of these runs.
+experiment: yield-loci
+paper: "Fig. 10 (and Figs. 12, 13)"
+description: 15 shear runs, 3 confining stresses x 5 water contents
+material: ../materials/cards/simulation-mix.yaml
+geometry:                      # the paper's cell
+  diameter: 46 mm
+  lower_height: 15 mm
+  upper_sample_height: 10 mm
+  upper_ring_height: 25 mm
+contact:
+  normal_stiffness: 1000 N/m   # paper
+  restitution: 0.3             # PHYSICS.md default (the paper: "adjusted")
+  wall_friction: 0.4           # not given by the paper; grain-wall as grain-grain
+preparation:
+  seed: 1
+  consolidation_stress: 300 Pa
+  target_solid_fraction: 0.6
+  time_step: 1 us              # paper
+shear:
+  velocity: 20 mm/s            # not given by the paper: I = 6e-3 at 300 Pa (quasi-static range)
+  distance: 5 mm               # three mean diameters: steady state from about one
+  time_step: 1 us
+  redistribution: 1            # the paper's default
+record:
+  interval: 0.02 mm
+  snapshots: [1.65 mm, 5 mm]
+sweep:
+  confining_stress: [200 Pa, 400 Pa, 600 Pa]
+  water_content: [0.0002, 0.0005, 0.001, 0.01, 0.02]
+checks: [fig10.c_saturates, fig10.c_m, fig10.mu, fig12.gap_fraction, fig12.z_gap, fig13.exponents]
+profiles:
+  paper: {}
+  quick:                       # a smaller cell, to be replaced by the speed/accuracy study's choice
+    geometry: {diameter: 20 mm, lower_height: 6 mm, upper_sample_height: 4 mm, upper_ring_height: 12 mm}
+    preparation: {time_step: 2 us}
+    shear: {distance: 4 mm, time_step: 2 us}
+    record: {snapshots: [1.65 mm, 4 mm]}
+  test:
+    geometry: {diameter: 14 mm, lower_height: 5 mm, upper_sample_height: 4 mm, upper_ring_height: 12 mm}
+    preparation: {time_step: 2 us, max_consolidation_time: 50 ms}
+    shear: {distance: 2 mm, time_step: 2 us}
+    record: {interval: 0.05 mm, snapshots: [2 mm]}
+    sweep: {confining_stress: [200 Pa, 400 Pa], water_content: [0.001, 0.02]}
