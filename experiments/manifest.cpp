@@ -63,6 +63,7 @@ Manifest load_manifest(const std::filesystem::path& file, const std::string& pro
            : kind == "capillary-law" ? ManifestKind::capillary_law : ManifestKind::bond_attribution;
   const std::filesystem::path card = file.parent_path() / s.text("material");
   if (!std::filesystem::exists(card)) s.fail("material", "no material card at " + card.string());
+  if (std::filesystem::is_directory(card)) s.fail("material", "expected a material card file, got the directory " + card.string());
   m.material = load_material_card(card);
   if (s.has("checks")) m.checks = s.strings("checks");
 

@@ -107,12 +107,18 @@ Section::Section(YAML::Node node, std::string file, std::string path)
 
 Section Section::load_file(const std::filesystem::path& file) {
   YAML::Node root;
+  std::error_code ec;
+  // A directory opens as a stream but fails on the first read, with an exception YAML does not wrap
+  // (found by the loaders' fuzzer: tests/fuzz/crashes/material-is-a-directory.yaml).
+  if (std::filesystem::is_directory(file, ec)) throw ConfigError(file.string(), 0, "", "is a directory, not a YAML file");
   try {
     root = YAML::LoadFile(file.string());
   } catch (const YAML::BadFile&) {
     throw ConfigError(file.string(), 0, "", "cannot open the file");
   } catch (const YAML::ParserException& e) {
     throw ConfigError(file.string(), e.mark.line + 1, "", "YAML syntax error: " + e.msg);
+  } catch (const std::ios_base::failure& e) {
+    throw ConfigError(file.string(), 0, "", std::string("cannot read the file: ") + e.what());
   }
   if (!root.IsMap()) throw ConfigError(file.string(), 1, "", "expected a mapping of keys to values at the top level");
   return Section(root, file.string(), "");

@@ -23,8 +23,9 @@ int run_analyze(const std::string& results) {
                           "tau_m_Pa,tau_sd_Pa,tau_peak_Pa,z_contact_compressive,z_contact_tensile,z_gap,gap_bond_fraction\n";
   std::string cohesion_csv = "experiment,water_content,method,mu,mu_error,c_Pa,c_error_Pa,points\n";
   for (const auto& a : analyses) {
-    fmt::print("## {}\n\n| case | sigma (Pa) | tau_m (Pa) | sd | peak | z c+ | z c- | z- | gap bonds |\n"
-               "| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n", a.experiment);
+    fmt::print("## {}\n\n{} case file(s): {} reduced, {} skipped\n\n| case | sigma (Pa) | tau_m (Pa) | sd | peak | z c+ | z c- | z- | gap bonds |\n"
+               "| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n", a.experiment,
+               a.cases.size() + a.skipped.size(), a.cases.size(), a.skipped.size());
     for (const auto& c : a.cases) {
       fmt::print("| {} | {:.1f} | {:.1f} | {:.1f} | {:.1f} | {:.2f} | {:.2f} | {:.2f} | {:.1f} % |\n", c.id, c.sigma,
                  c.tau.mean, c.tau.standard_deviation, c.tau.peak, c.z_contact_compressive, c.z_contact_tensile, c.z_gap,

@@ -1,9 +1,14 @@
 // `pendular validate`: verdicts for a results directory against validation/references.yaml.
 #include <fmt/core.h>
 
+#include <fstream>
+#include <map>
 #include <memory>
+#include <sstream>
 
 #include "experiments/cli/commands.hpp"
+#include "experiments/manifest.hpp"
+#include "experiments/store/hdf5_file.hpp"
 #include "validation/checker.hpp"
 
 #ifndef PENDULAR_SOURCE_DIR
@@ -17,9 +22,76 @@ struct ValidateOptions {
   std::string results;
   std::string references = std::string(PENDULAR_SOURCE_DIR) + "/validation/references.yaml";
   std::string cards = std::string(PENDULAR_SOURCE_DIR) + "/materials/cards";
+  std::vector<std::string> manifests;  // empty: the repository's experiments/*.yaml
 };
 
+std::string read_text(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// "line N: stored '...', now '...'" for the first line where two texts differ.
+std::string first_difference(const std::string& stored, const std::string& now) {
+  std::istringstream a(stored), b(now);
+  std::string la, lb;
+  for (int line = 1;; ++line) {
+    const bool more_a = static_cast<bool>(std::getline(a, la)), more_b = static_cast<bool>(std::getline(b, lb));
+    if (!more_a && !more_b) return "no line differs";
+    if (!more_a) la = "(end)";
+    if (!more_b) lb = "(end)";
+    if (la != lb || !more_a || !more_b) return fmt::format("line {}: stored '{}', now '{}'", line, la, lb);
+  }
+}
+
+// Case files whose recorded inputs (the resolved manifest and the material card's text) differ from
+// the manifests given: results of other inputs must not be judged as these.
+std::vector<std::string> input_mismatches(const std::filesystem::path& results, const std::vector<std::string>& given) {
+  std::vector<std::string> files = given;
+  if (files.empty()) {
+    const auto dir = std::filesystem::path(PENDULAR_SOURCE_DIR) / "experiments";
+    for (const auto& entry : std::filesystem::directory_iterator(dir))
+      if (entry.path().extension() == ".yaml") files.push_back(entry.path().string());
+  }
+  std::map<std::pair<std::string, std::string>, Manifest> loaded;  // (file, profile)
+  std::map<std::string, std::string> by_experiment;                // experiment -> manifest file
+  for (const auto& f : files) by_experiment[load_manifest(f, "paper").experiment] = f;
+  std::vector<std::string> out;
+  if (!std::filesystem::is_directory(results)) return out;
+  for (const auto& dir : std::filesystem::directory_iterator(results)) {
+    if (!dir.is_directory()) continue;
+    for (const auto& entry : std::filesystem::directory_iterator(dir.path())) {
+      if (entry.path().extension() != ".h5") continue;
+      const store::File h5 = store::File::open(entry.path());
+      if (!h5.has_attribute("experiment") || !h5.has_attribute("manifest_resolved")) continue;
+      const auto it = by_experiment.find(h5.string_attribute("experiment"));
+      if (it == by_experiment.end()) continue;
+      const std::string profile = h5.string_attribute("profile");
+      auto key = std::pair{it->second, profile};
+      if (!loaded.count(key)) loaded.emplace(key, load_manifest(it->second, profile));
+      const Manifest& m = loaded.at(key);
+      const std::string stored = h5.string_attribute("manifest_resolved");
+      if (stored != m.resolved_yaml)
+        out.push_back(fmt::format("{} was made from other inputs than {} (profile {}): {}", entry.path().string(), it->second,
+                                  profile, first_difference(stored, m.resolved_yaml)));
+      else if (h5.has_attribute("material_card") && h5.string_attribute("material_card") != read_text(m.material.file))
+        out.push_back(fmt::format("{} was made with another material card than {}: {}", entry.path().string(), m.material.file,
+                                  first_difference(h5.string_attribute("material_card"), read_text(m.material.file))));
+    }
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
 int run_validate(const ValidateOptions& o) {
+  const auto mismatches = input_mismatches(o.results, o.manifests);
+  if (!mismatches.empty()) {
+    for (const auto& m : mismatches) fmt::print(stderr, "pendular: validate: {}\n", m);
+    fmt::print(stderr, "pendular: validate: refused: {} result file(s) do not come from the manifests given; rerun them or "
+                       "pass the manifests they were made from (--manifest)\n", mismatches.size());
+    return 2;
+  }
   const auto checks = check_results(o.results, o.references, o.cards);
   std::size_t passed = 0, failed = 0, not_run = 0;
   fmt::print("| check | verdict | measured | reference | margin | source | detail |\n| --- | --- | --- | --- | --- | --- | --- |\n");
@@ -49,6 +121,10 @@ void register_validate(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("results", o->results, "Results directory (as written by run)")->required();
   cmd->add_option("--references", o->references, "Reference values (default: validation/references.yaml)")->check(CLI::ExistingFile);
   cmd->add_option("--cards", o->cards, "Material cards (default: materials/cards)")->check(CLI::ExistingDirectory);
+  cmd->add_option("--manifest", o->manifests,
+                  "Manifest the results must come from (repeatable; default: the repository's experiments/*.yaml); "
+                  "case files of the same experiment made from other inputs are refused")
+      ->check(CLI::ExistingFile);
   cmd->callback([&run, o] { run = [o] { return run_validate(*o); }; });
 }
 

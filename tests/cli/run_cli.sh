@@ -38,4 +38,12 @@ case "$err" in *"bad-water.yaml:10: sweep.water_content: every value must lie in
 grep -q "not run" "$out/verdicts.md" || fail "validate reported no check as not run"
 sed 's/tolerance: 0.015/tolerance: 0.000001/' "$source_dir/validation/references.yaml" > "$out/strict.yaml"
 "$program" validate "$out/results" --references "$out/strict.yaml" > /dev/null; [ $? -eq 1 ] || fail "a failing check must exit 1"
+# validate refuses results made from other inputs than the manifest it is given.
+"$program" validate "$out/results" --manifest "$source_dir/tests/lab/tiny-shear.yaml" > /dev/null || fail "validate with the run's own manifest exited $?"
+sed 's|shear: {velocity: 50 mm/s|shear: {velocity: 30 mm/s|' "$source_dir/tests/lab/tiny-shear.yaml" > "$out/tree/tests/lab/tiny-shear.yaml"
+grep -q "velocity: 30 mm/s" "$out/tree/tests/lab/tiny-shear.yaml" || fail "the test could not edit the manifest"
+err=$("$program" validate "$out/results" --manifest "$out/tree/tests/lab/tiny-shear.yaml" 2>&1 > /dev/null); code=$?
+[ "$code" -eq 2 ] || fail "validate against a changed manifest exited $code, expected 2"
+case "$err" in *"sigma-300Pa_w-0.01.h5 was made from other inputs than $out/tree/tests/lab/tiny-shear.yaml (profile quick): line"*"velocity"*) ;;
+  *) fail "unexpected refusal: $err" ;; esac
 echo "run CLI: all checks passed"

@@ -27,7 +27,9 @@ mkdir corpus
 "$fuzzer" corpus "$source_dir/tests/fuzz/corpus" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
   -max_len=4096 -artifact_prefix="$scratch/" -print_final_stats=1 > fuzz.log 2>&1 || {
   tail -60 fuzz.log
-  echo "run_fuzz: the fuzzer found a fault; its input is above (keep it in tests/fuzz/crashes/ once fixed)"
+  mkdir -p "$2/fuzz-findings"
+  cp "$scratch"/crash-* "$scratch"/timeout-* "$scratch"/oom-* "$2/fuzz-findings/" 2> /dev/null || true
+  echo "run_fuzz: the fuzzer found a fault; its input is in $2/fuzz-findings/ (keep it in tests/fuzz/crashes/ once fixed)"
   exit 1
 }
 grep -E "stat::number_of_executed_units|Done [0-9]+ runs" fuzz.log | tail -2
