@@ -301,7 +301,9 @@ RunSummary run_capillary_law(const Manifest& m, const RunOptions& options) {
 }  // namespace
 
 RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
-  if (manifest.kind == ManifestKind::capillary_law) return run_capillary_law(manifest, options);
+  if (options.ranks > 1 && !options.barrier) throw std::invalid_argument("run_manifest: several ranks need a barrier");
+  const auto mine = [&](std::size_t index) { return static_cast<int>(index % static_cast<std::size_t>(options.ranks)) == options.rank; };
+  if (manifest.kind == ManifestKind::capillary_law) return mine(0) ? run_capillary_law(manifest, options) : RunSummary{};
   const auto start = Clock::now();
   RunSummary summary;
   const auto cases = expand_cases(manifest);
@@ -336,6 +338,7 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
   };
   parallel_for(waters.size(), [&](std::size_t k) {
     if (options.stop && options.stop->load()) return;
+    if (!mine(k)) return;  // another rank prepares it
     const auto path = sample_file(manifest, waters[k], options.out);
     if (auto cached = load_sample(path, manifest, waters[k])) {
       samples[k] = std::move(cached);
@@ -369,6 +372,20 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
     std::lock_guard lock(summary_mutex);
     ++summary.samples_prepared;
   });
+  if (options.ranks > 1) {
+    // Every rank waits for every sample, then loads those its cases need from the store.
+    options.barrier();
+    for (std::size_t k = 0; k < waters.size(); ++k) {
+      if (samples[k] || options.prepare_only) continue;
+      bool needed = attribution && k == 0 && mine(0);
+      for (std::size_t c = 0; c < cases.size() && !needed; ++c) needed = mine(c) && cases[c].water_content == waters[k];
+      if (!needed) continue;
+      const auto path = sample_file(manifest, waters[k], options.out);
+      samples[k] = load_sample(path, manifest, waters[k]);
+      if (!samples[k] && !(options.stop && options.stop->load()))
+        throw std::runtime_error("the sample for w = " + fmt::format("{:g}", waters[k]) + " that another rank prepared is missing: " + path.string());
+    }
+  }
   if (options.stop && options.stop->load()) {
     summary.interrupted = 1;
     summary.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
@@ -378,6 +395,7 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
     summary.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
     return summary;
   }
+  if (attribution && !mine(0)) return summary;
   if (attribution) {
     // The paper's attribution on the prepared (consolidated, dry) sample, for each water content.
     const PreparedSample& dry = *samples[0];
@@ -417,6 +435,7 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
 
   parallel_for(cases.size(), [&](std::size_t k) {
     if (options.stop && options.stop->load()) return;  // interrupted: start nothing new
+    if (!mine(k)) return;                              // another rank's case
     const ShearCase& c = cases[k];
     const auto target = case_file(manifest, c, options.out);
     if (std::filesystem::exists(target)) {

@@ -18,6 +18,11 @@ struct RunOptions {
   bool resume = false;                // continue cases from their checkpoints
   double checkpoint_interval = 60.0;  // s of wall time between checkpoints of a running case
   const std::atomic<bool>* stop = nullptr;  // set by SIGINT/SIGTERM: checkpoint and stop
+  // Cases split over processes (MPI ranks): this process prepares the samples and runs the cases
+  // whose index modulo `ranks` is `rank`; `barrier` (needed when ranks > 1) waits for all of them
+  // between the samples and the cases, since a case may need a sample another rank prepared.
+  int rank = 0, ranks = 1;
+  std::function<void()> barrier;
 };
 
 struct RunSummary {

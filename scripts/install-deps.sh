@@ -4,9 +4,9 @@
 set -euo pipefail
 packages=(cmake g++ make libeigen3-dev libyaml-cpp-dev libhdf5-dev libosmesa6-dev libfmt-dev catch2 libcli11-dev
           libpng-dev libstb-dev pkg-config gnuplot-nox hdf5-tools)
-# The tests also fuzz the YAML loaders with libFuzzer, which comes with clang.
+# The tests also fuzz the YAML loaders with libFuzzer (clang) and run cases over MPI ranks (OpenMPI).
 if [ "${1:-}" = "--tests" ]; then
-  packages+=(clang libclang-rt-14-dev libomp-14-dev)
+  packages+=(clang libclang-rt-14-dev libomp-14-dev libopenmpi-dev openmpi-bin)
 fi
 missing=()
 for p in "${packages[@]}"; do

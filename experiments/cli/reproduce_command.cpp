@@ -8,8 +8,10 @@
 #include <csignal>
 #include <filesystem>
 #include <memory>
+#include <optional>
 
 #include "experiments/cli/commands.hpp"
+#include "experiments/cli/mpi_session.hpp"
 #include "experiments/orchestrator.hpp"
 #include "experiments/store/output_lock.hpp"
 #include "validation/report.hpp"
@@ -27,6 +29,7 @@ struct ReproduceOptions {
   int jobs = 0;
   bool resume = true;
   double checkpoint_every = 60.0;
+  bool mpi = false;
 };
 
 std::atomic<bool> stop_reproduce{false};
@@ -41,7 +44,10 @@ int run_reproduce(const ReproduceOptions& o) {
   for (const auto& entry : std::filesystem::directory_iterator(source / "experiments"))
     if (entry.path().extension() == ".yaml") manifests.push_back(entry.path());
   std::sort(manifests.begin(), manifests.end());
-  const store::OutputLock lock(o.out, "reproduce --profile " + o.profile + " --out " + o.out);
+  const MpiSession mpi(o.mpi);
+  std::optional<store::OutputLock> lock;  // rank 0 holds the directory for every rank
+  if (mpi.rank() == 0) lock.emplace(o.out, "reproduce --profile " + o.profile + " --out " + o.out);
+  mpi.barrier();
   std::signal(SIGINT, request_reproduce_stop);
   std::signal(SIGTERM, request_reproduce_stop);
   ReportInputs inputs;
@@ -62,7 +68,8 @@ int run_reproduce(const ReproduceOptions& o) {
     options.resume = o.resume;
     options.checkpoint_interval = o.checkpoint_every;
     options.stop = &stop_reproduce;
-    const RunSummary s = run_manifest(manifest, options);
+    mpi.split(options);
+    const RunSummary s = mpi.combine(run_manifest(manifest, options));
     inputs.timings.push_back({manifest.experiment, s.wall_seconds, s.cases, s.failed});
     failed += s.failed;
     if (s.interrupted > 0 || stop_reproduce) {
@@ -70,6 +77,8 @@ int run_reproduce(const ReproduceOptions& o) {
       return 4;
     }
   }
+  mpi.barrier();  // every rank's case files are in place
+  if (mpi.rank() != 0) return 0;
   const ReportSummary report = write_report(inputs);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   fmt::print(stderr, "reproduce: {:.0f} s; checks {} passed, {} failed, {} not run; {} figures\n  report: {}\n          {}\n", wall,
@@ -90,6 +99,7 @@ void register_reproduce(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--jobs", o->jobs, "Cases run at once (default: one per core)")->check(CLI::Range(1, 256));
   cmd->add_option("--checkpoint-every", o->checkpoint_every, "Seconds of wall time between checkpoints of a running case (default 60)")
       ->check(positive_number);
+  cmd->add_flag("--mpi", o->mpi, "Spread each manifest's cases over MPI ranks (run under mpirun); rank 0 writes the report");
   cmd->callback([&run, o] { run = [o] { return run_reproduce(*o); }; });
 }
 

@@ -5,8 +5,10 @@
 
 #include <csignal>
 #include <memory>
+#include <optional>
 
 #include "experiments/cli/commands.hpp"
+#include "experiments/cli/mpi_session.hpp"
 #include "experiments/orchestrator.hpp"
 #include "experiments/store/output_lock.hpp"
 
@@ -20,6 +22,7 @@ struct RunCommandOptions {
   int jobs = 1;
   bool resume = false;
   double checkpoint_every = 60.0;
+  bool mpi = false;
 };
 
 // SIGINT/SIGTERM ask the running cases to write a checkpoint and stop; a second signal kills at once.
@@ -30,9 +33,15 @@ extern "C" void request_stop(int signal_number) {
 }
 
 int run_command(const RunCommandOptions& o, bool prepare_only) {
+  const MpiSession mpi(o.mpi);
   const Manifest manifest = load_manifest(o.manifest, o.profile);
   const auto cases = expand_cases(manifest);
-  const store::OutputLock lock(o.out, std::string(prepare_only ? "prepare " : "run ") + o.manifest);
+  // Rank 0 holds the directory for all ranks; the others start once it does.
+  std::optional<store::OutputLock> lock;
+  if (mpi.rank() == 0) lock.emplace(o.out, std::string(prepare_only ? "prepare " : "run ") + o.manifest);
+  mpi.barrier();
+  if (mpi.active() && mpi.rank() == 0)
+    fmt::print(stderr, "{}: {} MPI ranks, cases dealt round-robin\n", manifest.experiment, mpi.size());
   if (manifest.kind == ManifestKind::shear)
     fmt::print(stderr, "{}: {} ({}), profile {}, {} case(s), {} water content(s), {} job(s) x {} thread(s)\n",
                manifest.experiment, manifest.paper, manifest.file, manifest.profile, cases.size(),
@@ -48,7 +57,9 @@ int run_command(const RunCommandOptions& o, bool prepare_only) {
   options.stop = &stop_requested;
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
-  const RunSummary s = run_manifest(manifest, options);
+  mpi.split(options);
+  const RunSummary s = mpi.combine(run_manifest(manifest, options));
+  if (mpi.rank() != 0) return s.interrupted > 0 ? 4 : s.failed > 0 ? 3 : 0;
   fmt::print(stderr,
              "{}: {} sample(s) prepared, {} reused; {} case(s) run ({} resumed), {} reused, {} failed, {} interrupted; "
              "{:.0f} s; results in {}\n",
@@ -70,6 +81,7 @@ void add_common(CLI::App* cmd, const std::shared_ptr<RunCommandOptions>& o) {
   cmd->add_flag("--resume", o->resume, "Continue interrupted cases from their checkpoints");
   cmd->add_option("--checkpoint-every", o->checkpoint_every, "Seconds of wall time between checkpoints (default 60)")
       ->check(positive_number);
+  cmd->add_flag("--mpi", o->mpi, "Spread the cases over MPI ranks (run under mpirun; each rank writes its own case files)");
 }
 }  // namespace
 
