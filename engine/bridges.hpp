@@ -43,10 +43,16 @@ struct LiquidBridges {
   double water_volume = 0;                // V_w, m^3, constant over a run
   std::vector<double> volume;             // per neighbor pair; 0 = no bond
   std::vector<CapillaryBridge> bridge;    // per neighbor pair, meaningful where volume > 0
+  // Method 2: whether the pair touched at the last force evaluation, so that only a contact made
+  // since then counts as new ("used only if a new contact is formed"): a contact whose bond was
+  // removed (Fig. 17) or broke stays dry until the grains part and meet again. Not checkpointed:
+  // it follows from the positions of the last evaluation, which a restored state recomputes.
+  std::vector<std::uint8_t> touching;
 
   void resize(std::size_t pairs) {
     volume.assign(pairs, 0.0);
     bridge.assign(pairs, CapillaryBridge{});
+    touching.assign(pairs, 0);
   }
   void set_bond(std::size_t pair, double bond_volume, double radius_i, double radius_j) {
     volume[pair] = bond_volume;

@@ -146,10 +146,13 @@ void Simulation::rebuild_neighbors() {
     CapillaryBridge bridge;
   };
   std::vector<KeptBond> kept;
+  std::vector<std::pair<Index, Index>> touching;  // method 2 forms bonds at new contacts only: remember the old ones
   if (liquid_ && liquid_->method == Redistribution::local)
-    for (std::size_t p = 0; p < liquid_->volume.size(); ++p)
+    for (std::size_t p = 0; p < liquid_->volume.size(); ++p) {
       if (liquid_->volume[p] > 0.0)
         kept.push_back({neighbors_.owner[p], neighbors_.partner[p], liquid_->volume[p], liquid_->bridge[p]});
+      if (liquid_->touching[p]) touching.emplace_back(neighbors_.owner[p], neighbors_.partner[p]);
+    }
   NeighborSettings ns{settings_.skin, settings_.reach, settings_.periodic, settings_.periodic_box,
                       settings_.min_parallel_grains};
   neighbors_.build(particles_, ns);
@@ -168,6 +171,8 @@ void Simulation::rebuild_neighbors() {
       liquid_->volume[p] = bond.volume;
       liquid_->bridge[p] = bond.bridge;
     }
+    for (const auto& [i, j] : touching)  // a touching pair is within the cutoff, so it is in the new list
+      if (const std::size_t p = neighbors_.find(i, j); p != NeighborList::npos) liquid_->touching[p] = 1;
   }
   pair_force_.resize(pairs);
   pair_torque_axis_.resize(pairs);
@@ -375,6 +380,8 @@ void Simulation::accumulate_pair_forces() {
         pair_force_[p].setZero();
         pair_torque_axis_[p].setZero();
         pair_normal_force_[p] = 0.0;
+        if constexpr (Wet)
+          if (local_redistribution) bonds->touching[p] = 0;
         continue;
       }
       const double distance = std::sqrt(distance_sq);
@@ -389,9 +396,10 @@ void Simulation::accumulate_pair_forces() {
             thread_broken_[thread].push_back(p);  // breaks for good; its liquid is released after the pass
           else
             capillary = bridge.force(gap);  // Eq. cohesion-law
-        } else if (local_redistribution && gap < 0.0 && (free[i] > 0.0 || free[j] > 0.0)) {
-          thread_touching_[thread].push_back(p);
+        } else if (local_redistribution && gap < 0.0 && !bonds->touching[p] && (free[i] > 0.0 || free[j] > 0.0)) {
+          thread_touching_[thread].push_back(p);  // a new contact: it did not touch at the last evaluation
         }
+        if (local_redistribution) bonds->touching[p] = gap < 0.0;
       }
       const PairForce f = evaluate_contact_damped(laws_[mat[i] * materials + mat[j]], pair_damping_[p], normal, gap,
                                                   relative_velocity, capillary);

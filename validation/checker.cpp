@@ -60,6 +60,40 @@ std::string format(double v) {
   return out.str();
 }
 
+// tau of a case at shear distance x, linearly between records.
+double tau_at(const CaseStrength& c, double x) {
+  const auto& d = c.distance;
+  const auto it = std::lower_bound(d.begin(), d.end(), x);
+  if (it == d.begin()) return c.tau_series.front();
+  if (it == d.end()) return c.tau_series.back();
+  const std::size_t k = static_cast<std::size_t>(it - d.begin());
+  const double t = (x - d[k - 1]) / (d[k] - d[k - 1]);
+  return c.tau_series[k - 1] + t * (c.tau_series[k] - c.tau_series[k - 1]);
+}
+
+// Mean tau over a window of shear distance [from, to].
+double tau_mean(const CaseStrength& c, double from, double to) {
+  double sum = 0;
+  std::size_t n = 0;
+  for (std::size_t k = 0; k < c.distance.size(); ++k)
+    if (c.distance[k] >= from && c.distance[k] <= to) sum += c.tau_series[k], ++n;
+  return n ? sum / static_cast<double>(n) : tau_at(c, 0.5 * (from + to));
+}
+
+// The dry and the wet (all bonds kept) case of an experiment, and a half-bonds one if there is.
+struct DryWet {
+  const CaseStrength *dry = nullptr, *wet = nullptr, *half = nullptr;
+};
+DryWet dry_and_wet(const ExperimentAnalysis& a) {
+  DryWet out;
+  for (const auto& c : a.cases) {
+    if (c.water_content == 0.0) out.dry = &c;
+    else if (c.bond_removal_fraction == 0.0) out.wet = &c;
+    else out.half = &c;
+  }
+  return out;
+}
+
 // One exponent of Eq. force_pdf from the last snapshot of the Fig. 13 case.
 std::optional<Measurement> pdf_piece(Results& r, PieceFit ForcePdfFit::*piece) {
   const ExperimentAnalysis* a = r.experiment("yield-loci");
@@ -140,6 +174,85 @@ const std::map<std::string, Measure>& measures() {
          for (const auto& c : a->cases)
            if (c.water_content > 0) return Measurement{c.tau.peak / c.tau.mean, {}, {}, c.id};
          return std::nullopt;
+       }},
+      {"stress-strain.common_rise",
+       // Fig. 9: dry and wet rise together at first. The tau (dry) up to which the two curves agree:
+       // the last record before they part by more than a quarter (or 10 Pa) for three records running.
+       [](Results& r) -> std::optional<Measurement> {
+         const ExperimentAnalysis* a = r.experiment("stress-strain");
+         if (!a) return std::nullopt;
+         const DryWet p = dry_and_wet(*a);
+         if (!p.dry || !p.wet || p.dry->distance.size() < 4) return std::nullopt;
+         const auto& d = p.dry->distance;
+         std::size_t apart = 0, k = 1;
+         for (; k < d.size() && apart < 3; ++k) {
+           const double dry = p.dry->tau_series[k], wet = tau_at(*p.wet, d[k]);
+           apart = std::abs(wet - dry) > std::max(0.25 * std::abs(dry), 10.0) ? apart + 1 : 0;
+         }
+         const std::size_t last_common = k >= apart + 1 ? k - apart - 1 : 0;
+         return Measurement{p.dry->tau_series[last_common], {}, {},
+                            "curves part at delta_l = " + format(d[last_common] * 1e3) + " mm"};
+       }},
+      {"stress-strain.steady_onset",
+       // Fig. 9: the steady state is reached by delta_l ~ <d>: where the 5-record moving mean of tau
+       // first reaches 90 % of tau_m, over <d>, the later of the dry and the wet case.
+       [](Results& r) -> std::optional<Measurement> {
+         const ExperimentAnalysis* a = r.experiment("stress-strain");
+         if (!a || a->cases.empty()) return std::nullopt;
+         double latest = 0;
+         std::string detail;
+         for (const auto& c : a->cases) {
+           const auto& t = c.tau_series;
+           double onset = c.distance.empty() ? 0 : c.distance.back();
+           for (std::size_t k = 4; k < t.size(); ++k)
+             if ((t[k] + t[k - 1] + t[k - 2] + t[k - 3] + t[k - 4]) / 5 >= 0.9 * c.tau.mean) {
+               onset = c.distance[k - 2];
+               break;
+             }
+           latest = std::max(latest, onset / c.mean_diameter);
+           detail += (detail.empty() ? "" : ", ") + c.id + " " + format(std::round(100 * onset / c.mean_diameter) / 100) + " <d>";
+         }
+         return Measurement{latest, {}, {}, detail};
+       }},
+      {"half-bonds.initial_ratio",
+       // Fig. 17: early on (0.2 to 0.5 <d>) the half-bonds sample has about half the full one's cohesion,
+       // cohesion read as tau above the dry case at the same load.
+       [](Results& r) -> std::optional<Measurement> {
+         const ExperimentAnalysis* a = r.experiment("half-bonds");
+         if (!a) return std::nullopt;
+         const DryWet p = dry_and_wet(*a);
+         if (!p.dry || !p.wet || !p.half) return std::nullopt;
+         const double from = 0.2 * p.dry->mean_diameter, to = 0.5 * p.dry->mean_diameter;
+         const double dry = tau_mean(*p.dry, from, to), full = tau_mean(*p.wet, from, to), half = tau_mean(*p.half, from, to);
+         return Measurement{(half - dry) / (full - dry), {}, {},
+                            "tau over 0.2-0.5 <d>: dry " + format(dry) + ", half " + format(half) + ", full " + format(full) + " Pa"};
+       }},
+      {"half-bonds.cohesion_recovers",
+       // Fig. 17: that share grows with deformation (as the wet coordination grows): steady-state share
+       // less the initial share.
+       [](Results& r) -> std::optional<Measurement> {
+         const ExperimentAnalysis* a = r.experiment("half-bonds");
+         if (!a) return std::nullopt;
+         const DryWet p = dry_and_wet(*a);
+         if (!p.dry || !p.wet || !p.half) return std::nullopt;
+         const double from = 0.2 * p.dry->mean_diameter, to = 0.5 * p.dry->mean_diameter;
+         const double initial = (tau_mean(*p.half, from, to) - tau_mean(*p.dry, from, to)) /
+                                (tau_mean(*p.wet, from, to) - tau_mean(*p.dry, from, to));
+         const double steady = (p.half->tau.mean - p.dry->tau.mean) / (p.wet->tau.mean - p.dry->tau.mean);
+         return Measurement{steady - initial, {}, {}, "share of the full cohesion: " + format(initial) + " early, " + format(steady) + " steady"};
+       }},
+      {"yield-loci.c_th_measured_over_c_m",
+       // Table II for the simulations, with our runs' own z, mu, phi in Eq. cth, against our c_m.
+       [](Results& r) -> std::optional<Measurement> {
+         const ExperimentAnalysis* a = r.experiment("yield-loci");
+         if (!a) return std::nullopt;
+         const MaterialCard card = load_material_card(r.cards() / "simulation-mix.yaml");
+         const auto m = measured_cohesion(*a, card);
+         if (!m || m->c_m <= 0) return std::nullopt;
+         return Measurement{m->c_th / m->c_m, {}, {},
+                            "c_th " + format(std::round(m->c_th)) + " Pa (z " + format(std::round(100 * m->z) / 100) + ", mu " +
+                                format(std::round(1000 * m->mu) / 1000) + ", phi " + format(std::round(1000 * m->phi) / 1000) +
+                                ") against c_m " + format(std::round(m->c_m)) + " Pa"};
        }},
       {"yield-loci.c_m",
        [](Results& r) -> std::optional<Measurement> {

@@ -39,6 +39,45 @@ references:
     compare: below
     value: 1.35
     why: the steady state fluctuates by 10 to 15 % in cells of 10^3 to 10^4 grains; a peak means a clear excess over that
+  - id: fig9.common_rise
+    quantity: tau (dry) up to which the dry and wet (w = 0.01) curves rise together, 300 Pa (Pa)
+    source: Fig. 9 ("an initial elastic rise common to dry and wet", up to about 75 Pa)
+    measure: stress-strain.common_rise
+    compare: relative
+    value: 75
+    tolerance: 0.5
+    why: the paper reads the point where two noisy curves part by eye from a figure; half the value either way
+  - id: fig9.steady_onset
+    quantity: shear distance where tau reaches its steady state, over <d> (later of dry and wet)
+    source: Fig. 9 ("the steady state is reached at delta_l ~ <d>")
+    measure: stress-strain.steady_onset
+    compare: absolute
+    value: 1.0
+    tolerance: 0.75
+    why: the paper's "~ <d>" is an order of magnitude read from the figure; 0.25 to 1.75 <d> keeps it about one diameter
+  - id: fig17.initial_half
+    quantity: early cohesion (tau above dry, 0.2-0.5 <d>) with half the bonds, over that with all of them
+    source: Fig. 17 ("in the initial stages ... the cohesion is close to half")
+    measure: half-bonds.initial_ratio
+    compare: absolute
+    value: 0.5
+    tolerance: 0.25
+    why: the early window holds few records of a rising, noisy curve; "close to half" is read from a figure
+  - id: fig17.recovers
+    quantity: steady-state share of the full cohesion less the early share, half the bonds removed
+    source: Fig. 17 ("it increases as the wet coordination number grows")
+    measure: half-bonds.cohesion_recovers
+    compare: above
+    value: 0
+    why: the paper states a rise, not its size; any rise passes
+  - id: table2.c_th_measured
+    quantity: c_th by Eq. cth with the runs' measured z, mu, phi, over the runs' c_m
+    source: "Table II (Simulations: c_th 118 Pa against c_m 120 Pa)"
+    measure: yield-loci.c_th_measured_over_c_m
+    compare: relative
+    value: 1.0
+    tolerance: 0.25
+    why: the paper's own model meets its measurements within 25 % (GB1 438 against 350 Pa); 2 % for its simulations
   - id: fig10.c_m
     quantity: saturated Coulomb cohesion c_m (Pa)
     source: Fig. 10, Table II

@@ -1,4 +1,5 @@
 #include "validation/results_analysis.hpp"
+#include "validation/cohesion_model.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -40,6 +41,9 @@ CaseStrength read_case(const std::filesystem::path& file) {
   c.z_contact_tensile = steady_mean(distance, series.read_doubles("z_contact_tensile"), c.mean_diameter);
   c.z_contact_compressive = steady_mean(distance, series.read_doubles("z_contact_compressive"), c.mean_diameter);
   c.gap_fraction = steady_mean(distance, series.read_doubles("gap_bond_fraction"), c.mean_diameter);
+  c.solid_fraction = h5.double_attribute("sample_solid_fraction");
+  c.distance = distance;
+  c.tau_series = series.read_doubles("tau");
   return c;
 }
 }  // namespace
@@ -124,6 +128,28 @@ std::vector<ExperimentAnalysis> analyze_results(const std::filesystem::path& res
     out.push_back(std::move(a));
   }
   return out;
+}
+
+std::optional<MeasuredCohesion> measured_cohesion(const ExperimentAnalysis& a, const MaterialCard& card) {
+  if (a.cohesion.empty()) return std::nullopt;
+  MeasuredCohesion m;
+  for (const auto& p : a.cohesion) m.mu += p.fit.slope;
+  m.mu /= static_cast<double>(a.cohesion.size());
+  for (const auto& c : a.cases) {
+    if (c.bond_removal_fraction != 0.0 || c.water_content <= 0.0 || c.water_content < a.saturation_water_content) continue;
+    m.z += c.z_gap + c.z_contact_tensile + c.z_contact_compressive;
+    m.phi += c.solid_fraction;
+    ++m.cases;
+  }
+  if (m.cases == 0) return std::nullopt;
+  m.z /= static_cast<double>(m.cases);
+  m.phi /= static_cast<double>(m.cases);
+  m.s = polydispersity_factor(card.sizes);
+  m.kappa = kappa_of(card.liquid);
+  m.mean_diameter = card.sizes.volume_mean_diameter();
+  m.c_th = theoretical_cohesion(m.mu, m.s, m.kappa, m.phi, m.z, m.mean_diameter);  // Eq. cth
+  m.c_m = a.saturated_cohesion;
+  return m;
 }
 
 }  // namespace pendular

@@ -2,9 +2,11 @@
 // Reads a results directory (the HDF5 store) and reduces each shear case to its shear strength, and
 // each water content of a sweep to its Mohr-Coulomb line.
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "materials/card.hpp"
 #include "validation/fits.hpp"
 
 namespace pendular {
@@ -20,6 +22,8 @@ struct CaseStrength {
   double mean_diameter = 0;     // m, start of the steady state
   SteadyState tau;              // tau_m = tau.mean
   double z_gap = 0, z_contact_tensile = 0, z_contact_compressive = 0, gap_fraction = 0;  // steady means
+  double solid_fraction = 0;                  // of the prepared sample the case sheared
+  std::vector<double> distance, tau_series;   // m and Pa, every record (Figs. 9 and 17)
 };
 
 struct CohesionPoint {
@@ -49,6 +53,18 @@ SnapshotForces last_snapshot_forces(const std::filesystem::path& case_file);
 // The case used for the force distribution (Fig. 13): w nearest 0.01 at the stress nearest 400 Pa; and
 // for the fabric (Fig. 14, "at the end of shearing for w = 0.02"): w nearest 0.02, same stress rule.
 const CaseStrength* force_pdf_case(const ExperimentAnalysis& yield_loci, double water_content = 0.01);
+
+// Eq. cth with the runs' own z, mu and phi (Table II's "Simulations" column, measured): z is the
+// steady wet coordination z^- + z^{c-} + z^{c+} averaged over the saturated cases (w >= w_m), mu the
+// mean Mohr-Coulomb slope, phi the prepared samples' mean solid fraction; s, kappa and <d> (volume
+// mean, as Table II) from the card.
+struct MeasuredCohesion {
+  double z = 0, mu = 0, phi = 0, s = 0, kappa = 0, mean_diameter = 0;
+  double c_th = 0;  // Pa
+  double c_m = 0;   // Pa, the runs' saturated cohesion
+  std::size_t cases = 0;
+};
+std::optional<MeasuredCohesion> measured_cohesion(const ExperimentAnalysis& yield_loci, const MaterialCard& card);
 
 // Every experiment directory under `results` that holds case files (samples/ is skipped).
 std::vector<ExperimentAnalysis> analyze_results(const std::filesystem::path& results);

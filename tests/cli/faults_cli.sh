@@ -27,13 +27,27 @@ all_whole() {
 
 "$program" "${reproduce_args[@]}" "$out/reference" 2> "$out/reference.log" || fail "the uninterrupted reproduction exited $?: $(tail -3 "$out/reference.log")"
 
-# SIGKILL three times at growing delays (each restart reuses what was finished), then to the end.
-for delay in 3 9 16; do
+# Waits (up to 5 minutes) until a file matching the pattern is written under the killed run's
+# directory after the current start.
+wait_for() {
+  local k
+  for k in $(seq 1 1500); do
+    [ -n "$(find "$out/killed" -name "$1" -newer "$out/started" 2> /dev/null | head -1)" ] && return 0
+    sleep 0.2
+  done
+  fail "no $1 appeared within 5 minutes"
+}
+# SIGKILL during the preparation (2 s in), then twice in the middle of a shear (once a checkpoint
+# exists, which needs a case running for a second), each restart reusing what was finished.
+for moment in preparation shear shear-again; do
+  touch "$out/started"
+  sleep 0.01
   "$program" "${reproduce_args[@]}" "$out/killed" 2>> "$out/killed.log" &
-  sleep "$delay"
-  kill -9 $! 2> /dev/null
-  wait $! 2> /dev/null
-  all_whole "${delay} s"
+  pid=$!
+  if [ "$moment" = preparation ]; then sleep 2; else wait_for '*.checkpoint'; sleep 0.5; fi
+  kill -9 $pid 2> /dev/null
+  wait $pid 2> /dev/null
+  all_whole "$moment"
 done
 "$program" "${reproduce_args[@]}" "$out/killed" 2>> "$out/killed.log" || fail "the resumed reproduction exited $?: $(tail -3 "$out/killed.log")"
 grep -q ": resuming from " "$out/killed.log" || fail "no case was resumed from a checkpoint: the kills missed every shear"
