@@ -97,6 +97,19 @@ Simulation::Simulation(const SimulationState& state, InteractionTable interactio
   }
   force_rebuild_ = state.force_rebuild;
   // Forces and torques are the captured ones (evaluated with half-step velocities), not recomputed.
+  // Method 2's "touched at the last evaluation" flags follow from the current positions, where that
+  // evaluation happened: the same test as the force pass, so they come back bit for bit.
+  if (liquid_ && liquid_->method == Redistribution::local) {
+    const PeriodicFrame& frame = neighbors_.frame();
+    for (std::size_t i = 0; i < particles_.size(); ++i)
+      for (Index p = neighbors_.first[i]; p < neighbors_.first[i + 1]; ++p) {
+        const Index j = neighbors_.partner[p];
+        const double distance_sq = frame.wrap(particles_.position[j] - particles_.position[i]).squaredNorm();
+        const double touch = particles_.radius[i] + particles_.radius[j];
+        const bool evaluated = liquid_->volume[p] > 0.0 || distance_sq < touch * touch;
+        liquid_->touching[p] = evaluated && std::sqrt(distance_sq) - touch < 0.0;
+      }
+  }
 }
 
 SimulationState Simulation::capture() const {

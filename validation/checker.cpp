@@ -215,17 +215,17 @@ const std::map<std::string, Measure>& measures() {
          return Measurement{latest, {}, {}, detail};
        }},
       {"half-bonds.initial_ratio",
-       // Fig. 17: early on (0.2 to 0.5 <d>) the half-bonds sample has about half the full one's cohesion,
+       // Fig. 17: early on (0.05 to 0.3 <d>, after the first elastic jump) the half-bonds sample has about half the full one's cohesion,
        // cohesion read as tau above the dry case at the same load.
        [](Results& r) -> std::optional<Measurement> {
          const ExperimentAnalysis* a = r.experiment("half-bonds");
          if (!a) return std::nullopt;
          const DryWet p = dry_and_wet(*a);
          if (!p.dry || !p.wet || !p.half) return std::nullopt;
-         const double from = 0.2 * p.dry->mean_diameter, to = 0.5 * p.dry->mean_diameter;
+         const double from = 0.05 * p.dry->mean_diameter, to = 0.3 * p.dry->mean_diameter;
          const double dry = tau_mean(*p.dry, from, to), full = tau_mean(*p.wet, from, to), half = tau_mean(*p.half, from, to);
          return Measurement{(half - dry) / (full - dry), {}, {},
-                            "tau over 0.2-0.5 <d>: dry " + format(dry) + ", half " + format(half) + ", full " + format(full) + " Pa"};
+                            "tau over 0.05-0.3 <d>: dry " + format(dry) + ", half " + format(half) + ", full " + format(full) + " Pa"};
        }},
       {"half-bonds.cohesion_recovers",
        // Fig. 17: that share grows with deformation (as the wet coordination grows): steady-state share
@@ -235,7 +235,7 @@ const std::map<std::string, Measure>& measures() {
          if (!a) return std::nullopt;
          const DryWet p = dry_and_wet(*a);
          if (!p.dry || !p.wet || !p.half) return std::nullopt;
-         const double from = 0.2 * p.dry->mean_diameter, to = 0.5 * p.dry->mean_diameter;
+         const double from = 0.05 * p.dry->mean_diameter, to = 0.3 * p.dry->mean_diameter;
          const double initial = (tau_mean(*p.half, from, to) - tau_mean(*p.dry, from, to)) /
                                 (tau_mean(*p.wet, from, to) - tau_mean(*p.dry, from, to));
          const double steady = (p.half->tau.mean - p.dry->tau.mean) / (p.wet->tau.mean - p.dry->tau.mean);

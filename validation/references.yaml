@@ -56,7 +56,7 @@ references:
     tolerance: 0.75
     why: the paper's "~ <d>" is an order of magnitude read from the figure; 0.25 to 1.75 <d> keeps it about one diameter
   - id: fig17.initial_half
-    quantity: early cohesion (tau above dry, 0.2-0.5 <d>) with half the bonds, over that with all of them
+    quantity: early cohesion (tau above dry, 0.05-0.3 <d>) with half the bonds, over that with all of them
     source: Fig. 17 ("in the initial stages ... the cohesion is close to half")
     measure: half-bonds.initial_ratio
     compare: absolute

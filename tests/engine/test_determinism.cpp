@@ -53,7 +53,9 @@ TEST_CASE("runs are bit-identical for a given thread count, and across thread co
 }
 
 TEST_CASE("a captured state continues bit for bit, dry and wet with either method", "[determinism][checkpoint]") {
-  for (const int mode : {0, 1, 2}) {
+  // Mode 3: method 2 with half the bonds removed, so that dry contacts (which must not count as new
+  // ones after the restart) exist at the capture.
+  for (const int mode : {0, 1, 2, 3}) {
     CAPTURE(mode);
     const double side = 10e-3;
     const ContactLawParameters law{1e3, 0.3, 0.4, 1.0};
@@ -67,10 +69,11 @@ TEST_CASE("a captured state continues bit for bit, dry and wet with either metho
                             Wall::make_plane(Vec3::Zero(), Vec3::UnitY(), law),
                             Wall::make_plane(Vec3(0, side, 0), -Vec3::UnitY(), law)};
     Simulation original(random_grains(200, side, 20e-3, 35), InteractionTable::uniform(law), walls, settings);
-    original.run(3000);  // a settling heap
+    original.run(mode == 3 ? 20000 : 3000);  // a settling heap (mode 3: settled, so that many contacts exist)
     if (mode > 0)
       original.wet(water_volume_for_content(0.01, original.particles().total_mass(), 1000.0), LiquidProperties{},
                    mode == 1 ? Redistribution::global : Redistribution::local);
+    if (mode == 3) original.remove_bonds_at_random(0.5, 11);
     original.run(500);
     const SimulationState state = original.capture();
     original.run(2000);
@@ -80,5 +83,17 @@ TEST_CASE("a captured state continues bit for bit, dry and wet with either metho
     CHECK(bit_identical(original.particles().velocity, resumed.particles().velocity));
     CHECK(original.neighbors().build_count() - 1 > 0);
     if (mode > 0) CHECK(original.bond_records().size() == resumed.bond_records().size());
+    if (mode == 3) {  // the case this mode is for: touching pairs without a bond at the capture
+      std::size_t dry_contacts = 0;
+      Simulation probe(state, InteractionTable::uniform(law));
+      const auto& list = probe.neighbors();
+      for (std::size_t p = 0; p < list.pair_count(); ++p) {
+        const auto& x = probe.particles().position;
+        const double gap = (x[list.partner[p]] - x[list.owner[p]]).norm() - probe.particles().radius[list.owner[p]] -
+                           probe.particles().radius[list.partner[p]];
+        if (gap < 0 && probe.liquid()->volume[p] == 0.0) ++dry_contacts;
+      }
+      CHECK(dry_contacts > 20);
+    }
   }
 }
