@@ -58,14 +58,36 @@ Manifest load_manifest(const std::filesystem::path& file, const std::string& pro
   m.experiment = s.text("experiment");
   m.paper = s.text("paper");
   m.description = s.text_or("description", "");
-  const std::string kind = s.choice_or("kind", {"shear", "capillary-law", "bond-attribution"}, "shear");
-  m.kind = kind == "shear" ? ManifestKind::shear
-           : kind == "capillary-law" ? ManifestKind::capillary_law : ManifestKind::bond_attribution;
+  const std::string kind = s.choice_or("kind", {"shear", "capillary-law", "bond-attribution", "analysis"}, "shear");
+  m.kind = kind == "shear"              ? ManifestKind::shear
+           : kind == "capillary-law"    ? ManifestKind::capillary_law
+           : kind == "bond-attribution" ? ManifestKind::bond_attribution
+                                        : ManifestKind::analysis;
   const std::filesystem::path card = file.parent_path() / s.text("material");
   if (!std::filesystem::exists(card)) s.fail("material", "no material card at " + card.string());
   if (std::filesystem::is_directory(card)) s.fail("material", "expected a material card file, got the directory " + card.string());
   m.material = load_material_card(card);
   if (s.has("checks")) m.checks = s.strings("checks");
+
+  if (m.kind == ManifestKind::analysis) {
+    Section a = s.section("analysis");
+    m.analysis.of = a.text("of");
+    if (auto c = a.optional_section("case")) {
+      m.analysis.water_content = c->number("water_content");
+      c->require(m.analysis.water_content >= 0.0 && m.analysis.water_content < 0.05, "water_content",
+                 "must lie in the pendular range 0 <= w < 0.05");
+      m.analysis.confining_stress = c->number("confining_stress", Quantity::stress);
+      c->require(m.analysis.confining_stress > 0.0, "confining_stress", "must be positive");
+      c->finish();
+    }
+    m.analysis.slab_diameters = a.number_or("slab", 2.0);
+    a.require(m.analysis.slab_diameters > 0.0, "slab", "must be positive (mean diameters)");
+    m.analysis.weak_fraction = a.number_or("weak_fraction", 1.0);
+    a.require(m.analysis.weak_fraction >= 0.0, "weak_fraction", "must not be negative");
+    a.finish();
+    s.finish();
+    return m;
+  }
 
   if (m.kind == ManifestKind::capillary_law) {
     Section c = s.section("capillary");
@@ -230,6 +252,20 @@ std::vector<ShearCase> expand_cases(const Manifest& manifest) {
           cases.push_back({id.str(), sigma, w, method, removal});
         }
   return cases;
+}
+
+std::map<std::string, AnalysisSpec> load_analysis_manifests(const std::filesystem::path& directory) {
+  std::map<std::string, AnalysisSpec> out;
+  if (!std::filesystem::is_directory(directory)) return out;
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry : std::filesystem::directory_iterator(directory))
+    if (entry.path().extension() == ".yaml") files.push_back(entry.path());
+  std::sort(files.begin(), files.end());
+  for (const auto& f : files) {
+    const Manifest m = load_manifest(f, "paper");
+    if (m.kind == ManifestKind::analysis) out[m.experiment] = m.analysis;
+  }
+  return out;
 }
 
 }  // namespace pendular

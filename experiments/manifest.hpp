@@ -1,6 +1,8 @@
 #pragma once
 // Experiment manifests (experiments/*.yaml): what one paper test runs, under a profile.
+#include <cmath>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -11,7 +13,18 @@ namespace pendular {
 
 // What a manifest runs: shear tests in the cell, the capillary law alone (Fig. 8), or the bond
 // attribution on a prepared dry sample over a range of water contents (Fig. 16).
-enum class ManifestKind { shear, capillary_law, bond_attribution };
+enum class ManifestKind { shear, capillary_law, bond_attribution, analysis };
+
+// An analysis row of EXPERIMENTS.md (coordination, force-pdf, force-network, fabric, cohesion-model):
+// it runs nothing of its own but says which stored runs of another experiment the report and the
+// checks read, and how.
+struct AnalysisSpec {
+  std::string of;                  // the experiment whose runs are analysed, e.g. "yield-loci"
+  double water_content = NAN;      // the run used: nearest water content (on a log scale) ...
+  double confining_stress = NAN;   // ... then nearest confining stress, Pa; NaN: every run
+  double slab_diameters = 2;       // force-network: thickness of the vertical layer, in mean diameters
+  double weak_fraction = 1;        // force-network: bonds below this fraction of the mean force left out
+};
 
 struct CapillaryCurves {
   double radius_1 = 0, radius_2 = 0;  // m
@@ -37,6 +50,7 @@ struct Manifest {
   std::vector<double> bond_removal_fractions;    // default: the shear section's
   std::vector<std::string> checks;         // references into validation/
   std::string resolved_yaml;               // the manifest after the profile's overrides
+  AnalysisSpec analysis;                   // analysis only
 };
 
 struct ShearCase {
@@ -50,6 +64,9 @@ struct ShearCase {
 // Loads, merges the profile's overrides into the base, and checks every value; throws
 // config::ConfigError naming file, line, key and what was expected.
 Manifest load_manifest(const std::filesystem::path& file, const std::string& profile);
+
+// The analysis manifests (kind: analysis) of a directory, by experiment id.
+std::map<std::string, AnalysisSpec> load_analysis_manifests(const std::filesystem::path& directory);
 
 std::vector<ShearCase> expand_cases(const Manifest& manifest);
 

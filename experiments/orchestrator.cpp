@@ -304,6 +304,12 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
   if (options.ranks > 1 && !options.barrier) throw std::invalid_argument("run_manifest: several ranks need a barrier");
   const auto mine = [&](std::size_t index) { return static_cast<int>(index % static_cast<std::size_t>(options.ranks)) == options.rank; };
   if (manifest.kind == ManifestKind::capillary_law) return mine(0) ? run_capillary_law(manifest, options) : RunSummary{};
+  if (manifest.kind == ManifestKind::analysis) {  // nothing to run: the report reads the runs it names
+    if (mine(0))
+      fmt::print(stderr, "{}: an analysis of {}'s runs ({}), drawn and checked by the report\n", manifest.experiment,
+                 manifest.analysis.of, manifest.paper);
+    return RunSummary{};
+  }
   const auto start = Clock::now();
   RunSummary summary;
   const auto cases = expand_cases(manifest);

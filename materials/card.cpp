@@ -54,10 +54,10 @@ std::optional<double> maybe(Section& s, const std::string& key, Quantity q = Qua
 
 }  // namespace
 
-MaterialCard load_material_card(const std::filesystem::path& file) {
-  Section root = Section::load_file(file);
+namespace {
+MaterialCard parse_material_card(Section root, const std::string& file) {
   MaterialCard card;
-  card.file = file.string();
+  card.file = file;
   card.name = root.text("name");
   card.description = root.text_or("description", "");
 
@@ -98,6 +98,13 @@ MaterialCard load_material_card(const std::filesystem::path& file) {
   }
   root.finish();
   return card;
+}
+}  // namespace
+
+MaterialCard load_material_card(const std::filesystem::path& file) { return parse_material_card(Section::load_file(file), file.string()); }
+
+MaterialCard load_material_card_text(const std::string& text, const std::string& name) {
+  return parse_material_card(Section::load_string(text, name), name);
 }
 
 }  // namespace pendular

@@ -38,6 +38,8 @@ struct MaterialCard {
 
 // Loads and checks a card; throws config::ConfigError naming file, line and key.
 MaterialCard load_material_card(const std::filesystem::path& file);
+// The same from a card's text (as result files store it); `name` stands for the file in messages.
+MaterialCard load_material_card_text(const std::string& text, const std::string& name);
 
 // The polydispersity factor of Eq. sigma-th2: s = <d^1/2> <d> <d^3/2> / <d^3> over the number distribution.
 double polydispersity_factor(const SizeDistribution& sizes);

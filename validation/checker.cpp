@@ -27,7 +27,15 @@ struct Measurement {
 // Lazily analyzed results, shared by the measurements.
 class Results {
  public:
-  Results(std::filesystem::path root, std::filesystem::path cards) : root_(std::move(root)), cards_(std::move(cards)) {}
+  Results(std::filesystem::path root, std::filesystem::path cards, const std::map<std::string, AnalysisSpec>& specs)
+      : root_(std::move(root)), cards_(std::move(cards)), specs_(specs) {}
+  // The run an analysis manifest names; throws (a "not run" with the reason) when there is no manifest.
+  const CaseStrength* analysed(const std::string& manifest) {
+    const auto it = specs_.find(manifest);
+    if (it == specs_.end()) throw std::runtime_error("no analysis manifest '" + manifest + "' (experiments/" + manifest + ".yaml)");
+    experiment(it->second.of);  // analyses the results on first use
+    return analysed_case(analyses_, it->second);
+  }
   const ExperimentAnalysis* experiment(const std::string& name) {
     if (!analyzed_) {
       analyzed_ = true;
@@ -48,6 +56,7 @@ class Results {
 
  private:
   std::filesystem::path root_, cards_;
+  std::map<std::string, AnalysisSpec> specs_;
   bool analyzed_ = false;
   std::vector<ExperimentAnalysis> analyses_;
 };
@@ -94,11 +103,9 @@ DryWet dry_and_wet(const ExperimentAnalysis& a) {
   return out;
 }
 
-// One exponent of Eq. force_pdf from the last snapshot of the Fig. 13 case.
+// One exponent of Eq. force_pdf from the last snapshot of the run force-pdf.yaml names.
 std::optional<Measurement> pdf_piece(Results& r, PieceFit ForcePdfFit::*piece) {
-  const ExperimentAnalysis* a = r.experiment("yield-loci");
-  if (!a) return std::nullopt;
-  const CaseStrength* c = force_pdf_case(*a);
+  const CaseStrength* c = r.analysed("force-pdf");
   if (!c) return std::nullopt;
   const SnapshotForces s = last_snapshot_forces(c->file);
   if (s.normal_force.size() < 100) return std::nullopt;
@@ -111,11 +118,9 @@ std::optional<Measurement> pdf_piece(Results& r, PieceFit ForcePdfFit::*piece) {
                                             std::to_string(s.normal_force.size()) + " forces, +- " + format(fit.error)};
 }
 
-// Fig. 14's fabric at the end of the w = 0.02 run; `pick` turns the four classes into one number.
+// Fig. 14's fabric at the end of the run fabric.yaml names (w = 0.02); `pick` turns the four classes into one number.
 std::optional<Measurement> fabric_measure(Results& r, const std::function<double(const std::vector<FabricClass>&)>& pick) {
-  const ExperimentAnalysis* a = r.experiment("yield-loci");
-  if (!a) return std::nullopt;
-  const CaseStrength* c = force_pdf_case(*a, 0.02);
+  const CaseStrength* c = r.analysed("fabric");
   if (!c) return std::nullopt;
   const SnapshotForces s = last_snapshot_forces(c->file);
   if (s.normal_force.size() < 100) return std::nullopt;
@@ -246,8 +251,7 @@ const std::map<std::string, Measure>& measures() {
        [](Results& r) -> std::optional<Measurement> {
          const ExperimentAnalysis* a = r.experiment("yield-loci");
          if (!a) return std::nullopt;
-         const MaterialCard card = load_material_card(r.cards() / "simulation-mix.yaml");
-         const auto m = measured_cohesion(*a, card);
+         const auto m = measured_cohesion(*a);
          if (!m || m->c_m <= 0) return std::nullopt;
          return Measurement{m->c_th / m->c_m, {}, {},
                             "c_th " + format(std::round(m->c_th)) + " Pa (z " + format(std::round(100 * m->z) / 100) + ", mu " +
@@ -338,9 +342,10 @@ const char* verdict_name(Verdict verdict) {
 }
 
 std::vector<CheckResult> check_results(const std::filesystem::path& results, const std::filesystem::path& references,
-                                       const std::filesystem::path& cards) {
+                                       const std::filesystem::path& cards,
+                                       const std::map<std::string, AnalysisSpec>& analyses) {
   config::Section root = config::Section::load_file(references);
-  Results data(results, cards);
+  Results data(results, cards, analyses);
   std::vector<CheckResult> out;
   for (config::Section entry : root.sections("references")) {
     CheckResult c;

@@ -1,8 +1,11 @@
 #pragma once
 // Turns a results directory into verdicts against the reference values of validation/references.yaml.
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
+
+#include "experiments/manifest.hpp"
 
 namespace pendular {
 
@@ -17,10 +20,12 @@ struct CheckResult {
   std::string detail;   // what was measured from which file, or why it could not be
 };
 
-// `cards`: the material cards' directory (Table II rows). Throws config::ConfigError for a bad
-// references file; a missing result is a "not run" verdict, never an error.
+// `cards`: the material cards' directory (Table II rows); `analyses`: the analysis manifests (which
+// run Figs. 13 and 14 read; load_analysis_manifests). Throws config::ConfigError for a bad
+// references file; a missing result or manifest is a "not run" verdict, never an error.
 std::vector<CheckResult> check_results(const std::filesystem::path& results, const std::filesystem::path& references,
-                                       const std::filesystem::path& cards);
+                                       const std::filesystem::path& cards,
+                                       const std::map<std::string, AnalysisSpec>& analyses);
 
 const char* verdict_name(Verdict verdict);
 

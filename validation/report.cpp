@@ -71,13 +71,13 @@ struct ReportFigure {
 
 // Fig. 11: the compressive and tensile networks of a case's last snapshot in a thin vertical layer
 // (two mean diameters around the cell's axis), with the bonds drawn listed beside them.
-void render_fig11(const CaseStrength& c, const fs::path& dir, std::vector<ReportFigure>& figures) {
+void render_fig11(const CaseStrength& c, const fs::path& dir, std::vector<ReportFigure>& figures, const AnalysisSpec& spec) {
   const render::SnapshotScene scene = store::load_snapshot_scene(c.file);
   double mean_radius = 0;
   for (const double r : scene.radius) mean_radius += r;
   mean_radius /= double(std::max<std::size_t>(scene.radius.size(), 1));
   render::ViewOptions view;
-  view.slab = render::Slab{0.0, 4 * mean_radius};
+  view.slab = render::Slab{0.0, 2 * spec.slab_diameters * mean_radius};
   std::vector<std::vector<double>> rows;
   for (std::size_t q = 0; q < scene.pairs.size(); ++q) {
     const auto& a = scene.position[std::size_t(scene.pairs[q][0])];
@@ -91,13 +91,14 @@ void render_fig11(const CaseStrength& c, const fs::path& dir, std::vector<Report
   for (const auto& [kind, letter] : kinds) {
     render::NetworkOptions network;
     network.kind = kind;
+    network.weak_fraction = spec.weak_fraction;
     render::RenderStats stats;
     const fs::path png = dir / (std::string("fig11") + letter + ".png");
     render::write_png(png, render::render_network(scene, network, view, &stats));
     const std::string what = kind == render::NetworkKind::compressive ? "Compressive" : "Tensile";
     figures.push_back({std::string("Fig. 11(") + letter + ")",
                        what + " force network of " + c.id + " at the end of shearing (" + num(scene.shear_distance * 1e3, 3) +
-                           " mm), in a vertical layer " + num(4e3 * mean_radius, 2) + " mm thick around the cell's axis; bonds below the mean force of their kind are left out, as the paper leaves out the weak forces (" +
+                           " mm), in a vertical layer " + num(2e3 * spec.slab_diameters * mean_radius, 2) + " mm thick around the cell's axis; bonds below " + num(spec.weak_fraction, 3) + " x the mean force of their kind are left out, as the paper leaves out the weak forces (" +
                            std::to_string(stats.bonds_drawn) + " drawn, " + std::to_string(stats.bonds_left_out) +
                            " left out). Off-screen OSMesa render.",
                        png, {csv}, false});
@@ -131,8 +132,13 @@ fs::path case_series_csv(const fs::path& case_file, const fs::path& out, const s
 }
 
 std::vector<ReportFigure> draw_figures(const fs::path& results, const fs::path& dir, const std::vector<ExperimentAnalysis>& analyses,
-                                       const std::vector<CheckResult>& checks) {
+                                       const std::vector<CheckResult>& checks, const std::map<std::string, AnalysisSpec>& specs) {
   std::vector<ReportFigure> figures;
+  // The run an analysis manifest names; none without its manifest.
+  auto pick = [&](const std::string& manifest) -> const CaseStrength* {
+    const auto it = specs.find(manifest);
+    return it == specs.end() ? nullptr : analysed_case(analyses, it->second);
+  };
   auto analysis_of = [&](const std::string& name) -> const ExperimentAnalysis* {
     for (const auto& a : analyses)
       if (a.experiment == name) return &a;
@@ -203,7 +209,7 @@ std::vector<ReportFigure> draw_figures(const fs::path& results, const fs::path& 
     plots::draw(cw);
     figures.push_back({"Fig. 10(b)", "Coulomb cohesion c(w); the paper saturates at c_m = 120 Pa by w_m ~ 0.001.", dir / "fig10b.png", {csv}});
     // Fig. 13: the normal force distribution of the last snapshot, on three scales.
-    if (const CaseStrength* c = force_pdf_case(*a)) {
+    if (const CaseStrength* c = pick("force-pdf")) {
       const SnapshotForces s = last_snapshot_forces(c->file);
       if (s.normal_force.size() >= 100) {
         double mean = 0, lowest = 0, highest = 0;
@@ -237,14 +243,18 @@ std::vector<ReportFigure> draw_figures(const fs::path& results, const fs::path& 
         figures.push_back({"Fig. 13 (log-linear)", "The same distribution on a log-linear scale: the exponential tail for f_n > <f_n>.", dir / "fig13b.png", {pdf_csv}});
         figures.push_back({"Fig. 13 (log-log)", "The same distribution over log-spaced bins, positive forces: the power law below <f_n>.", dir / "fig13c.png", {log_csv}});
       }
-      try {
-        render_fig11(*c, dir, figures);
-      } catch (const std::exception& e) {  // a render is an illustration: its failure is reported, not fatal
-        figures.push_back({"Fig. 11", std::string("not rendered: ") + e.what(), fs::path(), {}, false});
-      }
     }
+    // Fig. 11: the networks of the run force-network.yaml names, in the layer it sets.
+    if (const auto spec = specs.find("force-network"); spec != specs.end())
+      if (const CaseStrength* c = analysed_case(analyses, spec->second)) {
+        try {
+          render_fig11(*c, dir, figures, spec->second);
+        } catch (const std::exception& e) {  // a render is an illustration: its failure is reported, not fatal
+          figures.push_back({"Fig. 11", std::string("not rendered: ") + e.what(), fs::path(), {}, false});
+        }
+      }
     // Fig. 14: polar diagrams of bond directions at the end of the w = 0.02 run.
-    if (const CaseStrength* c = force_pdf_case(*a, 0.02)) {
+    if (const CaseStrength* c = pick("fabric")) {
       const SnapshotForces s = last_snapshot_forces(c->file);
       if (s.normal_force.size() >= 100) {
         const auto classes = bond_fabric(s.branch, s.normal_force);
@@ -285,9 +295,9 @@ std::vector<ReportFigure> draw_figures(const fs::path& results, const fs::path& 
       }
     }
     // Fig. 12: partial coordination numbers for the w = 0.01 case at the middle stress.
-    if (const CaseStrength* pick = force_pdf_case(*a, 0.01)) {
-      const fs::path z = case_series_csv(pick->file, dir / "fig12.csv", {"z_contact_compressive", "z_contact_tensile", "z_gap"});
-      plots::Figure fig{dir / "fig12", "Fig. 12: partial coordination numbers (" + pick->id + ")", "delta_l / <d>", "bonds per grain", false,
+    if (const CaseStrength* chosen = pick("coordination")) {
+      const fs::path z = case_series_csv(chosen->file, dir / "fig12.csv", {"z_contact_compressive", "z_contact_tensile", "z_gap"});
+      plots::Figure fig{dir / "fig12", "Fig. 12: partial coordination numbers (" + chosen->id + ")", "delta_l / <d>", "bonds per grain", false,
                         {{z, 1, 2, "z c+ (contact, compressive)", "lines"}, {z, 1, 3, "z c- (contact, tensile)", "lines"}, {z, 1, 4, "z- (across a gap)", "lines"}},
                         {{reference_of(checks, "fig12.z_gap", 1.0), "paper: z^- about 1"}}};
       plots::draw(fig);
@@ -322,9 +332,9 @@ std::string machine_line(int threads) {
 ReportSummary write_report(const ReportInputs& in) {
   const fs::path dir = in.results / "report";
   fs::create_directories(dir);
-  const auto checks = check_results(in.results, in.references, in.cards);
+  const auto checks = check_results(in.results, in.references, in.cards, in.analyses);
   const auto analyses = analyze_results(in.results);
-  const auto figures = draw_figures(in.results, dir, analyses, checks);
+  const auto figures = draw_figures(in.results, dir, analyses, checks, in.analyses);
   std::vector<CohesionModelRow> table;
   for (const auto& entry : fs::directory_iterator(in.cards))
     if (entry.path().extension() == ".yaml") table.push_back(cohesion_model_row(load_material_card(entry.path())));
@@ -399,6 +409,20 @@ ReportSummary write_report(const ReportInputs& in) {
          << "</td><td>" << r.mu << "</td><td style='background:" << (c_ok ? colour_pass : colour_fail) << "'>" << num(r.c_th, 4) << " ("
          << r.paper_c_th << ")</td><td>" << r.paper_c_m << "</td></tr>";
   }
+  // The simulation column again, with the runs' own z, mu and phi in Eq. cth, against the runs' c_m.
+  for (const auto& a : analyses)
+    if (a.experiment == "yield-loci")
+      if (const auto m = measured_cohesion(a)) {
+        bool ok = false;  // coloured by the check that judges it
+        for (const auto& c : checks) ok = ok || (c.id == "table2.c_th_measured" && c.verdict == Verdict::pass);
+        md << "| simulation, measured (" << m->cases << " saturated runs) | " << num(m->mean_diameter * 1e3, 3) << " (volume mean) | "
+           << num(m->s, 3) << " | " << num(m->z, 3) << " | " << num(m->phi, 3) << " | " << num(m->mu, 3) << " | " << num(m->c_th, 4)
+           << " | " << num(m->c_m, 4) << " (ours) |\n";
+        html << "<tr><td>simulation, measured (" << m->cases << " saturated runs)</td><td>" << num(m->mean_diameter * 1e3, 3)
+             << " (volume mean)</td><td>" << num(m->s, 3) << "</td><td>" << num(m->z, 3) << "</td><td>" << num(m->phi, 3) << "</td><td>"
+             << num(m->mu, 3) << "</td><td style='background:" << (ok ? colour_pass : colour_fail) << "'>" << num(m->c_th, 4)
+             << "</td><td>" << num(m->c_m, 4) << " (ours)</td></tr>";
+      }
   html << "</table>";
 
   md << "\n## Figures\n\n";

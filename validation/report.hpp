@@ -3,8 +3,11 @@
 // our figures beside the paper's stated values, Table II, the verdicts, the replication notes and
 // the parameters the paper leaves open. Every figure links to the CSV it was drawn from.
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
+
+#include "experiments/manifest.hpp"
 
 namespace pendular {
 
@@ -21,6 +24,7 @@ struct ReportInputs {
   std::string profile;
   int threads = 1;
   std::vector<ExperimentTiming> timings;
+  std::map<std::string, AnalysisSpec> analyses;  // the analysis manifests: which runs Figs. 11-14 draw
 };
 
 struct ReportSummary {

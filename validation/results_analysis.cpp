@@ -68,12 +68,19 @@ SnapshotForces last_snapshot_forces(const std::filesystem::path& case_file) {
   return out;
 }
 
-const CaseStrength* force_pdf_case(const ExperimentAnalysis& a, double water_content) {
+const CaseStrength* analysed_case(const std::vector<ExperimentAnalysis>& analyses, const AnalysisSpec& spec) {
+  for (const auto& a : analyses)
+    if (a.experiment == spec.of && !a.cases.empty())
+      return std::isnan(spec.water_content) ? &a.cases.front() : force_pdf_case(a, spec.water_content, spec.confining_stress);
+  return nullptr;
+}
+
+const CaseStrength* force_pdf_case(const ExperimentAnalysis& a, double water_content, double confining_stress) {
   // The water content nearest the target (on a log scale), then the stress nearest 400 Pa.
   const CaseStrength* pick = nullptr;
   auto distance = [&](const CaseStrength& c) {
     const double dw = c.water_content > 0 ? std::abs(std::log(c.water_content / water_content)) : 1e9;
-    return std::pair{dw, std::abs(c.confining_stress - 400.0)};
+    return std::pair{dw, std::abs(c.confining_stress - confining_stress)};
   };
   for (const auto& c : a.cases)
     if (c.bond_removal_fraction == 0.0 && (!pick || distance(c) < distance(*pick))) pick = &c;
@@ -150,6 +157,14 @@ std::optional<MeasuredCohesion> measured_cohesion(const ExperimentAnalysis& a, c
   m.c_th = theoretical_cohesion(m.mu, m.s, m.kappa, m.phi, m.z, m.mean_diameter);  // Eq. cth
   m.c_m = a.saturated_cohesion;
   return m;
+}
+
+std::optional<MeasuredCohesion> measured_cohesion(const ExperimentAnalysis& a) {
+  if (a.cases.empty()) return std::nullopt;
+  const store::File h5 = store::File::open(a.cases.front().file);
+  const MaterialCard card =
+      load_material_card_text(h5.string_attribute("material_card"), a.cases.front().file.string() + " (its material card)");
+  return measured_cohesion(a, card);
 }
 
 }  // namespace pendular

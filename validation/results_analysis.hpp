@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "experiments/manifest.hpp"
 #include "materials/card.hpp"
 #include "validation/fits.hpp"
 
@@ -52,7 +53,10 @@ SnapshotForces last_snapshot_forces(const std::filesystem::path& case_file);
 
 // The case used for the force distribution (Fig. 13): w nearest 0.01 at the stress nearest 400 Pa; and
 // for the fabric (Fig. 14, "at the end of shearing for w = 0.02"): w nearest 0.02, same stress rule.
-const CaseStrength* force_pdf_case(const ExperimentAnalysis& yield_loci, double water_content = 0.01);
+const CaseStrength* force_pdf_case(const ExperimentAnalysis& yield_loci, double water_content = 0.01,
+                                   double confining_stress = 400.0);
+// The run an analysis manifest names (its case), from its `of` experiment; null when there is none.
+const CaseStrength* analysed_case(const std::vector<ExperimentAnalysis>& analyses, const AnalysisSpec& spec);
 
 // Eq. cth with the runs' own z, mu and phi (Table II's "Simulations" column, measured): z is the
 // steady wet coordination z^- + z^{c-} + z^{c+} averaged over the saturated cases (w >= w_m), mu the
@@ -65,6 +69,8 @@ struct MeasuredCohesion {
   std::size_t cases = 0;
 };
 std::optional<MeasuredCohesion> measured_cohesion(const ExperimentAnalysis& yield_loci, const MaterialCard& card);
+// The same with the card the runs were made with (the text stored in their first case file).
+std::optional<MeasuredCohesion> measured_cohesion(const ExperimentAnalysis& yield_loci);
 
 // Every experiment directory under `results` that holds case files (samples/ is skipped).
 std::vector<ExperimentAnalysis> analyze_results(const std::filesystem::path& results);

@@ -56,6 +56,7 @@ int run_reproduce(const ReproduceOptions& o) {
   inputs.cards = source / "materials" / "cards";
   inputs.profile = o.profile;
   inputs.threads = omp_get_max_threads();
+  inputs.analyses = load_analysis_manifests(source / "experiments");
   const int jobs = o.jobs > 0 ? o.jobs : omp_get_max_threads();
   const auto start = std::chrono::steady_clock::now();
   std::size_t failed = 0;

@@ -4,9 +4,11 @@
 #include <algorithm>
 #include <filesystem>
 #include <memory>
+#include <optional>
 
 #include "experiments/cli/commands.hpp"
 #include "validation/cohesion_model.hpp"
+#include "validation/results_analysis.hpp"
 
 #ifndef PENDULAR_SOURCE_DIR
 #define PENDULAR_SOURCE_DIR "."
@@ -18,6 +20,7 @@ namespace {
 struct TheoryOptions {
   std::vector<std::string> cards;
   std::string format = "md";
+  std::string results;  // when given: the simulation column with the runs' measured z, mu, phi
 };
 
 std::vector<std::string> default_cards() {
@@ -63,6 +66,22 @@ int run_theory(const TheoryOptions& o) {
     fmt::print("\nc_th = (3 / 4 pi) mu s kappa phi z / <d> (Eq. cth) with z, phi, mu as Table II lists them; kappa from\n"
                "Eq. cohesion-law at V* = 1e-2; s over the number distribution; <d> the mean matching Table II's.\n");
   }
+  if (!o.results.empty()) {
+    std::optional<MeasuredCohesion> m;
+    for (const auto& a : analyze_results(o.results))
+      if (a.experiment == "yield-loci") m = measured_cohesion(a);
+    if (!m) {
+      fmt::print(stderr, "theory: {} holds no yield-loci runs with a Mohr-Coulomb line at a saturated water content\n", o.results);
+      return 1;
+    }
+    if (o.format == "csv")
+      fmt::print("simulation (measured in {}),,{:.4f},{:.4f},{:.3f},{:.4f},{:.4f},{:.4f},{:.1f},,\n", o.results,
+                 m->mean_diameter * 1e3, m->s, m->z, m->phi, m->mu, m->kappa, m->c_th);
+    else
+      fmt::print("\nMeasured in {} ({} saturated yield-loci cases): z = {:.3f}, phi = {:.4f}, mu = {:.4f}, s = {:.3f}, "
+                 "kappa = {:.4f} N/m, <d> = {:.3f} mm (volume mean) -> c_th = {:.1f} Pa, against the runs' c_m = {:.1f} Pa\n",
+                 o.results, m->cases, m->z, m->phi, m->mu, m->s, m->kappa, m->mean_diameter * 1e3, m->c_th, m->c_m);
+  }
   return 0;
 }
 }  // namespace
@@ -72,6 +91,8 @@ void register_theory(CLI::App& app, std::function<int()>& run) {
   CLI::App* cmd = app.add_subcommand("theory", "Table II: s and c_th (Eq. cth) for every material card, beside the paper's");
   cmd->add_option("cards", o->cards, "Material cards (default: materials/cards/*.yaml)")->check(CLI::ExistingFile);
   cmd->add_option("--format", o->format, "md (default), csv or json")->check(CLI::IsMember({"md", "csv", "json"}));
+  cmd->add_option("--results", o->results, "Also Eq. cth with the measured z, mu and phi of the yield-loci runs in DIR")
+      ->check(CLI::ExistingDirectory);
   cmd->callback([&run, o] { run = [o] { return run_theory(*o); }; });
 }
 

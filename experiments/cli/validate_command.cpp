@@ -92,7 +92,8 @@ int run_validate(const ValidateOptions& o) {
                        "pass the manifests they were made from (--manifest)\n", mismatches.size());
     return 2;
   }
-  const auto checks = check_results(o.results, o.references, o.cards);
+  const auto checks = check_results(o.results, o.references, o.cards,
+                                    load_analysis_manifests(std::filesystem::path(PENDULAR_SOURCE_DIR) / "experiments"));
   std::size_t passed = 0, failed = 0, not_run = 0;
   fmt::print("| check | verdict | measured | reference | margin | source | detail |\n| --- | --- | --- | --- | --- | --- | --- |\n");
   for (const auto& c : checks) {

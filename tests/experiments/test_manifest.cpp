@@ -76,3 +76,20 @@ TEST_CASE("bad manifests give errors naming file, line, key and what was expecte
   CHECK_THAT(manifest_error("profile.yaml", "  quick: {}\n", "", "quick"),
              Catch::Contains("profiles.quick: no such profile"));
 }
+
+TEST_CASE("analysis manifests name the runs the report and the checks read", "[lab][manifest]") {
+  const auto specs = load_analysis_manifests(root / "experiments");
+  for (const char* row : {"coordination", "force-pdf", "force-network", "fabric", "cohesion-model"}) {
+    CAPTURE(row);
+    REQUIRE(specs.count(row) == 1);
+    CHECK(specs.at(row).of == "yield-loci");
+  }
+  CHECK(specs.at("force-pdf").water_content == 0.01);
+  CHECK(specs.at("force-pdf").confining_stress == 400.0);
+  CHECK(specs.at("fabric").water_content == 0.02);  // Fig. 14: "at the end of shearing for w = 0.02"
+  CHECK(specs.at("force-network").slab_diameters == 2.0);
+  CHECK(std::isnan(specs.at("cohesion-model").water_content));  // every run
+  const Manifest m = load_manifest(root / "experiments/force-network.yaml", "quick");
+  CHECK(m.kind == ManifestKind::analysis);
+  CHECK(expand_cases(m).empty());
+}

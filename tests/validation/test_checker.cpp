@@ -32,21 +32,22 @@ std::filesystem::path references() {
 
 TEST_CASE("checker: a passing value passes, a failing one fails, a missing one is not run", "[validation][checker]") {
   const auto cards = root / "materials" / "cards";
-  const auto good = check_results(crafted_results("good", {0.39, 0.41}), references(), cards);
+  const auto good = check_results(crafted_results("good", {0.39, 0.41}), references(), cards, {});
   REQUIRE(good.size() == 2);
   CHECK(good[0].verdict == Verdict::pass);
   CHECK(good[0].measured == Approx(0.40));
   CHECK(good[0].margin == Approx(0.03));  // |0.40 - 0.4| / 0.4 = 0 against 3 %
   CHECK(good[1].verdict == Verdict::not_run);
 
-  const auto bad = check_results(crafted_results("bad", {0.5}), references(), cards);
+  const auto bad = check_results(crafted_results("bad", {0.5}), references(), cards, {});
   CHECK(bad[0].verdict == Verdict::fail);
   CHECK(bad[0].margin == Approx(0.03 - 0.25));  // 25 % off against 3 %
 }
 
 TEST_CASE("the repository's references load and every measurement exists", "[validation][checker]") {
   const auto checks = check_results(std::filesystem::temp_directory_path() / "pendular-no-results",
-                                    root / "validation" / "references.yaml", root / "materials" / "cards");
+                                    root / "validation" / "references.yaml", root / "materials" / "cards",
+                                    load_analysis_manifests(root / "experiments"));
   CHECK(checks.size() >= 10);
   for (const auto& c : checks) {
     CAPTURE(c.id);

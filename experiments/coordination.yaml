@@ -1,0 +1,13 @@
+# Fig. 12: the partial coordination numbers z^{c+}, z^{c-}, z^- and the fraction of gap bonds during
+# shear. An analysis of the yield-loci runs (every run: the checks take the largest gap fraction and
+# the mean z^- over them; the figure draws the force-distribution case's series).
+experiment: coordination
+kind: analysis
+paper: "Fig. 12"
+description: partial coordination numbers and gap bonds of the yield-loci runs
+material: ../materials/cards/simulation-mix.yaml
+analysis:
+  of: yield-loci
+  case: {water_content: 0.01, confining_stress: 400 Pa}   # the run whose series the figure draws
+checks: [fig12.gap_fraction, fig12.z_gap]
+profiles: {paper: {}, quick: {}, test: {}}
