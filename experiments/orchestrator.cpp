@@ -444,11 +444,22 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
     if (!mine(k)) return;                              // another rank's case
     const ShearCase& c = cases[k];
     const auto target = case_file(manifest, c, options.out);
+    // A stored case (or checkpoint) counts only if it was made from these very inputs: the resolved
+    // manifest and the material card's text. One made from others is run again, never reused.
+    auto same_inputs = [&](const std::filesystem::path& file) {
+      const store::File h5 = store::File::open(file);
+      return h5.has_attribute("manifest_resolved") && h5.string_attribute("manifest_resolved") == manifest.resolved_yaml &&
+             h5.has_attribute("material_card") && h5.string_attribute("material_card") == read_text(manifest.material.file);
+    };
     if (std::filesystem::exists(target)) {
-      std::lock_guard lock(summary_mutex);
-      ++summary.reused;
-      board.line(fmt::format("[{}/{}] {}: finished earlier, kept {}", k + 1, cases.size(), c.id, target.string()));
-      return;
+      if (same_inputs(target)) {
+        std::lock_guard lock(summary_mutex);
+        ++summary.reused;
+        board.line(fmt::format("[{}/{}] {}: finished earlier, kept {}", k + 1, cases.size(), c.id, target.string()));
+        return;
+      }
+      board.line(fmt::format("[{}/{}] {}: {} was made from other inputs (manifest or card changed since); running it again",
+                             k + 1, cases.size(), c.id, target.string()));
     }
     const std::size_t w = static_cast<std::size_t>(
         std::find(waters.begin(), waters.end(), c.water_content) - waters.begin());
@@ -461,6 +472,11 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
     std::vector<Snapshot> snapshots;
     const auto checkpoint_path = checkpoint_file(target);
     std::optional<ShearProgress> resume_from;
+    if (options.resume && std::filesystem::exists(checkpoint_path) && !same_inputs(checkpoint_path)) {
+      board.line(fmt::format("[{}/{}] {}: the checkpoint {} was made from other inputs; starting the case afresh", k + 1,
+                             cases.size(), c.id, checkpoint_path.string()));
+      std::filesystem::remove(checkpoint_path);
+    }
     if (options.resume && std::filesystem::exists(checkpoint_path)) {
       const store::File file = store::File::open(checkpoint_path);
       ShearProgress progress;

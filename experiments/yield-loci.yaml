@@ -28,7 +28,7 @@ shear:
   redistribution: 1            # the paper's default
 record:
   interval: 0.02 mm
-  snapshots: [1.65 mm, 5 mm]
+  snapshots: [1.65 mm, 2.5 mm, 3.3 mm, 4.1 mm, 5 mm]   # every one is fitted: Fig. 13 "robust during shear"
 sweep:
   confining_stress: [200 Pa, 400 Pa, 600 Pa]
   water_content: [0.0002, 0.0005, 0.001, 0.01, 0.02]
@@ -39,10 +39,10 @@ profiles:
     geometry: {diameter: 20 mm, lower_height: 6 mm, upper_sample_height: 4 mm, upper_ring_height: 12 mm}
     preparation: {time_step: 2 us}
     shear: {distance: 4 mm, time_step: 2 us}
-    record: {snapshots: [1.65 mm, 4 mm]}
+    record: {snapshots: [1.65 mm, 2.5 mm, 3.3 mm, 4 mm]}
   test:
     geometry: {diameter: 14 mm, lower_height: 5 mm, upper_sample_height: 4 mm, upper_ring_height: 12 mm}
     preparation: {time_step: 2 us, max_consolidation_time: 50 ms}
     shear: {distance: 2 mm, time_step: 2 us}
-    record: {interval: 0.05 mm, snapshots: [2 mm]}
+    record: {interval: 0.05 mm, snapshots: [1 mm, 2 mm]}
     sweep: {confining_stress: [200 Pa, 400 Pa], water_content: [0.001, 0.02]}

@@ -72,7 +72,7 @@ std::string units_of(Quantity quantity) {
 std::string Section::with_value(const std::string& key, const std::string& message) const {
   if (message.find(", got ") != std::string::npos || !node_.IsMap()) return message;
   const YAML::Node value = node_[key];
-  if (!value || !value.IsScalar()) return message;
+  if (!value || !value.IsScalar() || message.find("'" + value.Scalar() + "'") != std::string::npos) return message;
   return message + ", got '" + value.Scalar() + "'";
 }
 

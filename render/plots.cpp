@@ -53,7 +53,7 @@ void write_csv(const std::filesystem::path& path, const std::string& header, con
 void draw(const Figure& f) {
   std::ostringstream body;
   body << "set datafile separator ','\nset key top left box opaque\nset grid\n";
-  body << "set title " << quoted(f.title) << "\nset xlabel " << quoted(f.x_label) << "\nset ylabel " << quoted(f.y_label) << "\n";
+  body << "set title " << quoted(f.title) << " noenhanced\nset xlabel " << quoted(f.x_label) << "\nset ylabel " << quoted(f.y_label) << "\n";
   if (f.log_x) body << "set logscale x\nset format x '10^{%L}'\n";
   if (f.log_y) body << "set logscale y\nset format y '10^{%L}'\n";
   if (f.polar) body << "set polar\nset angles degrees\nset size square\nset grid polar 30\nunset border\nset xtics axis\nset ytics axis\n";

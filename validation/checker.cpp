@@ -306,6 +306,32 @@ const std::map<std::string, Measure>& measures() {
          return Measurement{std::abs(one->tau.mean - two->tau.mean) / one->tau.mean, {}, {},
                             "tau_m " + format(one->tau.mean) + " and " + format(two->tau.mean) + " Pa"};
        }},
+      {"force-pdf.exponent_spread",
+       // Fig. 13: the exponents are "robust during shear": fitted at every snapshot from <d> on, the
+       // largest range (max - min) of alpha, beta or gamma over those snapshots.
+       [](Results& r) -> std::optional<Measurement> {
+         const CaseStrength* c = r.analysed("force-pdf");
+         if (!c) return std::nullopt;
+         std::vector<ForcePdfFit> fits;
+         for (const auto& s : all_snapshot_forces(c->file)) {
+           if (s.normal_force.size() < 100 || s.shear_distance < 0.99 * c->mean_diameter) continue;
+           double mean = 0;
+           for (double f : s.normal_force) mean += f;
+           fits.push_back(fit_force_pdf(s.normal_force, mean / static_cast<double>(s.normal_force.size())));
+         }
+         if (fits.size() < 2) return std::nullopt;
+         double worst = 0;
+         std::string detail;
+         for (const auto& [name, piece] : {std::pair{"alpha", &ForcePdfFit::alpha}, std::pair{"beta", &ForcePdfFit::beta},
+                                           std::pair{"gamma", &ForcePdfFit::gamma}}) {
+           double lo = INFINITY, hi = -INFINITY;
+           for (const auto& f : fits) lo = std::min(lo, (f.*piece).value), hi = std::max(hi, (f.*piece).value);
+           worst = std::max(worst, hi - lo);
+           detail += (detail.empty() ? "" : ", ") + std::string(name) + " " + format(std::round(1000 * lo) / 1000) + ".." +
+                     format(std::round(1000 * hi) / 1000);
+         }
+         return Measurement{worst, {}, {}, c->id + ", " + std::to_string(fits.size()) + " snapshots: " + detail};
+       }},
       {"yield-loci.pdf_alpha", [](Results& r) { return pdf_piece(r, &ForcePdfFit::alpha); }},
       {"yield-loci.pdf_beta", [](Results& r) { return pdf_piece(r, &ForcePdfFit::beta); }},
       {"yield-loci.pdf_gamma", [](Results& r) { return pdf_piece(r, &ForcePdfFit::gamma); }},

@@ -140,6 +140,13 @@ references:
     value: 0.15
     tolerance: 0.15
     why: the paper gives one digit ("~0.15"); the tensile window holds the fewest forces
+  - id: fig13.robust
+    quantity: largest range of alpha, beta or gamma over the snapshots from <d> on (force-pdf case)
+    source: Fig. 13 ("robust during shear")
+    measure: force-pdf.exponent_spread
+    compare: below
+    value: 0.15
+    why: a spread wider than the band each exponent is judged in would make a one-snapshot verdict a matter of luck
   - id: fig14.strong_axis
     quantity: angle of the strong bonds' principal direction to the horizontal, vertical plane along the shear (deg)
     source: Fig. 14(b) ("longest axis oriented at 45 deg to the horizontal")

@@ -242,6 +242,28 @@ std::vector<ReportFigure> draw_figures(const fs::path& results, const fs::path& 
                                           "; paper: alpha ~ 0.4, beta ~ 0.16, gamma ~ 0.15).", dir / "fig13a.png", {pdf_csv, log_csv}});
         figures.push_back({"Fig. 13 (log-linear)", "The same distribution on a log-linear scale: the exponential tail for f_n > <f_n>.", dir / "fig13b.png", {pdf_csv}});
         figures.push_back({"Fig. 13 (log-log)", "The same distribution over log-spaced bins, positive forces: the power law below <f_n>.", dir / "fig13c.png", {log_csv}});
+        // The exponents at every snapshot: "robust during shear".
+        std::vector<std::vector<double>> exponent_rows;
+        for (const auto& snap : all_snapshot_forces(c->file)) {
+          if (snap.normal_force.size() < 100) continue;
+          double m = 0;
+          for (double f : snap.normal_force) m += f;
+          const ForcePdfFit f = fit_force_pdf(snap.normal_force, m / static_cast<double>(snap.normal_force.size()));
+          exponent_rows.push_back({snap.shear_distance / c->mean_diameter, f.alpha.value, f.alpha.error, f.beta.value, f.beta.error,
+                          f.gamma.value, f.gamma.error, static_cast<double>(snap.normal_force.size())});
+        }
+        if (exponent_rows.size() >= 2) {
+          const fs::path exponents_csv = dir / "fig13_exponents.csv";
+          plots::write_csv(exponents_csv, "shear_distance_over_d,alpha,alpha_error,beta,beta_error,gamma,gamma_error,forces", exponent_rows);
+          plots::Figure ex{dir / "fig13d", "Fig. 13: the exponents of Eq. force_pdf at every snapshot (" + c->id + ")", "delta_l / <d>",
+                           "exponent", false,
+                           {{exponents_csv, 1, 2, "alpha", "linespoints pointsize 1.5"}, {exponents_csv, 1, 4, "beta", "linespoints pointsize 1.5"},
+                            {exponents_csv, 1, 6, "gamma", "linespoints pointsize 1.5"}},
+                           {{0.4, "paper: alpha ~ 0.4"}, {0.16, "paper: beta ~ 0.16"}, {0.15, "paper: gamma ~ 0.15"}}};
+          plots::draw(ex);
+          figures.push_back({"Fig. 13 (over the run)", "alpha, beta and gamma fitted at every stored snapshot of " + c->id +
+                                                           "; the paper finds them robust during shear.", dir / "fig13d.png", {exponents_csv}});
+        }
       }
     }
     // Fig. 11: the networks of the run force-network.yaml names, in the layer it sets.

@@ -48,15 +48,9 @@ CaseStrength read_case(const std::filesystem::path& file) {
 }
 }  // namespace
 
-SnapshotForces last_snapshot_forces(const std::filesystem::path& case_file) {
-  const store::File h5 = store::File::open(case_file);
+namespace {
+SnapshotForces read_snapshot_forces(const store::Group& snap) {
   SnapshotForces out;
-  if (!h5.has("snapshots")) return out;
-  const store::Group snapshots = h5.open_group("snapshots");
-  std::string last;
-  for (int n = 0; snapshots.has(fmt_index(n)); ++n) last = fmt_index(n);
-  if (last.empty()) return out;
-  const store::Group snap = snapshots.open_group(last);
   out.normal_force = snap.read_doubles("pair_normal_force");
   out.shear_distance = snap.double_attribute("shear_distance_m");
   const auto position = snap.read_doubles("position");
@@ -65,6 +59,21 @@ SnapshotForces last_snapshot_forces(const std::filesystem::path& case_file) {
     for (int a = 0; a < 3; ++a)
       out.branch.push_back(position[3 * static_cast<std::size_t>(pairs[2 * p + 1]) + a] -
                            position[3 * static_cast<std::size_t>(pairs[2 * p]) + a]);
+  return out;
+}
+}  // namespace
+
+SnapshotForces last_snapshot_forces(const std::filesystem::path& case_file) {
+  const auto all = all_snapshot_forces(case_file);
+  return all.empty() ? SnapshotForces{} : all.back();
+}
+
+std::vector<SnapshotForces> all_snapshot_forces(const std::filesystem::path& case_file) {
+  const store::File h5 = store::File::open(case_file);
+  std::vector<SnapshotForces> out;
+  if (!h5.has("snapshots")) return out;
+  const store::Group snapshots = h5.open_group("snapshots");
+  for (int n = 0; snapshots.has(fmt_index(n)); ++n) out.push_back(read_snapshot_forces(snapshots.open_group(fmt_index(n))));
   return out;
 }
 

@@ -50,6 +50,8 @@ struct SnapshotForces {
   double shear_distance = 0;
 };
 SnapshotForces last_snapshot_forces(const std::filesystem::path& case_file);
+// The same for every snapshot of the case, in order of shear distance.
+std::vector<SnapshotForces> all_snapshot_forces(const std::filesystem::path& case_file);
 
 // The case used for the force distribution (Fig. 13): w nearest 0.01 at the stress nearest 400 Pa; and
 // for the fabric (Fig. 14, "at the end of shearing for w = 0.02"): w nearest 0.02, same stress rule.

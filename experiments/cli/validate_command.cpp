@@ -60,7 +60,7 @@ std::vector<std::string> input_mismatches(const std::filesystem::path& results, 
   std::vector<std::string> out;
   if (!std::filesystem::is_directory(results)) return out;
   for (const auto& dir : std::filesystem::directory_iterator(results)) {
-    if (!dir.is_directory()) continue;
+    if (!dir.is_directory() || dir.path().filename() == "samples") continue;  // samples are shared by identity hash
     for (const auto& entry : std::filesystem::directory_iterator(dir.path())) {
       if (entry.path().extension() != ".h5") continue;
       const store::File h5 = store::File::open(entry.path());

@@ -46,4 +46,10 @@ err=$("$program" validate "$out/results" --manifest "$out/tree/tests/lab/tiny-sh
 [ "$code" -eq 2 ] || fail "validate against a changed manifest exited $code, expected 2"
 case "$err" in *"sigma-300Pa_w-0.01.h5 was made from other inputs than $out/tree/tests/lab/tiny-shear.yaml (profile quick): line"*"velocity"*) ;;
   *) fail "unexpected refusal: $err" ;; esac
+# A stored case made from other inputs is run again, never reused; then it validates against them.
+"$program" run "$out/tree/tests/lab/tiny-shear.yaml" --out "$out/results" 2> "$out/log3" || fail "run with the changed manifest exited $?"
+grep -q "sigma-300Pa_w-0.01.h5 was made from other inputs (manifest or card changed since); running it again" "$out/log3" \
+  || fail "the stale case was not run again: $(tail -2 "$out/log3")"
+grep -q "1 case(s) run (0 resumed), 0 reused" "$out/log3" || fail "unexpected summary: $(tail -1 "$out/log3")"
+"$program" validate "$out/results" --manifest "$out/tree/tests/lab/tiny-shear.yaml" > /dev/null || fail "the rerun case does not validate against its manifest"
 echo "run CLI: all checks passed"
