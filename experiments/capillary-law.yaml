@@ -9,7 +9,7 @@ capillary:
   radii: [1 mm, 1 mm]
   volumes: [0.001 mm^3, 0.005 mm^3, 0.01 mm^3, 0.05 mm^3, 0.1 mm^3]
   gaps: {from: 0 mm, to: 0.5 mm, count: 201}
-checks: [fig8.rupture_distance, fig8.kappa, fig8.monotone_decay]
+checks: [fig8.rupture_distance, fig8.kappa]
 profiles:
   quick: {}
   paper: {}

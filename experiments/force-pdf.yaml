@@ -8,5 +8,5 @@ material: ../materials/cards/simulation-mix.yaml
 analysis:
   of: yield-loci
   case: {water_content: 0.01, confining_stress: 400 Pa}
-checks: [fig13.alpha, fig13.beta, fig13.gamma]
+checks: [fig13.alpha, fig13.beta, fig13.gamma, fig13.robust]
 profiles: {paper: {}, quick: {}, test: {}}

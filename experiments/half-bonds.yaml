@@ -31,7 +31,7 @@ sweep:
   confining_stress: [300 Pa]
   water_content: [0, 0.01]
   bond_removal_fraction: [0, 0.5]
-checks: [fig17.initial_half, fig17.rises_with_z]
+checks: [fig17.initial_half, fig17.recovers]
 profiles:
   paper: {}
   quick:                       # a smaller cell, to be replaced by the speed/accuracy study's choice

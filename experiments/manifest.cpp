@@ -21,7 +21,8 @@ namespace {
 // the loaded nodes (no clone), so keys and values keep their line numbers for error messages.
 void merge_into(YAML::Node base, const YAML::Node& overrides) {
   for (const auto& entry : overrides) {
-    const std::string key = entry.first.as<std::string>();
+    if (!entry.first.IsScalar()) continue;  // not a key of ours: the section's finish() reports it
+    const std::string key = entry.first.Scalar();
     const YAML::Node& view = base;
     if (view[key] && view[key].IsMap() && entry.second.IsMap())
       merge_into(base[key], entry.second);

@@ -24,12 +24,12 @@ shear:
   time_step: 1 us
   redistribution: 1            # the paper's default
 record:
-  interval: 0.02 mm
+  interval: 0.002 mm            # fine enough to resolve the elastic rise of Fig. 9 (it is over by 0.02 mm)
   snapshots: [1.65 mm, 5 mm]
 sweep:
   confining_stress: [300 Pa]
   water_content: [0, 0.01]
-checks: [fig9.initial_rise, fig9.steady_state_by_d, fig9.no_wet_peak]
+checks: [fig9.common_rise, fig9.steady_onset, fig9.no_wet_peak]
 profiles:
   paper: {}
   quick:                       # a smaller cell, to be replaced by the speed/accuracy study's choice

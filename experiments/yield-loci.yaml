@@ -32,7 +32,7 @@ record:
 sweep:
   confining_stress: [200 Pa, 400 Pa, 600 Pa]
   water_content: [0.0002, 0.0005, 0.001, 0.01, 0.02]
-checks: [fig10.c_saturates, fig10.c_m, fig10.mu, fig12.gap_fraction, fig12.z_gap, fig13.exponents]
+checks: [fig10.c_m, fig10.mu, fig10.w_m]
 profiles:
   paper: {}
   quick:                       # a smaller cell, to be replaced by the speed/accuracy study's choice

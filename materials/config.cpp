@@ -139,7 +139,7 @@ bool Section::has(const std::string& key) const { return static_cast<bool>(node_
 
 int Section::line_of(const std::string& key) const {
   for (const auto& entry : node_)
-    if (entry.first.as<std::string>() == key) return entry.first.Mark().line + 1;
+    if (entry.first.IsScalar() && entry.first.Scalar() == key) return entry.first.Mark().line + 1;
   return node_.Mark().line + 1;
 }
 
@@ -155,7 +155,8 @@ YAML::Node Section::child(const std::string& key) {
     std::string hint;
     if (node_.IsMap())
       for (const auto& entry : node_) {
-        const std::string other = entry.first.as<std::string>();
+        if (!entry.first.IsScalar()) continue;  // finish() reports it
+        const std::string other = entry.first.Scalar();
         if (!read_.count(other) && edit_distance(other, key) <= 2) {
           hint = " (found '" + other + "' on line " + std::to_string(line_of_entry(entry)) + ": a misspelling?)";
           break;
@@ -286,7 +287,12 @@ std::vector<Section> Section::sections(const std::string& key) {
 
 void Section::finish() const {
   for (const auto& entry : node_) {
-    const std::string key = entry.first.as<std::string>();
+    // YAML allows a list or a mapping as a key ("? [a, b]: c"); no card or manifest has one (a
+    // fuzzer finding: tests/fuzz/crashes/complex-key.yaml).
+    if (!entry.first.IsScalar())
+      throw ConfigError(file_, line_of_entry(entry), path_.empty() ? "(top level)" : path_,
+                        std::string("keys must be plain names, got a ") + (entry.first.IsMap() ? "mapping" : "list") + " as a key");
+    const std::string key = entry.first.Scalar();
     if (!read_.count(key)) throw ConfigError(file_, line_of_entry(entry), full(key), "unknown key");
   }
 }

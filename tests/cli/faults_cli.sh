@@ -69,8 +69,9 @@ while IFS= read -r ref; do
 done < <(find "$out/reference" -name '*.h5' | sort)
 [ "$count" -gt 5 ] || fail "only $count result files compared"
 [ -z "$(find "$out/killed" -name '*.partial')" ] || fail "a .partial file outlived the finished run"
-"$program" validate "$out/reference" > "$out/ref.verdicts" 2> /dev/null
-"$program" validate "$out/killed" > "$out/killed.verdicts" 2> /dev/null
+# (Verdicts name their results directory; only that may differ.)
+"$program" validate "$out/reference" 2> /dev/null | sed "s|$out/reference|DIR|g" > "$out/ref.verdicts"
+"$program" validate "$out/killed" 2> /dev/null | sed "s|$out/killed|DIR|g" > "$out/killed.verdicts"
 cmp -s "$out/ref.verdicts" "$out/killed.verdicts" || fail "the verdicts differ: $(diff "$out/ref.verdicts" "$out/killed.verdicts" | head -5)"
 cmp -s "$out/reference/report/fig13.csv" "$out/killed/report/fig13.csv" || fail "the report's data differ"
 

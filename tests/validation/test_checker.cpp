@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 #include "experiments/store/hdf5_file.hpp"
 #include "validation/checker.hpp"
@@ -54,5 +55,24 @@ TEST_CASE("the repository's references load and every measurement exists", "[val
     // Only Table II needs no run (it comes from the cards); it passes from the cards alone.
     if (c.measure == "theory.c_th") CHECK(c.verdict == Verdict::pass);
     else CHECK(c.verdict == Verdict::not_run);
+  }
+}
+
+TEST_CASE("every manifest's checks exist, and every reference value is claimed by a manifest", "[validation][checker]") {
+  std::set<std::string> references_ids, claimed;
+  for (const auto& c : check_results(std::filesystem::temp_directory_path() / "pendular-no-results",
+                                     root / "validation" / "references.yaml", root / "materials" / "cards", {}))
+    references_ids.insert(c.id);
+  for (const auto& entry : std::filesystem::directory_iterator(root / "experiments")) {
+    if (entry.path().extension() != ".yaml") continue;
+    for (const auto& id : load_manifest(entry.path(), "paper").checks) {
+      CAPTURE(entry.path().filename().string(), id);
+      CHECK(references_ids.count(id) == 1);
+      claimed.insert(id);
+    }
+  }
+  for (const auto& id : references_ids) {
+    CAPTURE(id);
+    CHECK(claimed.count(id) == 1);
   }
 }
