@@ -59,11 +59,12 @@ Manifest load_manifest(const std::filesystem::path& file, const std::string& pro
   m.experiment = s.text("experiment");
   m.paper = s.text("paper");
   m.description = s.text_or("description", "");
-  const std::string kind = s.choice_or("kind", {"shear", "capillary-law", "bond-attribution", "analysis"}, "shear");
+  const std::string kind = s.choice_or("kind", {"shear", "capillary-law", "bond-attribution", "analysis", "stability"}, "shear");
   m.kind = kind == "shear"              ? ManifestKind::shear
            : kind == "capillary-law"    ? ManifestKind::capillary_law
            : kind == "bond-attribution" ? ManifestKind::bond_attribution
-                                        : ManifestKind::analysis;
+           : kind == "analysis"         ? ManifestKind::analysis
+                                        : ManifestKind::stability;
   const std::filesystem::path card = file.parent_path() / s.text("material");
   if (!std::filesystem::exists(card)) s.fail("material", "no material card at " + card.string());
   if (std::filesystem::is_directory(card)) s.fail("material", "expected a material card file, got the directory " + card.string());
@@ -150,6 +151,7 @@ Manifest load_manifest(const std::filesystem::path& file, const std::string& pro
   for (const auto& c : m.material.sizes.classes) smallest = std::min(smallest, c.diameter);
   const double smallest_mass = m.material.grain_density * std::numbers::pi / 6.0 * smallest * smallest * smallest;
   const double guide = critical_time_step_guide(0.5 * smallest_mass, prep.material.grain_law.normal_stiffness);
+  m.time_step_guide = guide;
 
   Section preparation = s.section("preparation");
   prep.seed = static_cast<std::uint64_t>(preparation.integer("seed"));
@@ -187,8 +189,12 @@ Manifest load_manifest(const std::filesystem::path& file, const std::string& pro
   m.shear.distance = shear.number("distance", Quantity::length);
   shear.require(m.shear.distance > 0.0, "distance", "must be positive");
   m.shear.time_step = shear.number("time_step", Quantity::time);
-  shear.require(m.shear.time_step > 0.0 && m.shear.time_step <= guide, "time_step",
-                "must be positive and at most the stability guide " + format_number(guide) + " s");
+  // Beyond the guide only when forced: experiments/stability.yaml maps what larger steps do (its
+  // runs stay stable to 2x the guide for this mix and fail neither method up to 3x; tau drifts past).
+  const bool forced = shear.flag_or("force_time_step", false);
+  shear.require(m.shear.time_step > 0.0 && (m.shear.time_step <= guide || (forced && m.shear.time_step <= 10 * guide)), "time_step",
+                "must be positive and at most the stability guide " + format_number(guide) +
+                    " s (shear.force_time_step: true allows up to 10x; see the stability map)");
   m.shear.method = shear.choice("redistribution", {"1", "2"}) == "1" ? Redistribution::global : Redistribution::local;
   m.shear.bond_removal_fraction = shear.number_or("bond_removal_fraction", 0.0);
   shear.require(m.shear.bond_removal_fraction >= 0.0 && m.shear.bond_removal_fraction < 1.0, "bond_removal_fraction",
@@ -196,6 +202,18 @@ Manifest load_manifest(const std::filesystem::path& file, const std::string& pro
   m.shear.relax_time = shear.number_or("relax_time", 2e-3, Quantity::time);
   m.shear.seed = prep.seed;
   shear.finish();
+  if (m.kind == ManifestKind::stability) {
+    Section st = s.section("stability");
+    m.stability.time_step_factors = st.numbers("time_step_factors");
+    st.require(m.stability.time_step_factors.size() >= 2, "time_step_factors", "expected at least two factors");
+    for (double f : m.stability.time_step_factors) st.require(f > 0.0 && f <= 10.0, "time_step_factors", "every factor must lie in (0, 10]");
+    std::sort(m.stability.time_step_factors.begin(), m.stability.time_step_factors.end());
+    m.stability.tau_bound = st.number_or("tau_bound", 0.2);
+    st.require(m.stability.tau_bound > 0.0, "tau_bound", "must be positive");
+    m.stability.energy_bound = st.number_or("energy_bound", 10.0);
+    st.require(m.stability.energy_bound > 1.0, "energy_bound", "must exceed 1");
+    st.finish();
+  }
 
   Section record = s.section("record");
   m.shear.record_interval = record.number("interval", Quantity::length);

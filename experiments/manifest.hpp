@@ -13,7 +13,15 @@ namespace pendular {
 
 // What a manifest runs: shear tests in the cell, the capillary law alone (Fig. 8), or the bond
 // attribution on a prepared dry sample over a range of water contents (Fig. 16).
-enum class ManifestKind { shear, capillary_law, bond_attribution, analysis };
+enum class ManifestKind { shear, capillary_law, bond_attribution, analysis, stability };
+
+// The stability map: the same short wet shear at shear time steps of factor x the stability guide,
+// for each redistribution method, each run classed stable, inaccurate or failed.
+struct StabilitySpec {
+  std::vector<double> time_step_factors;  // of the guide, ascending; the smallest is the reference
+  double tau_bound = 0.2;                 // relative change of mean tau beyond which a run is inaccurate
+  double energy_bound = 10;               // mean kinetic energy over the reference's beyond which too
+};
 
 // An analysis row of EXPERIMENTS.md (coordination, force-pdf, force-network, fabric, cohesion-model):
 // it runs nothing of its own but says which stored runs of another experiment the report and the
@@ -51,6 +59,8 @@ struct Manifest {
   std::vector<std::string> checks;         // references into validation/
   std::string resolved_yaml;               // the manifest after the profile's overrides
   AnalysisSpec analysis;                   // analysis only
+  StabilitySpec stability;                 // stability only
+  double time_step_guide = 0;              // s, PHYSICS.md's guide for the card's smallest pair
 };
 
 struct ShearCase {

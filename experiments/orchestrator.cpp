@@ -6,6 +6,7 @@
 #include <atomic>
 #include <exception>
 #include <chrono>
+#include <numeric>
 #include <cmath>
 #include <fstream>
 #include <mutex>
@@ -300,6 +301,82 @@ RunSummary run_capillary_law(const Manifest& m, const RunOptions& options) {
 
 }  // namespace
 
+// The stability map: the manifest's shear repeated at each time-step factor of the guide and each
+// redistribution method, from one prepared sample; each run classed against the smallest factor's.
+RunSummary run_stability(const Manifest& m, const PreparedSample& sample, const RunOptions& options, int threads,
+                         Clock::time_point start) {
+  const StabilitySpec& st = m.stability;
+  std::vector<double> factor, method, verdict, tau_mean, energy_mean, steps, wall;
+  std::vector<std::string> messages;
+  for (const Redistribution r : m.methods) {
+    double reference_tau = 0, reference_energy = 0;
+    for (std::size_t k = 0; k < st.time_step_factors.size(); ++k) {
+      if (options.stop && options.stop->load()) break;
+      ShearSpec spec = m.shear;
+      spec.confining_stress = m.confining_stresses.front();
+      spec.method = r;
+      spec.time_step = st.time_step_factors[k] * m.time_step_guide;
+      std::vector<double> tau, energy;
+      ShearHooks hooks;
+      hooks.record = [&](const ShearRecord& rec) {
+        tau.push_back(rec.tau);
+        energy.push_back(rec.kinetic_energy);
+      };
+      const auto t0 = Clock::now();
+      int cls = 0;
+      std::string why;
+      std::size_t run_steps = 0;
+      double tau_avg = NAN, energy_avg = NAN;
+      try {
+        run_steps = run_shear(sample, m.preparation, spec, hooks).steps;
+        // Means over the second half of the records: past the first rise.
+        const std::size_t from = tau.size() / 2;
+        tau_avg = std::accumulate(tau.begin() + long(from), tau.end(), 0.0) / double(tau.size() - from);
+        energy_avg = std::accumulate(energy.begin() + long(from), energy.end(), 0.0) / double(energy.size() - from);
+        if (k == 0) reference_tau = tau_avg, reference_energy = energy_avg;
+        if (std::abs(tau_avg - reference_tau) > st.tau_bound * std::abs(reference_tau)) cls = 1, why = "tau off the reference";
+        if (energy_avg > st.energy_bound * reference_energy) cls = 1, why = "kinetic energy above the reference";
+      } catch (const SimulationFault& fault) {
+        cls = 2;
+        why = fault.what();
+      }
+      const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+      static const char* names[3] = {"stable", "inaccurate", "failed"};
+      fmt::print(stderr, "{}: method {}, dt = {:g} x guide ({:.3g} s): {}{}{} ({:.0f} s)\n", m.experiment,
+                 r == Redistribution::global ? 1 : 2, st.time_step_factors[k], spec.time_step, names[cls],
+                 why.empty() ? "" : ": ", why.substr(0, 160), seconds);
+      factor.push_back(st.time_step_factors[k]);
+      method.push_back(r == Redistribution::global ? 1 : 2);
+      verdict.push_back(cls);
+      tau_mean.push_back(tau_avg);
+      energy_mean.push_back(energy_avg);
+      steps.push_back(double(run_steps));
+      wall.push_back(seconds);
+    }
+  }
+  const auto target = options.out / m.experiment / "map.h5";
+  write_atomically(target, [&](store::File& file) {
+    write_provenance(file, m, threads);
+    file.attribute("time_step_guide_s", m.time_step_guide);
+    file.attribute("tau_bound", st.tau_bound);
+    file.attribute("energy_bound", st.energy_bound);
+    file.attribute("confining_stress_Pa", m.confining_stresses.front());
+    file.attribute("water_content", m.water_contents.front());
+    file.write("time_step_factor", factor, 1, "1 (of the guide)");
+    file.write("method", method, 1, "1 or 2");
+    file.write("class", verdict, 1, "0 stable, 1 inaccurate, 2 failed");
+    file.write("tau_mean", tau_mean, 1, "Pa (second half of the run; NaN when failed)");
+    file.write("kinetic_energy_mean", energy_mean, 1, "J");
+    file.write("steps", steps, 1, "1");
+    file.write("wall_time", wall, 1, "s");
+  });
+  fmt::print(stderr, "{}: {} runs -> {}\n", m.experiment, factor.size(), target.string());
+  RunSummary summary;
+  summary.cases = summary.ran = factor.size();
+  summary.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  return summary;
+}
+
 RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
   if (options.ranks > 1 && !options.barrier) throw std::invalid_argument("run_manifest: several ranks need a barrier");
   const auto mine = [&](std::size_t index) { return static_cast<int>(index % static_cast<std::size_t>(options.ranks)) == options.rank; };
@@ -400,6 +477,13 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
   if (options.prepare_only) {
     summary.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
     return summary;
+  }
+  if (manifest.kind == ManifestKind::stability) {
+    if (!mine(0)) return summary;
+    RunSummary map = run_stability(manifest, *samples[0], options, threads_per_job, start);
+    map.samples_prepared = summary.samples_prepared;
+    map.samples_reused = summary.samples_reused;
+    return map;
   }
   if (attribution && !mine(0)) return summary;
   if (attribution) {

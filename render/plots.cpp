@@ -56,6 +56,7 @@ void draw(const Figure& f) {
   body << "set title " << quoted(f.title) << " noenhanced\nset xlabel " << quoted(f.x_label) << "\nset ylabel " << quoted(f.y_label) << "\n";
   if (f.log_x) body << "set logscale x\nset format x '10^{%L}'\n";
   if (f.log_y) body << "set logscale y\nset format y '10^{%L}'\n";
+  if (!f.extra.empty()) body << f.extra << "\n";
   if (f.polar) body << "set polar\nset angles degrees\nset size square\nset grid polar 30\nunset border\nset xtics axis\nset ytics axis\n";
   body << "plot ";
   bool first = true;

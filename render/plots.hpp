@@ -27,6 +27,7 @@ struct Figure {
   std::vector<ReferenceLine> references;
   bool log_y = false;
   bool polar = false;  // x column: angle in degrees, y column: radius
+  std::string extra = {};  // further gnuplot settings, e.g. "set yrange [0.5:2.5]"
 };
 
 // Writes the script and runs gnuplot; throws with gnuplot's exit status if it fails.

@@ -340,6 +340,39 @@ std::vector<ReportFigure> draw_figures(const fs::path& results, const fs::path& 
     plots::draw(fig);
     figures.push_back({"Fig. 16", "Wet coordination number after the attribution alone (paper: rises and saturates; 8 at w = 0.01).", dir / "fig16.png", {csv}});
   }
+  // The stability map (experiments/stability.yaml): each run's class against dt / guide, per method.
+  if (const fs::path map = results / "stability" / "map.h5"; fs::exists(map)) {
+    const store::File h5 = store::File::open(map);
+    const auto factor = h5.read_doubles("time_step_factor"), method = h5.read_doubles("method"), cls = h5.read_doubles("class");
+    const auto tau = h5.read_doubles("tau_mean");
+    const char* names[3] = {"stable", "inaccurate", "failed"};
+    std::vector<plots::Curve> curves;
+    std::vector<fs::path> data;
+    std::vector<std::vector<double>> all;
+    for (std::size_t k = 0; k < factor.size(); ++k) all.push_back({factor[k], method[k], cls[k], tau[k]});
+    const fs::path all_csv = dir / "stability_map.csv";
+    plots::write_csv(all_csv, "time_step_over_guide,method,class,tau_mean_Pa", all);
+    data.push_back(all_csv);
+    for (int c = 0; c < 3; ++c) {
+      std::vector<std::vector<double>> rows;
+      for (std::size_t k = 0; k < factor.size(); ++k)
+        if (int(cls[k]) == c) rows.push_back({factor[k], method[k]});
+      if (rows.empty()) continue;
+      const fs::path csv = dir / (std::string("stability_") + names[c] + ".csv");
+      plots::write_csv(csv, "time_step_over_guide,method", rows);
+      curves.push_back({csv, 1, 2, names[c], std::string("points pointsize 2.5 pointtype ") + (c == 0 ? "7" : c == 1 ? "9" : "2")});
+    }
+    plots::Figure fig{dir / "stability", "Stability map: shear time step over the guide of PHYSICS.md (1 = the guide)", "dt / guide",
+                      "redistribution method", true, curves, {}};
+    fig.log_x = false;
+    fig.extra = "set yrange [0.5:2.5]\nset ytics 1\nset xrange [0:*]\nset offsets 0, 0.25, 0, 0";
+    plots::draw(fig);
+    figures.push_back({"Stability map", "The short wet shear of experiments/stability.yaml at each time step and method: stable, "
+                                        "inaccurate (mean tau more than " + num(100 * h5.double_attribute("tau_bound"), 2) +
+                                        " % off the smallest step's, or kinetic energy " + num(h5.double_attribute("energy_bound"), 2) +
+                                        " times it) or failed (the engine's stop). Manifests are refused above the guide unless "
+                                        "shear.force_time_step is set.", dir / "stability.png", data});
+  }
   return figures;
 }
 

@@ -18,6 +18,8 @@ for figure in fig8 fig9 fig10a fig10b fig12 fig13a fig13b fig13c fig14a fig14b f
 done
 for render in fig11a fig11b; do [ -s "$report/$render.png" ] || fail "no $render render (OSMesa)"; done
 grep -q "^### Fig. 11(a)" "$report/report.md" || fail "the report does not show Fig. 11"
+grep -q "^### Stability map" "$report/report.md" || fail "the report does not show the stability map"
+[ -s "$report/stability.png" ] && [ -s "$report/stability_map.csv" ] || fail "the stability map is incomplete"
 grep -q "^| table2.c_th | pass" "$report/report.md" || fail "no Table II verdict"
 grep -q "data:image/png;base64," "$report/report.html" || fail "the HTML does not embed its figures"
 grep -q "checks: \*\*" "$report/report.md" || fail "no summary line"

@@ -93,3 +93,34 @@ TEST_CASE("analysis manifests name the runs the report and the checks read", "[l
   CHECK(m.kind == ManifestKind::analysis);
   CHECK(expand_cases(m).empty());
 }
+
+TEST_CASE("a shear time step above the guide loads only when forced, and the stability map sweeps factors of it", "[lab][manifest]") {
+  const Manifest map = load_manifest(root / "experiments/stability.yaml", "quick");
+  CHECK(map.kind == ManifestKind::stability);
+  REQUIRE(map.stability.time_step_factors.size() >= 2);
+  CHECK(map.stability.time_step_factors.front() == 0.1);
+  CHECK(map.stability.time_step_factors.back() == 3.0);
+  CHECK(map.methods.size() == 2);
+  CHECK(map.time_step_guide > 0);
+  // tiny-shear at 2x its guide: refused, then accepted with shear.force_time_step.
+  std::string text = read(root / "tests/lab/tiny-shear.yaml");
+  const std::string from = "time_step: 2 us, redistribution: 1";
+  REQUIRE(text.find(from) != std::string::npos);
+  const auto dir = std::filesystem::temp_directory_path() / "pendular-forced" / "tests" / "lab";
+  std::filesystem::create_directories(dir);
+  std::filesystem::create_directories(dir.parent_path().parent_path() / "materials" / "cards");
+  std::filesystem::copy_file(root / "materials/cards/simulation-mix.yaml",
+                             dir.parent_path().parent_path() / "materials" / "cards" / "simulation-mix.yaml",
+                             std::filesystem::copy_options::overwrite_existing);
+  auto write = [&](const std::string& shear_keys) {
+    std::string t = text;
+    t.replace(t.find(from), from.size(), shear_keys);
+    std::ofstream(dir / "forced.yaml") << t;
+    return dir / "forced.yaml";
+  };
+  CHECK_THROWS_WITH(load_manifest(write("time_step: 16 us, redistribution: 1"), "quick"),
+                    Catch::Contains("shear.time_step: must be positive and at most the stability guide"));
+  const Manifest forced = load_manifest(write("time_step: 16 us, redistribution: 1, force_time_step: true"), "quick");
+  CHECK(forced.shear.time_step == Approx(16e-6));
+  CHECK(forced.shear.time_step > forced.time_step_guide);
+}
