@@ -523,6 +523,7 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
     return summary;
   }
 
+  const std::string card_text = read_text(manifest.material.file);  // what stored cases are compared with
   parallel_for(cases.size(), [&](std::size_t k) {
     if (options.stop && options.stop->load()) return;  // interrupted: start nothing new
     if (!mine(k)) return;                              // another rank's case
@@ -533,7 +534,7 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
     auto same_inputs = [&](const std::filesystem::path& file) {
       const store::File h5 = store::File::open(file);
       return h5.has_attribute("manifest_resolved") && h5.string_attribute("manifest_resolved") == manifest.resolved_yaml &&
-             h5.has_attribute("material_card") && h5.string_attribute("material_card") == read_text(manifest.material.file);
+             h5.has_attribute("material_card") && h5.string_attribute("material_card") == card_text;
     };
     if (std::filesystem::exists(target)) {
       if (same_inputs(target)) {

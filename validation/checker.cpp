@@ -103,6 +103,14 @@ DryWet dry_and_wet(const ExperimentAnalysis& a) {
   return out;
 }
 
+// Fig. 17: the half-bonds sample's cohesion (tau above dry) as a share of the full one's, early on
+// (0.05 to 0.3 <d>, after the first elastic jump).
+double early_share(const DryWet& p) {
+  const double from = 0.05 * p.dry->mean_diameter, to = 0.3 * p.dry->mean_diameter;
+  const double dry = tau_mean(*p.dry, from, to);
+  return (tau_mean(*p.half, from, to) - dry) / (tau_mean(*p.wet, from, to) - dry);
+}
+
 // One exponent of Eq. force_pdf from the last snapshot of the run force-pdf.yaml names.
 std::optional<Measurement> pdf_piece(Results& r, PieceFit ForcePdfFit::*piece) {
   const CaseStrength* c = r.analysed("force-pdf");
@@ -229,7 +237,7 @@ const std::map<std::string, Measure>& measures() {
          if (!p.dry || !p.wet || !p.half) return std::nullopt;
          const double from = 0.05 * p.dry->mean_diameter, to = 0.3 * p.dry->mean_diameter;
          const double dry = tau_mean(*p.dry, from, to), full = tau_mean(*p.wet, from, to), half = tau_mean(*p.half, from, to);
-         return Measurement{(half - dry) / (full - dry), {}, {},
+         return Measurement{early_share(p), {}, {},
                             "tau over 0.05-0.3 <d>: dry " + format(dry) + ", half " + format(half) + ", full " + format(full) + " Pa"};
        }},
       {"half-bonds.cohesion_recovers",
@@ -240,9 +248,7 @@ const std::map<std::string, Measure>& measures() {
          if (!a) return std::nullopt;
          const DryWet p = dry_and_wet(*a);
          if (!p.dry || !p.wet || !p.half) return std::nullopt;
-         const double from = 0.05 * p.dry->mean_diameter, to = 0.3 * p.dry->mean_diameter;
-         const double initial = (tau_mean(*p.half, from, to) - tau_mean(*p.dry, from, to)) /
-                                (tau_mean(*p.wet, from, to) - tau_mean(*p.dry, from, to));
+         const double initial = early_share(p);
          const double steady = (p.half->tau.mean - p.dry->tau.mean) / (p.wet->tau.mean - p.dry->tau.mean);
          return Measurement{steady - initial, {}, {}, "share of the full cohesion: " + format(initial) + " early, " + format(steady) + " steady"};
        }},
