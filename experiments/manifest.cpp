@@ -1,6 +1,7 @@
 #include "experiments/manifest.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <numbers>
@@ -37,34 +38,87 @@ std::string format_number(double value) {
   return out.str();
 }
 
+std::vector<std::string> split_key(const std::string& dotted) {
+  std::vector<std::string> parts;
+  std::size_t from = 0;
+  for (std::size_t dot; (dot = dotted.find('.', from)) != std::string::npos; from = dot + 1)
+    parts.push_back(dotted.substr(from, dot - from));
+  parts.push_back(dotted.substr(from));
+  return parts;
+}
+
+// Whether every section on the way to a dotted key exists as a mapping (the key itself may be an
+// optional one the base leaves out).
+bool has_parent(const YAML::Node& root, const std::vector<std::string>& parts, std::size_t k = 0) {
+  if (k + 1 == parts.size()) return root.IsMap();
+  const YAML::Node child = root[parts[k]];
+  return child && child.IsMap() && has_parent(child, parts, k + 1);
+}
+
+void set_key(YAML::Node node, const std::vector<std::string>& parts, const std::string& value, std::size_t k = 0) {
+  if (k + 1 == parts.size()) {
+    node[parts[k]] = value;
+    return;
+  }
+  set_key(node[parts[k]], parts, value, k + 1);
+}
+
+// The YAML of one study scene: the base with a knob's value (and the keys set with it) in place.
+std::string scene_yaml(const Manifest& study, std::size_t knob, std::size_t value) {
+  YAML::Node root = YAML::Load(study.study_base_yaml);
+  const StudyKnob& k = study.study.knobs[knob];
+  set_key(root, split_key(k.key), k.values[value]);
+  for (const auto& [key, values] : k.with) set_key(root, split_key(key), values[value]);
+  return YAML::Dump(root);
+}
+
+std::string slug_of(const std::string& key, const std::string& value) {
+  std::string slug = split_key(key).back() + "-";
+  for (const char c : value)
+    if (std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '_') slug += c;
+    else if (c == '/') slug += '_';
+  return slug;
+}
+
+Manifest load_resolved(YAML::Node root, const std::filesystem::path& file, const std::string& profile);
+
 }  // namespace
 
 Manifest load_manifest(const std::filesystem::path& file, const std::string& profile) {
   YAML::Node root = Section::load_file(file).node();
-  Manifest m;
-  m.file = file.string();
-  m.profile = profile;
   if (root["profiles"]) {
-    Section profiles(root["profiles"], m.file, "profiles");
+    Section profiles(root["profiles"], file.string(), "profiles");
     if (!profiles.has(profile)) profiles.fail(profile, "no such profile in this manifest (expected quick or paper)");
     const YAML::Node overrides = root["profiles"][profile];
     if (overrides.IsMap()) merge_into(root, overrides);
     root.remove("profiles");
   } else if (profile != "paper") {
-    throw ConfigError(m.file, 0, "profiles", "the manifest defines no profiles, so only 'paper' runs it");
+    throw ConfigError(file.string(), 0, "profiles", "the manifest defines no profiles, so only 'paper' runs it");
   }
+  return load_resolved(root, file, profile);
+}
+
+namespace {
+
+// A manifest with its profile merged in: every section read and checked.
+Manifest load_resolved(YAML::Node root, const std::filesystem::path& file, const std::string& profile) {
+  Manifest m;
+  m.file = file.string();
+  m.profile = profile;
   m.resolved_yaml = YAML::Dump(root);
   Section s(root, m.file, "");
 
   m.experiment = s.text("experiment");
   m.paper = s.text("paper");
   m.description = s.text_or("description", "");
-  const std::string kind = s.choice_or("kind", {"shear", "capillary-law", "bond-attribution", "analysis", "stability"}, "shear");
+  const std::string kind =
+      s.choice_or("kind", {"shear", "capillary-law", "bond-attribution", "analysis", "stability", "speed-accuracy"}, "shear");
   m.kind = kind == "shear"              ? ManifestKind::shear
            : kind == "capillary-law"    ? ManifestKind::capillary_law
            : kind == "bond-attribution" ? ManifestKind::bond_attribution
            : kind == "analysis"         ? ManifestKind::analysis
-                                        : ManifestKind::stability;
+           : kind == "stability"        ? ManifestKind::stability
+                                        : ManifestKind::speed_accuracy;
   const std::filesystem::path card = file.parent_path() / s.text("material");
   if (!std::filesystem::exists(card)) s.fail("material", "no material card at " + card.string());
   if (std::filesystem::is_directory(card)) s.fail("material", "expected a material card file, got the directory " + card.string());
@@ -168,6 +222,9 @@ Manifest load_manifest(const std::filesystem::path& file, const std::string& pro
   prep.grains = static_cast<std::size_t>(grains);
   prep.max_consolidation_time = preparation.number_or("max_consolidation_time", 0.5, Quantity::time);
   preparation.require(prep.max_consolidation_time > 0.0, "max_consolidation_time", "must be positive");
+  prep.skin_fraction = preparation.number_or("skin", prep.skin_fraction);
+  preparation.require(prep.skin_fraction > 0.0 && prep.skin_fraction <= 1.0, "skin",
+                      "must lie in (0, 1] (Verlet skin over the number-mean diameter)");
   prep.lid_mass = preparation.number_or("lid_mass", 0.0);
   preparation.require(prep.lid_mass >= 0.0, "lid_mass", "must be >= 0 kg (0: the grains' mass)");
   preparation.finish();
@@ -214,6 +271,56 @@ Manifest load_manifest(const std::filesystem::path& file, const std::string& pro
     st.require(m.stability.energy_bound > 1.0, "energy_bound", "must exceed 1");
     st.finish();
   }
+  if (m.kind == ManifestKind::speed_accuracy) {
+    YAML::Node base = YAML::Clone(root);
+    base.remove("study");
+    base.remove("kind");
+    base.remove("checks");  // the study's checks read the study, not each scene
+    m.study_base_yaml = YAML::Dump(base);
+    Section study = s.section("study");
+    std::vector<Section> knobs = study.sections("knobs");
+    study.require(!knobs.empty(), "knobs", "expected at least one knob");
+    for (Section& k : knobs) {
+      StudyKnob knob;
+      knob.name = k.text("name");
+      knob.key = k.text("key");
+      const auto parts = split_key(knob.key);
+      k.require(parts.front() != "study" && parts.front() != "sweep" && parts.front() != "experiment", "key",
+                "a knob changes the scene, not the study, its sweep or its id");
+      k.require(has_parent(base, parts), "key", "no such section in the manifest for this key");
+      knob.values = k.strings("values");
+      k.require(knob.values.size() >= 2, "values", "expected at least two values, the first the reference");
+      if (auto with = k.optional_section("with")) {
+        for (const auto& entry : with->node()) {
+          const std::string key = entry.first.as<std::string>();
+          with->require(has_parent(base, split_key(key)), key, "no such section in the manifest for this key");
+          knob.with.emplace_back(key, with->strings(key));
+          with->require(knob.with.back().second.size() == knob.values.size(), key,
+                        "expected one value per value of the knob (" + std::to_string(knob.values.size()) + ")");
+        }
+        with->finish();
+      }
+      knob.chosen = k.text_or("chosen", "");
+      k.require(knob.chosen.empty() || std::find(knob.values.begin(), knob.values.end(), knob.chosen) != knob.values.end(),
+                "chosen", "must be one of the knob's values");
+      k.finish();
+      m.study.knobs.push_back(std::move(knob));
+    }
+    study.finish();
+    // Every scene must be a valid manifest of its own: checked now, so a bad value stops the study at
+    // load with the knob that holds it.
+    for (std::size_t i = 0; i < m.study.knobs.size(); ++i)
+      for (std::size_t v = 0; v < m.study.knobs[i].values.size(); ++v) {
+        try {
+          Section scene = Section::load_string(scene_yaml(m, i, v), m.file);
+          YAML::Node node = scene.node();
+          load_resolved(node, file, profile);
+        } catch (const ConfigError& e) {
+          knobs[i].fail("values", "the scene with " + m.study.knobs[i].key + " = " + m.study.knobs[i].values[v] +
+                                      " is not a valid manifest: " + e.key() + ": " + e.message());
+        }
+      }
+  }
 
   Section record = s.section("record");
   m.shear.record_interval = record.number("interval", Quantity::length);
@@ -253,9 +360,11 @@ Manifest load_manifest(const std::filesystem::path& file, const std::string& pro
   return m;
 }
 
+}  // namespace
+
 std::vector<ShearCase> expand_cases(const Manifest& manifest) {
   std::vector<ShearCase> cases;
-  if (manifest.kind != ManifestKind::shear) return cases;
+  if (manifest.kind != ManifestKind::shear) return cases;  // a study's scenes expand their own
   const bool methods_swept = manifest.methods.size() > 1;
   const bool removal_swept = manifest.bond_removal_fractions.size() > 1;
   for (const double w : manifest.water_contents)
@@ -271,6 +380,35 @@ std::vector<ShearCase> expand_cases(const Manifest& manifest) {
           cases.push_back({id.str(), sigma, w, method, removal});
         }
   return cases;
+}
+
+std::vector<StudySetting> expand_study(const Manifest& study) {
+  std::vector<StudySetting> settings{{"base", {}, {}}};
+  std::vector<std::string> yaml{YAML::Dump(YAML::Load(study.study_base_yaml))};
+  for (std::size_t k = 0; k < study.study.knobs.size(); ++k)
+    for (std::size_t v = 0; v < study.study.knobs[k].values.size(); ++v) {
+      const std::string scene = scene_yaml(study, k, v);
+      const auto same = std::find(yaml.begin(), yaml.end(), scene);
+      StudySetting* s = nullptr;
+      if (same != yaml.end()) {
+        s = &settings[static_cast<std::size_t>(same - yaml.begin())];
+      } else {
+        yaml.push_back(scene);
+        s = &settings.emplace_back(StudySetting{slug_of(study.study.knobs[k].key, study.study.knobs[k].values[v]), {}, {}});
+      }
+      s->knobs.push_back(k);
+      s->values.push_back(v);
+    }
+  return settings;
+}
+
+Manifest study_setting_manifest(const Manifest& study, const StudySetting& setting) {
+  const std::string yaml =
+      setting.knobs.empty() ? study.study_base_yaml : scene_yaml(study, setting.knobs.front(), setting.values.front());
+  Section scene = Section::load_string(yaml, study.file);
+  Manifest m = load_resolved(scene.node(), study.file, study.profile);
+  m.experiment = study.experiment + "/" + setting.slug;
+  return m;
 }
 
 std::map<std::string, AnalysisSpec> load_analysis_manifests(const std::filesystem::path& directory) {

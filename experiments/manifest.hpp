@@ -13,7 +13,7 @@ namespace pendular {
 
 // What a manifest runs: shear tests in the cell, the capillary law alone (Fig. 8), or the bond
 // attribution on a prepared dry sample over a range of water contents (Fig. 16).
-enum class ManifestKind { shear, capillary_law, bond_attribution, analysis, stability };
+enum class ManifestKind { shear, capillary_law, bond_attribution, analysis, stability, speed_accuracy };
 
 // The stability map: the same short wet shear at shear time steps of factor x the stability guide,
 // for each redistribution method, each run classed stable, inaccurate or failed.
@@ -32,6 +32,30 @@ struct AnalysisSpec {
   double confining_stress = NAN;   // ... then nearest confining stress, Pa; NaN: every run
   double slab_diameters = 2;       // force-network: thickness of the vertical layer, in mean diameters
   double weak_fraction = 1;        // force-network: bonds below this fraction of the mean force left out
+};
+
+// The speed/accuracy study: the manifest's own shear scene (the base) with one knob at a time set to
+// each of its values. A knob is any manifest key ("shear.time_step"); its first value is the
+// reference (the most expensive, taken as the most accurate) that the others are compared with.
+struct StudyKnob {
+  std::string name;                // e.g. "time step"
+  std::string key;                 // dotted manifest key, e.g. "shear.time_step"
+  std::vector<std::string> values;  // as written, with their units
+  // Keys set together with the knob, one value per knob value (e.g. the time steps that keep their
+  // fraction of the guide as the stiffness changes).
+  std::vector<std::pair<std::string, std::vector<std::string>>> with;
+  std::string chosen;              // the value the quick profile uses; empty when the knob is not chosen
+};
+
+struct StudySpec {
+  std::vector<StudyKnob> knobs;
+};
+
+// One scene of the study: a shear manifest of its own, stored under speed-accuracy/<slug>/.
+struct StudySetting {
+  std::string slug;                // directory name, "base" for the unchanged scene
+  std::vector<std::size_t> knobs;  // (knob, value) pairs this scene stands for: knob index ...
+  std::vector<std::size_t> values;  // ... and value index
 };
 
 struct CapillaryCurves {
@@ -60,6 +84,8 @@ struct Manifest {
   std::string resolved_yaml;               // the manifest after the profile's overrides
   AnalysisSpec analysis;                   // analysis only
   StabilitySpec stability;                 // stability only
+  StudySpec study;                         // speed_accuracy only
+  std::string study_base_yaml;             // speed_accuracy only: the resolved base scene, without `study`
   double time_step_guide = 0;              // s, PHYSICS.md's guide for the card's smallest pair
 };
 
@@ -79,5 +105,10 @@ Manifest load_manifest(const std::filesystem::path& file, const std::string& pro
 std::map<std::string, AnalysisSpec> load_analysis_manifests(const std::filesystem::path& directory);
 
 std::vector<ShearCase> expand_cases(const Manifest& manifest);
+
+// The study's distinct scenes (a knob value equal to the base's is the base scene, run once), and the
+// shear manifest of one of them, its experiment id "<study>/<slug>".
+std::vector<StudySetting> expand_study(const Manifest& study);
+Manifest study_setting_manifest(const Manifest& study, const StudySetting& setting);
 
 }  // namespace pendular

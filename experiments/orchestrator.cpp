@@ -54,7 +54,7 @@ std::string sample_identity(const Manifest& m, double water_content) {
      << water_content << "|" << p.consolidation_stress << "|" << p.target_solid_fraction << "|" << p.time_step << "|"
      << p.grains << "|" << p.max_consolidation_time << "|" << p.lid_mass << "|" << p.material.grain_law.normal_stiffness
      << "|" << p.material.grain_law.restitution << "|" << p.material.grain_law.tangential_damping_ratio << "|"
-     << p.material.wall_friction;
+     << p.material.wall_friction << "|" << p.skin_fraction;
   return id.str();
 }
 
@@ -116,6 +116,31 @@ void save_sample(const std::filesystem::path& path, const Manifest& m, double wa
     file.write("free_liquid", free, 1, "m^3");
     store::write_bonds(file, s.bonds);
   });
+}
+
+// A preparation checkpoint: the phase, the simulation, and what the finished phases reported.
+void write_preparation_checkpoint(const store::Group& g, const PreparationProgress& p) {
+  store::write_state(g.create_group("state"), p.simulation);
+  const AttributionReport& a = p.attribution;
+  g.write("preparation", std::vector<double>{double(p.phase), p.deposition_time, double(a.bonds), double(a.candidate_pairs),
+                                             double(a.passes), a.lambda, a.largest_rupture_gap, a.required_reach, a.coordination});
+}
+
+PreparationProgress read_preparation_checkpoint(const store::Group& g, double density) {
+  PreparationProgress p;
+  p.simulation = store::read_state(g.open_group("state"), density);
+  const auto v = g.read_doubles("preparation");
+  if (v.size() != 9) throw store::Hdf5Error("a preparation checkpoint needs 9 values in 'preparation', found " + std::to_string(v.size()));
+  p.phase = static_cast<int>(v[0]);
+  p.deposition_time = v[1];
+  p.attribution.bonds = static_cast<std::size_t>(v[2]);
+  p.attribution.candidate_pairs = static_cast<std::size_t>(v[3]);
+  p.attribution.passes = static_cast<std::size_t>(v[4]);
+  p.attribution.lambda = v[5];
+  p.attribution.largest_rupture_gap = v[6];
+  p.attribution.required_reach = v[7];
+  p.attribution.coordination = v[8];
+  return p;
 }
 
 std::optional<PreparedSample> load_sample(const std::filesystem::path& path, const Manifest& m, double water_content) {
@@ -377,8 +402,65 @@ RunSummary run_stability(const Manifest& m, const PreparedSample& sample, const 
   return summary;
 }
 
+// The speed/accuracy study: each distinct scene run as a shear manifest of its own under
+// <study>/<slug>/ (so finished scenes are kept, stale ones rerun, interrupted ones resumed like any
+// case), then an index of which scene stands for which knob value.
+static RunSummary run_study(const Manifest& m, const RunOptions& options) {
+  const auto start = Clock::now();
+  const std::vector<StudySetting> settings = expand_study(m);
+  RunSummary total;
+  for (std::size_t k = 0; k < settings.size(); ++k) {
+    if (options.stop && options.stop->load()) {
+      ++total.interrupted;
+      break;
+    }
+    const StudySetting& setting = settings[k];
+    const std::string what = setting.slug == "base" ? "the base scene"
+        : m.study.knobs[setting.knobs.front()].key + " = " + m.study.knobs[setting.knobs.front()].values[setting.values.front()];
+    if (options.rank == 0)
+      fmt::print(stderr, "{}: scene {}/{} ({}): {}\n", m.experiment, k + 1, settings.size(), setting.slug, what);
+    const RunSummary s = run_manifest(study_setting_manifest(m, setting), options);
+    total.cases += s.cases;
+    total.ran += s.ran;
+    total.reused += s.reused;
+    total.resumed += s.resumed;
+    total.samples_prepared += s.samples_prepared;
+    total.samples_reused += s.samples_reused;
+    total.failed += s.failed;
+    total.interrupted += s.interrupted;
+    for (const auto& f : s.failures) total.failures.push_back(setting.slug + "/" + f);
+  }
+  if (options.rank == 0 && !options.prepare_only && total.interrupted == 0) {
+    const auto target = options.out / m.experiment / "study.h5";
+    write_atomically(target, [&](store::File& file) {
+      write_provenance(file, m, omp_get_max_threads());
+      file.attribute("scenes", static_cast<std::int64_t>(settings.size()));
+      const store::Group entries = file.create_group("entries");
+      std::size_t n = 0;
+      for (const StudySetting& setting : settings)
+        for (std::size_t p = 0; p < setting.knobs.size(); ++p) {
+          const StudyKnob& knob = m.study.knobs[setting.knobs[p]];
+          const std::size_t v = setting.values[p];
+          const store::Group e = entries.create_group(fmt::format("{:03d}", n++));
+          e.attribute("knob_index", static_cast<std::int64_t>(setting.knobs[p]));
+          e.attribute("knob", knob.name);
+          e.attribute("key", knob.key);
+          e.attribute("value", knob.values[v]);
+          e.attribute("value_index", static_cast<std::int64_t>(v));
+          e.attribute("scene", setting.slug);
+          e.attribute("reference", static_cast<std::int64_t>(v == 0));
+          e.attribute("chosen", static_cast<std::int64_t>(!knob.chosen.empty() && knob.values[v] == knob.chosen));
+        }
+    });
+    fmt::print(stderr, "{}: {} scenes, index -> {}\n", m.experiment, settings.size(), target.string());
+  }
+  total.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  return total;
+}
+
 RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
   if (options.ranks > 1 && !options.barrier) throw std::invalid_argument("run_manifest: several ranks need a barrier");
+  if (manifest.kind == ManifestKind::speed_accuracy) return run_study(manifest, options);
   const auto mine = [&](std::size_t index) { return static_cast<int>(index % static_cast<std::size_t>(options.ranks)) == options.rank; };
   if (manifest.kind == ManifestKind::capillary_law) return mine(0) ? run_capillary_law(manifest, options) : RunSummary{};
   if (manifest.kind == ManifestKind::analysis) {  // nothing to run: the report reads the runs it names
@@ -434,19 +516,54 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
     spec.water_content = waters[k];
     const auto t0 = Clock::now();
     auto last = t0;
-    PreparedSample s;
-    try {
-      s = prepare_sample(spec, [&](const char* phase, double t, double measure) {
+    auto last_checkpoint = t0;
+    // A preparation checkpoint counts only if made for this very sample (same identity).
+    const std::filesystem::path checkpoint_path = checkpoint_file(path);
+    std::optional<PreparationProgress> resume_from;
+    if (options.resume && std::filesystem::exists(checkpoint_path)) {
+      const store::File file = store::File::open(checkpoint_path);
+      if (file.has_attribute("sample_identity") && file.string_attribute("sample_identity") == sample_identity(manifest, waters[k])) {
+        resume_from = read_preparation_checkpoint(file, manifest.material.grain_density);
+        board.line(fmt::format("sample w = {:g}: resuming the {} from {}", waters[k],
+                               resume_from->phase == 1 ? "deposition" : "consolidation", checkpoint_path.string()));
+      } else {
+        board.line(fmt::format("sample w = {:g}: the checkpoint {} was made for another sample; preparing afresh", waters[k],
+                               checkpoint_path.string()));
+      }
+    }
+    PreparationHooks hooks;
+    hooks.progress = [&](const char* phase, double t, double measure) {
       if (Clock::now() - last < std::chrono::seconds(5)) return;
       last = Clock::now();
       board.line(fmt::format("sample w = {:g}: {} at {:.3f} s simulated ({} {:.4g})", waters[k], phase, t,
                              std::string(phase) == "consolidation" ? "phi" : "kinetic energy ratio", measure));
+    };
+    hooks.checkpoint_due = [&] {
+      return std::chrono::duration<double>(Clock::now() - last_checkpoint).count() >= options.checkpoint_interval;
+    };
+    hooks.checkpoint = [&](const PreparationProgress& progress) {
+      write_atomically(checkpoint_path, [&](store::File& file) {
+        write_provenance(file, manifest, threads_per_job);
+        file.attribute("sample_identity", sample_identity(manifest, waters[k]));
+        write_preparation_checkpoint(file, progress);
       });
+      last_checkpoint = Clock::now();
+    };
+    if (options.stop) hooks.stop_requested = [&] { return options.stop->load(); };
+    PreparedSample s;
+    try {
+      s = prepare_sample(spec, hooks, resume_from ? &*resume_from : nullptr);
+    } catch (const PreparationInterrupted& stop) {
+      board.line(fmt::format("sample w = {:g}: {}; checkpoint {}", waters[k], stop.what(), checkpoint_path.string()));
+      std::lock_guard lock(summary_mutex);
+      ++summary.interrupted;
+      return;
     } catch (const SimulationFault& fault) {
       throw std::runtime_error(fmt::format("preparing the sample for w = {:g} failed: {}", waters[k], fault.what()));
     }
     const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
     save_sample(path, manifest, waters[k], s, wall, threads_per_job);
+    std::filesystem::remove(checkpoint_path);
     board.line(fmt::format("sample w = {:g}: {} grains, phi = {:.4f}{}, wet z = {:.2f}, {:.0f} s -> {}", waters[k],
                            s.particles.size(), s.solid_fraction,
                            s.reached_target ? "" : " (target not reached: limited by the walls)", s.coordination, wall,
@@ -470,7 +587,7 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
     }
   }
   if (options.stop && options.stop->load()) {
-    summary.interrupted = 1;
+    summary.interrupted = std::max<std::size_t>(summary.interrupted, 1);
     summary.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
     return summary;
   }

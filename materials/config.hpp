@@ -19,16 +19,18 @@ enum class Quantity { dimensionless, length, stress, density, surface_tension, a
 class ConfigError : public std::runtime_error {
  public:
   ConfigError(const std::string& file, int line, const std::string& key, const std::string& message)
-      : std::runtime_error(format(file, line, key, message)), file_(file), line_(line), key_(key) {}
+      : std::runtime_error(format(file, line, key, message)), file_(file), line_(line), key_(key), message_(message) {}
   const std::string& file() const { return file_; }
   int line() const { return line_; }  // 1-based, 0 when unknown
   const std::string& key() const { return key_; }
+  const std::string& message() const { return message_; }  // without file, line and key
 
  private:
   static std::string format(const std::string& file, int line, const std::string& key, const std::string& message);
   std::string file_;
   int line_;
   std::string key_;
+  std::string message_;
 };
 
 // "0.5 mm" -> 5e-4 for Quantity::length. Throws std::invalid_argument with what was expected.

@@ -13,6 +13,7 @@
 #include "validation/fabric.hpp"
 #include "validation/force_pdf.hpp"
 #include "validation/results_analysis.hpp"
+#include "validation/speed_accuracy.hpp"
 
 namespace pendular {
 
@@ -27,8 +28,9 @@ struct Measurement {
 // Lazily analyzed results, shared by the measurements.
 class Results {
  public:
-  Results(std::filesystem::path root, std::filesystem::path cards, const std::map<std::string, AnalysisSpec>& specs)
-      : root_(std::move(root)), cards_(std::move(cards)), specs_(specs) {}
+  Results(std::filesystem::path root, std::filesystem::path cards, std::filesystem::path references,
+          const std::map<std::string, AnalysisSpec>& specs)
+      : root_(std::move(root)), cards_(std::move(cards)), references_(std::move(references)), specs_(specs) {}
   // The run an analysis manifest names; throws (a "not run" with the reason) when there is no manifest.
   const CaseStrength* analysed(const std::string& manifest) {
     const auto it = specs_.find(manifest);
@@ -53,9 +55,10 @@ class Results {
   }
   const std::filesystem::path& cards() const { return cards_; }
   const std::filesystem::path& root() const { return root_; }
+  const std::filesystem::path& references() const { return references_; }
 
  private:
-  std::filesystem::path root_, cards_;
+  std::filesystem::path root_, cards_, references_;
   std::map<std::string, AnalysisSpec> specs_;
   bool analyzed_ = false;
   std::vector<ExperimentAnalysis> analyses_;
@@ -349,6 +352,24 @@ const std::map<std::string, Measure>& measures() {
        [](Results& r) { return fabric_measure(r, [](const auto& k) { return k[2].vertical_anisotropy / k[1].vertical_anisotropy; }); }},
       {"yield-loci.fabric_shear_plane_over_vertical",
        [](Results& r) { return fabric_measure(r, [](const auto& k) { return k[0].horizontal_anisotropy / k[0].vertical_anisotropy; }); }},
+      {"speed-accuracy.chosen_over_tolerance",
+       // The quick profile's value of each knob moves c and mu by how much of validation's tolerances:
+       // the worst of |change of c| / tol_c and |change of mu| / tol_mu over the chosen values.
+       [](Results& r) -> std::optional<Measurement> {
+         const auto study = analyze_study(r.root() / "speed-accuracy", study_tolerances(r.references()));
+         if (!study) return std::nullopt;
+         double worst = -1;
+         std::string detail;
+         for (const auto& p : study->points) {
+           if (!p.chosen || p.reference) continue;
+           const double ratio = std::max(std::abs(p.cohesion_change) / study->tolerances.cohesion,
+                                         std::abs(p.friction_change) / study->tolerances.friction);
+           if (ratio > worst) worst = ratio, detail = p.knob + " = " + p.value + ": c " + format(std::round(1000 * p.cohesion_change) / 10) +
+                                                      " %, mu " + format(std::round(1000 * p.friction_change) / 1000);
+         }
+         if (worst < 0) return Measurement{0, {}, {}, "every chosen value is its knob's reference"};
+         return Measurement{worst, {}, {}, "worst: " + detail};
+       }},
       {"theory.c_th",
        [](Results& r) -> std::optional<Measurement> {
          double worst = 0;
@@ -377,7 +398,7 @@ std::vector<CheckResult> check_results(const std::filesystem::path& results, con
                                        const std::filesystem::path& cards,
                                        const std::map<std::string, AnalysisSpec>& analyses) {
   config::Section root = config::Section::load_file(references);
-  Results data(results, cards, analyses);
+  Results data(results, cards, references, analyses);
   std::vector<CheckResult> out;
   for (config::Section entry : root.sections("references")) {
     CheckResult c;

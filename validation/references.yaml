@@ -193,3 +193,13 @@ references:
     why: >-
       Eq. cth is linear in s, and the cards' s match Table II's two-digit values within 0.8 % (0.796 for
       0.79); Table II also rounds c_th to three digits (118 for the 118.5 that s = 0.79 gives): 1.5 %
+  - id: speed.chosen_within
+    quantity: worst change of c or mu that a quick-profile knob value makes, over validation's tolerance for it
+    source: workbench (issue 7, "the cheapest scene whose c and mu stay within the tolerances that validation/ holds")
+    measure: speed-accuracy.chosen_over_tolerance
+    compare: below
+    value: 1
+    why: >-
+      1 is the tolerance itself (fig10.c_m's relative band for c, fig10.mu's absolute band for mu, read
+      from this file): a chosen value moving c or mu by more would make the quick profile fail checks
+      the paper scene passes

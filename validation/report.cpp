@@ -17,6 +17,7 @@
 #include "validation/fabric.hpp"
 #include "validation/force_pdf.hpp"
 #include "validation/results_analysis.hpp"
+#include "validation/speed_accuracy.hpp"
 
 namespace pendular {
 
@@ -382,6 +383,80 @@ std::string machine_line(int threads) {
   return std::to_string(sysconf(_SC_NPROCESSORS_ONLN)) + " cores, " + std::to_string(threads) + " thread(s) used";
 }
 
+// The speed/accuracy study (experiments/speed-accuracy.yaml): change from each knob's reference
+// against cost, one point per scene, the Pareto front, and the table the quick profile is chosen from.
+void study_section(const std::optional<StudyAnalysis>& study, const fs::path& dir, std::vector<ReportFigure>& figures,
+                   std::ostream& md, std::ostream& html, const char* colour_pass, const char* colour_fail) {
+  if (!study || study->points.empty()) return;
+  std::ostringstream csv;
+  csv << "knob,value,scene,reference,chosen,cost_s,grains,steps,tau_dry_Pa,tau_wet_Pa,c_Pa,mu,c_change_percent,"
+         "tau_change_percent,mu_change,error_percent,within_tolerance,pareto\n";
+  std::map<std::size_t, std::vector<std::vector<double>>> per_knob;
+  std::map<std::size_t, std::string> knob_names;
+  std::vector<std::vector<double>> front;
+  for (const auto& p : study->points) {
+    csv << '"' << p.knob << "\",\"" << p.value << "\"," << p.scene << "," << p.reference << "," << p.chosen << "," << p.cost_seconds << ","
+        << p.grains << "," << p.steps << "," << p.tau_dry << "," << p.tau_wet << "," << p.cohesion << "," << p.friction << ","
+        << 100 * p.cohesion_change << "," << 100 * p.tau_change << "," << p.friction_change << "," << 100 * p.error << ","
+        << p.within << "," << p.pareto << "\n";
+    if (std::isnan(p.error)) continue;
+    per_knob[p.knob_index].push_back({p.cost_seconds, 100 * p.error});
+    knob_names[p.knob_index] = p.knob;
+    if (p.pareto) front.push_back({p.cost_seconds, 100 * p.error});
+  }
+  const fs::path all = dir / "speed_accuracy.csv";
+  plots::write_text(all, csv.str());
+  std::sort(front.begin(), front.end());
+  std::vector<plots::Curve> curves;
+  std::vector<fs::path> data{all};
+  for (const auto& [k, rows] : per_knob) {
+    const fs::path f = dir / ("speed_accuracy_knob" + std::to_string(k) + ".csv");
+    plots::write_csv(f, "cost_s,error_percent", rows);
+    curves.push_back({f, 1, 2, knob_names[k], "points pointsize 1.8 pointtype " + std::to_string(5 + 2 * static_cast<int>(k % 4))});
+    data.push_back(f);
+  }
+  const fs::path front_csv = dir / "speed_accuracy_pareto.csv";
+  plots::write_csv(front_csv, "cost_s,error_percent", front);
+  curves.push_back({front_csv, 1, 2, "Pareto front", "lines dashtype 2 linewidth 2 linecolor rgb 'black'"});
+  data.push_back(front_csv);
+  plots::Figure fig{dir / "speed_accuracy", "Speed against accuracy: each scene's change of c or tau_m from its knob's reference",
+                    "cost of the dry and the wet shear (s, wall time)", "max(|change of c|, |change of tau_m|) (%)", true, curves,
+                    {{100 * study->tolerances.cohesion, "tolerance of c (" + num(100 * study->tolerances.cohesion) + " %)"}}};
+  fig.extra = "set yrange [0:*]\nset offsets 0, 0, graph 0.08, 0\nset key outside right";
+  plots::draw(fig);
+  figures.push_back({"Speed against accuracy", "One point per scene of experiments/speed-accuracy.yaml (one knob changed from the base scene); "
+                     "the change is taken against the knob's reference (its most expensive value). c = tau_m(w = 0.01) - tau_m(dry) at "
+                     "300 Pa. The quick profile uses, for each knob, a value within the tolerances (table below the verdicts).",
+                     dir / "speed_accuracy.png", data});
+
+  md << "\n## Speed against accuracy (experiments/speed-accuracy.yaml)\n\nEach knob alone, against its reference (first row of "
+        "the knob). A value is within tolerance when it moves c by less than " << num(100 * study->tolerances.cohesion)
+     << " % and mu by less than " << num(study->tolerances.friction) << " (the tolerances of fig10.c_m and fig10.mu). Cost: "
+        "wall time of the dry and the wet shear, one thread each.\n\n"
+        "| knob | value | cost (s) | grains | tau_m dry / wet (Pa) | c (Pa) | mu (secant) | change of c | change of tau_m | change of mu | within | Pareto | quick |\n"
+        "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  html << "<h2>Speed against accuracy (experiments/speed-accuracy.yaml)</h2><p>Each knob alone, against its reference (first row of "
+          "the knob). A value is within tolerance when it moves c by less than " << num(100 * study->tolerances.cohesion)
+       << " % and mu by less than " << num(study->tolerances.friction) << " (the tolerances of fig10.c_m and fig10.mu). Cost: "
+          "wall time of the dry and the wet shear, one thread each.</p><table><tr><th>knob</th><th>value</th><th>cost (s)</th>"
+          "<th>grains</th><th>tau_m dry / wet (Pa)</th><th>c (Pa)</th><th>mu (secant)</th><th>change of c</th><th>change of tau_m</th>"
+          "<th>change of mu</th><th>within</th><th>Pareto</th><th>quick</th></tr>";
+  for (const auto& p : study->points) {
+    const std::string value = p.value + (p.reference ? " (reference)" : "");
+    const std::string cells[] = {p.knob, value, num(p.cost_seconds, 3), num(p.grains, 5), num(p.tau_dry, 4) + " / " + num(p.tau_wet, 4),
+                                 num(p.cohesion, 3), num(p.friction, 3), num(100 * p.cohesion_change, 2) + " %",
+                                 num(100 * p.tau_change, 2) + " %", num(p.friction_change, 2), p.within ? "yes" : "no",
+                                 p.pareto ? "yes" : "", p.chosen ? "chosen" : ""};
+    md << "|";
+    html << "<tr style='background:" << (p.within ? colour_pass : colour_fail) << "'>";
+    for (const auto& c : cells) md << " " << c << " |", html << "<td>" << escape(c) << "</td>";
+    md << "\n";
+    html << "</tr>";
+  }
+  html << "</table>";
+  for (const auto& s : study->skipped) md << "\nNot reduced: " << s << "\n", html << "<p>Not reduced: " << escape(s) << "</p>";
+}
+
 }  // namespace
 
 ReportSummary write_report(const ReportInputs& in) {
@@ -389,7 +464,8 @@ ReportSummary write_report(const ReportInputs& in) {
   fs::create_directories(dir);
   const auto checks = check_results(in.results, in.references, in.cards, in.analyses);
   const auto analyses = analyze_results(in.results);
-  const auto figures = draw_figures(in.results, dir, analyses, checks, in.analyses);
+  auto figures = draw_figures(in.results, dir, analyses, checks, in.analyses);
+  const auto study = analyze_study(in.results / "speed-accuracy", study_tolerances(in.references));
   std::vector<CohesionModelRow> table;
   for (const auto& entry : fs::directory_iterator(in.cards))
     if (entry.path().extension() == ".yaml") table.push_back(cohesion_model_row(load_material_card(entry.path())));
@@ -397,7 +473,7 @@ ReportSummary write_report(const ReportInputs& in) {
 
   ReportSummary summary;
   for (const auto& c : checks) (c.verdict == Verdict::pass ? summary.passed : c.verdict == Verdict::fail ? summary.failed : summary.not_run)++;
-  summary.figures = figures.size();
+  summary.figures = figures.size() + (study && !study->points.empty() ? 1 : 0);
 
   // Markdown and HTML are built side by side from the same pieces.
   std::ostringstream md, html;
@@ -479,6 +555,7 @@ ReportSummary write_report(const ReportInputs& in) {
              << "</td><td>" << num(m->c_m, 4) << " (ours)</td></tr>";
       }
   html << "</table>";
+  study_section(study, dir, figures, md, html, colour_pass, colour_fail);
 
   md << "\n## Figures\n\n";
   html << "<h2>Figures</h2>";

@@ -20,6 +20,7 @@ std::string fmt_index(int n) {
 double steady_mean(const std::vector<double>& distance, const std::vector<double>& values, double start) {
   return steady_state(distance, values, start).mean;
 }
+}  // namespace
 
 CaseStrength read_case(const std::filesystem::path& file) {
   const store::File h5 = store::File::open(file);
@@ -46,7 +47,6 @@ CaseStrength read_case(const std::filesystem::path& file) {
   c.tau_series = series.read_doubles("tau");
   return c;
 }
-}  // namespace
 
 namespace {
 SnapshotForces read_snapshot_forces(const store::Group& snap) {

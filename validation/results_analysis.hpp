@@ -42,6 +42,9 @@ struct ExperimentAnalysis {
   std::vector<std::string> skipped;     // case files that could not be reduced, with the reason
 };
 
+// One case file reduced (throws when the run is shorter than <d> and has no steady state).
+CaseStrength read_case(const std::filesystem::path& case_file);
+
 // Normal forces (positive in compression) of every touching or bonded pair in the last snapshot of a
 // case file, and the snapshot's shear distance; empty when the case has no snapshot.
 struct SnapshotForces {

@@ -16,9 +16,9 @@ double kinetic_energy_ratio(const Simulation& simulation) {
   return energy_budget(simulation).kinetic() / (weight * mean_diameter);
 }
 
-SettleReport settle(Simulation& simulation, const SettleSettings& settings, const SettleProgress& progress) {
+SettleReport settle(Simulation& simulation, const SettleSettings& settings, const SettleProgress& progress, double start) {
   SettleReport report;
-  const double start = simulation.time();
+  if (std::isnan(start)) start = simulation.time();
   const auto steps_per_check =
       static_cast<std::size_t>(std::max(1.0, std::round(settings.check_interval / simulation.settings().time_step)));
   const std::size_t first_step = simulation.step_count();

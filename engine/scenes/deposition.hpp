@@ -1,4 +1,5 @@
 #pragma once
+#include <cmath>
 // Deposition under gravity until the kinetic energy is negligible (PHYSICS.md, preparation step 2).
 #include <functional>
 
@@ -27,6 +28,8 @@ struct SettleReport {
 using SettleProgress = std::function<void(double time, double kinetic_energy_ratio)>;
 
 double kinetic_energy_ratio(const Simulation& simulation);
-SettleReport settle(Simulation& simulation, const SettleSettings& settings, const SettleProgress& progress = {});
+// `start`: the simulated time the settling began, for a run resumed part way (NaN: now).
+SettleReport settle(Simulation& simulation, const SettleSettings& settings, const SettleProgress& progress = {},
+                    double start = std::nan(""));
 
 }  // namespace pendular

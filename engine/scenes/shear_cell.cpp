@@ -1,5 +1,7 @@
 #include "engine/scenes/shear_cell.hpp"
 
+#include <optional>
+
 #include <sstream>
 
 #include <numeric>
@@ -60,79 +62,121 @@ double lid_height_of(const Simulation& sim) { return sim.walls()[lid_wall].plane
 }  // namespace
 
 PreparedSample prepare_sample(const PreparationSpec& spec, const PhaseProgress& progress) {
+  PreparationHooks hooks;
+  hooks.progress = progress;
+  return prepare_sample(spec, hooks, nullptr);
+}
+
+PreparedSample prepare_sample(const PreparationSpec& spec, const PreparationHooks& hooks, const PreparationProgress* resume) {
   const ShearCellGeometry& g = spec.geometry;
   if (!(g.diameter > 0 && g.lower_height > 0 && g.upper_sample_height > 0 && g.upper_ring_height > g.upper_sample_height))
     throw std::invalid_argument("shear cell: bad geometry");
+  if (resume && resume->phase != 1 && resume->phase != 2) throw std::invalid_argument("prepare_sample: bad checkpoint phase");
   const double area = g.area();
-  const std::size_t grains =
-      spec.grains > 0 ? spec.grains
-                      : static_cast<std::size_t>(std::llround(spec.target_solid_fraction * area *
-                                                              (g.lower_height + g.upper_sample_height) /
-                                                              spec.material.sizes.mean_grain_volume()));
-  // 1. Random placement without overlap, loosely, in the cylinder above the floor.
-  const auto diameters = draw_diameters(spec.material.sizes, grains, spec.seed);
-  std::vector<double> radii(diameters.size());
-  std::transform(diameters.begin(), diameters.end(), radii.begin(), [](double d) { return 0.5 * d; });
-  const double solids = static_cast<double>(grains) * spec.material.sizes.mean_grain_volume();
-  const double height = solids / (spec.placement_solid_fraction * area);
-  PlacementRegion region;
-  region.box = {Vec3(-0.5 * g.diameter, -0.5 * g.diameter, 0.0), Vec3(0.5 * g.diameter, 0.5 * g.diameter, height)};
-  region.cylinder_radius = 0.5 * g.diameter;
-  const auto centers = place_without_overlap(radii, region, spec.seed + 1);
-  Particles particles;
-  particles.reserve(grains);
-  for (std::size_t i = 0; i < grains; ++i) particles.add(centers[i], radii[i], spec.material.density);
-
-  const double grain_mass = particles.total_mass();
-  const double lid_mass = spec.lid_mass > 0 ? spec.lid_mass : 0.1 * grain_mass;
   SimulationSettings settings;
   settings.time_step = spec.time_step;
   settings.skin = spec.skin_fraction * spec.material.sizes.number_mean_diameter();
   settings.background_damping = spec.deposition_drag;
-
-  // 2. Dry deposition under gravity until the kinetic energy is negligible; the lid waits far above.
-  PreparedSample out;
   ContactLawParameters law = spec.material.grain_law;
-  Simulation deposit(std::move(particles), InteractionTable::uniform(law),
-                     cell_walls(spec, g.lower_height + g.upper_ring_height, lid_mass, 0.0), settings);
-  deposit.walls()[lid_wall].drive = WallDrive::fixed;
-  const SettleReport settled = settle(deposit, spec.deposition, [&](double t, double ratio) {
-    if (progress) progress("deposition", t, ratio);
-  });
-  out.deposition_time = settled.time;
+  PreparedSample out;
 
-  // 3. Bonds for the case's water content on the deposited packing.
-  Particles deposited = deposit.particles();
-  for (auto& v : deposited.velocity) v.setZero();
-  for (auto& w : deposited.spin) w.setZero();
-  settings.background_damping = 0.0;
-  out.water_volume = water_volume_for_content(spec.water_content, grain_mass, spec.material.liquid.density);
+  // At a check that does not end its phase: a checkpoint when due, and a stop when asked.
+  auto at_check = [&](const Simulation& sim, int phase) {
+    const bool stop = hooks.stop_requested && hooks.stop_requested();
+    if (!hooks.checkpoint || !(stop || (hooks.checkpoint_due && hooks.checkpoint_due()))) {
+      if (stop) throw PreparationInterrupted("preparation interrupted (no checkpoint kept)");
+      return;
+    }
+    PreparationProgress p;
+    p.phase = phase;
+    p.simulation = sim.capture();
+    p.deposition_time = out.deposition_time;
+    p.attribution = out.attribution;
+    hooks.checkpoint(p);
+    if (stop) throw PreparationInterrupted(phase == 1 ? "preparation interrupted during deposition" : "preparation interrupted during consolidation");
+  };
 
-  // 4. Frictionless consolidation under the lid until phi reaches the target, then friction on.
-  law.friction = 0.0;
-  const double top = top_of_grains(deposited);
-  Simulation sim(std::move(deposited), InteractionTable::uniform(law),
-                 cell_walls(spec, top, lid_mass, spec.consolidation_stress * area), settings);  // lid resting on the top grain
-  if (out.water_volume > 0.0) out.attribution = sim.wet(out.water_volume, spec.material.liquid, Redistribution::global);
-  const double volume = solids_volume(sim.particles());
+  std::optional<Simulation> sim;
+  double grain_mass = 0, lid_mass = 0, solids = 0;
+  if (!resume || resume->phase == 1) {
+    std::optional<Simulation> deposit;
+    if (resume) {
+      deposit.emplace(resume->simulation, InteractionTable::uniform(law));
+      grain_mass = deposit->particles().total_mass();
+      lid_mass = spec.lid_mass > 0 ? spec.lid_mass : 0.1 * grain_mass;
+    } else {
+      const std::size_t grains =
+          spec.grains > 0 ? spec.grains
+                          : static_cast<std::size_t>(std::llround(spec.target_solid_fraction * area *
+                                                                  (g.lower_height + g.upper_sample_height) /
+                                                                  spec.material.sizes.mean_grain_volume()));
+      // 1. Random placement without overlap, loosely, in the cylinder above the floor.
+      const auto diameters = draw_diameters(spec.material.sizes, grains, spec.seed);
+      std::vector<double> radii(diameters.size());
+      std::transform(diameters.begin(), diameters.end(), radii.begin(), [](double d) { return 0.5 * d; });
+      const double placed = static_cast<double>(grains) * spec.material.sizes.mean_grain_volume();
+      const double height = placed / (spec.placement_solid_fraction * area);
+      PlacementRegion region;
+      region.box = {Vec3(-0.5 * g.diameter, -0.5 * g.diameter, 0.0), Vec3(0.5 * g.diameter, 0.5 * g.diameter, height)};
+      region.cylinder_radius = 0.5 * g.diameter;
+      const auto centers = place_without_overlap(radii, region, spec.seed + 1);
+      Particles particles;
+      particles.reserve(grains);
+      for (std::size_t i = 0; i < grains; ++i) particles.add(centers[i], radii[i], spec.material.density);
+      grain_mass = particles.total_mass();
+      lid_mass = spec.lid_mass > 0 ? spec.lid_mass : 0.1 * grain_mass;
+      // 2. Dry deposition under gravity until the kinetic energy is negligible; the lid waits far above.
+      deposit.emplace(std::move(particles), InteractionTable::uniform(law),
+                      cell_walls(spec, g.lower_height + g.upper_ring_height, lid_mass, 0.0), settings);
+      deposit->walls()[lid_wall].drive = WallDrive::fixed;
+    }
+    const SettleReport settled = settle(*deposit, spec.deposition, [&](double t, double ratio) {
+      if (hooks.progress) hooks.progress("deposition", t, ratio);
+      if (ratio >= spec.deposition.kinetic_energy_ratio) at_check(*deposit, 1);  // not the check that ends it
+    }, 0.0);
+    out.deposition_time = settled.time;
+
+    // 3. Bonds for the case's water content on the deposited packing.
+    Particles deposited = deposit->particles();
+    for (auto& v : deposited.velocity) v.setZero();
+    for (auto& w : deposited.spin) w.setZero();
+    settings.background_damping = 0.0;
+    out.water_volume = water_volume_for_content(spec.water_content, grain_mass, spec.material.liquid.density);
+
+    // 4. Frictionless consolidation under the lid until phi reaches the target, then friction on.
+    law.friction = 0.0;
+    const double top = top_of_grains(deposited);
+    sim.emplace(std::move(deposited), InteractionTable::uniform(law),
+                cell_walls(spec, top, lid_mass, spec.consolidation_stress * area), settings);  // lid resting on the top grain
+    if (out.water_volume > 0.0) out.attribution = sim->wet(out.water_volume, spec.material.liquid, Redistribution::global);
+  } else {
+    law.friction = 0.0;
+    sim.emplace(resume->simulation, InteractionTable::uniform(law));
+    out.deposition_time = resume->deposition_time;
+    out.attribution = resume->attribution;
+    grain_mass = sim->particles().total_mass();
+    out.water_volume = water_volume_for_content(spec.water_content, grain_mass, spec.material.liquid.density);
+  }
+  solids = solids_volume(sim->particles());
   const auto steps_per_check = static_cast<std::size_t>(std::max(1.0, std::round(1e-4 / spec.time_step)));
   double phi = 0.0;
-  while (sim.time() < spec.max_consolidation_time) {
-    sim.run(steps_per_check);
-    phi = volume / (area * lid_height_of(sim));
-    if (progress) progress("consolidation", sim.time(), phi);
+  while (sim->time() < spec.max_consolidation_time) {
+    sim->run(steps_per_check);
+    phi = solids / (area * lid_height_of(*sim));
+    if (hooks.progress) hooks.progress("consolidation", sim->time(), phi);
     if (phi >= spec.target_solid_fraction) {
       out.reached_target = true;
       break;
     }
+    if (sim->time() < spec.max_consolidation_time) at_check(*sim, 2);  // not the check that ends it
   }
-  out.consolidation_time = sim.time();
-  sim.set_grain_friction(spec.material.grain_law.friction);
+  out.consolidation_time = sim->time();
+  sim->set_grain_friction(spec.material.grain_law.friction);
   out.solid_fraction = phi;
-  out.lid_height = lid_height_of(sim);
-  out.coordination = sim.is_wet() ? bond_counts(sim).z() : 0.0;
-  out.bonds = sim.bond_records();
-  out.particles = sim.particles();
+  out.lid_height = lid_height_of(*sim);
+  out.coordination = sim->is_wet() ? bond_counts(*sim).z() : 0.0;
+  out.bonds = sim->bond_records();
+  out.particles = sim->particles();
   // Stored samples keep positions, radii and liquid only, so the sample handed on is that: at rest,
   // whether it comes from this call or from its file.
   for (auto& v : out.particles.velocity) v.setZero();

@@ -4,6 +4,7 @@
 // constant vertical load. Plain descriptions in, records out through callbacks.
 #include <cstdint>
 #include <functional>
+#include <stdexcept>
 #include <vector>
 
 #include "engine/bridges.hpp"
@@ -61,7 +62,32 @@ struct PreparedSample {
 
 using PhaseProgress = std::function<void(const char* phase, double simulated_time, double measure)>;
 
+// Where an interrupted preparation stands, at one of its checks: enough to finish it exactly as an
+// uninterrupted preparation would.
+struct PreparationProgress {
+  int phase = 1;                   // 1: deposition, 2: consolidation (after the attribution)
+  SimulationState simulation;
+  double deposition_time = 0;      // s, phase 2 only
+  AttributionReport attribution;   // phase 2 only
+};
+
+class PreparationInterrupted : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct PreparationHooks {
+  PhaseProgress progress;
+  std::function<bool()> checkpoint_due;                           // asked at every check of either phase
+  std::function<void(const PreparationProgress&)> checkpoint;
+  std::function<bool()> stop_requested;                           // SIGINT/SIGTERM: checkpoint, then PreparationInterrupted
+};
+
 PreparedSample prepare_sample(const PreparationSpec& spec, const PhaseProgress& progress = {});
+// The same with checkpoints, or continued from one (`resume`): the sample is bit for bit the one an
+// uninterrupted preparation gives.
+PreparedSample prepare_sample(const PreparationSpec& spec, const PreparationHooks& hooks,
+                              const PreparationProgress* resume = nullptr);
 
 struct ShearSpec {
   double confining_stress = 300;      // Pa, N / S on the lid

@@ -66,8 +66,8 @@ int run_command(const RunCommandOptions& o, bool prepare_only) {
              manifest.experiment, s.samples_prepared, s.samples_reused, s.ran, s.resumed, s.reused, s.failed,
              s.interrupted, s.wall_seconds, o.out);
   if (s.interrupted > 0) {
-    fmt::print(stderr, "{}: interrupted; continue with: pendular run {} --profile {} --out {} --resume\n",
-               manifest.experiment, o.manifest, o.profile, o.out);
+    fmt::print(stderr, "{}: interrupted; continue with: pendular {} {} --profile {} --out {} --resume\n",
+               manifest.experiment, prepare_only ? "prepare" : "run", o.manifest, o.profile, o.out);
     return 4;
   }
   return s.failed > 0 ? 3 : 0;
@@ -78,7 +78,7 @@ void add_common(CLI::App* cmd, const std::shared_ptr<RunCommandOptions>& o) {
   cmd->add_option("--profile", o->profile, "quick (default), paper, or test (a tiny cell, for the tests)")->check(CLI::IsMember({"quick", "paper", "test"}));
   cmd->add_option("--out", o->out, "Results directory (default: results)");
   cmd->add_option("--jobs", o->jobs, "Cases run at once; threads are split among them")->check(CLI::Range(1, 256));
-  cmd->add_flag("--resume", o->resume, "Continue interrupted cases from their checkpoints");
+  cmd->add_flag("--resume", o->resume, "Continue interrupted cases and sample preparations from their checkpoints");
   cmd->add_option("--checkpoint-every", o->checkpoint_every, "Seconds of wall time between checkpoints (default 60)")
       ->check(positive_number);
   cmd->add_flag("--mpi", o->mpi, "Spread the cases over MPI ranks (run under mpirun; each rank writes its own case files)");

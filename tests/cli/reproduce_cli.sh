@@ -20,6 +20,12 @@ for render in fig11a fig11b; do [ -s "$report/$render.png" ] || fail "no $render
 grep -q "^### Fig. 11(a)" "$report/report.md" || fail "the report does not show Fig. 11"
 grep -q "^### Stability map" "$report/report.md" || fail "the report does not show the stability map"
 [ -s "$report/stability.png" ] && [ -s "$report/stability_map.csv" ] || fail "the stability map is incomplete"
+grep -q "^### Speed against accuracy" "$report/report.md" || fail "the report does not show the speed/accuracy chart"
+grep -q "^## Speed against accuracy" "$report/report.md" || fail "the report has no speed/accuracy table"
+[ -s "$report/speed_accuracy.png" ] && [ -s "$report/speed_accuracy.csv" ] || fail "the speed/accuracy chart is incomplete"
+# Test profile: the base scene and the 1 us scene, each its knob's value once -> two table rows.
+[ "$(grep -c '^| time step |' "$report/report.md")" = 2 ] || fail "expected 2 speed/accuracy rows for the test profile's knob"
+grep -q "^| speed.chosen_within | pass" "$report/report.md" || fail "the study's check did not pass"
 grep -q "^| table2.c_th | pass" "$report/report.md" || fail "no Table II verdict"
 grep -q "data:image/png;base64," "$report/report.html" || fail "the HTML does not embed its figures"
 grep -q "checks: \*\*" "$report/report.md" || fail "no summary line"

@@ -32,6 +32,27 @@ resumed="$out/killed/tiny-shear/sigma-300Pa_w-0.01.h5"
 [ -f "$checkpoint" ] && fail "the checkpoint was left behind"
 [ "$(series "$ref")" = "$(series "$resumed")" ] || fail "resumed series differ from the uninterrupted run"
 
+# A preparation killed with SIGKILL after a checkpoint and continued with --resume gives the same
+# sample, bit for bit, as the uninterrupted run's.
+sample_data() { h5dump -d /position -d /free_liquid -d /bond_pairs -d /bond_volume "$1" | grep -v HDF5; }
+"$program" prepare "$manifest" --out "$out/prep" --checkpoint-every 0.2 2> "$out/log4" &
+pid=$!
+for _ in $(seq 1 300); do ls "$out"/prep/samples/*.checkpoint > /dev/null 2>&1 && break; sleep 0.02; done
+ls "$out"/prep/samples/*.checkpoint > /dev/null 2>&1 || fail "no preparation checkpoint appeared"
+sleep 0.3
+kill -9 "$pid"; wait "$pid" 2> /dev/null
+ref_sample=$(ls "$out"/straight/samples/sample-*.h5)
+name=$(basename "$ref_sample")
+if [ -f "$out/prep/samples/$name" ]; then
+  echo "note: the preparation finished before the kill; the preparation resume was not exercised"
+else
+  "$program" prepare "$manifest" --out "$out/prep" --resume 2> "$out/log5" || fail "prepare --resume failed: $(tail -3 "$out/log5")"
+  grep -q "resuming the" "$out/log5" || fail "the preparation did not resume from its checkpoint"
+  [ -f "$out/prep/samples/$name" ] || fail "no sample after the resumed preparation"
+  ls "$out"/prep/samples/*.checkpoint > /dev/null 2>&1 && fail "the preparation checkpoint was left behind"
+  [ "$(sample_data "$ref_sample")" = "$(sample_data "$out/prep/samples/$name")" ] || fail "the resumed sample differs from the uninterrupted one"
+fi
+
 # SIGTERM: a clean stop with a checkpoint and a hint.
 "$program" prepare "$manifest" --out "$out/term" 2> /dev/null
 "$program" run "$manifest" --out "$out/term" --checkpoint-every 1000 2> "$out/log3" &

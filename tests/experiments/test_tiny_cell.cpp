@@ -60,6 +60,47 @@ TEST_CASE("a tiny wet shear cell runs end to end and stores every dataset", "[la
   CHECK(snap.read_integers("pairs").size() == 2 * snap.read_doubles("pair_normal_force").size());
 }
 
+TEST_CASE("a preparation continued from a checkpoint of either phase gives the same sample bit for bit", "[lab][resume]") {
+  Manifest m = load_manifest(root / "tests/lab/tiny-shear.yaml", "quick");
+  PreparationSpec spec = m.preparation;
+  spec.water_content = 0.01;
+  const PreparedSample straight = prepare_sample(spec);
+  // Keep a checkpoint at every check of both phases, then continue from one of each.
+  std::vector<PreparationProgress> kept;
+  PreparationHooks hooks;
+  hooks.checkpoint_due = [] { return true; };
+  hooks.checkpoint = [&](const PreparationProgress& p) { kept.push_back(p); };
+  const PreparedSample with_checkpoints = prepare_sample(spec, hooks);
+  CHECK(with_checkpoints.particles.position == straight.particles.position);  // checkpoints change nothing
+  const auto deposition = std::find_if(kept.begin(), kept.end(), [](const auto& p) { return p.phase == 1; });
+  const auto consolidation = std::find_if(kept.rbegin(), kept.rend(), [](const auto& p) { return p.phase == 2; });
+  REQUIRE(deposition != kept.end());
+  REQUIRE(consolidation != kept.rend());
+  for (const PreparationProgress* from : {&*deposition, &*consolidation}) {
+    INFO("resumed from phase " << from->phase << " at t = " << from->simulation.time << " s");
+    const PreparedSample resumed = prepare_sample(spec, PreparationHooks{}, from);
+    CHECK(resumed.particles.position == straight.particles.position);
+    CHECK(resumed.particles.free_liquid == straight.particles.free_liquid);
+    REQUIRE(resumed.bonds.size() == straight.bonds.size());
+    std::size_t differing = 0;
+    for (std::size_t b = 0; b < resumed.bonds.size(); ++b)
+      differing += resumed.bonds[b].i != straight.bonds[b].i || resumed.bonds[b].j != straight.bonds[b].j ||
+                   resumed.bonds[b].volume != straight.bonds[b].volume;
+    CHECK(differing == 0);
+    CHECK(resumed.solid_fraction == straight.solid_fraction);
+    CHECK(resumed.attribution.bonds == straight.attribution.bonds);
+    CHECK(resumed.deposition_time == straight.deposition_time);
+    CHECK(resumed.consolidation_time == straight.consolidation_time);
+  }
+  // A stop request checkpoints first, then stops.
+  std::size_t checks = 0;
+  PreparationHooks stopping;
+  stopping.checkpoint = [&](const PreparationProgress&) { ++checks; };
+  stopping.stop_requested = [] { return true; };
+  CHECK_THROWS_AS(prepare_sample(spec, stopping), PreparationInterrupted);
+  CHECK(checks == 1);
+}
+
 TEST_CASE("a tiny dry cell at rest: the plane carries N / S plus the weight above", "[lab]") {
   const auto path = run_tiny(0.0, "dry");
   const store::File file = store::File::open(path);

@@ -1,0 +1,152 @@
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+
+#include "experiments/manifest.hpp"
+#include "materials/config.hpp"
+#include "validation/speed_accuracy.hpp"
+
+using namespace pendular;
+
+namespace {
+const std::filesystem::path root(PENDULAR_SOURCE_DIR);
+const std::filesystem::path study_file = root / "experiments/speed-accuracy.yaml";
+
+std::string read(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// The study manifest with one piece of text replaced, written beside the real one's card path.
+std::string study_error(const std::string& from, const std::string& to) {
+  std::string text = read(study_file);
+  REQUIRE(text.find(from) != std::string::npos);
+  text.replace(text.find(from), from.size(), to);
+  const auto dir = std::filesystem::temp_directory_path() / "pendular-study" / "experiments";
+  std::filesystem::create_directories(dir);
+  std::filesystem::create_directories(dir.parent_path() / "materials" / "cards");
+  std::filesystem::copy_file(root / "materials/cards/simulation-mix.yaml", dir.parent_path() / "materials/cards/simulation-mix.yaml",
+                             std::filesystem::copy_options::overwrite_existing);
+  std::ofstream(dir / "speed-accuracy.yaml") << text;
+  try {
+    load_manifest(dir / "speed-accuracy.yaml", "paper");
+  } catch (const config::ConfigError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+// What each knob the study knows of sets in a loaded manifest.
+const std::map<std::string, std::function<double(const Manifest&)>>& knob_fields() {
+  static const std::map<std::string, std::function<double(const Manifest&)>> fields{
+      {"shear.time_step", [](const Manifest& m) { return m.shear.time_step; }},
+      {"shear.velocity", [](const Manifest& m) { return m.shear.velocity; }},
+      {"shear.distance", [](const Manifest& m) { return m.shear.distance; }},
+      {"contact.normal_stiffness", [](const Manifest& m) { return m.preparation.material.grain_law.normal_stiffness; }},
+      {"geometry.diameter", [](const Manifest& m) { return m.preparation.geometry.diameter; }},
+      {"preparation.skin", [](const Manifest& m) { return m.preparation.skin_fraction; }},
+      {"record.interval", [](const Manifest& m) { return m.shear.record_interval; }},
+  };
+  return fields;
+}
+}  // namespace
+
+TEST_CASE("the speed/accuracy study expands to one scene per distinct knob value", "[lab][study]") {
+  const Manifest study = load_manifest(study_file, "paper");
+  REQUIRE(study.kind == ManifestKind::speed_accuracy);
+  REQUIRE(study.study.knobs.size() == 7);
+  const auto settings = expand_study(study);
+  // Every value of every knob once, the base's own values folded into one base scene.
+  std::size_t values = 0, at_base = 0;
+  const Manifest base = study_setting_manifest(study, settings.front());
+  for (const auto& k : study.study.knobs) {
+    values += k.values.size();
+    for (std::size_t v = 0; v < k.values.size(); ++v) {
+      StudySetting one{"probe", {static_cast<std::size_t>(&k - &study.study.knobs[0])}, {v}};
+      const Manifest m = study_setting_manifest(study, one);
+      if (knob_fields().at(k.key)(m) == knob_fields().at(k.key)(base)) ++at_base;
+    }
+  }
+  CHECK(at_base == study.study.knobs.size());  // each knob lists the base's value exactly once
+  CHECK(settings.size() == 1 + values - at_base);
+  CHECK(settings.front().slug == "base");
+  CHECK(settings.front().knobs.size() == study.study.knobs.size());
+  CHECK(base.kind == ManifestKind::shear);
+  CHECK(base.experiment == "speed-accuracy/base");
+  CHECK(base.water_contents == std::vector<double>{0.0, 0.01});
+
+  // A scene changes its knob and only it; the stiffness carries its time steps along.
+  for (const auto& s : settings) {
+    if (s.slug == "time_step-0.5us") {
+      const Manifest m = study_setting_manifest(study, s);
+      CHECK(m.shear.time_step == Approx(0.5e-6));
+      CHECK(m.preparation.time_step == base.preparation.time_step);
+      CHECK(m.shear.velocity == base.shear.velocity);
+    }
+    if (s.slug == "normal_stiffness-4000N_m") {
+      const Manifest m = study_setting_manifest(study, s);
+      CHECK(m.preparation.material.grain_law.normal_stiffness == Approx(4000));
+      // dt keeps its fraction of the guide, dt_c ~ 1 / sqrt(k_n): 2 us at 1000 N/m is 1 us at 4000.
+      CHECK(m.shear.time_step == Approx(1e-6));
+      CHECK(m.preparation.time_step == Approx(1e-6));
+      CHECK(m.shear.time_step / m.time_step_guide == Approx(base.shear.time_step / base.time_step_guide).epsilon(1e-3));
+    }
+  }
+  // Scene manifests differ in their resolved text, which is what stored cases are compared with.
+  CHECK(study_setting_manifest(study, settings[1]).resolved_yaml != base.resolved_yaml);
+}
+
+TEST_CASE("a bad study names the knob at fault", "[lab][study]") {
+  const std::string typo = study_error("key: shear.velocity", "key: shear.velocty");
+  CHECK_THAT(typo, Catch::Contains("study.knobs") && Catch::Contains("velocty"));
+  const std::string too_large = study_error("values: [0.5 us, 1 us, 2 us, 4 us, 8 us]", "values: [0.5 us, 2 us, 20 us]");
+  CHECK_THAT(too_large, Catch::Contains("shear.time_step = 20 us") && Catch::Contains("stability guide"));
+  const std::string no_section = study_error("key: shear.velocity", "key: shearing.velocity");
+  CHECK_THAT(no_section, Catch::Contains("no such section"));
+  const std::string with_count = study_error("shear.time_step: [1 us, 1.414 us, 2 us, 2.828 us, 4 us]", "shear.time_step: [1 us]");
+  CHECK_THAT(with_count, Catch::Contains("one value per value of the knob"));
+  const std::string chosen = study_error("chosen: 20 mm/s", "chosen: 25 mm/s");
+  CHECK_THAT(chosen, Catch::Contains("chosen") && Catch::Contains("one of the knob's values"));
+  const std::string sweep = study_error("key: shear.velocity", "key: sweep.confining_stress");
+  CHECK_THAT(sweep, Catch::Contains("not the study, its sweep"));
+}
+
+TEST_CASE("every shear manifest's quick profile uses the values the study chose", "[lab][study]") {
+  const Manifest study = load_manifest(study_file, "paper");
+  std::size_t manifests = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(root / "experiments")) {
+    if (entry.path().extension() != ".yaml") continue;
+    const Manifest paper = load_manifest(entry.path(), "paper");
+    if (paper.kind != ManifestKind::shear) continue;
+    const Manifest quick = load_manifest(entry.path(), "quick");
+    ++manifests;
+    for (std::size_t k = 0; k < study.study.knobs.size(); ++k) {
+      const StudyKnob& knob = study.study.knobs[k];
+      if (knob.chosen.empty()) continue;
+      const std::size_t v = static_cast<std::size_t>(std::find(knob.values.begin(), knob.values.end(), knob.chosen) - knob.values.begin());
+      const Manifest chosen = study_setting_manifest(study, StudySetting{"probe", {k}, {v}});
+      INFO(entry.path().filename().string() << ": " << knob.key << " should be " << knob.chosen);
+      if (knob.key == "record.interval")  // finer records cost little and lose nothing (Fig. 9 needs its rise)
+        CHECK(knob_fields().at(knob.key)(quick) <= knob_fields().at(knob.key)(chosen) * (1 + 1e-9));
+      else
+        CHECK(knob_fields().at(knob.key)(quick) == Approx(knob_fields().at(knob.key)(chosen)).epsilon(1e-9));
+    }
+  }
+  CHECK(manifests >= 4);  // yield-loci, stress-strain, half-bonds, method-compare
+}
+
+TEST_CASE("the Pareto front keeps the points nothing beats on both cost and error", "[lab][study]") {
+  // (cost, error): (1, 0.5) (2, 0.1) (3, 0.2) (4, 0) (2, 0.1) -> (3, 0.2) is beaten by (2, 0.1);
+  // the two equal points both stay (neither is better in one).
+  const auto front = pareto_front({1, 2, 3, 4, 2}, {0.5, 0.1, 0.2, 0.0, 0.1});
+  CHECK(front == std::vector<bool>{true, true, false, true, true});
+  CHECK(pareto_front({5}, {1}) == std::vector<bool>{true});
+}
+
+TEST_CASE("the study reads its tolerances from the references", "[lab][study]") {
+  const StudyTolerances t = study_tolerances(root / "validation/references.yaml");
+  CHECK(t.cohesion == Approx(0.3));   // fig10.c_m
+  CHECK(t.friction == Approx(0.08));  // fig10.mu
+}
