@@ -63,13 +63,27 @@ void set_key(YAML::Node node, const std::vector<std::string>& parts, const std::
   set_key(node[parts[k]], parts, value, k + 1);
 }
 
-// The YAML of one study scene: the base with a knob's value (and the keys set with it) in place.
-std::string scene_yaml(const Manifest& study, std::size_t knob, std::size_t value) {
+// The YAML of one study scene: the base with knobs' values (and the keys set with them) in place.
+std::string scene_yaml(const Manifest& study, const std::vector<std::pair<std::size_t, std::size_t>>& knob_values) {
   YAML::Node root = YAML::Load(study.study_base_yaml);
-  const StudyKnob& k = study.study.knobs[knob];
-  set_key(root, split_key(k.key), k.values[value]);
-  for (const auto& [key, values] : k.with) set_key(root, split_key(key), values[value]);
+  // Keys set along with a knob first, the knobs' own keys last: in the chosen combination a knob's
+  // choice wins over what another knob carries along (the stiffness knob's time steps at its base value).
+  for (const auto& [knob, value] : knob_values)
+    for (const auto& [key, values] : study.study.knobs[knob].with) set_key(root, split_key(key), values[value]);
+  for (const auto& [knob, value] : knob_values) set_key(root, split_key(study.study.knobs[knob].key), study.study.knobs[knob].values[value]);
   return YAML::Dump(root);
+}
+std::string scene_yaml(const Manifest& study, std::size_t knob, std::size_t value) { return scene_yaml(study, {{knob, value}}); }
+
+// Each knob with a chosen value, at that value.
+std::vector<std::pair<std::size_t, std::size_t>> chosen_values(const Manifest& study) {
+  std::vector<std::pair<std::size_t, std::size_t>> out;
+  for (std::size_t k = 0; k < study.study.knobs.size(); ++k) {
+    const StudyKnob& knob = study.study.knobs[k];
+    const auto it = std::find(knob.values.begin(), knob.values.end(), knob.chosen);
+    if (!knob.chosen.empty() && it != knob.values.end()) out.emplace_back(k, static_cast<std::size_t>(it - knob.values.begin()));
+  }
+  return out;
 }
 
 std::string slug_of(const std::string& key, const std::string& value) {
@@ -399,12 +413,19 @@ std::vector<StudySetting> expand_study(const Manifest& study) {
       s->knobs.push_back(k);
       s->values.push_back(v);
     }
+  const std::string chosen = scene_yaml(study, chosen_values(study));
+  if (chosen != yaml.front()) {
+    const auto same = std::find(yaml.begin(), yaml.end(), chosen);
+    if (same != yaml.end()) settings[static_cast<std::size_t>(same - yaml.begin())].combined = true;
+    else settings.push_back(StudySetting{"chosen", {}, {}, true});
+  }
   return settings;
 }
 
 Manifest study_setting_manifest(const Manifest& study, const StudySetting& setting) {
-  const std::string yaml =
-      setting.knobs.empty() ? study.study_base_yaml : scene_yaml(study, setting.knobs.front(), setting.values.front());
+  const std::string yaml = !setting.knobs.empty() ? scene_yaml(study, setting.knobs.front(), setting.values.front())
+                           : setting.combined   ? scene_yaml(study, chosen_values(study))
+                                                : study.study_base_yaml;
   Section scene = Section::load_string(yaml, study.file);
   Manifest m = load_resolved(scene.node(), study.file, study.profile);
   m.experiment = study.experiment + "/" + setting.slug;

@@ -56,6 +56,9 @@ struct StudySetting {
   std::string slug;                // directory name, "base" for the unchanged scene
   std::vector<std::size_t> knobs;  // (knob, value) pairs this scene stands for: knob index ...
   std::vector<std::size_t> values;  // ... and value index
+  // Every knob at its chosen value together (what the quick profile runs), compared with the base;
+  // present when some chosen value differs from the base's. Its own knobs/values list is empty.
+  bool combined = false;
 };
 
 struct CapillaryCurves {
@@ -106,8 +109,9 @@ std::map<std::string, AnalysisSpec> load_analysis_manifests(const std::filesyste
 
 std::vector<ShearCase> expand_cases(const Manifest& manifest);
 
-// The study's distinct scenes (a knob value equal to the base's is the base scene, run once), and the
-// shear manifest of one of them, its experiment id "<study>/<slug>".
+// The study's distinct scenes (a knob value equal to the base's is the base scene, run once; the
+// chosen combination last, slug "chosen", when it is not one of the others), and the shear manifest
+// of one of them, its experiment id "<study>/<slug>".
 std::vector<StudySetting> expand_study(const Manifest& study);
 Manifest study_setting_manifest(const Manifest& study, const StudySetting& setting);
 

@@ -44,12 +44,12 @@ std::uint64_t fnv1a(const std::string& text) {
   return h;
 }
 
-// Exactly the inputs that shape a prepared sample.
+// Exactly the inputs that shape a prepared sample (v2: the consolidation load is ramped).
 std::string sample_identity(const Manifest& m, double water_content) {
   const PreparationSpec& p = m.preparation;
   std::ostringstream id;
   id.precision(17);
-  id << "v1|" << read_text(m.material.file) << "|" << m.profile << "|" << p.seed << "|" << p.geometry.diameter << "|"
+  id << "v2|" << read_text(m.material.file) << "|" << m.profile << "|" << p.seed << "|" << p.geometry.diameter << "|"
      << p.geometry.lower_height << "|" << p.geometry.upper_sample_height << "|" << p.geometry.upper_ring_height << "|"
      << water_content << "|" << p.consolidation_stress << "|" << p.target_solid_fraction << "|" << p.time_step << "|"
      << p.grains << "|" << p.max_consolidation_time << "|" << p.lid_mass << "|" << p.material.grain_law.normal_stiffness
@@ -405,6 +405,8 @@ RunSummary run_stability(const Manifest& m, const PreparedSample& sample, const 
 // The speed/accuracy study: each distinct scene run as a shear manifest of its own under
 // <study>/<slug>/ (so finished scenes are kept, stale ones rerun, interrupted ones resumed like any
 // case), then an index of which scene stands for which knob value.
+static std::string split_last(const std::string& dotted) { return dotted.substr(dotted.rfind('.') + 1); }
+
 static RunSummary run_study(const Manifest& m, const RunOptions& options) {
   const auto start = Clock::now();
   const std::vector<StudySetting> settings = expand_study(m);
@@ -416,6 +418,7 @@ static RunSummary run_study(const Manifest& m, const RunOptions& options) {
     }
     const StudySetting& setting = settings[k];
     const std::string what = setting.slug == "base" ? "the base scene"
+        : setting.knobs.empty() ? "every knob at its chosen value (the quick profile's scene)"
         : m.study.knobs[setting.knobs.front()].key + " = " + m.study.knobs[setting.knobs.front()].values[setting.values.front()];
     if (options.rank == 0)
       fmt::print(stderr, "{}: scene {}/{} ({}): {}\n", m.experiment, k + 1, settings.size(), setting.slug, what);
@@ -451,6 +454,24 @@ static RunSummary run_study(const Manifest& m, const RunOptions& options) {
           e.attribute("reference", static_cast<std::int64_t>(v == 0));
           e.attribute("chosen", static_cast<std::int64_t>(!knob.chosen.empty() && knob.values[v] == knob.chosen));
         }
+      // The chosen combination as one more knob, with the base scene as its reference.
+      for (const StudySetting& setting : settings) {
+        if (!setting.combined) continue;
+        std::string values;
+        for (const auto& knob : m.study.knobs)
+          if (!knob.chosen.empty()) values += (values.empty() ? "" : ", ") + split_last(knob.key) + " " + knob.chosen;
+        for (int reference = 1; reference >= 0; --reference) {
+          const store::Group e = entries.create_group(fmt::format("{:03d}", n++));
+          e.attribute("knob_index", static_cast<std::int64_t>(m.study.knobs.size()));
+          e.attribute("knob", std::string("chosen combination"));
+          e.attribute("key", std::string("(every chosen value)"));
+          e.attribute("value", reference ? std::string("the base scene") : values);
+          e.attribute("value_index", static_cast<std::int64_t>(reference ? 0 : 1));
+          e.attribute("scene", reference ? std::string("base") : setting.slug);
+          e.attribute("reference", static_cast<std::int64_t>(reference));
+          e.attribute("chosen", static_cast<std::int64_t>(!reference));
+        }
+      }
     });
     fmt::print(stderr, "{}: {} scenes, index -> {}\n", m.experiment, settings.size(), target.string());
   }
@@ -483,6 +504,7 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
   const bool attribution = manifest.kind == ManifestKind::bond_attribution;
   std::vector<double> waters = attribution ? std::vector<double>{0.0} : manifest.water_contents;
   std::vector<std::optional<PreparedSample>> samples(waters.size());
+  std::vector<std::string> sample_failures(waters.size());  // why a sample could not be prepared
   auto parallel_for = [&](std::size_t count, const std::function<void(std::size_t)>& body) {
     std::atomic<std::size_t> next{0};
     std::vector<std::thread> workers;
@@ -559,7 +581,10 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
       ++summary.interrupted;
       return;
     } catch (const SimulationFault& fault) {
-      throw std::runtime_error(fmt::format("preparing the sample for w = {:g} failed: {}", waters[k], fault.what()));
+      // Its cases are marked FAILED below; the other samples and cases go on.
+      sample_failures[k] = fault.what();
+      board.line(fmt::format("sample w = {:g}: FAILED: {}", waters[k], fault.what()));
+      return;
     }
     const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
     save_sample(path, manifest, waters[k], s, wall, threads_per_job);
@@ -576,14 +601,14 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
     // Every rank waits for every sample, then loads those its cases need from the store.
     options.barrier();
     for (std::size_t k = 0; k < waters.size(); ++k) {
-      if (samples[k] || options.prepare_only) continue;
+      if (samples[k] || options.prepare_only || !sample_failures[k].empty()) continue;
       bool needed = attribution && k == 0 && mine(0);
       for (std::size_t c = 0; c < cases.size() && !needed; ++c) needed = mine(c) && cases[c].water_content == waters[k];
       if (!needed) continue;
       const auto path = sample_file(manifest, waters[k], options.out);
       samples[k] = load_sample(path, manifest, waters[k]);
-      if (!samples[k] && !(options.stop && options.stop->load()))
-        throw std::runtime_error("the sample for w = " + fmt::format("{:g}", waters[k]) + " that another rank prepared is missing: " + path.string());
+      if (!samples[k] && !(options.stop && options.stop->load()))  // its preparation failed there: that rank's log says why
+        sample_failures[k] = "the sample another rank was to prepare is missing (" + path.string() + "); see that rank's log";
     }
   }
   if (options.stop && options.stop->load()) {
@@ -594,6 +619,13 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
   if (options.prepare_only) {
     summary.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
     return summary;
+  }
+  if (manifest.kind == ManifestKind::stability || attribution) {
+    if (mine(0) && !samples[0] && !sample_failures[0].empty()) {
+      summary.failed = 1;
+      summary.failures.push_back("sample: " + sample_failures[0]);
+      return summary;
+    }
   }
   if (manifest.kind == ManifestKind::stability) {
     if (!mine(0)) return summary;
@@ -665,6 +697,14 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
     }
     const std::size_t w = static_cast<std::size_t>(
         std::find(waters.begin(), waters.end(), c.water_content) - waters.begin());
+    if (!samples[w]) {  // its sample could not be prepared (on this rank or another)
+      const std::string why = sample_failures[w].empty() ? "its sample is missing" : "its sample could not be prepared: " + sample_failures[w];
+      board.line(fmt::format("[{}/{}] {}: FAILED: {}", k + 1, cases.size(), c.id, why));
+      std::lock_guard lock(summary_mutex);
+      ++summary.failed;
+      summary.failures.push_back(c.id + ": " + why);
+      return;
+    }
     const PreparedSample& sample = *samples[w];
     ShearSpec spec = manifest.shear;
     spec.confining_stress = c.confining_stress;

@@ -2,7 +2,9 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -383,11 +385,26 @@ std::string machine_line(int threads) {
   return std::to_string(sysconf(_SC_NPROCESSORS_ONLN)) + " cores, " + std::to_string(threads) + " thread(s) used";
 }
 
+// A relative change as a percentage: whole percents from 10 % up, one decimal below.
+std::string percent(double change) {
+  char text[32];
+  std::snprintf(text, sizeof text, std::abs(change) >= 0.1 ? "%+.0f %%" : "%+.1f %%", 100 * change);
+  return text;
+}
+std::string fmt_fixed(double value, int decimals) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%+.*f", decimals, value);
+  return text;
+}
+
 // The speed/accuracy study (experiments/speed-accuracy.yaml): change from each knob's reference
 // against cost, one point per scene, the Pareto front, and the table the quick profile is chosen from.
-void study_section(const std::optional<StudyAnalysis>& study, const fs::path& dir, std::vector<ReportFigure>& figures,
-                   std::ostream& md, std::ostream& html, const char* colour_pass, const char* colour_fail) {
+void study_section(const std::optional<StudyAnalysis>& study, const std::string& experiment, const fs::path& dir,
+                   std::vector<ReportFigure>& figures, std::ostream& md, std::ostream& html, const char* colour_pass,
+                   const char* colour_fail) {
   if (!study || study->points.empty()) return;
+  std::string stem = experiment;
+  std::replace(stem.begin(), stem.end(), '-', '_');
   std::ostringstream csv;
   csv << "knob,value,scene,reference,chosen,cost_s,grains,steps,tau_dry_Pa,tau_wet_Pa,c_Pa,mu,c_change_percent,"
          "tau_change_percent,mu_change,error_percent,within_tolerance,pareto\n";
@@ -404,38 +421,41 @@ void study_section(const std::optional<StudyAnalysis>& study, const fs::path& di
     knob_names[p.knob_index] = p.knob;
     if (p.pareto) front.push_back({p.cost_seconds, 100 * p.error});
   }
-  const fs::path all = dir / "speed_accuracy.csv";
+  const fs::path all = dir / (stem + ".csv");
   plots::write_text(all, csv.str());
   std::sort(front.begin(), front.end());
   std::vector<plots::Curve> curves;
   std::vector<fs::path> data{all};
   for (const auto& [k, rows] : per_knob) {
-    const fs::path f = dir / ("speed_accuracy_knob" + std::to_string(k) + ".csv");
+    const fs::path f = dir / (stem + "_knob" + std::to_string(k) + ".csv");
     plots::write_csv(f, "cost_s,error_percent", rows);
     curves.push_back({f, 1, 2, knob_names[k], "points pointsize 1.8 pointtype " + std::to_string(5 + 2 * static_cast<int>(k % 4))});
     data.push_back(f);
   }
-  const fs::path front_csv = dir / "speed_accuracy_pareto.csv";
+  const fs::path front_csv = dir / (stem + "_pareto.csv");
   plots::write_csv(front_csv, "cost_s,error_percent", front);
   curves.push_back({front_csv, 1, 2, "Pareto front", "lines dashtype 2 linewidth 2 linecolor rgb 'black'"});
   data.push_back(front_csv);
-  plots::Figure fig{dir / "speed_accuracy", "Speed against accuracy: each scene's change of c or tau_m from its knob's reference",
+  plots::Figure fig{dir / stem, experiment + ": each scene's change of c or tau_m from its knob's reference",
                     "cost of the dry and the wet shear (s, wall time)", "max(|change of c|, |change of tau_m|) (%)", true, curves,
                     {{100 * study->tolerances.cohesion, "tolerance of c (" + num(100 * study->tolerances.cohesion) + " %)"}}};
   fig.extra = "set yrange [0:*]\nset offsets 0, 0, graph 0.08, 0\nset key outside right";
   plots::draw(fig);
-  figures.push_back({"Speed against accuracy", "One point per scene of experiments/speed-accuracy.yaml (one knob changed from the base scene); "
+  figures.push_back({experiment == "speed-accuracy" ? std::string("Speed against accuracy") : "Study " + experiment,
+                     "One point per scene of the " + experiment + " study (one knob changed from the base scene); "
                      "the change is taken against the knob's reference (its most expensive value). c = tau_m(w = 0.01) - tau_m(dry) at "
                      "300 Pa. The quick profile uses, for each knob, a value within the tolerances (table below the verdicts).",
-                     dir / "speed_accuracy.png", data});
+                     dir / (stem + ".png"), data});
 
-  md << "\n## Speed against accuracy (experiments/speed-accuracy.yaml)\n\nEach knob alone, against its reference (first row of "
+  const std::string heading = experiment == "speed-accuracy" ? std::string("Speed against accuracy (experiments/speed-accuracy.yaml)")
+                                                             : "Study " + experiment;
+  md << "\n## " << heading << "\n\nEach knob alone, against its reference (first row of "
         "the knob). A value is within tolerance when it moves c by less than " << num(100 * study->tolerances.cohesion)
      << " % and mu by less than " << num(study->tolerances.friction) << " (the tolerances of fig10.c_m and fig10.mu). Cost: "
         "wall time of the dry and the wet shear, one thread each.\n\n"
         "| knob | value | cost (s) | grains | tau_m dry / wet (Pa) | c (Pa) | mu (secant) | change of c | change of tau_m | change of mu | within | Pareto | quick |\n"
         "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
-  html << "<h2>Speed against accuracy (experiments/speed-accuracy.yaml)</h2><p>Each knob alone, against its reference (first row of "
+  html << "<h2>" << escape(heading) << "</h2><p>Each knob alone, against its reference (first row of "
           "the knob). A value is within tolerance when it moves c by less than " << num(100 * study->tolerances.cohesion)
        << " % and mu by less than " << num(study->tolerances.friction) << " (the tolerances of fig10.c_m and fig10.mu). Cost: "
           "wall time of the dry and the wet shear, one thread each.</p><table><tr><th>knob</th><th>value</th><th>cost (s)</th>"
@@ -444,8 +464,8 @@ void study_section(const std::optional<StudyAnalysis>& study, const fs::path& di
   for (const auto& p : study->points) {
     const std::string value = p.value + (p.reference ? " (reference)" : "");
     const std::string cells[] = {p.knob, value, num(p.cost_seconds, 3), num(p.grains, 5), num(p.tau_dry, 4) + " / " + num(p.tau_wet, 4),
-                                 num(p.cohesion, 3), num(p.friction, 3), num(100 * p.cohesion_change, 2) + " %",
-                                 num(100 * p.tau_change, 2) + " %", num(p.friction_change, 2), p.within ? "yes" : "no",
+                                 num(p.cohesion, 3), num(p.friction, 3), percent(p.cohesion_change), percent(p.tau_change),
+                                 fmt_fixed(p.friction_change, 3), p.within ? "yes" : "no",
                                  p.pareto ? "yes" : "", p.chosen ? "chosen" : ""};
     md << "|";
     html << "<tr style='background:" << (p.within ? colour_pass : colour_fail) << "'>";
@@ -465,7 +485,15 @@ ReportSummary write_report(const ReportInputs& in) {
   const auto checks = check_results(in.results, in.references, in.cards, in.analyses);
   const auto analyses = analyze_results(in.results);
   auto figures = draw_figures(in.results, dir, analyses, checks, in.analyses);
-  const auto study = analyze_study(in.results / "speed-accuracy", study_tolerances(in.references));
+  // Every study under the results (the speed/accuracy study, and any other of its kind run there).
+  std::vector<std::pair<std::string, std::optional<StudyAnalysis>>> studies;
+  if (fs::is_directory(in.results))
+    for (const auto& entry : fs::directory_iterator(in.results))
+      if (fs::exists(entry.path() / "study.h5"))
+        studies.emplace_back(entry.path().filename().string(), analyze_study(entry.path(), study_tolerances(in.references)));
+  std::sort(studies.begin(), studies.end(), [](const auto& a, const auto& b) {
+    return (a.first != "speed-accuracy") < (b.first != "speed-accuracy") || ((a.first != "speed-accuracy") == (b.first != "speed-accuracy") && a.first < b.first);
+  });
   std::vector<CohesionModelRow> table;
   for (const auto& entry : fs::directory_iterator(in.cards))
     if (entry.path().extension() == ".yaml") table.push_back(cohesion_model_row(load_material_card(entry.path())));
@@ -473,7 +501,8 @@ ReportSummary write_report(const ReportInputs& in) {
 
   ReportSummary summary;
   for (const auto& c : checks) (c.verdict == Verdict::pass ? summary.passed : c.verdict == Verdict::fail ? summary.failed : summary.not_run)++;
-  summary.figures = figures.size() + (study && !study->points.empty() ? 1 : 0);
+  summary.figures = figures.size();
+  for (const auto& [id, study] : studies) summary.figures += study && !study->points.empty() ? 1 : 0;
 
   // Markdown and HTML are built side by side from the same pieces.
   std::ostringstream md, html;
@@ -555,7 +584,7 @@ ReportSummary write_report(const ReportInputs& in) {
              << "</td><td>" << num(m->c_m, 4) << " (ours)</td></tr>";
       }
   html << "</table>";
-  study_section(study, dir, figures, md, html, colour_pass, colour_fail);
+  for (const auto& [id, study] : studies) study_section(study, id, dir, figures, md, html, colour_pass, colour_fail);
 
   md << "\n## Figures\n\n";
   html << "<h2>Figures</h2>";

@@ -147,7 +147,7 @@ PreparedSample prepare_sample(const PreparationSpec& spec, const PreparationHook
     law.friction = 0.0;
     const double top = top_of_grains(deposited);
     sim.emplace(std::move(deposited), InteractionTable::uniform(law),
-                cell_walls(spec, top, lid_mass, spec.consolidation_stress * area), settings);  // lid resting on the top grain
+                cell_walls(spec, top, lid_mass, 0.0), settings);  // lid resting on the top grain, loaded below
     if (out.water_volume > 0.0) out.attribution = sim->wet(out.water_volume, spec.material.liquid, Redistribution::global);
   } else {
     law.friction = 0.0;
@@ -160,11 +160,14 @@ PreparedSample prepare_sample(const PreparationSpec& spec, const PreparationHook
   solids = solids_volume(sim->particles());
   const auto steps_per_check = static_cast<std::size_t>(std::max(1.0, std::round(1e-4 / spec.time_step)));
   double phi = 0.0;
+  const double full_load = spec.consolidation_stress * area;
   while (sim->time() < spec.max_consolidation_time) {
+    const double ramp = spec.load_ramp_time > 0.0 ? std::min(1.0, (sim->time() + spec.time_step) / spec.load_ramp_time) : 1.0;
+    sim->walls()[lid_wall].applied_load = ramp * full_load;
     sim->run(steps_per_check);
     phi = solids / (area * lid_height_of(*sim));
     if (hooks.progress) hooks.progress("consolidation", sim->time(), phi);
-    if (phi >= spec.target_solid_fraction) {
+    if (phi >= spec.target_solid_fraction && ramp >= 1.0) {  // at the full load only
       out.reached_target = true;
       break;
     }

@@ -44,6 +44,10 @@ struct PreparationSpec {
   double deposition_drag = 50;        // 1/s, see SimulationSettings::background_damping
   SettleSettings deposition{1e-4, 2.0, 1e-3};
   double max_consolidation_time = 0.5;  // s
+  // The consolidation load grows linearly to sigma S over this time (in steps of the 0.1 ms checks):
+  // the lid starts on the single highest grain, and the whole load on it at once overlaps it past
+  // the engine's bound for soft contacts (k_n = 500 N/m at 300 Pa in a 20 mm cell).
+  double load_ramp_time = 5e-3;         // s
   double lid_mass = 0;                // kg; 0: a tenth of the grains' total mass (light enough to follow dilation)
 };
 

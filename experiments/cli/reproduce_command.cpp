@@ -30,6 +30,7 @@ struct ReproduceOptions {
   bool resume = true;
   double checkpoint_every = 60.0;
   bool mpi = false;
+  bool report_only = false;
 };
 
 std::atomic<bool> stop_reproduce{false};
@@ -60,7 +61,7 @@ int run_reproduce(const ReproduceOptions& o) {
   const int jobs = o.jobs > 0 ? o.jobs : omp_get_max_threads();
   const auto start = std::chrono::steady_clock::now();
   std::size_t failed = 0;
-  for (std::size_t k = 0; k < manifests.size(); ++k) {
+  for (std::size_t k = 0; k < manifests.size() && !o.report_only; ++k) {
     const Manifest manifest = load_manifest(manifests[k], o.profile);
     fmt::print(stderr, "reproduce [{}/{}]: {} ({})\n", k + 1, manifests.size(), manifest.experiment, manifest.paper);
     RunOptions options;
@@ -101,6 +102,7 @@ void register_reproduce(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--checkpoint-every", o->checkpoint_every, "Seconds of wall time between checkpoints of a running case (default 60)")
       ->check(positive_number);
   cmd->add_flag("--mpi", o->mpi, "Spread each manifest's cases over MPI ranks (run under mpirun); rank 0 writes the report");
+  cmd->add_flag("--report-only", o->report_only, "Run nothing: the analysis, the verdicts and the report of what --out holds");
   cmd->callback([&run, o] { run = [o] { return run_reproduce(*o); }; });
 }
 

@@ -70,7 +70,8 @@ TEST_CASE("the speed/accuracy study expands to one scene per distinct knob value
     }
   }
   CHECK(at_base == study.study.knobs.size());  // each knob lists the base's value exactly once
-  CHECK(settings.size() == 1 + values - at_base);
+  const bool combined_alone = settings.back().combined && settings.back().knobs.empty();  // the chosen values together
+  CHECK(settings.size() == 1 + values - at_base + (combined_alone ? 1 : 0));
   CHECK(settings.front().slug == "base");
   CHECK(settings.front().knobs.size() == study.study.knobs.size());
   CHECK(base.kind == ManifestKind::shear);
@@ -96,6 +97,41 @@ TEST_CASE("the speed/accuracy study expands to one scene per distinct knob value
   }
   // Scene manifests differ in their resolved text, which is what stored cases are compared with.
   CHECK(study_setting_manifest(study, settings[1]).resolved_yaml != base.resolved_yaml);
+}
+
+TEST_CASE("the chosen values together are one more scene, unless they are one of the others", "[lab][study]") {
+  // Two chosen values off the base: a scene of their own, with both in place.
+  std::string text = read(study_file);
+  auto replace = [&](const std::string& from, const std::string& to) {
+    REQUIRE(text.find(from) != std::string::npos);
+    text.replace(text.find(from), from.size(), to);
+  };
+  replace("values: [0.5 us, 1 us, 2 us, 4 us, 8 us], chosen: 2 us}", "values: [0.5 us, 1 us, 2 us, 4 us, 8 us], chosen: 4 us}");
+  const auto dir = std::filesystem::temp_directory_path() / "pendular-study-chosen" / "experiments";
+  std::filesystem::create_directories(dir);
+  std::filesystem::create_directories(dir.parent_path() / "materials" / "cards");
+  std::filesystem::copy_file(root / "materials/cards/simulation-mix.yaml", dir.parent_path() / "materials/cards/simulation-mix.yaml",
+                             std::filesystem::copy_options::overwrite_existing);
+  std::ofstream(dir / "one.yaml") << text;
+  const Manifest one = load_manifest(dir / "one.yaml", "paper");
+  const auto one_settings = expand_study(one);
+  // One chosen value off the base: that value's own scene stands for the combination.
+  std::size_t flagged = 0;
+  for (const auto& s : one_settings) flagged += s.combined;
+  CHECK(flagged == 1);
+  for (const auto& s : one_settings)
+    if (s.combined) CHECK(s.slug == "time_step-4us");
+  replace("values: [8 mm, 6 mm, 4 mm, 3 mm, 2 mm], chosen: 4 mm}", "values: [8 mm, 6 mm, 4 mm, 3 mm, 2 mm], chosen: 3 mm}");
+  std::ofstream(dir / "two.yaml") << text;
+  const Manifest two = load_manifest(dir / "two.yaml", "paper");
+  const auto two_settings = expand_study(two);
+  REQUIRE(two_settings.back().combined);
+  CHECK(two_settings.back().slug == "chosen");
+  CHECK(two_settings.size() == one_settings.size() + 1);
+  const Manifest chosen = study_setting_manifest(two, two_settings.back());
+  CHECK(chosen.shear.time_step == Approx(4e-6));
+  CHECK(chosen.shear.distance == Approx(3e-3));
+  CHECK(chosen.experiment == "speed-accuracy/chosen");
 }
 
 TEST_CASE("a bad study names the knob at fault", "[lab][study]") {
@@ -124,7 +160,11 @@ TEST_CASE("every shear manifest's quick profile uses the values the study chose"
     ++manifests;
     for (std::size_t k = 0; k < study.study.knobs.size(); ++k) {
       const StudyKnob& knob = study.study.knobs[k];
-      if (knob.chosen.empty()) continue;
+      if (knob.chosen.empty()) {  // measured, not chosen: the quick profile keeps the paper profile's value
+        INFO(entry.path().filename().string() << ": " << knob.key << " is not the study's to choose; quick must keep paper's");
+        CHECK(knob_fields().at(knob.key)(quick) == Approx(knob_fields().at(knob.key)(paper)).epsilon(1e-9));
+        continue;
+      }
       const std::size_t v = static_cast<std::size_t>(std::find(knob.values.begin(), knob.values.end(), knob.chosen) - knob.values.begin());
       const Manifest chosen = study_setting_manifest(study, StudySetting{"probe", {k}, {v}});
       INFO(entry.path().filename().string() << ": " << knob.key << " should be " << knob.chosen);
@@ -143,6 +183,13 @@ TEST_CASE("the Pareto front keeps the points nothing beats on both cost and erro
   const auto front = pareto_front({1, 2, 3, 4, 2}, {0.5, 0.1, 0.2, 0.0, 0.1});
   CHECK(front == std::vector<bool>{true, true, false, true, true});
   CHECK(pareto_front({5}, {1}) == std::vector<bool>{true});
+}
+
+TEST_CASE("the friction-rate study of tests/bench loads", "[lab][study]") {
+  const Manifest m = load_manifest(root / "tests/bench/friction-rate.yaml", "paper");
+  CHECK(m.kind == ManifestKind::speed_accuracy);
+  CHECK(m.preparation.material.grain_law.tangential_damping_ratio == Approx(4));
+  CHECK(expand_study(m).size() == 8);  // base (20 mm/s, 4) + 4 velocities + 3 ratios
 }
 
 TEST_CASE("the study reads its tolerances from the references", "[lab][study]") {
