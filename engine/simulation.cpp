@@ -348,6 +348,19 @@ void Simulation::compute_forces() {
 // dispatch). A wet pair interacts while its bond holds, in contact or across a gap.
 template <bool Wet>
 void Simulation::accumulate_pair_forces() {
+  // One thread: the partner's share is added as each pair is evaluated (no race), then folded in by
+  // a streaming pass; several: a second pass gathers it per grain. Both add the same terms in the
+  // same order (the grain's own pairs, then its incoming pairs in pair order), so the forces are
+  // bit for bit the same for any thread count.
+  const bool one_thread = omp_get_max_threads() == 1 || particles_.size() < settings_.min_parallel_grains;
+  if (one_thread)
+    accumulate_pair_forces_pass<Wet, true>();
+  else
+    accumulate_pair_forces_pass<Wet, false>();
+}
+
+template <bool Wet, bool Scatter>
+void Simulation::accumulate_pair_forces_pass() {
   const std::size_t n = particles_.size();
   const auto& x = particles_.position;
   const auto& v = particles_.velocity;
@@ -370,6 +383,10 @@ void Simulation::accumulate_pair_forces() {
     thread_touching_.resize(threads);
     for (auto& list : thread_broken_) list.clear();
     for (auto& list : thread_touching_) list.clear();
+  }
+  if constexpr (Scatter) {
+    incoming_force_.assign(n, Vec3::Zero());
+    incoming_torque_axis_.assign(n, Vec3::Zero());
   }
 
   // Pass 1, per grain over its own pairs: evaluate each pair once, keep it for the partner's gather.
@@ -422,6 +439,10 @@ void Simulation::accumulate_pair_forces() {
       pair_normal_force_[p] = f.normal_force;
       force += f.force_on_first;
       torque += ri * f.torque_axis;
+      if constexpr (Scatter) {
+        incoming_force_[j] -= f.force_on_first;
+        incoming_torque_axis_[j] += f.torque_axis;
+      }
     }
     particles_.force[i] = force;
     particles_.torque[i] = torque;
@@ -429,6 +450,13 @@ void Simulation::accumulate_pair_forces() {
   }
   if (worst_excess > 0.0) report_overlap();
 
+  if constexpr (Scatter) {
+    for (std::size_t j = 0; j < n; ++j) {
+      particles_.force[j] += incoming_force_[j];
+      particles_.torque[j] += r[j] * incoming_torque_axis_[j];
+    }
+    return;
+  }
   // Pass 2, per grain over the pairs where it is the partner, in pair order: Newton's third law.
 #pragma omp parallel for schedule(static) if (n >= settings_.min_parallel_grains)
   for (std::size_t j = 0; j < n; ++j) {

@@ -147,6 +147,8 @@ class Simulation {
   void compute_forces();
   template <bool Wet>
   void accumulate_pair_forces();
+  template <bool Wet, bool Scatter>
+  void accumulate_pair_forces_pass();
   void attribute_with_enough_reach();
   void update_bonds();
   void accumulate_wall_forces();
@@ -168,6 +170,7 @@ class Simulation {
   std::vector<std::vector<Index>> wall_candidates_;
   std::vector<Vec3> wall_contribution_force_, wall_contribution_torque_;
   std::vector<Vec3> pair_force_, pair_torque_axis_;
+  std::vector<Vec3> incoming_force_, incoming_torque_axis_;  // one thread: the partners' sums, built in pass 1
   std::vector<double> pair_damping_;  // gamma_n of each listed pair, fixed between builds
   std::vector<double> pair_normal_force_;
   std::optional<LiquidBridges> liquid_;

@@ -44,12 +44,12 @@ std::uint64_t fnv1a(const std::string& text) {
   return h;
 }
 
-// Exactly the inputs that shape a prepared sample (v2: the consolidation load is ramped).
+// Exactly the inputs that shape a prepared sample.
 std::string sample_identity(const Manifest& m, double water_content) {
   const PreparationSpec& p = m.preparation;
   std::ostringstream id;
   id.precision(17);
-  id << "v2|" << read_text(m.material.file) << "|" << m.profile << "|" << p.seed << "|" << p.geometry.diameter << "|"
+  id << "v1|" << read_text(m.material.file) << "|" << m.profile << "|" << p.seed << "|" << p.geometry.diameter << "|"
      << p.geometry.lower_height << "|" << p.geometry.upper_sample_height << "|" << p.geometry.upper_ring_height << "|"
      << water_content << "|" << p.consolidation_stress << "|" << p.target_solid_fraction << "|" << p.time_step << "|"
      << p.grains << "|" << p.max_consolidation_time << "|" << p.lid_mass << "|" << p.material.grain_law.normal_stiffness

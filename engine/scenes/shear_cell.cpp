@@ -146,8 +146,10 @@ PreparedSample prepare_sample(const PreparationSpec& spec, const PreparationHook
     // 4. Frictionless consolidation under the lid until phi reaches the target, then friction on.
     law.friction = 0.0;
     const double top = top_of_grains(deposited);
+    SimulationSettings consolidating = settings;
+    consolidating.overlap_bound = spec.consolidation_overlap_bound;
     sim.emplace(std::move(deposited), InteractionTable::uniform(law),
-                cell_walls(spec, top, lid_mass, 0.0), settings);  // lid resting on the top grain, loaded below
+                cell_walls(spec, top, lid_mass, spec.consolidation_stress * area), consolidating);  // lid resting on the top grain
     if (out.water_volume > 0.0) out.attribution = sim->wet(out.water_volume, spec.material.liquid, Redistribution::global);
   } else {
     law.friction = 0.0;
@@ -160,20 +162,18 @@ PreparedSample prepare_sample(const PreparationSpec& spec, const PreparationHook
   solids = solids_volume(sim->particles());
   const auto steps_per_check = static_cast<std::size_t>(std::max(1.0, std::round(1e-4 / spec.time_step)));
   double phi = 0.0;
-  const double full_load = spec.consolidation_stress * area;
   while (sim->time() < spec.max_consolidation_time) {
-    const double ramp = spec.load_ramp_time > 0.0 ? std::min(1.0, (sim->time() + spec.time_step) / spec.load_ramp_time) : 1.0;
-    sim->walls()[lid_wall].applied_load = ramp * full_load;
     sim->run(steps_per_check);
     phi = solids / (area * lid_height_of(*sim));
     if (hooks.progress) hooks.progress("consolidation", sim->time(), phi);
-    if (phi >= spec.target_solid_fraction && ramp >= 1.0) {  // at the full load only
+    if (phi >= spec.target_solid_fraction) {
       out.reached_target = true;
       break;
     }
     if (sim->time() < spec.max_consolidation_time) at_check(*sim, 2);  // not the check that ends it
   }
   out.consolidation_time = sim->time();
+  sim->settings_mut().overlap_bound = settings.overlap_bound;
   sim->set_grain_friction(spec.material.grain_law.friction);
   out.solid_fraction = phi;
   out.lid_height = lid_height_of(*sim);

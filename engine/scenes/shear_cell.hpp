@@ -44,10 +44,12 @@ struct PreparationSpec {
   double deposition_drag = 50;        // 1/s, see SimulationSettings::background_damping
   SettleSettings deposition{1e-4, 2.0, 1e-3};
   double max_consolidation_time = 0.5;  // s
-  // The consolidation load grows linearly to sigma S over this time (in steps of the 0.1 ms checks):
-  // the lid starts on the single highest grain, and the whole load on it at once overlaps it past
-  // the engine's bound for soft contacts (k_n = 500 N/m at 300 Pa in a 20 mm cell).
-  double load_ramp_time = 5e-3;         // s
+  // The lid lands on the highest grains with the whole load: for soft contacts (k_n = 500 N/m at
+  // 300 Pa in a 20 mm cell) that first overlap passes 5 % of a radius before the packing gives way.
+  // Consolidation allows this much instead of the engine's default bound (a ramped load was tried:
+  // the lid then rests on one column of grains and overlaps grow past any bound; see
+  // tests/bench/README.md, speed/accuracy study).
+  double consolidation_overlap_bound = 0.10;  // of the smaller radius
   double lid_mass = 0;                // kg; 0: a tenth of the grains' total mass (light enough to follow dilation)
 };
 
