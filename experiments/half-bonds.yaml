@@ -34,10 +34,10 @@ sweep:
 checks: [fig17.initial_half, fig17.recovers]
 profiles:
   paper: {}
-  quick:                       # a smaller cell, to be replaced by the speed/accuracy study's choice
+  quick:                       # chosen by experiments/speed-accuracy.yaml (why: tests/bench/README.md)
     geometry: {diameter: 20 mm, lower_height: 6 mm, upper_sample_height: 4 mm, upper_ring_height: 12 mm}
     preparation: {time_step: 2 us}
-    shear: {distance: 4 mm, time_step: 2 us}
+    shear: {distance: 4 mm, time_step: 4 us}
     record: {snapshots: [1.65 mm, 4 mm]}
   test:
     geometry: {diameter: 14 mm, lower_height: 5 mm, upper_sample_height: 4 mm, upper_ring_height: 12 mm}

@@ -4,8 +4,10 @@
 # (Table II), so the wet and dry yield lines are parallel and their gap at one stress is c. mu is the
 # dry tau_m / sigma (a cohesionless line through the origin). Each knob's first value is its
 # reference, the most expensive and most accurate setting; the others are compared with it. `chosen`
-# is the value the quick profile of every shear manifest uses (tests/experiments check they agree);
-# the reason for each choice is in tests/bench/README.md. Not a figure of the paper: the workbench's
+# is the value the quick profile of every shear manifest uses (tests/experiments check they agree); a
+# knob without one (velocity, stiffness) is measured, not chosen: quick keeps the paper profile's
+# value. The reasons, and why the cell diameter is the budget's choice and fails the check
+# speed.chosen_within, are in tests/bench/README.md. Not a figure of the paper: the workbench's
 # own "model no more than a scene needs". The paper profile is the full study (about an hour on two
 # cores); the quick profile, part of the default reproduction, runs fewer values of each knob.
 experiment: speed-accuracy
@@ -22,41 +24,38 @@ sweep: {confining_stress: [300 Pa], water_content: [0, 0.01]}
 checks: [speed.chosen_within]
 study:
   knobs:
-    - {name: time step, key: shear.time_step, values: [0.5 us, 1 us, 2 us, 4 us, 8 us], chosen: 2 us}
+    - {name: time step, key: shear.time_step, values: [0.5 us, 1 us, 2 us, 4 us, 8 us], chosen: 4 us}
     # I = 1e-4 to 1e-1 at 300 Pa (I = 6e-3 at 20 mm/s)
     - name: shear velocity
       key: shear.velocity
       values: [0.33 mm/s, 1 mm/s, 3.3 mm/s, 10 mm/s, 20 mm/s, 33 mm/s, 100 mm/s, 333 mm/s]
-      chosen: 20 mm/s
     - name: normal stiffness
       key: contact.normal_stiffness
       values: [4000 N/m, 2000 N/m, 1000 N/m, 500 N/m, 250 N/m]
       with:                    # both time steps keep their fraction of the guide, which goes as 1/sqrt(k_n)
         shear.time_step: [1 us, 1.414 us, 2 us, 2.828 us, 4 us]
         preparation.time_step: [1 us, 1.414 us, 2 us, 2.828 us, 4 us]
-      chosen: 1000 N/m
     - {name: cell diameter, key: geometry.diameter, values: [46 mm, 30 mm, 20 mm, 14 mm], chosen: 20 mm}
     - {name: shear distance, key: shear.distance, values: [8 mm, 6 mm, 4 mm, 3 mm, 2 mm], chosen: 4 mm}
     - {name: neighbor skin, key: preparation.skin, values: [0.1, 0.05, 0.02, 0.01], chosen: 0.05}
-    - {name: output interval, key: record.interval, values: [0.005 mm, 0.02 mm, 0.1 mm, 0.4 mm], chosen: 0.02 mm}
+    - {name: output interval, key: record.interval, values: [0.005 mm, 0.02 mm, 0.1 mm, 0.4 mm], chosen: 0.1 mm}
 profiles:
   paper: {}
   quick:                       # three or four values a knob, the slowest ones left to the full study
     study:
       knobs:
-        - {name: time step, key: shear.time_step, values: [1 us, 2 us, 4 us, 8 us], chosen: 2 us}
-        - {name: shear velocity, key: shear.velocity, values: [5 mm/s, 20 mm/s, 80 mm/s], chosen: 20 mm/s}
+        - {name: time step, key: shear.time_step, values: [1 us, 2 us, 4 us, 8 us], chosen: 4 us}
+        - {name: shear velocity, key: shear.velocity, values: [5 mm/s, 20 mm/s, 80 mm/s]}
         - name: normal stiffness
           key: contact.normal_stiffness
           values: [2000 N/m, 1000 N/m, 500 N/m]
           with:
             shear.time_step: [1.414 us, 2 us, 2.828 us]
             preparation.time_step: [1.414 us, 2 us, 2.828 us]
-          chosen: 1000 N/m
-        - {name: cell diameter, key: geometry.diameter, values: [28 mm, 20 mm, 14 mm], chosen: 20 mm}
+        - {name: cell diameter, key: geometry.diameter, values: [46 mm, 20 mm], chosen: 20 mm}
         - {name: shear distance, key: shear.distance, values: [6 mm, 4 mm, 2 mm], chosen: 4 mm}
         - {name: neighbor skin, key: preparation.skin, values: [0.1, 0.05, 0.02], chosen: 0.05}
-        - {name: output interval, key: record.interval, values: [0.005 mm, 0.02 mm, 0.1 mm], chosen: 0.02 mm}
+        - {name: output interval, key: record.interval, values: [0.005 mm, 0.02 mm, 0.1 mm], chosen: 0.1 mm}
   test:                        # a tiny cell and one knob, for the end-to-end tests
     geometry: {diameter: 14 mm, lower_height: 5 mm, upper_sample_height: 4 mm, upper_ring_height: 12 mm}
     preparation: {max_consolidation_time: 50 ms}
@@ -65,3 +64,4 @@ profiles:
     study:
       knobs:
         - {name: time step, key: shear.time_step, values: [1 us, 2 us], chosen: 2 us}
+        - {name: output interval, key: record.interval, values: [0.05 mm], chosen: 0.05 mm}

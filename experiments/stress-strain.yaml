@@ -32,10 +32,10 @@ sweep:
 checks: [fig9.common_rise, fig9.steady_onset, fig9.no_wet_peak]
 profiles:
   paper: {}
-  quick:                       # a smaller cell, to be replaced by the speed/accuracy study's choice
+  quick:                       # chosen by experiments/speed-accuracy.yaml (why: tests/bench/README.md)
     geometry: {diameter: 20 mm, lower_height: 6 mm, upper_sample_height: 4 mm, upper_ring_height: 12 mm}
     preparation: {time_step: 2 us}
-    shear: {distance: 4 mm, time_step: 2 us}
+    shear: {distance: 4 mm, time_step: 4 us}
     record: {snapshots: [1.65 mm, 4 mm]}
   test:                        # a tiny cell for the end-to-end test of the pipeline
     geometry: {diameter: 14 mm, lower_height: 5 mm, upper_sample_height: 4 mm, upper_ring_height: 12 mm}

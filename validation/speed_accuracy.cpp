@@ -55,11 +55,15 @@ std::optional<StudyAnalysis> analyze_study(const std::filesystem::path& dir, con
     try {
       const CaseStrength* dry = nullptr;
       std::vector<CaseStrength> cases;
+      if (!std::filesystem::is_directory(dir / slug))
+        throw std::runtime_error("no case file: both cases stopped on a fault (the run log says why) or have not run");
       for (const auto& e : std::filesystem::directory_iterator(dir / slug))
         if (e.path().extension() == ".h5" && e.path().filename().string().rfind("sigma-", 0) == 0) cases.push_back(read_case(e.path()));
       const CaseStrength* wet = nullptr;
       for (const auto& c : cases) (c.water_content == 0.0 ? dry : wet) = &c;
-      if (!dry || !wet) throw std::runtime_error("expected a dry and a wet case, found " + std::to_string(cases.size()) + " case file(s)");
+      if (!dry || !wet)
+        throw std::runtime_error("expected a dry and a wet case, found " + std::to_string(cases.size()) +
+                                 " case file(s): the other stopped on a fault (the run log says why) or has not run");
       s.tau_dry = dry->tau.mean;
       s.tau_wet = wet->tau.mean;
       s.sigma = wet->sigma;

@@ -100,13 +100,15 @@ TEST_CASE("the speed/accuracy study expands to one scene per distinct knob value
 }
 
 TEST_CASE("the chosen values together are one more scene, unless they are one of the others", "[lab][study]") {
-  // Two chosen values off the base: a scene of their own, with both in place.
+  // The study with only its time step chosen off the base (8 us), then its shear distance too.
   std::string text = read(study_file);
   auto replace = [&](const std::string& from, const std::string& to) {
     REQUIRE(text.find(from) != std::string::npos);
     text.replace(text.find(from), from.size(), to);
   };
-  replace("values: [0.5 us, 1 us, 2 us, 4 us, 8 us], chosen: 2 us}", "values: [0.5 us, 1 us, 2 us, 4 us, 8 us], chosen: 4 us}");
+  replace("values: [0.5 us, 1 us, 2 us, 4 us, 8 us], chosen: 4 us}", "values: [0.5 us, 1 us, 2 us, 4 us, 8 us], chosen: 8 us}");
+  replace("values: [0.005 mm, 0.02 mm, 0.1 mm, 0.4 mm], chosen: 0.1 mm}", "values: [0.005 mm, 0.02 mm, 0.1 mm, 0.4 mm], chosen: 0.02 mm}");
+  replace("values: [46 mm, 30 mm, 20 mm, 14 mm], chosen: 20 mm}", "values: [46 mm, 30 mm, 20 mm, 14 mm]}");
   const auto dir = std::filesystem::temp_directory_path() / "pendular-study-chosen" / "experiments";
   std::filesystem::create_directories(dir);
   std::filesystem::create_directories(dir.parent_path() / "materials" / "cards");
@@ -120,7 +122,7 @@ TEST_CASE("the chosen values together are one more scene, unless they are one of
   for (const auto& s : one_settings) flagged += s.combined;
   CHECK(flagged == 1);
   for (const auto& s : one_settings)
-    if (s.combined) CHECK(s.slug == "time_step-4us");
+    if (s.combined) CHECK(s.slug == "time_step-8us");
   replace("values: [8 mm, 6 mm, 4 mm, 3 mm, 2 mm], chosen: 4 mm}", "values: [8 mm, 6 mm, 4 mm, 3 mm, 2 mm], chosen: 3 mm}");
   std::ofstream(dir / "two.yaml") << text;
   const Manifest two = load_manifest(dir / "two.yaml", "paper");
@@ -129,7 +131,7 @@ TEST_CASE("the chosen values together are one more scene, unless they are one of
   CHECK(two_settings.back().slug == "chosen");
   CHECK(two_settings.size() == one_settings.size() + 1);
   const Manifest chosen = study_setting_manifest(two, two_settings.back());
-  CHECK(chosen.shear.time_step == Approx(4e-6));
+  CHECK(chosen.shear.time_step == Approx(8e-6));
   CHECK(chosen.shear.distance == Approx(3e-3));
   CHECK(chosen.experiment == "speed-accuracy/chosen");
 }
@@ -137,13 +139,13 @@ TEST_CASE("the chosen values together are one more scene, unless they are one of
 TEST_CASE("a bad study names the knob at fault", "[lab][study]") {
   const std::string typo = study_error("key: shear.velocity", "key: shear.velocty");
   CHECK_THAT(typo, Catch::Contains("study.knobs") && Catch::Contains("velocty"));
-  const std::string too_large = study_error("values: [0.5 us, 1 us, 2 us, 4 us, 8 us]", "values: [0.5 us, 2 us, 20 us]");
+  const std::string too_large = study_error("values: [0.5 us, 1 us, 2 us, 4 us, 8 us]", "values: [0.5 us, 4 us, 20 us]");
   CHECK_THAT(too_large, Catch::Contains("shear.time_step = 20 us") && Catch::Contains("stability guide"));
   const std::string no_section = study_error("key: shear.velocity", "key: shearing.velocity");
   CHECK_THAT(no_section, Catch::Contains("no such section"));
   const std::string with_count = study_error("shear.time_step: [1 us, 1.414 us, 2 us, 2.828 us, 4 us]", "shear.time_step: [1 us]");
   CHECK_THAT(with_count, Catch::Contains("one value per value of the knob"));
-  const std::string chosen = study_error("chosen: 20 mm/s", "chosen: 25 mm/s");
+  const std::string chosen = study_error("chosen: 20 mm}", "chosen: 25 mm}");
   CHECK_THAT(chosen, Catch::Contains("chosen") && Catch::Contains("one of the knob's values"));
   const std::string sweep = study_error("key: shear.velocity", "key: sweep.confining_stress");
   CHECK_THAT(sweep, Catch::Contains("not the study, its sweep"));
