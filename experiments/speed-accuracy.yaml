@@ -64,4 +64,3 @@ profiles:
     study:
       knobs:
         - {name: time step, key: shear.time_step, values: [1 us, 2 us], chosen: 2 us}
-        - {name: output interval, key: record.interval, values: [0.05 mm], chosen: 0.05 mm}
