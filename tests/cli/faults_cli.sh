@@ -39,13 +39,14 @@ wait_for() {
   fail "no $1 appeared within 5 minutes"
 }
 # SIGKILL during the preparation (2 s in), then twice in the middle of a shear (once a checkpoint
-# exists, which needs a case running for a second), each restart reusing what was finished.
+# exists, which needs a case running for a second; samples have checkpoints too, so the case
+# files are named), each restart reusing what was finished.
 for moment in preparation shear shear-again; do
   touch "$out/started"
   sleep 0.01
   "$program" "${reproduce_args[@]}" "$out/killed" 2>> "$out/killed.log" &
   pid=$!
-  if [ "$moment" = preparation ]; then sleep 2; else wait_for '*.checkpoint'; sleep 0.5; fi
+  if [ "$moment" = preparation ]; then sleep 2; else wait_for 'sigma-*.h5.checkpoint'; sleep 0.5; fi
   kill -9 $pid 2> /dev/null
   wait $pid 2> /dev/null
   all_whole "$moment"
