@@ -19,16 +19,22 @@ std::string read(const std::filesystem::path& p) {
   return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
+// A temporary experiments/ directory with the card at the manifests' relative path.
+std::filesystem::path experiments_dir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / name / "experiments";
+  std::filesystem::create_directories(dir);
+  std::filesystem::create_directories(dir.parent_path() / "materials" / "cards");
+  std::filesystem::copy_file(root / "materials/cards/simulation-mix.yaml", dir.parent_path() / "materials/cards/simulation-mix.yaml",
+                             std::filesystem::copy_options::overwrite_existing);
+  return dir;
+}
+
 // The study manifest with one piece of text replaced, written beside the real one's card path.
 std::string study_error(const std::string& from, const std::string& to) {
   std::string text = read(study_file);
   REQUIRE(text.find(from) != std::string::npos);
   text.replace(text.find(from), from.size(), to);
-  const auto dir = std::filesystem::temp_directory_path() / "pendular-study" / "experiments";
-  std::filesystem::create_directories(dir);
-  std::filesystem::create_directories(dir.parent_path() / "materials" / "cards");
-  std::filesystem::copy_file(root / "materials/cards/simulation-mix.yaml", dir.parent_path() / "materials/cards/simulation-mix.yaml",
-                             std::filesystem::copy_options::overwrite_existing);
+  const auto dir = experiments_dir("pendular-study");
   std::ofstream(dir / "speed-accuracy.yaml") << text;
   try {
     load_manifest(dir / "speed-accuracy.yaml", "paper");
@@ -109,11 +115,7 @@ TEST_CASE("the chosen values together are one more scene, unless they are one of
   replace("values: [0.5 us, 1 us, 2 us, 4 us, 8 us], chosen: 4 us}", "values: [0.5 us, 1 us, 2 us, 4 us, 8 us], chosen: 8 us}");
   replace("values: [0.005 mm, 0.02 mm, 0.1 mm, 0.4 mm], chosen: 0.1 mm}", "values: [0.005 mm, 0.02 mm, 0.1 mm, 0.4 mm], chosen: 0.02 mm}");
   replace("values: [46 mm, 30 mm, 20 mm, 14 mm], chosen: 20 mm}", "values: [46 mm, 30 mm, 20 mm, 14 mm]}");
-  const auto dir = std::filesystem::temp_directory_path() / "pendular-study-chosen" / "experiments";
-  std::filesystem::create_directories(dir);
-  std::filesystem::create_directories(dir.parent_path() / "materials" / "cards");
-  std::filesystem::copy_file(root / "materials/cards/simulation-mix.yaml", dir.parent_path() / "materials/cards/simulation-mix.yaml",
-                             std::filesystem::copy_options::overwrite_existing);
+  const auto dir = experiments_dir("pendular-study-chosen");
   std::ofstream(dir / "one.yaml") << text;
   const Manifest one = load_manifest(dir / "one.yaml", "paper");
   const auto one_settings = expand_study(one);
