@@ -3,6 +3,7 @@ add_library(pendular_engine
   particles.cpp
   bridges.cpp
   neighbors.cpp
+  pair_kernel.cpp
   walls.cpp
   simulation.cpp
   observables.cpp
@@ -15,3 +16,8 @@ add_library(pendular_engine
 target_include_directories(pendular_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(pendular_engine PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX
   pendular_tuning PRIVATE pendular_warnings)
+# The pair kernel vectorizes only without errno from sqrt, and without contracted FMAs its vector
+# body and scalar remainder agree bit for bit (results independent of the thread count). Clang
+# (the sanitizer build of the fuzzer) may decline the simd loop; that build does not need speed.
+set_source_files_properties(pair_kernel.cpp PROPERTIES COMPILE_OPTIONS
+  "-fno-math-errno;-ffp-contract=off;$<$<CXX_COMPILER_ID:Clang>:-Wno-pass-failed>")

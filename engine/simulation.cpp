@@ -33,6 +33,7 @@ Simulation::Simulation(Particles particles, InteractionTable interactions, std::
   for (const int m : particles_.material)
     if (m < 0 || m >= interactions_.materials) throw std::invalid_argument("simulation: grain with unknown material");
   for (const auto& p : interactions_.parameters) laws_.push_back(ContactLaw::from(p));
+  sync_law_columns();
   for (auto& wall : walls_) {
     wall.law = ContactLaw::from(wall.law_parameters);
     if (wall.drive == WallDrive::force_controlled && (wall.shape != WallShapeKind::plane || !(wall.mass > 0.0)))
@@ -49,6 +50,7 @@ Simulation::Simulation(Particles particles, InteractionTable interactions, std::
 Simulation::Simulation(const SimulationState& state, InteractionTable interactions)
     : particles_(state.particles), interactions_(std::move(interactions)), walls_(state.walls), settings_(state.settings) {
   for (const auto& p : interactions_.parameters) laws_.push_back(ContactLaw::from(p));
+  sync_law_columns();
   for (auto& wall : walls_) wall.law = ContactLaw::from(wall.law_parameters);
   time_ = state.time;
   steps_ = state.steps;
@@ -100,15 +102,9 @@ Simulation::Simulation(const SimulationState& state, InteractionTable interactio
   // Method 2's "touched at the last evaluation" flags follow from the current positions, where that
   // evaluation happened: the same test as the force pass, so they come back bit for bit.
   if (liquid_ && liquid_->method == Redistribution::local) {
-    const PeriodicFrame& frame = neighbors_.frame();
-    for (std::size_t i = 0; i < particles_.size(); ++i)
-      for (Index p = neighbors_.first[i]; p < neighbors_.first[i + 1]; ++p) {
-        const Index j = neighbors_.partner[p];
-        const double distance_sq = frame.wrap(particles_.position[j] - particles_.position[i]).squaredNorm();
-        const double touch = particles_.radius[i] + particles_.radius[j];
-        const bool evaluated = liquid_->volume[p] > 0.0 || distance_sq < touch * touch;
-        liquid_->touching[p] = evaluated && std::sqrt(distance_sq) - touch < 0.0;
-      }
+    std::vector<double> gaps;
+    evaluate_pair_gaps(pair_kernel_input(), gaps);
+    for (std::size_t p = 0; p < gaps.size(); ++p) liquid_->touching[p] = gaps[p] < 0.0;
   }
 }
 
@@ -146,9 +142,19 @@ double Simulation::time_step_guide() const {
   return critical_time_step_guide(smallest, stiffest);
 }
 
+void Simulation::sync_law_columns() {
+  law_columns_ = {};
+  for (const auto& law : laws_) {
+    law_columns_.stiffness.push_back(law.normal_stiffness);
+    law_columns_.friction.push_back(law.friction);
+    law_columns_.tangential_damping_ratio.push_back(law.tangential_damping_ratio);
+  }
+}
+
 void Simulation::set_grain_friction(double friction) {
   for (auto& p : interactions_.parameters) p.friction = friction;
   for (auto& law : laws_) law.friction = friction;
+  sync_law_columns();
 }
 
 void Simulation::rebuild_neighbors() {
@@ -187,9 +193,6 @@ void Simulation::rebuild_neighbors() {
     for (const auto& [i, j] : touching)  // a touching pair is within the cutoff, so it is in the new list
       if (const std::size_t p = neighbors_.find(i, j); p != NeighborList::npos) liquid_->touching[p] = 1;
   }
-  pair_force_.resize(pairs);
-  pair_torque_axis_.resize(pairs);
-  pair_normal_force_.resize(pairs);
   // Wall candidates: grains within the skin of each wall; walls move at most skin/2 between builds.
   wall_candidates_.resize(walls_.size());
   for (std::size_t w = 0; w < walls_.size(); ++w) {
@@ -218,9 +221,6 @@ void Simulation::attribute_with_enough_reach() {
     neighbors_.build(particles_, ns);
     liquid_->resize(neighbors_.pair_count());
     compute_pair_damping();
-    pair_force_.resize(neighbors_.pair_count());
-    pair_torque_axis_.resize(neighbors_.pair_count());
-    pair_normal_force_.resize(neighbors_.pair_count());
   }
 }
 
@@ -330,9 +330,11 @@ void Simulation::compute_pair_damping() {
   const auto& m = particles_.mass;
   const auto& mat = particles_.material;
   pair_damping_.resize(neighbors_.pair_count());
+  pair_law_.resize(neighbors_.pair_count());
   for (std::size_t p = 0; p < pair_damping_.size(); ++p) {
     const Index i = neighbors_.owner[p], j = neighbors_.partner[p];
-    pair_damping_[p] = laws_[mat[i] * interactions_.materials + mat[j]].normal_damping(m[i] * m[j] / (m[i] + m[j]));
+    pair_law_[p] = static_cast<Index>(mat[i] * interactions_.materials + mat[j]);
+    pair_damping_[p] = laws_[pair_law_[p]].normal_damping(m[i] * m[j] / (m[i] + m[j]));
   }
 }
 
@@ -344,128 +346,122 @@ void Simulation::compute_forces() {
   accumulate_wall_forces();
 }
 
-// One kernel for dry and wet runs; the capillary part is compiled in only for Wet (no per-pair
-// dispatch). A wet pair interacts while its bond holds, in contact or across a gap.
-template <bool Wet>
-void Simulation::accumulate_pair_forces() {
-  // One thread: the partner's share is added as each pair is evaluated (no race), then folded in by
-  // a streaming pass; several: a second pass gathers it per grain. Both add the same terms in the
-  // same order (the grain's own pairs, then its incoming pairs in pair order), so the forces are
-  // bit for bit the same for any thread count.
-  const bool one_thread = omp_get_max_threads() == 1 || particles_.size() < settings_.min_parallel_grains;
-  if (one_thread)
-    accumulate_pair_forces_pass<Wet, true>();
-  else
-    accumulate_pair_forces_pass<Wet, false>();
+PairKernelInput Simulation::pair_kernel_input() const {
+  PairKernelInput in;
+  in.position = particles_.position.data();
+  in.velocity = particles_.velocity.data();
+  in.spin = particles_.spin.data();
+  in.radius = particles_.radius.data();
+  in.owner = neighbors_.owner.data();
+  in.partner = neighbors_.partner.data();
+  in.damping = pair_damping_.data();
+  in.law = pair_law_.data();
+  in.laws = &law_columns_;
+  in.frame = neighbors_.frame();
+  in.overlap_bound = settings_.overlap_bound;
+  in.pairs = neighbors_.pair_count();
+  return in;
 }
 
-template <bool Wet, bool Scatter>
-void Simulation::accumulate_pair_forces_pass() {
+// One contact kernel for dry and wet runs (vectorized over pairs); the capillary part is compiled in
+// only for Wet. A wet pair interacts while its bond holds, in contact or across a gap.
+template <bool Wet>
+void Simulation::accumulate_pair_forces() {
+  const bool parallel = omp_get_max_threads() > 1 && particles_.size() >= settings_.min_parallel_grains;
+  pair_.resize(neighbors_.pair_count(), Wet);  // a no-op between rebuilds; wetting a dry state adds the normals
+  const double worst_excess = evaluate_pair_contacts(pair_kernel_input(), pair_, parallel, Wet);
+  if constexpr (Wet) add_capillary_forces(parallel);
+  if (worst_excess > 0.0) report_overlap();
+  sum_pair_forces(parallel);
+}
+
+void Simulation::add_capillary_forces(bool parallel) {
+  LiquidBridges& bonds = *liquid_;
+  const bool local_redistribution = bonds.method == Redistribution::local;
+  const auto& free = particles_.free_liquid;
+  const auto& owner = neighbors_.owner;
+  const auto& partner = neighbors_.partner;
+  const std::size_t pairs = neighbors_.pair_count();
+  const int threads = omp_get_max_threads();
+  thread_broken_.resize(threads);
+  thread_touching_.resize(threads);
+  for (auto& list : thread_broken_) list.clear();
+  for (auto& list : thread_touching_) list.clear();
+  // Static schedule: each thread's lists hold a contiguous block of pairs, so in thread order they
+  // are in pair order whatever the thread count.
+#pragma omp parallel if (parallel)
+  {
+  const int thread = omp_get_thread_num();
+#pragma omp for schedule(static)
+  for (std::size_t p = 0; p < pairs; ++p) {
+    const double gap = pair_.gap[p];
+    if (bonds.volume[p] > 0.0) {
+      const CapillaryBridge& bridge = bonds.bridge[p];
+      if (gap > bridge.rupture_gap) {
+        thread_broken_[thread].push_back(static_cast<Index>(p));  // breaks for good; its liquid is released after the pass
+      } else {
+        const double capillary = bridge.force(gap);  // Eq. cohesion-law
+        pair_.normal_force[p] += capillary;
+        pair_.force_x[p] -= capillary * pair_.normal_x[p];
+        pair_.force_y[p] -= capillary * pair_.normal_y[p];
+        pair_.force_z[p] -= capillary * pair_.normal_z[p];
+      }
+    } else if (local_redistribution && gap < 0.0 && !bonds.touching[p] && (free[owner[p]] > 0.0 || free[partner[p]] > 0.0)) {
+      thread_touching_[thread].push_back(static_cast<Index>(p));  // a new contact: it did not touch at the last evaluation
+    }
+    if (local_redistribution) bonds.touching[p] = gap < 0.0;
+  }
+  }
+}
+
+void Simulation::sum_pair_forces(bool parallel) {
   const std::size_t n = particles_.size();
-  const auto& x = particles_.position;
   const auto& v = particles_.velocity;
-  const auto& w = particles_.spin;
   const auto& r = particles_.radius;
   const auto& m = particles_.mass;
-  const auto& mat = particles_.material;
-  const PeriodicFrame& frame = neighbors_.frame();
-  const int materials = interactions_.materials;
   const Vec3 gravity = settings_.gravity;
   const double drag = settings_.background_damping;
-  double worst_excess = -1.0;  // largest overlap beyond the bound, m (> 0: a fault); no division per pair
-  const double bound = settings_.overlap_bound;
-  LiquidBridges* bonds = Wet ? &*liquid_ : nullptr;
-  const bool local_redistribution = Wet && bonds->method == Redistribution::local;
-  const auto& free = particles_.free_liquid;
-  const int threads = omp_get_max_threads();
-  if constexpr (Wet) {
-    thread_broken_.resize(threads);
-    thread_touching_.resize(threads);
-    for (auto& list : thread_broken_) list.clear();
-    for (auto& list : thread_touching_) list.clear();
-  }
-  if constexpr (Scatter) {
+  // Each grain adds its own pairs in pair order, then the pairs where it is the partner, in pair
+  // order: on one thread the partners' sums are built as the pairs stream by, on several they are
+  // gathered per grain. The same terms in the same order: the forces are bit for bit the same for
+  // any thread count.
+  if (!parallel) {
     incoming_force_.assign(n, Vec3::Zero());
     incoming_torque_axis_.assign(n, Vec3::Zero());
   }
-
-  // Pass 1, per grain over its own pairs: evaluate each pair once, keep it for the partner's gather.
-#pragma omp parallel if (n >= settings_.min_parallel_grains)
-  {
-  [[maybe_unused]] const int thread = omp_get_thread_num();
-#pragma omp for schedule(static) reduction(max : worst_excess)
+#pragma omp parallel for schedule(static) if (parallel)
   for (std::size_t i = 0; i < n; ++i) {
     Vec3 force = m[i] * (gravity - drag * v[i]) + particles_.applied_force[i];
     Vec3 torque = Vec3::Zero();
-    const Vec3 xi = x[i];
-    const double ri = r[i];
     for (Index p = neighbors_.first[i]; p < neighbors_.first[i + 1]; ++p) {
-      const Index j = neighbors_.partner[p];
-      const Vec3 d = frame.wrap(x[j] - xi);
-      const double rj = r[j];
-      const double distance_sq = d.squaredNorm();
-      const double touch = ri + rj;
-      const bool bonded = Wet && bonds->volume[p] > 0.0;
-      if (!bonded && distance_sq >= touch * touch) {
-        pair_force_[p].setZero();
-        pair_torque_axis_[p].setZero();
-        pair_normal_force_[p] = 0.0;
-        if constexpr (Wet)
-          if (local_redistribution) bonds->touching[p] = 0;
-        continue;
-      }
-      const double distance = std::sqrt(distance_sq);
-      const Vec3 normal = (1.0 / distance) * d;  // one division, not three
-      const double gap = distance - touch;
-      const Vec3 relative_velocity = (v[j] - rj * w[j].cross(normal)) - (v[i] + ri * w[i].cross(normal));
-      double capillary = 0.0;
-      if constexpr (Wet) {
-        if (bonded) {
-          const CapillaryBridge& bridge = bonds->bridge[p];
-          if (gap > bridge.rupture_gap)
-            thread_broken_[thread].push_back(p);  // breaks for good; its liquid is released after the pass
-          else
-            capillary = bridge.force(gap);  // Eq. cohesion-law
-        } else if (local_redistribution && gap < 0.0 && !bonds->touching[p] && (free[i] > 0.0 || free[j] > 0.0)) {
-          thread_touching_[thread].push_back(p);  // a new contact: it did not touch at the last evaluation
-        }
-        if (local_redistribution) bonds->touching[p] = gap < 0.0;
-      }
-      const PairForce f = evaluate_contact_damped(laws_[mat[i] * materials + mat[j]], pair_damping_[p], normal, gap,
-                                                  relative_velocity, capillary);
-      worst_excess = std::max(worst_excess, -gap - bound * std::min(ri, rj));
-      pair_force_[p] = f.force_on_first;
-      pair_torque_axis_[p] = f.torque_axis;
-      pair_normal_force_[p] = f.normal_force;
-      force += f.force_on_first;
-      torque += ri * f.torque_axis;
-      if constexpr (Scatter) {
-        incoming_force_[j] -= f.force_on_first;
-        incoming_torque_axis_[j] += f.torque_axis;
+      const Vec3 f = pair_.force(p);
+      const Vec3 axis = pair_.torque_axis(p);
+      force += f;
+      torque += r[i] * axis;
+      if (!parallel) {
+        const Index j = neighbors_.partner[p];
+        incoming_force_[j] -= f;
+        incoming_torque_axis_[j] += axis;
       }
     }
     particles_.force[i] = force;
     particles_.torque[i] = torque;
   }
-  }
-  if (worst_excess > 0.0) report_overlap();
-
-  if constexpr (Scatter) {
+  if (!parallel) {
     for (std::size_t j = 0; j < n; ++j) {
       particles_.force[j] += incoming_force_[j];
       particles_.torque[j] += r[j] * incoming_torque_axis_[j];
     }
     return;
   }
-  // Pass 2, per grain over the pairs where it is the partner, in pair order: Newton's third law.
-#pragma omp parallel for schedule(static) if (n >= settings_.min_parallel_grains)
+#pragma omp parallel for schedule(static)
   for (std::size_t j = 0; j < n; ++j) {
     Vec3 force = Vec3::Zero();
     Vec3 torque = Vec3::Zero();
     for (Index s = neighbors_.incoming_first[j]; s < neighbors_.incoming_first[j + 1]; ++s) {
       const Index p = neighbors_.incoming_pair[s];
-      force -= pair_force_[p];
-      torque += pair_torque_axis_[p];
+      force -= pair_.force(p);
+      torque += pair_.torque_axis(p);
     }
     particles_.force[j] += force;
     particles_.torque[j] += r[j] * torque;

@@ -10,6 +10,7 @@
 #include "engine/bridges.hpp"
 #include "engine/contact_law.hpp"
 #include "engine/neighbors.hpp"
+#include "engine/pair_kernel.hpp"
 #include "engine/particles.hpp"
 #include "engine/walls.hpp"
 
@@ -138,8 +139,8 @@ class Simulation {
   const AttributionReport& last_attribution() const { return last_attribution_; }
 
   // Per pair of the current neighbor list, from the last force evaluation.
-  std::span<const double> pair_normal_force() const { return pair_normal_force_; }
-  std::span<const Vec3> pair_force() const { return pair_force_; }
+  std::span<const double> pair_normal_force() const { return pair_.normal_force; }
+  Vec3 pair_force(std::size_t pair) const { return pair_.force(pair); }  // on the pair's owner, N
 
  private:
   void rebuild_neighbors();
@@ -147,8 +148,10 @@ class Simulation {
   void compute_forces();
   template <bool Wet>
   void accumulate_pair_forces();
-  template <bool Wet, bool Scatter>
-  void accumulate_pair_forces_pass();
+  PairKernelInput pair_kernel_input() const;
+  void add_capillary_forces(bool parallel);
+  void sum_pair_forces(bool parallel);
+  void sync_law_columns();
   void attribute_with_enough_reach();
   void update_bonds();
   void accumulate_wall_forces();
@@ -169,10 +172,11 @@ class Simulation {
   NeighborList neighbors_;
   std::vector<std::vector<Index>> wall_candidates_;
   std::vector<Vec3> wall_contribution_force_, wall_contribution_torque_;
-  std::vector<Vec3> pair_force_, pair_torque_axis_;
-  std::vector<Vec3> incoming_force_, incoming_torque_axis_;  // one thread: the partners' sums, built in pass 1
+  PairLawColumns law_columns_;
+  PairColumns pair_;  // what each listed pair exerted at the last evaluation
+  std::vector<Vec3> incoming_force_, incoming_torque_axis_;  // one thread: the partners' sums, built as the pairs stream by
   std::vector<double> pair_damping_;  // gamma_n of each listed pair, fixed between builds
-  std::vector<double> pair_normal_force_;
+  std::vector<Index> pair_law_;       // each listed pair's law, fixed between builds
   std::optional<LiquidBridges> liquid_;
   AttributionReport last_attribution_;
   std::vector<std::vector<Index>> thread_broken_, thread_touching_;  // per thread, in pair order

@@ -787,7 +787,7 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
         snap.pair_volume.push_back(volume);
         snap.pair_gap.push_back(gap);
         snap.pair_normal_force.push_back(sim.pair_normal_force()[q]);
-        const Vec3 f = sim.pair_force()[q];
+        const Vec3 f = sim.pair_force(q);
         snap.pair_force.insert(snap.pair_force.end(), {f.x(), f.y(), f.z()});
       }
       snapshots.push_back(std::move(snap));

@@ -193,9 +193,8 @@ std::array<double, 6> contact_stress(const Simulation& simulation, double z0, do
   std::array<double, 6> s{};
   const auto& p = simulation.particles();
   const auto& list = simulation.neighbors();
-  const auto forces = simulation.pair_force();
   for (std::size_t q = 0; q < list.pair_count(); ++q) {
-    const Vec3& f_first = forces[q];
+    const Vec3 f_first = simulation.pair_force(q);
     if (f_first.squaredNorm() == 0.0) continue;
     const Index i = list.owner[q], j = list.partner[q];
     const Vec3 branch = list.frame().wrap(p.position[j] - p.position[i]);

@@ -128,6 +128,8 @@ int run_bench(const BenchOptions& options) {
     fmt::print("  particle-steps per second : {:.3e}\n", throughput);
     fmt::print("  wall time                 : {:.2f} s\n", seconds);
     fmt::print("  contacts per particle     : {:.2f}\n", contacts);
+    fmt::print("  listed pairs per particle : {:.2f}\n",
+               static_cast<double>(simulation.neighbors().pair_count()) / static_cast<double>(options.particles));
     fmt::print("  neighbor-list rebuilds    : {}\n", rebuilds);
     fmt::print("  time share                : neighbor search {:.1f} %, forces {:.1f} %, integration {:.1f} %\n",
                100 * t.neighbors / phases, 100 * t.forces / phases, 100 * t.integration / phases);

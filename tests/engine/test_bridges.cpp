@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 #include <algorithm>
 #include <cmath>
+#include <vector>
 #include <map>
 
 #include "engine/observables.hpp"
@@ -178,8 +179,8 @@ struct ShearOutcome {
   std::size_t broken_or_formed = 0;
 };
 
-ShearOutcome shear_wet_bed(Redistribution method, std::size_t steps) {
-  Simulation bed = settled_bimodal_bed(300, 41);
+ShearOutcome shear_wet_bed(Redistribution method, std::size_t steps, std::uint64_t seed) {
+  Simulation bed = settled_bimodal_bed(300, seed);
   double top = 0;
   for (std::size_t i = 0; i < bed.particles().size(); ++i)
     top = std::max(top, bed.particles().position[i].z() + bed.particles().radius[i]);
@@ -229,17 +230,32 @@ ShearOutcome shear_wet_bed(Redistribution method, std::size_t steps) {
 }  // namespace
 
 TEST_CASE("liquid is conserved under shear, both methods, and they give nearly the same tau", "[bridges][shear]") {
-  // 30,000 steps of 2 us: the lid travels 3 mm, 2 grain diameters, past the initial rise.
-  const ShearOutcome global = shear_wet_bed(Redistribution::global, 30000);
-  const ShearOutcome local = shear_wet_bed(Redistribution::local, 30000);
-  CAPTURE(global.mean_tau, global.tau_standard_error, local.mean_tau, local.tau_standard_error);
-  CHECK(global.broken_or_formed > 0);
-  CHECK(local.broken_or_formed > 0);
-  CHECK(global.mean_tau > 0.0);
-  // "Nearly identical" (paper): the means agree within three combined standard errors of their block
-  // averages, the resolution a 300-grain cell sheared over two diameters allows.
-  const double combined = std::hypot(global.tau_standard_error, local.tau_standard_error);
-  CHECK(std::abs(global.mean_tau - local.mean_tau) < 3.0 * combined);
+  // 30,000 steps of 2 us: the lid travels 3 mm, 2 grain diameters, past the initial rise. One bed
+  // is one realization: the block errors within a run (0.4-2.6 Pa) understate how much tau moves
+  // from bed to bed (measured over six beds: the methods' difference spreads by 3.3 Pa), so the
+  // methods are compared bed by bed over five beds, against the spread of those differences.
+  std::vector<double> differences;
+  double mean_tau = 0;
+  for (std::uint64_t seed = 41; seed < 46; ++seed) {
+    const ShearOutcome global = shear_wet_bed(Redistribution::global, 30000, seed);
+    const ShearOutcome local = shear_wet_bed(Redistribution::local, 30000, seed);
+    CAPTURE(seed, global.mean_tau, global.tau_standard_error, local.mean_tau, local.tau_standard_error);
+    CHECK(global.broken_or_formed > 0);
+    CHECK(local.broken_or_formed > 0);
+    CHECK(global.mean_tau > 0.0);
+    differences.push_back(global.mean_tau - local.mean_tau);
+    mean_tau += 0.1 * (global.mean_tau + local.mean_tau);  // ten runs
+  }
+  double mean = 0;
+  for (const double d : differences) mean += d / static_cast<double>(differences.size());
+  double variance = 0;
+  for (const double d : differences) variance += (d - mean) * (d - mean) / static_cast<double>(differences.size() - 1);
+  const double standard_error = std::sqrt(variance / static_cast<double>(differences.size()));
+  CAPTURE(differences, mean, standard_error);
+  // "Nearly identical" (paper): the mean difference is within 4 standard errors of zero (Student's
+  // t with 4 degrees of freedom: a true zero passes 98 % of the time), and small against tau itself.
+  CHECK(std::abs(mean) < 4.0 * standard_error);
+  CHECK(std::abs(mean) < 0.1 * mean_tau);
 }
 
 TEST_CASE("half the bonds removed at random keeps the water on the grains", "[bridges]") {

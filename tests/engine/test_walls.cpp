@@ -58,7 +58,12 @@ Simulation settled_periodic_bed(std::size_t count, std::vector<Wall> extra_walls
   std::vector<Wall> walls{Wall::make_plane(Vec3::Zero(), Vec3::UnitZ(), law)};
   walls.insert(walls.end(), extra_walls.begin(), extra_walls.end());
   Simulation sim(std::move(grains), InteractionTable::uniform(law), walls, settings);
-  REQUIRE(settle(sim, {}).settled);
+  // The regularized friction has no static part, so the bed creeps and its kinetic energy falls to
+  // 1e-5 of weight x <d> at a time that depends on the round-off of a chaotic packing (measured:
+  // 0.4 s with one build of the kernel, 1.15 s with another), so it gets 3 s.
+  SettleSettings spec;
+  spec.max_time = 3.0;
+  REQUIRE(settle(sim, spec).settled);
   sim.settings_mut().background_damping = 0;  // measured without the preparation drag
   return sim;
 }

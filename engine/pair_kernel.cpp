@@ -1,0 +1,149 @@
+#include "engine/pair_kernel.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace pendular {
+
+static_assert(sizeof(Vec3) == 3 * sizeof(double), "the kernel reads Vec3 arrays as packed triples");
+
+namespace {
+
+// The separation of a pair under the minimum image along x and y (d -= L round(d / L); a direction
+// that is not periodic has L = 0) and its gap; shared by both loops so that they agree bit for bit.
+struct Separation {
+  double dx, dy, dz, distance, gap;
+};
+
+inline Separation separation(const double* x, const double* r, Index owner, Index partner, double length_x,
+                             double inverse_x, double length_y, double inverse_y) {
+  const std::size_t i = 3 * std::size_t{owner}, j = 3 * std::size_t{partner};
+  Separation s;
+  s.dx = x[j] - x[i];
+  s.dy = x[j + 1] - x[i + 1];
+  s.dz = x[j + 2] - x[i + 2];
+  s.dx -= length_x * std::nearbyint(s.dx * inverse_x);
+  s.dy -= length_y * std::nearbyint(s.dy * inverse_y);
+  s.distance = std::sqrt(s.dx * s.dx + s.dy * s.dy + s.dz * s.dz);
+  s.gap = s.distance - (r[owner] + r[partner]);
+  return s;
+}
+
+struct MinimumImage {
+  double length_x, inverse_x, length_y, inverse_y;
+  explicit MinimumImage(const PeriodicFrame& frame)
+      : length_x(frame.periodic[0] ? frame.length.x() : 0.0),
+        inverse_x(frame.periodic[0] ? 1.0 / frame.length.x() : 0.0),
+        length_y(frame.periodic[1] ? frame.length.y() : 0.0),
+        inverse_y(frame.periodic[1] ? 1.0 / frame.length.y() : 0.0) {}
+};
+
+}  // namespace
+
+void PairColumns::resize(std::size_t pairs, bool with_normals) {
+  for (auto* column : {&force_x, &force_y, &force_z, &axis_x, &axis_y, &axis_z, &normal_force, &gap})
+    column->resize(pairs);
+  for (auto* column : {&normal_x, &normal_y, &normal_z}) column->resize(with_normals ? pairs : 0);
+}
+
+namespace {
+
+// UniformLaw: one law for every pair (one material), read once instead of gathered per pair.
+template <bool UniformLaw, bool KeepNormals>
+double contacts(const PairKernelInput& in, PairColumns& out, bool parallel) {
+  const double* x = in.position->data();
+  const double* v = in.velocity->data();
+  const double* w = in.spin->data();
+  const double* r = in.radius;
+  const Index* owner = in.owner;
+  const Index* partner = in.partner;
+  const double* damping = in.damping;
+  const Index* law = in.law;
+  const double* stiffness = in.laws->stiffness.data();
+  const double* friction = in.laws->friction.data();
+  const double* tangential_ratio = in.laws->tangential_damping_ratio.data();
+  const MinimumImage image(in.frame);
+  const double bound = in.overlap_bound;
+  double* fx = out.force_x.data();
+  double* fy = out.force_y.data();
+  double* fz = out.force_z.data();
+  double* ax = out.axis_x.data();
+  double* ay = out.axis_y.data();
+  double* az = out.axis_z.data();
+  double* fn_out = out.normal_force.data();
+  double* gap_out = out.gap.data();
+  double* nx_out = out.normal_x.data();
+  double* ny_out = out.normal_y.data();
+  double* nz_out = out.normal_z.data();
+  const double uniform_stiffness = stiffness[0], uniform_friction = friction[0], uniform_ratio = tangential_ratio[0];
+  double worst_excess = -1.0;
+  const std::size_t pairs = in.pairs;
+
+#pragma omp parallel for simd schedule(simd : static) reduction(max : worst_excess) if (parallel : parallel)
+  for (std::size_t p = 0; p < pairs; ++p) {
+    const Separation s = separation(x, r, owner[p], partner[p], image.length_x, image.inverse_x, image.length_y,
+                                    image.inverse_y);
+    const std::size_t i = 3 * std::size_t{owner[p]}, j = 3 * std::size_t{partner[p]};
+    const double ri = r[owner[p]], rj = r[partner[p]];
+    const double inverse_distance = 1.0 / s.distance;
+    const double nx = s.dx * inverse_distance, ny = s.dy * inverse_distance, nz = s.dz * inverse_distance;
+    const double gap = s.gap;
+    // Relative velocity at the contact: (v_j - r_j w_j x n) - (v_i + r_i w_i x n).
+    const double wnx = rj * (w[j + 1] * nz - w[j + 2] * ny) + ri * (w[i + 1] * nz - w[i + 2] * ny);
+    const double wny = rj * (w[j + 2] * nx - w[j] * nz) + ri * (w[i + 2] * nx - w[i] * nz);
+    const double wnz = rj * (w[j] * ny - w[j + 1] * nx) + ri * (w[i] * ny - w[i + 1] * nx);
+    const double ux = v[j] - v[i] - wnx, uy = v[j + 1] - v[i + 1] - wny, uz = v[j + 2] - v[i + 2] - wnz;
+    const double normal_speed = ux * nx + uy * ny + uz * nz;  // > 0 when separating
+    const bool touching = gap < 0.0;
+    const Index l = UniformLaw ? 0 : law[p];
+    const double k_n = UniformLaw ? uniform_stiffness : stiffness[l];
+    const double mu = UniformLaw ? uniform_friction : friction[l];
+    const double ratio = UniformLaw ? uniform_ratio : tangential_ratio[l];
+    const double gamma_n = damping[p];
+    const double elastic = touching ? -k_n * gap : 0.0;                    // f_e = k_n max(0, -delta_n)
+    const double normal_force = touching ? elastic - gamma_n * normal_speed : 0.0;  // + f_d = -gamma_n v_n
+    const double sx = ux - normal_speed * nx, sy = uy - normal_speed * ny, sz = uz - normal_speed * nz;
+    const double sliding_sq = sx * sx + sy * sy + sz * sz;
+    const double gamma_t = ratio * gamma_n;
+    const double threshold = mu * elastic;  // Coulomb threshold from f_e alone
+    // f_t = min(gamma_t |v_t|, mu f_e) v_t / |v_t|, on the owner along the partner's slip.
+    const double capped = threshold / std::sqrt(sliding_sq);
+    const double scale = touching ? (gamma_t * gamma_t * sliding_sq <= threshold * threshold ? gamma_t : capped) : 0.0;
+    const double tx = scale * sx, ty = scale * sy, tz = scale * sz;
+    fx[p] = tx - normal_force * nx;
+    fy[p] = ty - normal_force * ny;
+    fz[p] = tz - normal_force * nz;
+    ax[p] = ny * tz - nz * ty;
+    ay[p] = nz * tx - nx * tz;
+    az[p] = nx * ty - ny * tx;
+    fn_out[p] = normal_force;
+    gap_out[p] = gap;
+    if constexpr (KeepNormals) {
+      nx_out[p] = nx;
+      ny_out[p] = ny;
+      nz_out[p] = nz;
+    }
+    // Non-touching pairs have gap >= 0, so their excess is negative: no mask needed.
+    worst_excess = std::max(worst_excess, -gap - bound * std::min(ri, rj));
+  }
+  return worst_excess;
+}
+
+}  // namespace
+
+double evaluate_pair_contacts(const PairKernelInput& in, PairColumns& out, bool parallel, bool keep_normals) {
+  const bool uniform = in.laws->stiffness.size() == 1;
+  if (keep_normals) return uniform ? contacts<true, true>(in, out, parallel) : contacts<false, true>(in, out, parallel);
+  return uniform ? contacts<true, false>(in, out, parallel) : contacts<false, false>(in, out, parallel);
+}
+
+void evaluate_pair_gaps(const PairKernelInput& in, std::vector<double>& gaps) {
+  const MinimumImage image(in.frame);
+  gaps.resize(in.pairs);
+  for (std::size_t p = 0; p < in.pairs; ++p)
+    gaps[p] = separation(in.position->data(), in.radius, in.owner[p], in.partner[p], image.length_x, image.inverse_x,
+                         image.length_y, image.inverse_y)
+                  .gap;
+}
+
+}  // namespace pendular

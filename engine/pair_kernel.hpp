@@ -1,0 +1,58 @@
+#pragma once
+// The grain-grain contact law of contact_law.hpp evaluated over every listed pair in one loop that
+// the compiler vectorizes (PHYSICS.md, "Contact law"): pairs in SIMD lanes, branches as masks, the
+// results in columns, one per component. The capillary part is added afterwards by the caller to
+// the bonded pairs only (it needs an exponential per bond, which does not vectorize without
+// -ffast-math). Compiled with -ffp-contract=off: the vector body and its scalar remainder then give
+// the same bits for every pair, so results do not depend on where a thread's share of pairs starts.
+#include <cstddef>
+#include <vector>
+
+#include "engine/neighbors.hpp"
+#include "engine/types.hpp"
+
+namespace pendular {
+
+// What each listed pair exerted at the last evaluation, one column per component.
+struct PairColumns {
+  std::vector<double> force_x, force_y, force_z;     // on the owner; the partner gets the opposite, N
+  std::vector<double> axis_x, axis_y, axis_z;        // n x f_t: torque = radius x this, on both grains
+  std::vector<double> normal_force;                  // f_n, positive in compression, N
+  std::vector<double> gap;                           // delta_n, m (negative = overlap)
+  std::vector<double> normal_x, normal_y, normal_z;  // unit n from owner to partner (kept for wet runs only)
+
+  void resize(std::size_t pairs, bool with_normals);
+  Vec3 force(std::size_t p) const { return {force_x[p], force_y[p], force_z[p]}; }
+  Vec3 torque_axis(std::size_t p) const { return {axis_x[p], axis_y[p], axis_z[p]}; }
+};
+
+// The pair laws by index (material_i * materials + material_j), as columns the kernel gathers from.
+struct PairLawColumns {
+  std::vector<double> stiffness, friction, tangential_damping_ratio;
+};
+
+struct PairKernelInput {
+  const Vec3* position = nullptr;
+  const Vec3* velocity = nullptr;
+  const Vec3* spin = nullptr;
+  const double* radius = nullptr;
+  const Index* owner = nullptr;
+  const Index* partner = nullptr;
+  const double* damping = nullptr;    // gamma_n of each pair
+  const Index* law = nullptr;         // index into the law columns, per pair
+  const PairLawColumns* laws = nullptr;
+  PeriodicFrame frame;
+  double overlap_bound = 0.05;        // fraction of the smaller radius
+  std::size_t pairs = 0;
+};
+
+// Fills `out` (sized to the pairs) with the contact forces of every pair, zero where the pair does
+// not touch, and returns the largest overlap beyond the bound, m (> 0: some pair is past it). With
+// `keep_normals` it also stores each pair's unit normal (the capillary pass adds along it).
+// Threads share the pairs when `parallel`; each pair's result is the same either way.
+double evaluate_pair_contacts(const PairKernelInput& in, PairColumns& out, bool parallel, bool keep_normals);
+
+// The gaps alone, bit for bit those evaluate_pair_contacts computes (for a restored state's flags).
+void evaluate_pair_gaps(const PairKernelInput& in, std::vector<double>& gaps);
+
+}  // namespace pendular
