@@ -422,7 +422,8 @@ void Simulation::sum_pair_forces(bool parallel) {
   const Vec3 gravity = settings_.gravity;
   const double drag = settings_.background_damping;
   // Each grain adds its own pairs in pair order, then the pairs where it is the partner, in pair
-  // order: on one thread the partners' sums are built as the pairs stream by, on several they are
+  // order: on one thread the partners' sums are built as the pairs stream by (a partner's index is
+  // above its owner's, so its sum is complete when the loop reaches it), on several they are
   // gathered per grain. The same terms in the same order: the forces are bit for bit the same for
   // any thread count.
   if (!parallel) {
@@ -444,16 +445,14 @@ void Simulation::sum_pair_forces(bool parallel) {
         incoming_torque_axis_[j] += axis;
       }
     }
+    if (!parallel) {
+      force += incoming_force_[i];
+      torque += r[i] * incoming_torque_axis_[i];
+    }
     particles_.force[i] = force;
     particles_.torque[i] = torque;
   }
-  if (!parallel) {
-    for (std::size_t j = 0; j < n; ++j) {
-      particles_.force[j] += incoming_force_[j];
-      particles_.torque[j] += r[j] * incoming_torque_axis_[j];
-    }
-    return;
-  }
+  if (!parallel) return;
 #pragma omp parallel for schedule(static)
   for (std::size_t j = 0; j < n; ++j) {
     Vec3 force = Vec3::Zero();

@@ -2,10 +2,14 @@
 # Side-by-side throughput on the standard settled bed: pendular (1 thread), LAMMPS gran/hooke
 # (1 rank) and Yade (1 thread, dry ViscElMat and wet ViscElCapMat with the Soulie law), same grains,
 # same dt, same steps, in one run. Installs Debian's lammps and yade when missing (as root).
-# PEERS=lammps or PEERS=yade runs one peer only.
+# PEERS=lammps or PEERS=yade runs one peer only; STEPS sets the timed steps (default 5000).
+# ROUNDS (default 3) repeats every measurement, interleaved, and keeps each code's best: on a
+# shared machine the noise only ever slows a run down, so the best of interleaved rounds is each
+# code's speed under the same conditions.
 set -euo pipefail
 cd "$(dirname "$0")/../../.."
 steps=${STEPS:-5000}
+rounds=${ROUNDS:-3}
 [ -x build/pendular ] || scripts/build.sh
 peers=${PEERS:-lammps yade}
 need=""
@@ -14,44 +18,54 @@ need=""
 [ -z "$need" ] || { apt-get update -q && DEBIAN_FRONTEND=noninteractive apt-get install -y -q $need; }
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-ours=$(build/pendular bench --threads 1 --steps "$steps" --json --export-bed "$work/bed.data")
 field() { echo "$1" | sed "s/.*\"$2\": \([0-9.e+-]*\).*/\1/"; }
-ours_rate=$(field "$ours" particle_steps_per_s)
-ours_wet=$(build/pendular bench --threads 1 --steps "$steps" --json --wet)
-ours_wet_rate=$(field "$ours_wet" particle_steps_per_s)
-echo "pendular (1 thread, skin 2.6e-5 m):       dry $ours_rate, wet $ours_wet_rate particle-steps/s (w = 0.01, $(field "$ours_wet" bonds_per_particle) bonds per grain)"
+better() { awk -v a="$1" -v b="$2" 'BEGIN {print (b > a) ? b : a}'; }
+build/pendular bench --threads 1 --steps 10 --json --export-bed "$work/bed.data" > /dev/null
+ours_rate=0 ours_wet_rate=0 lammps_best=0 yade_dry_best=0 yade_wet_best=0 bonds=""
+for round in $(seq "$rounds"); do
+  echo "round $round of $rounds"
+  ours=$(build/pendular bench --threads 1 --steps "$steps" --json)
+  ours_wet=$(build/pendular bench --threads 1 --steps "$steps" --json --wet)
+  bonds=$(field "$ours_wet" bonds_per_particle)
+  echo "  pendular (1 thread, skin 2.6e-5 m): dry $(field "$ours" particle_steps_per_s), wet $(field "$ours_wet" particle_steps_per_s) particle-steps/s (w = 0.01, $bonds bonds per grain)"
+  ours_rate=$(better "$ours_rate" "$(field "$ours" particle_steps_per_s)")
+  ours_wet_rate=$(better "$ours_wet_rate" "$(field "$ours_wet" particle_steps_per_s)")
+  if [[ $peers == *lammps* ]]; then
+    # LAMMPS at pendular's skin (0.02 <d>_number = 2.6e-5 m) and at the wider one it does best with here.
+    for skin in 2.6e-5 6.5e-5; do
+      (cd "$work" && OMP_NUM_THREADS=1 lmp -in "$OLDPWD/tests/bench/peers/lammps_bed.in" -var bed bed.data -var steps "$steps" \
+         -var skin "$skin" -log none > lammps.out)
+      loop=$(grep "^Loop time" "$work/lammps.out" | tail -1)  # "Loop time of T on 1 procs for N steps with M atoms"
+      rate=$(echo "$loop" | awk -v s="$steps" '{printf "%.4g", $12 * s / $4}')
+      echo "  LAMMPS gran/hooke (1 rank, skin $skin m): $rate particle-steps/s  ($loop)"
+      lammps_best=$(better "$lammps_best" "$rate")
+    done
+  fi
+  if [[ $peers == *yade* ]]; then
+    # One bridge volume for Yade: pendular's water at w = 0.01 over its bonds (z/2 bonds per grain).
+    bridge=$(awk -v z="$bonds" '/^[0-9]+ [0-9]+ [0-9.e-]+ [0-9.e+-]+ / && NF == 7 {
+               m += $4 * 3.141592653589793 / 6 * $3 ^ 3; n++ } END { printf "%.6g", 0.01 * m / 1000 / (z * n / 2) }' "$work/bed.data")
+    for mode in 0 1; do
+      for skin in 2.6e-5 6.5e-5; do
+        line=$(cd "$work" && yade -n -j1 -x "$OLDPWD/tests/bench/peers/yade_bed.py" bed.data "$steps" "$skin" "$mode" "$bridge" 2>&1 | grep "^yade ")
+        echo "  Yade (1 thread, skin $skin m, bridge volume $bridge m^3): $line"
+        rate=$(echo "$line" | sed 's/.*particle_steps_per_s=\([0-9.e+-]*\).*/\1/')
+        if [ "$mode" = 0 ]; then yade_dry_best=$(better "$yade_dry_best" "$rate"); else yade_wet_best=$(better "$yade_wet_best" "$rate"); fi
+      done
+    done
+  fi
+done
+echo "best of $rounds rounds, $steps steps each:"
+echo "pendular (1 thread): dry $ours_rate, wet $ours_wet_rate particle-steps/s"
 if [[ $peers == *lammps* ]]; then
-  # LAMMPS at pendular's skin (0.02 <d>_number = 2.6e-5 m) and at the wider one it does best with here.
-  best=0
-  for skin in 2.6e-5 6.5e-5; do
-    (cd "$work" && OMP_NUM_THREADS=1 lmp -in "$OLDPWD/tests/bench/peers/lammps_bed.in" -var bed bed.data -var steps "$steps" \
-       -var skin "$skin" -log none > lammps.out)
-    loop=$(grep "^Loop time" "$work/lammps.out" | tail -1)  # "Loop time of T on 1 procs for N steps with M atoms"
-    rate=$(echo "$loop" | awk -v s="$steps" '{printf "%.4g", $12 * s / $4}')
-    echo "LAMMPS gran/hooke (1 rank, skin $skin m): $rate particle-steps/s  ($loop)"
-    best=$(awk -v a="$best" -v b="$rate" 'BEGIN {print (b > a) ? b : a}')
-  done
-  awk -v a="$ours_rate" -v b="$best" 'BEGIN {printf "ratio pendular / best LAMMPS (dry): %.2f (goal: 2)\n", a / b}'
+  echo "LAMMPS gran/hooke (1 rank, best skin): $lammps_best particle-steps/s"
+  awk -v a="$ours_rate" -v b="$lammps_best" 'BEGIN {printf "ratio pendular / best LAMMPS (dry): %.2f (goal: 2)\n", a / b}'
   lmp -h | sed -n 's/^Large-scale Atomic\/Molecular Massively Parallel Simulator - \(.*\)/LAMMPS version: \1/p' | head -1
 fi
 if [[ $peers == *yade* ]]; then
-  # One bridge volume for Yade: pendular's water at w = 0.01 over its bonds (z/2 bonds per grain).
-  bridge=$(awk -v z="$(field "$ours_wet" bonds_per_particle)" '/^[0-9]+ [0-9]+ [0-9.e-]+ [0-9.e+-]+ / && NF == 7 {
-             m += $4 * 3.141592653589793 / 6 * $3 ^ 3; n++ } END { printf "%.6g", 0.01 * m / 1000 / (z * n / 2) }' "$work/bed.data")
-  for mode in 0 1; do
-    best_yade=0
-    for skin in 2.6e-5 6.5e-5; do
-      line=$(cd "$work" && yade -n -j1 -x "$OLDPWD/tests/bench/peers/yade_bed.py" bed.data "$steps" "$skin" "$mode" "$bridge" 2>&1 | grep "^yade ")
-      echo "Yade (1 thread, skin $skin m, bridge volume $bridge m^3): $line"
-      rate=$(echo "$line" | sed 's/.*particle_steps_per_s=\([0-9.e+-]*\).*/\1/')
-      best_yade=$(awk -v a="$best_yade" -v b="$rate" 'BEGIN {print (b > a) ? b : a}')
-    done
-    if [ "$mode" = 0 ]; then
-      awk -v a="$ours_rate" -v b="$best_yade" 'BEGIN {printf "ratio pendular / best Yade (dry): %.1f\n", a / b}'
-    else
-      awk -v a="$ours_wet_rate" -v b="$best_yade" 'BEGIN {printf "ratio pendular / best Yade (wet): %.1f (goal: 20)\n", a / b}'
-    fi
-  done
+  echo "Yade (1 thread, best skin): dry $yade_dry_best, wet $yade_wet_best particle-steps/s"
+  awk -v a="$ours_rate" -v b="$yade_dry_best" 'BEGIN {printf "ratio pendular / best Yade (dry): %.1f\n", a / b}'
+  awk -v a="$ours_wet_rate" -v b="$yade_wet_best" 'BEGIN {printf "ratio pendular / best Yade (wet): %.1f (goal: 20)\n", a / b}'
   yade --version 2>/dev/null | grep -i "yade" | head -1
 fi
 date -u +"measured %Y-%m-%d %H:%M UTC on $(nproc) cores: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')"
