@@ -25,15 +25,18 @@ namespace {
 // Walls in a fixed order: floor, lower ring, upper ring, lid.
 enum WallIndex : std::size_t { floor_wall = 0, lower_ring = 1, upper_ring = 2, lid_wall = 3 };
 
-std::vector<Wall> cell_walls(const PreparationSpec& spec, double lid_height, double lid_mass, double load) {
+// ring_top: where the upper ring ends; the cell's own (lower + upper ring height) unless given.
+std::vector<Wall> cell_walls(const PreparationSpec& spec, double lid_height, double lid_mass, double load,
+                             double ring_top = 0.0) {
   const ShearCellGeometry& g = spec.geometry;
+  if (!(ring_top > 0.0)) ring_top = g.lower_height + g.upper_ring_height;
   ContactLawParameters wall_law = spec.material.grain_law;
   wall_law.friction = spec.material.wall_friction;
   const double radius = 0.5 * g.diameter;
   std::vector<Wall> walls{
       Wall::make_plane(Vec3::Zero(), Vec3::UnitZ(), wall_law),
       Wall::make_cylinder(Vec3::Zero(), radius, 0.0, g.lower_height, wall_law),
-      Wall::make_cylinder(Vec3::Zero(), radius, g.lower_height, g.lower_height + g.upper_ring_height, wall_law),
+      Wall::make_cylinder(Vec3::Zero(), radius, g.lower_height, ring_top, wall_law),
       Wall::make_plane(Vec3(0, 0, lid_height), -Vec3::UnitZ(), wall_law),
   };
   walls[lower_ring].seam_partner = upper_ring;  // one smooth bore until the ring is offset
@@ -126,8 +129,12 @@ PreparedSample prepare_sample(const PreparationSpec& spec, const PreparationHook
       grain_mass = particles.total_mass();
       lid_mass = spec.lid_mass > 0 ? spec.lid_mass : 0.1 * grain_mass;
       // 2. Dry deposition under gravity until the kinetic energy is negligible; the lid waits far above.
+      // The loose placement can stand higher than the rings (the paper's cell: 43 mm of grains at
+      // 0.35 against 40 mm of rings), so while the grains fall the upper ring and the lid reach the
+      // placement's top (placed spheres lie inside it).
+      const double deposition_top = std::max(g.lower_height + g.upper_ring_height, height);
       deposit.emplace(std::move(particles), InteractionTable::uniform(law),
-                      cell_walls(spec, g.lower_height + g.upper_ring_height, lid_mass, 0.0), settings);
+                      cell_walls(spec, deposition_top, lid_mass, 0.0, deposition_top), settings);
       deposit->walls()[lid_wall].drive = WallDrive::fixed;
     }
     const SettleReport settled = settle(*deposit, spec.deposition, [&](double t, double ratio) {
@@ -146,6 +153,11 @@ PreparedSample prepare_sample(const PreparationSpec& spec, const PreparationHook
     // 4. Frictionless consolidation under the lid until phi reaches the target, then friction on.
     law.friction = 0.0;
     const double top = top_of_grains(deposited);
+    if (top > g.lower_height + g.upper_ring_height)
+      throw std::invalid_argument("shear cell: the deposited grains stand " + std::to_string(top * 1e3) +
+                                  " mm high, above the upper ring's top at " +
+                                  std::to_string((g.lower_height + g.upper_ring_height) * 1e3) +
+                                  " mm; make geometry.upper_ring_height larger");
     SimulationSettings consolidating = settings;
     consolidating.overlap_bound = spec.consolidation_overlap_bound;
     sim.emplace(std::move(deposited), InteractionTable::uniform(law),

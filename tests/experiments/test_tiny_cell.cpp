@@ -153,3 +153,20 @@ TEST_CASE("a lid that no longer carries the confining stress stops the case with
   CHECK_THAT(summary.failures[0], Catch::Contains("step "));
   CHECK_FALSE(std::filesystem::exists(case_file(m, expand_cases(m)[0], options.out)));
 }
+
+TEST_CASE("grains placed above the rings fall into the cell; a ring shorter than the deposited bed is refused", "[lab]") {
+  // The paper's cell places 43 mm of loose grains (solid fraction 0.35) under 40 mm of rings; here
+  // the same in small: 9 mm of sample is placed 15.4 mm high, and the rings end at 12 mm.
+  Manifest m = load_manifest(root / "tests/lab/tiny-shear.yaml", "quick");
+  PreparationSpec spec = m.preparation;
+  spec.geometry.upper_ring_height = 7e-3;
+  const PreparedSample sample = prepare_sample(spec);
+  double top = 0.0;
+  for (std::size_t i = 0; i < sample.particles.size(); ++i)
+    top = std::max(top, sample.particles.position[i].z() + sample.particles.radius[i]);
+  CHECK(top < 12e-3);
+  CHECK(sample.solid_fraction > 0.55);
+  // Rings ending at 9.01 mm cannot hold the 10.6 mm of deposited grains: a clear error, not a fault.
+  spec.geometry.upper_ring_height = 4.01e-3;
+  CHECK_THROWS_WITH(prepare_sample(spec), Catch::Contains("geometry.upper_ring_height"));
+}
