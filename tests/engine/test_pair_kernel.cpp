@@ -1,0 +1,130 @@
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "engine/contact_law.hpp"
+#include "engine/pair_kernel.hpp"
+
+using namespace pendular;
+
+// The vectorized kernel is a second writing of the contact law; it must give what the scalar law of
+// contact_law.hpp (tested against hand values in test_contact_law.cpp) gives, pair by pair, in
+// every regime: apart, touching below and above the Coulomb cap, at rest, across a periodic edge,
+// with one law or with a table of them.
+namespace {
+
+struct Scene {
+  std::vector<Vec3> position, velocity, spin;
+  std::vector<double> radius, damping;
+  std::vector<Index> owner, partner, law;
+  PairLawColumns laws;
+  std::vector<ContactLaw> contact_laws;
+  PeriodicFrame frame;
+};
+
+Scene random_pairs(std::size_t pairs, std::size_t law_count, bool periodic, std::uint32_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0), fraction(0.0, 1.0);
+  Scene s;
+  const double side = 20e-3;
+  if (periodic) {
+    s.frame.periodic = {true, true};
+    s.frame.length = Vec3(side, side, 0);
+  }
+  for (std::size_t l = 0; l < law_count; ++l) {
+    ContactLawParameters p{1e3 * (1.0 + static_cast<double>(l)), 0.3 + 0.2 * static_cast<double>(l),
+                           0.4 + 0.1 * static_cast<double>(l), 1.0 + 3.0 * static_cast<double>(l)};
+    s.contact_laws.push_back(ContactLaw::from(p));
+    s.laws.stiffness.push_back(s.contact_laws.back().normal_stiffness);
+    s.laws.friction.push_back(s.contact_laws.back().friction);
+    s.laws.tangential_damping_ratio.push_back(s.contact_laws.back().tangential_damping_ratio);
+  }
+  for (std::size_t p = 0; p < pairs; ++p) {
+    const double ri = 0.5e-3 + 0.5e-3 * fraction(rng), rj = 0.5e-3 + 0.5e-3 * fraction(rng);
+    // Gaps from 5 % overlap to 10 % of a radius apart; a third of the pairs straddle the periodic edge.
+    const double gap = (-0.05 + 0.15 * fraction(rng)) * std::min(ri, rj);
+    Vec3 direction(unit(rng), unit(rng), unit(rng));
+    direction.normalize();
+    Vec3 xi(side * fraction(rng), side * fraction(rng), side * fraction(rng));
+    if (periodic && p % 3 == 0) xi.x() = side - 0.2e-3;
+    Vec3 xj = xi + (ri + rj + gap) * direction;
+    if (periodic) xj.x() -= side * std::floor(xj.x() / side);  // wrapped into the box
+    // Slow slips (viscous friction) and fast ones (Coulomb cap); some pairs at rest.
+    const double speed = (p % 5 == 0) ? 0.0 : std::pow(10.0, -4.0 + 3.0 * fraction(rng));
+    s.owner.push_back(static_cast<Index>(s.position.size()));
+    s.position.push_back(xi);
+    s.velocity.push_back(speed * Vec3(unit(rng), unit(rng), unit(rng)));
+    s.spin.push_back(speed / ri * Vec3(unit(rng), unit(rng), unit(rng)));
+    s.radius.push_back(ri);
+    s.partner.push_back(static_cast<Index>(s.position.size()));
+    s.position.push_back(xj);
+    s.velocity.push_back(speed * Vec3(unit(rng), unit(rng), unit(rng)));
+    s.spin.push_back(speed / rj * Vec3(unit(rng), unit(rng), unit(rng)));
+    s.radius.push_back(rj);
+    const Index l = static_cast<Index>(p % law_count);
+    s.law.push_back(l);
+    const double mi = 2500.0 * 4.0 / 3.0 * M_PI * ri * ri * ri, mj = 2500.0 * 4.0 / 3.0 * M_PI * rj * rj * rj;
+    s.damping.push_back(s.contact_laws[l].normal_damping(mi * mj / (mi + mj)));
+  }
+  return s;
+}
+
+void check_against_scalar_law(const Scene& s, bool parallel) {
+  PairKernelInput in;
+  in.position = s.position.data();
+  in.velocity = s.velocity.data();
+  in.spin = s.spin.data();
+  in.radius = s.radius.data();
+  in.owner = s.owner.data();
+  in.partner = s.partner.data();
+  in.damping = s.damping.data();
+  in.law = s.law.data();
+  in.laws = &s.laws;
+  in.frame = s.frame;
+  in.overlap_bound = 0.05;
+  in.pairs = s.owner.size();
+  PairColumns out;
+  out.resize(in.pairs, true);
+  const double worst = evaluate_pair_contacts(in, out, parallel, true);
+  std::size_t touching = 0, capped = 0;
+  double largest_overlap_excess = -1.0;
+  for (std::size_t p = 0; p < in.pairs; ++p) {
+    const Index i = s.owner[p], j = s.partner[p];
+    const Vec3 d = s.frame.wrap(s.position[j] - s.position[i]);
+    const Vec3 n = d.normalized();
+    const double gap = d.norm() - s.radius[i] - s.radius[j];
+    const Vec3 u = (s.velocity[j] - s.radius[j] * s.spin[j].cross(n)) - (s.velocity[i] + s.radius[i] * s.spin[i].cross(n));
+    const ContactLaw& law = s.contact_laws[s.law[p]];
+    const PairForce f = evaluate_contact_damped(law, s.damping[p], n, gap, u, 0.0);
+    INFO("pair " << p << ", gap " << gap);
+    // Both are the same arithmetic in another order: agreement to round-off of the largest term.
+    const double scale = 1e-12 * (std::abs(f.normal_force) + f.force_on_first.norm() + 1e-12);
+    CHECK(std::abs(out.gap[p] - gap) <= 1e-15);
+    CHECK((out.force(p) - f.force_on_first).norm() <= scale);
+    CHECK((out.torque_axis(p) - f.torque_axis).norm() <= scale);
+    CHECK(std::abs(out.normal_force[p] - f.normal_force) <= scale);
+    CHECK((Vec3(out.normal_x[p], out.normal_y[p], out.normal_z[p]) - n).norm() <= 1e-14);
+    if (gap < 0.0) {
+      ++touching;
+      const Vec3 slip = u - u.dot(n) * n;
+      capped += law.tangential_damping_ratio * s.damping[p] * slip.norm() > law.friction * f.elastic_force;
+    }
+    largest_overlap_excess = std::max(largest_overlap_excess, -gap - 0.05 * std::min(s.radius[i], s.radius[j]));
+  }
+  CHECK(worst == Approx(largest_overlap_excess).margin(1e-15));
+  // The scene covers every regime: pairs apart, touching below and at the Coulomb cap.
+  CHECK(touching > in.pairs / 5);
+  CHECK(touching < in.pairs);
+  CHECK(capped > 0);
+  CHECK(capped < touching);
+}
+
+}  // namespace
+
+TEST_CASE("the vectorized pair kernel gives the scalar contact law pair by pair", "[contact_law][kernel]") {
+  SECTION("one law") { check_against_scalar_law(random_pairs(1003, 1, false, 5), false); }
+  SECTION("a table of laws") { check_against_scalar_law(random_pairs(1003, 3, false, 6), false); }
+  SECTION("periodic in x and y") { check_against_scalar_law(random_pairs(1003, 1, true, 7), false); }
+  SECTION("threads share the pairs") { check_against_scalar_law(random_pairs(1003, 3, true, 8), true); }
+}
