@@ -9,6 +9,7 @@
 #include <numeric>
 #include <cmath>
 #include <fstream>
+#include <future>
 #include <mutex>
 #include <optional>
 #include <sstream>
@@ -505,6 +506,12 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
   std::vector<double> waters = attribution ? std::vector<double>{0.0} : manifest.water_contents;
   std::vector<std::optional<PreparedSample>> samples(waters.size());
   std::vector<std::string> sample_failures(waters.size());  // why a sample could not be prepared
+  // Every sample of a manifest deposits the same dry bed (the water comes after, and the rest of the
+  // preparation spec is the manifest's): the first sample that needs a deposition makes it, the
+  // others wait for its bed. If it fails or is interrupted they deposit for themselves.
+  std::mutex deposition_mutex;
+  std::optional<std::shared_future<std::optional<DepositedBed>>> shared_deposition;
+  std::string deposited_by;
   auto parallel_for = [&](std::size_t count, const std::function<void(std::size_t)>& body) {
     std::atomic<std::size_t> next{0};
     std::vector<std::thread> workers;
@@ -572,9 +579,37 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
       last_checkpoint = Clock::now();
     };
     if (options.stop) hooks.stop_requested = [&] { return options.stop->load(); };
+    std::optional<DepositedBed> bed;
+    std::optional<std::promise<std::optional<DepositedBed>>> depositing;  // set: this sample deposits for all
+    if (!resume_from || resume_from->phase == 1) {
+      std::unique_lock lock(deposition_mutex);
+      if (shared_deposition) {
+        const auto future = *shared_deposition;
+        const std::string by = deposited_by;
+        lock.unlock();
+        bed = future.get();
+        if (bed) board.line(fmt::format("sample w = {:g}: deposition shared with sample w = {}", waters[k], by));
+      } else {
+        depositing.emplace();
+        shared_deposition = depositing->get_future().share();
+        deposited_by = fmt::format("{:g}", waters[k]);
+        hooks.deposited = [&](const DepositedBed& deposited) {
+          depositing->set_value(deposited);
+          depositing.reset();
+        };
+      }
+    }
+    // Whatever ends this preparation, a waiting sample must not wait for ever.
+    struct ReleaseWaiting {
+      std::optional<std::promise<std::optional<DepositedBed>>>& promise;
+      ~ReleaseWaiting() {
+        if (promise) promise->set_value(std::nullopt);
+      }
+    } release_waiting{depositing};
     PreparedSample s;
     try {
-      s = prepare_sample(spec, hooks, resume_from ? &*resume_from : nullptr);
+      // With a shared bed the sample's own deposition checkpoint, if any, is not needed.
+      s = prepare_sample(spec, hooks, bed || !resume_from ? nullptr : &*resume_from, bed ? &*bed : nullptr);
     } catch (const PreparationInterrupted& stop) {
       board.line(fmt::format("sample w = {:g}: {}; checkpoint {}", waters[k], stop.what(), checkpoint_path.string()));
       std::lock_guard lock(summary_mutex);

@@ -70,7 +70,8 @@ PreparedSample prepare_sample(const PreparationSpec& spec, const PhaseProgress& 
   return prepare_sample(spec, hooks, nullptr);
 }
 
-PreparedSample prepare_sample(const PreparationSpec& spec, const PreparationHooks& hooks, const PreparationProgress* resume) {
+PreparedSample prepare_sample(const PreparationSpec& spec, const PreparationHooks& hooks, const PreparationProgress* resume,
+                              const DepositedBed* bed) {
   const ShearCellGeometry& g = spec.geometry;
   if (!(g.diameter > 0 && g.lower_height > 0 && g.upper_sample_height > 0 && g.upper_ring_height > g.upper_sample_height))
     throw std::invalid_argument("shear cell: bad geometry");
@@ -102,51 +103,60 @@ PreparedSample prepare_sample(const PreparationSpec& spec, const PreparationHook
   std::optional<Simulation> sim;
   double grain_mass = 0, lid_mass = 0, solids = 0;
   if (!resume || resume->phase == 1) {
-    std::optional<Simulation> deposit;
-    if (resume) {
-      deposit.emplace(resume->simulation, InteractionTable::uniform(law));
-      grain_mass = deposit->particles().total_mass();
+    Particles deposited;
+    if (bed && !resume) {
+      deposited = bed->particles;
+      out.deposition_time = bed->deposition_time;
+      grain_mass = deposited.total_mass();
       lid_mass = spec.lid_mass > 0 ? spec.lid_mass : 0.1 * grain_mass;
     } else {
-      const std::size_t grains =
-          spec.grains > 0 ? spec.grains
-                          : static_cast<std::size_t>(std::llround(spec.target_solid_fraction * area *
-                                                                  (g.lower_height + g.upper_sample_height) /
-                                                                  spec.material.sizes.mean_grain_volume()));
-      // 1. Random placement without overlap, loosely, in the cylinder above the floor.
-      const auto diameters = draw_diameters(spec.material.sizes, grains, spec.seed);
-      std::vector<double> radii(diameters.size());
-      std::transform(diameters.begin(), diameters.end(), radii.begin(), [](double d) { return 0.5 * d; });
-      const double placed = static_cast<double>(grains) * spec.material.sizes.mean_grain_volume();
-      const double height = placed / (spec.placement_solid_fraction * area);
-      PlacementRegion region;
-      region.box = {Vec3(-0.5 * g.diameter, -0.5 * g.diameter, 0.0), Vec3(0.5 * g.diameter, 0.5 * g.diameter, height)};
-      region.cylinder_radius = 0.5 * g.diameter;
-      const auto centers = place_without_overlap(radii, region, spec.seed + 1);
-      Particles particles;
-      particles.reserve(grains);
-      for (std::size_t i = 0; i < grains; ++i) particles.add(centers[i], radii[i], spec.material.density);
-      grain_mass = particles.total_mass();
-      lid_mass = spec.lid_mass > 0 ? spec.lid_mass : 0.1 * grain_mass;
-      // 2. Dry deposition under gravity until the kinetic energy is negligible; the lid waits far above.
-      // The loose placement can stand higher than the rings (the paper's cell: 43 mm of grains at
-      // 0.35 against 40 mm of rings), so while the grains fall the upper ring and the lid reach the
-      // placement's top (placed spheres lie inside it).
-      const double deposition_top = std::max(g.lower_height + g.upper_ring_height, height);
-      deposit.emplace(std::move(particles), InteractionTable::uniform(law),
-                      cell_walls(spec, deposition_top, lid_mass, 0.0, deposition_top), settings);
-      deposit->walls()[lid_wall].drive = WallDrive::fixed;
+      std::optional<Simulation> deposit;
+      if (resume) {
+        deposit.emplace(resume->simulation, InteractionTable::uniform(law));
+        grain_mass = deposit->particles().total_mass();
+        lid_mass = spec.lid_mass > 0 ? spec.lid_mass : 0.1 * grain_mass;
+      } else {
+        const std::size_t grains =
+            spec.grains > 0 ? spec.grains
+                            : static_cast<std::size_t>(std::llround(spec.target_solid_fraction * area *
+                                                                    (g.lower_height + g.upper_sample_height) /
+                                                                    spec.material.sizes.mean_grain_volume()));
+        // 1. Random placement without overlap, loosely, in the cylinder above the floor.
+        const auto diameters = draw_diameters(spec.material.sizes, grains, spec.seed);
+        std::vector<double> radii(diameters.size());
+        std::transform(diameters.begin(), diameters.end(), radii.begin(), [](double d) { return 0.5 * d; });
+        const double placed = static_cast<double>(grains) * spec.material.sizes.mean_grain_volume();
+        const double height = placed / (spec.placement_solid_fraction * area);
+        PlacementRegion region;
+        region.box = {Vec3(-0.5 * g.diameter, -0.5 * g.diameter, 0.0), Vec3(0.5 * g.diameter, 0.5 * g.diameter, height)};
+        region.cylinder_radius = 0.5 * g.diameter;
+        const auto centers = place_without_overlap(radii, region, spec.seed + 1);
+        Particles particles;
+        particles.reserve(grains);
+        for (std::size_t i = 0; i < grains; ++i) particles.add(centers[i], radii[i], spec.material.density);
+        grain_mass = particles.total_mass();
+        lid_mass = spec.lid_mass > 0 ? spec.lid_mass : 0.1 * grain_mass;
+        // 2. Dry deposition under gravity until the kinetic energy is negligible; the lid waits far above.
+        // The loose placement can stand higher than the rings (the paper's cell: 43 mm of grains at
+        // 0.35 against 40 mm of rings), so while the grains fall the upper ring and the lid reach the
+        // placement's top (placed spheres lie inside it).
+        const double deposition_top = std::max(g.lower_height + g.upper_ring_height, height);
+        deposit.emplace(std::move(particles), InteractionTable::uniform(law),
+                        cell_walls(spec, deposition_top, lid_mass, 0.0, deposition_top), settings);
+        deposit->walls()[lid_wall].drive = WallDrive::fixed;
+      }
+      const SettleReport settled = settle(*deposit, spec.deposition, [&](double t, double ratio) {
+        if (hooks.progress) hooks.progress("deposition", t, ratio);
+        if (ratio >= spec.deposition.kinetic_energy_ratio) at_check(*deposit, 1);  // not the check that ends it
+      }, 0.0);
+      out.deposition_time = settled.time;
+      deposited = deposit->particles();
+      for (auto& v : deposited.velocity) v.setZero();
+      for (auto& w : deposited.spin) w.setZero();
+      if (hooks.deposited) hooks.deposited(DepositedBed{deposited, out.deposition_time});
     }
-    const SettleReport settled = settle(*deposit, spec.deposition, [&](double t, double ratio) {
-      if (hooks.progress) hooks.progress("deposition", t, ratio);
-      if (ratio >= spec.deposition.kinetic_energy_ratio) at_check(*deposit, 1);  // not the check that ends it
-    }, 0.0);
-    out.deposition_time = settled.time;
 
     // 3. Bonds for the case's water content on the deposited packing.
-    Particles deposited = deposit->particles();
-    for (auto& v : deposited.velocity) v.setZero();
-    for (auto& w : deposited.spin) w.setZero();
     settings.background_damping = 0.0;
     out.water_volume = water_volume_for_content(spec.water_content, grain_mass, spec.material.liquid.density);
 

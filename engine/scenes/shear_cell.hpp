@@ -82,8 +82,16 @@ class PreparationInterrupted : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The dry bed at the end of deposition, at rest: the same for every water content of a sample
+// (bonds come after), so one deposition can serve them all.
+struct DepositedBed {
+  Particles particles;
+  double deposition_time = 0;  // s simulated
+};
+
 struct PreparationHooks {
   PhaseProgress progress;
+  std::function<void(const DepositedBed&)> deposited;             // once the deposition has settled
   std::function<bool()> checkpoint_due;                           // asked at every check of either phase
   std::function<void(const PreparationProgress&)> checkpoint;
   std::function<bool()> stop_requested;                           // SIGINT/SIGTERM: checkpoint, then PreparationInterrupted
@@ -92,8 +100,10 @@ struct PreparationHooks {
 PreparedSample prepare_sample(const PreparationSpec& spec, const PhaseProgress& progress = {});
 // The same with checkpoints, or continued from one (`resume`): the sample is bit for bit the one an
 // uninterrupted preparation gives.
+// From `bed` (a deposition of the same spec, any water content) instead of depositing: the same
+// sample, bit for bit, as depositing again would give.
 PreparedSample prepare_sample(const PreparationSpec& spec, const PreparationHooks& hooks,
-                              const PreparationProgress* resume = nullptr);
+                              const PreparationProgress* resume = nullptr, const DepositedBed* bed = nullptr);
 
 struct ShearSpec {
   double confining_stress = 300;      // Pa, N / S on the lid

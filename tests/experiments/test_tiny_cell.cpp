@@ -2,6 +2,7 @@
 #include <cmath>
 #include <filesystem>
 #include <numeric>
+#include <optional>
 
 #include "experiments/orchestrator.hpp"
 #include "experiments/store/hdf5_file.hpp"
@@ -169,4 +170,32 @@ TEST_CASE("grains placed above the rings fall into the cell; a ring shorter than
   // Rings ending at 9.01 mm cannot hold the 10.6 mm of deposited grains: a clear error, not a fault.
   spec.geometry.upper_ring_height = 4.01e-3;
   CHECK_THROWS_WITH(prepare_sample(spec), Catch::Contains("geometry.upper_ring_height"));
+}
+
+TEST_CASE("one deposition serves every water content: the sample is the one depositing again gives", "[lab]") {
+  Manifest m = load_manifest(root / "tests/lab/tiny-shear.yaml", "quick");
+  PreparationSpec spec = m.preparation;
+  spec.water_content = 0.01;
+  const PreparedSample straight = prepare_sample(spec);
+  // The dry sample's deposition, handed to the wet one.
+  std::optional<DepositedBed> bed;
+  PreparationHooks keep;
+  keep.deposited = [&](const DepositedBed& b) { bed = b; };
+  PreparationSpec dry = spec;
+  dry.water_content = 0.0;
+  prepare_sample(dry, keep);
+  REQUIRE(bed);
+  CHECK(bed->deposition_time == straight.deposition_time);
+  const PreparedSample shared = prepare_sample(spec, PreparationHooks{}, nullptr, &*bed);
+  CHECK(shared.particles.position == straight.particles.position);
+  CHECK(shared.particles.free_liquid == straight.particles.free_liquid);
+  REQUIRE(shared.bonds.size() == straight.bonds.size());
+  std::size_t differing = 0;
+  for (std::size_t b = 0; b < shared.bonds.size(); ++b)
+    differing += shared.bonds[b].i != straight.bonds[b].i || shared.bonds[b].j != straight.bonds[b].j ||
+                 shared.bonds[b].volume != straight.bonds[b].volume;
+  CHECK(differing == 0);
+  CHECK(shared.solid_fraction == straight.solid_fraction);
+  CHECK(shared.deposition_time == straight.deposition_time);
+  CHECK(shared.consolidation_time == straight.consolidation_time);
 }
