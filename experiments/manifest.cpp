@@ -271,6 +271,8 @@ Manifest load_resolved(YAML::Node root, const std::filesystem::path& file, const
   shear.require(m.shear.bond_removal_fraction >= 0.0 && m.shear.bond_removal_fraction < 1.0, "bond_removal_fraction",
                 "must lie in [0, 1)");
   m.shear.relax_time = shear.number_or("relax_time", 2e-3, Quantity::time);
+  m.shear.max_relax_time = shear.number_or("max_relax_time", 0.2, Quantity::time);
+  shear.require(m.shear.max_relax_time >= m.shear.relax_time, "max_relax_time", "must be at least relax_time");
   m.shear.seed = prep.seed;
   shear.finish();
   if (m.kind == ManifestKind::stability) {

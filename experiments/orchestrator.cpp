@@ -262,7 +262,7 @@ void write_snapshots(const store::Group& parent, const std::vector<Snapshot>& sn
 void write_summary(const store::Group& g, const ShearSummary& s) {
   g.write("summary", std::vector<double>{static_cast<double>(s.records), static_cast<double>(s.steps), s.inertial_number,
                                          static_cast<double>(s.bonds_removed), s.rest_sigma, s.rest_plane_stress,
-                                         s.rest_lid_stress});
+                                         s.rest_lid_stress, s.relaxation_time, s.came_to_rest ? 1.0 : 0.0});
 }
 
 ShearSummary read_summary(const store::Group& g) {
@@ -275,6 +275,8 @@ ShearSummary read_summary(const store::Group& g) {
   s.rest_sigma = v.at(4);
   s.rest_plane_stress = v.at(5);
   s.rest_lid_stress = v.at(6);
+  s.relaxation_time = v.at(7);
+  s.came_to_rest = v.at(8) != 0.0;
   return s;
 }
 
@@ -845,6 +847,8 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
         file.attribute("rest_sigma_Pa", result.rest_sigma);
         file.attribute("rest_plane_stress_Pa", result.rest_plane_stress);
         file.attribute("rest_lid_stress_Pa", result.rest_lid_stress);
+        file.attribute("relaxation_time_s", result.relaxation_time);
+        file.attribute("came_to_rest", static_cast<std::int64_t>(result.came_to_rest));
         file.attribute("grains", static_cast<std::int64_t>(sample.particles.size()));
         file.attribute("sample_solid_fraction", sample.solid_fraction);
         file.attribute("sample_wet_coordination", sample.coordination);

@@ -290,6 +290,37 @@ ShearSummary run_shear(const PreparedSample& sample, const PreparationSpec& prep
     summary.rest_plane_stress /= static_cast<double>(averaged);
     summary.rest_lid_stress /= static_cast<double>(averaged);
   }
+  if (!resume) {
+    // Then on until at rest under the load (see ShearSpec::max_relax_time), in windows of 1 ms.
+    const auto window = static_cast<std::size_t>(std::max(1.0, std::round(1e-3 / spec.time_step)));
+    const double load_stress = load / area;
+    double relaxed = static_cast<double>(relax_steps) * spec.time_step;
+    // The lid's mean speed over the window, from its height: the light lid rings, so its velocity at
+    // one instant says little.
+    auto at_rest = [&](double sinking_speed) {
+      return std::abs(summary.rest_lid_stress - load_stress) <= 0.02 * load_stress &&
+             std::abs(sinking_speed) <= 0.25 * spec.velocity;
+    };
+    summary.came_to_rest = false;
+    int quiet_windows = 0;  // in a row: one window can catch the lid passing through the load
+    while (!summary.came_to_rest && relaxed < spec.max_relax_time) {
+      WallStresses sum{0, 0, 0};
+      const double lid_before = lid_height_of(sim);
+      for (std::size_t s = 0; s < window; ++s) {
+        sim.step();
+        const WallStresses now = wall_stresses();
+        sum.sigma += now.sigma, sum.plane += now.plane, sum.lid += now.lid;
+      }
+      relaxed += static_cast<double>(window) * spec.time_step;
+      summary.rest_sigma = sum.sigma / static_cast<double>(window);
+      summary.rest_plane_stress = sum.plane / static_cast<double>(window);
+      summary.rest_lid_stress = sum.lid / static_cast<double>(window);
+      quiet_windows = at_rest((lid_height_of(sim) - lid_before) / (static_cast<double>(window) * spec.time_step))
+                          ? quiet_windows + 1 : 0;
+      summary.came_to_rest = quiet_windows >= 2;
+    }
+    summary.relaxation_time = relaxed;
+  }
 
   const double mean_diameter = preparation.material.sizes.volume_mean_diameter();
   summary.inertial_number = spec.velocity / (10.0 * mean_diameter) * mean_diameter *

@@ -113,7 +113,16 @@ struct ShearSpec {
   Redistribution method = Redistribution::global;
   double bond_removal_fraction = 0;   // paper Fig. 17
   std::uint64_t seed = 1;
-  double relax_time = 10e-3;          // s under the case's load before the ring moves
+  double relax_time = 10e-3;          // s under the case's load before the ring moves, at least
+  // ... and then on, in windows of 1 ms, until the sample is at rest under the load (two windows in
+  // a row with the grains' mean push on the lid within 2 % of it and the lid sinking slower than a
+  // quarter of the shear velocity), for at most max_relax_time. Consolidation stops the moment phi
+  // reaches its target, and in the paper's cell the lid is then still sinking at 26 mm/s (measured):
+  // after the fixed 2 ms the grains pushed the lid 10 % above its load into the shear and the lid
+  // check stopped it. "A quarter", not less: with the regularized friction (PHYSICS.md's gamma_t =
+  // gamma_n) a loaded bed keeps creeping at a few mm/s (the paper's cell still sank at 4 mm/s on
+  // average after 0.2 s, with its push within 0.01 % of the load).
+  double max_relax_time = 0.2;        // s
   double record_interval = 2e-5;      // m of shear distance between records
   std::vector<double> snapshot_distances;  // m
   double control_volume_half_height = 0;   // m around the shear plane; 0: two mean diameters
@@ -145,8 +154,11 @@ struct ShearSummary {
   std::size_t steps = 0;
   double inertial_number = 0;  // I = gamma_dot <d> sqrt(rho_s / sigma), gamma_dot = v / (10 <d>)
   std::size_t bonds_removed = 0;
-  // Means over the second half of the relaxation, before the ring moves (Pa).
+  // Means over the last part of the relaxation, before the ring moves (Pa): the second half of
+  // relax_time, or the last 1 ms window when it went on.
   double rest_sigma = 0, rest_plane_stress = 0, rest_lid_stress = 0;
+  double relaxation_time = 0;   // s, under the load before the ring moved
+  bool came_to_rest = false;    // the rest criterion was met within max_relax_time
 };
 
 // Where a shear run stands between two steps: enough to continue it bit for bit.
