@@ -269,29 +269,18 @@ ShearSummary run_shear(const PreparedSample& sample, const PreparationSpec& prep
                         (-w[floor_wall].force_from_grains.z() - w[lower_ring].force_from_grains.z() - weight_below) / area,
                         w[lid_wall].force_from_grains.z() / area};
   };
-  const auto relax_steps = resume ? 0 : static_cast<std::size_t>(std::llround(spec.relax_time / spec.time_step));
-  std::size_t averaged = 0;
-  // The sample was consolidated under consolidation_stress: move the lid's load to the case's over the
-  // first half of the relaxation, so a light lid does not hammer the grains with a sudden step in load.
-  const double start_load = preparation.consolidation_stress * area;
-  for (std::size_t s = 0; s < relax_steps; ++s) {
-    const double ramp = std::min(1.0, 2.0 * static_cast<double>(s + 1) / static_cast<double>(relax_steps));
-    sim.walls()[lid_wall].applied_load = start_load + ramp * (load - start_load);
-    sim.step();
-    if (2 * s < relax_steps) continue;
-    const WallStresses now = wall_stresses();
-    summary.rest_sigma += now.sigma;
-    summary.rest_plane_stress += now.plane;
-    summary.rest_lid_stress += now.lid;
-    ++averaged;
-  }
-  if (averaged > 0) {
-    summary.rest_sigma /= static_cast<double>(averaged);
-    summary.rest_plane_stress /= static_cast<double>(averaged);
-    summary.rest_lid_stress /= static_cast<double>(averaged);
-  }
   if (!resume) {
-    // Then on until at rest under the load (see ShearSpec::max_relax_time), in windows of 1 ms.
+    // The sample was consolidated under consolidation_stress: move the lid's load to the case's over
+    // the first half of relax_time, so a light lid does not hammer the grains with a sudden step in load.
+    const auto relax_steps = static_cast<std::size_t>(std::llround(spec.relax_time / spec.time_step));
+    const double start_load = preparation.consolidation_stress * area;
+    for (std::size_t s = 0; s < relax_steps; ++s) {
+      const double ramp = std::min(1.0, 2.0 * static_cast<double>(s + 1) / static_cast<double>(relax_steps));
+      sim.walls()[lid_wall].applied_load = start_load + ramp * (load - start_load);
+      sim.step();
+    }
+    // Then on, in windows of 1 ms (at least one, whose means are the rest state), until at rest under
+    // the load (see ShearSpec::max_relax_time).
     const auto window = static_cast<std::size_t>(std::max(1.0, std::round(1e-3 / spec.time_step)));
     const double load_stress = load / area;
     double relaxed = static_cast<double>(relax_steps) * spec.time_step;
@@ -301,9 +290,8 @@ ShearSummary run_shear(const PreparedSample& sample, const PreparationSpec& prep
       return std::abs(summary.rest_lid_stress - load_stress) <= 0.02 * load_stress &&
              std::abs(sinking_speed) <= 0.25 * spec.velocity;
     };
-    summary.came_to_rest = false;
     int quiet_windows = 0;  // in a row: one window can catch the lid passing through the load
-    while (!summary.came_to_rest && relaxed < spec.max_relax_time) {
+    do {
       WallStresses sum{0, 0, 0};
       const double lid_before = lid_height_of(sim);
       for (std::size_t s = 0; s < window; ++s) {
@@ -318,7 +306,7 @@ ShearSummary run_shear(const PreparedSample& sample, const PreparationSpec& prep
       quiet_windows = at_rest((lid_height_of(sim) - lid_before) / (static_cast<double>(window) * spec.time_step))
                           ? quiet_windows + 1 : 0;
       summary.came_to_rest = quiet_windows >= 2;
-    }
+    } while (!summary.came_to_rest && relaxed < spec.max_relax_time);
     summary.relaxation_time = relaxed;
   }
 

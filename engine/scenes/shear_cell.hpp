@@ -154,8 +154,7 @@ struct ShearSummary {
   std::size_t steps = 0;
   double inertial_number = 0;  // I = gamma_dot <d> sqrt(rho_s / sigma), gamma_dot = v / (10 <d>)
   std::size_t bonds_removed = 0;
-  // Means over the last part of the relaxation, before the ring moves (Pa): the second half of
-  // relax_time, or the last 1 ms window when it went on.
+  // Means over the last 1 ms window of the relaxation, before the ring moves (Pa).
   double rest_sigma = 0, rest_plane_stress = 0, rest_lid_stress = 0;
   double relaxation_time = 0;   // s, under the load before the ring moved
   bool came_to_rest = false;    // the rest criterion was met within max_relax_time

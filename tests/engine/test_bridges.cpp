@@ -235,7 +235,7 @@ TEST_CASE("liquid is conserved under shear, both methods, and they give nearly t
   // from bed to bed (measured over six beds: the methods' difference spreads by 3.3 Pa), so the
   // methods are compared bed by bed over five beds, against the spread of those differences.
   std::vector<double> differences;
-  double mean_tau = 0;
+  double tau_sum = 0;
   for (std::uint64_t seed = 41; seed < 46; ++seed) {
     const ShearOutcome global = shear_wet_bed(Redistribution::global, 30000, seed);
     const ShearOutcome local = shear_wet_bed(Redistribution::local, 30000, seed);
@@ -244,7 +244,7 @@ TEST_CASE("liquid is conserved under shear, both methods, and they give nearly t
     CHECK(local.broken_or_formed > 0);
     CHECK(global.mean_tau > 0.0);
     differences.push_back(global.mean_tau - local.mean_tau);
-    mean_tau += 0.1 * (global.mean_tau + local.mean_tau);  // ten runs
+    tau_sum += global.mean_tau + local.mean_tau;
   }
   double mean = 0;
   for (const double d : differences) mean += d / static_cast<double>(differences.size());
@@ -255,6 +255,7 @@ TEST_CASE("liquid is conserved under shear, both methods, and they give nearly t
   // "Nearly identical" (paper): the mean difference is within 4 standard errors of zero (Student's
   // t with 4 degrees of freedom: a true zero passes 98 % of the time), and small against tau itself.
   CHECK(std::abs(mean) < 4.0 * standard_error);
+  const double mean_tau = tau_sum / static_cast<double>(2 * differences.size());
   CHECK(std::abs(mean) < 0.1 * mean_tau);
 }
 

@@ -28,6 +28,21 @@ std::filesystem::path run_tiny(double water_content, const std::string& tag) {
   REQUIRE(summary.failed == 0);
   return case_file(m, expand_cases(m)[0], options.out);
 }
+
+// Two preparations of one sample agree bit for bit: positions, liquid, bonds, phi and phase times.
+void check_same_sample(const PreparedSample& a, const PreparedSample& b) {
+  CHECK(a.particles.position == b.particles.position);
+  CHECK(a.particles.free_liquid == b.particles.free_liquid);
+  REQUIRE(a.bonds.size() == b.bonds.size());
+  std::size_t differing = 0;
+  for (std::size_t k = 0; k < a.bonds.size(); ++k)
+    differing += a.bonds[k].i != b.bonds[k].i || a.bonds[k].j != b.bonds[k].j || a.bonds[k].volume != b.bonds[k].volume;
+  CHECK(differing == 0);
+  CHECK(a.solid_fraction == b.solid_fraction);
+  CHECK(a.attribution.bonds == b.attribution.bonds);
+  CHECK(a.deposition_time == b.deposition_time);
+  CHECK(a.consolidation_time == b.consolidation_time);
+}
 }  // namespace
 
 TEST_CASE("a tiny wet shear cell runs end to end and stores every dataset", "[lab]") {
@@ -80,18 +95,7 @@ TEST_CASE("a preparation continued from a checkpoint of either phase gives the s
   for (const PreparationProgress* from : {&*deposition, &*consolidation}) {
     INFO("resumed from phase " << from->phase << " at t = " << from->simulation.time << " s");
     const PreparedSample resumed = prepare_sample(spec, PreparationHooks{}, from);
-    CHECK(resumed.particles.position == straight.particles.position);
-    CHECK(resumed.particles.free_liquid == straight.particles.free_liquid);
-    REQUIRE(resumed.bonds.size() == straight.bonds.size());
-    std::size_t differing = 0;
-    for (std::size_t b = 0; b < resumed.bonds.size(); ++b)
-      differing += resumed.bonds[b].i != straight.bonds[b].i || resumed.bonds[b].j != straight.bonds[b].j ||
-                   resumed.bonds[b].volume != straight.bonds[b].volume;
-    CHECK(differing == 0);
-    CHECK(resumed.solid_fraction == straight.solid_fraction);
-    CHECK(resumed.attribution.bonds == straight.attribution.bonds);
-    CHECK(resumed.deposition_time == straight.deposition_time);
-    CHECK(resumed.consolidation_time == straight.consolidation_time);
+    check_same_sample(resumed, straight);
   }
   // A stop request checkpoints first, then stops.
   std::size_t checks = 0;
@@ -155,7 +159,7 @@ TEST_CASE("a lid that no longer carries the confining stress stops the case with
   CHECK_FALSE(std::filesystem::exists(case_file(m, expand_cases(m)[0], options.out)));
 }
 
-TEST_CASE("grains placed above the rings fall into the cell; a ring shorter than the deposited bed is refused", "[lab]") {
+TEST_CASE("grains placed above the rings fall into the cell, and a ring shorter than the deposited bed is refused", "[lab]") {
   // The paper's cell places 43 mm of loose grains (solid fraction 0.35) under 40 mm of rings; here
   // the same in small: 9 mm of sample is placed 15.4 mm high, and the rings end at 12 mm.
   Manifest m = load_manifest(root / "tests/lab/tiny-shear.yaml", "quick");
@@ -187,15 +191,5 @@ TEST_CASE("one deposition serves every water content: the sample is the one depo
   REQUIRE(bed);
   CHECK(bed->deposition_time == straight.deposition_time);
   const PreparedSample shared = prepare_sample(spec, PreparationHooks{}, nullptr, &*bed);
-  CHECK(shared.particles.position == straight.particles.position);
-  CHECK(shared.particles.free_liquid == straight.particles.free_liquid);
-  REQUIRE(shared.bonds.size() == straight.bonds.size());
-  std::size_t differing = 0;
-  for (std::size_t b = 0; b < shared.bonds.size(); ++b)
-    differing += shared.bonds[b].i != straight.bonds[b].i || shared.bonds[b].j != straight.bonds[b].j ||
-                 shared.bonds[b].volume != straight.bonds[b].volume;
-  CHECK(differing == 0);
-  CHECK(shared.solid_fraction == straight.solid_fraction);
-  CHECK(shared.deposition_time == straight.deposition_time);
-  CHECK(shared.consolidation_time == straight.consolidation_time);
+  check_same_sample(shared, straight);
 }
