@@ -4,6 +4,7 @@ add_library(pendular_engine
   bridges.cpp
   neighbors.cpp
   pair_kernel.cpp
+  integration.cpp
   walls.cpp
   simulation.cpp
   observables.cpp
@@ -19,5 +20,5 @@ target_link_libraries(pendular_engine PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX
 # The pair kernel vectorizes only without errno from sqrt, and without contracted FMAs its vector
 # body and scalar remainder agree bit for bit (results independent of the thread count). Clang
 # (the sanitizer build of the fuzzer) may decline the simd loop; that build does not need speed.
-set_source_files_properties(pair_kernel.cpp PROPERTIES COMPILE_OPTIONS
-  "-fno-math-errno;-ffp-contract=off;$<$<CXX_COMPILER_ID:Clang>:-Wno-pass-failed>")
+set_source_files_properties(pair_kernel.cpp integration.cpp PROPERTIES COMPILE_OPTIONS
+  "-fno-math-errno;-ffp-contract=off;-mprefer-vector-width=256;$<$<CXX_COMPILER_ID:Clang>:-Wno-pass-failed>")

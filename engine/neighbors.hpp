@@ -31,6 +31,17 @@ struct PeriodicFrame {
   }
 };
 
+// The frame as the vectorized loops use it: d -= L round(d / L), with L = 0 in a direction that is
+// not periodic (so the same arithmetic runs without a branch).
+struct MinimumImage {
+  double length_x, inverse_x, length_y, inverse_y;
+  explicit MinimumImage(const PeriodicFrame& frame)
+      : length_x(frame.periodic[0] ? frame.length.x() : 0.0),
+        inverse_x(frame.periodic[0] ? 1.0 / frame.length.x() : 0.0),
+        length_y(frame.periodic[1] ? frame.length.y() : 0.0),
+        inverse_y(frame.periodic[1] ? 1.0 / frame.length.y() : 0.0) {}
+};
+
 // Half list in compressed rows: the pairs of grain i are first[i] .. first[i+1]-1, partner j > i,
 // sorted by j. incoming lists, for each grain j, the pairs where it is the partner, in pair order, so
 // forces can be gathered per grain without atomics in a fixed order (deterministic for any thread count).

@@ -28,16 +28,6 @@ inline Separation separation(const double* x, const double* r, Index owner, Inde
   s.gap = s.distance - (r[owner] + r[partner]);
   return s;
 }
-
-struct MinimumImage {
-  double length_x, inverse_x, length_y, inverse_y;
-  explicit MinimumImage(const PeriodicFrame& frame)
-      : length_x(frame.periodic[0] ? frame.length.x() : 0.0),
-        inverse_x(frame.periodic[0] ? 1.0 / frame.length.x() : 0.0),
-        length_y(frame.periodic[1] ? frame.length.y() : 0.0),
-        inverse_y(frame.periodic[1] ? 1.0 / frame.length.y() : 0.0) {}
-};
-
 }  // namespace
 
 void PairColumns::resize(std::size_t pairs, bool with_normals) {
@@ -135,6 +125,78 @@ double evaluate_pair_contacts(const PairKernelInput& in, PairColumns& out, bool 
   const bool uniform = in.laws->stiffness.size() == 1;
   if (keep_normals) return uniform ? contacts<true, true>(in, out, parallel) : contacts<false, true>(in, out, parallel);
   return uniform ? contacts<true, false>(in, out, parallel) : contacts<false, false>(in, out, parallel);
+}
+
+void sum_pair_forces(const PairColumns& pairs, const GrainSumInput& in, Vec3* force_out, Vec3* torque_out,
+                     std::vector<double>& partner_sums, bool parallel) {
+  const double* fx = pairs.force_x.data();
+  const double* fy = pairs.force_y.data();
+  const double* fz = pairs.force_z.data();
+  const double* ax = pairs.axis_x.data();
+  const double* ay = pairs.axis_y.data();
+  const double* az = pairs.axis_z.data();
+  const Index* first = in.first;
+  const Index* partner = in.partner;
+  const double* m = in.mass;
+  const double* r = in.radius;
+  const double* v = in.velocity->data();
+  const double* applied = in.applied_force->data();
+  double* force = force_out->data();
+  double* torque = torque_out->data();
+  const double gx = in.gravity.x(), gy = in.gravity.y(), gz = in.gravity.z(), drag = in.drag;
+  const std::size_t n = in.grains;
+  // m (g - drag v) + applied, with v read only when there is a drag (0 v adds nothing to g).
+  const auto body_force = [&](std::size_t i, double* f) {
+    const std::size_t c = 3 * i;
+    f[0] = m[i] * (drag != 0.0 ? gx - drag * v[c] : gx) + applied[c];
+    f[1] = m[i] * (drag != 0.0 ? gy - drag * v[c + 1] : gy) + applied[c + 1];
+    f[2] = m[i] * (drag != 0.0 ? gz - drag * v[c + 2] : gz) + applied[c + 2];
+  };
+  if (!parallel) {
+    partner_sums.assign(6 * n, 0.0);
+    double* force_sums = partner_sums.data();  // 3 per grain, then the axes' sums, 3 per grain
+    double* axis_sums = force_sums + 3 * n;
+    for (std::size_t i = 0; i < n; ++i) {
+      double f[3], a[3] = {0.0, 0.0, 0.0};
+      body_force(i, f);
+      for (Index p = first[i]; p < first[i + 1]; ++p) {
+        const double px = fx[p], py = fy[p], pz = fz[p], qx = ax[p], qy = ay[p], qz = az[p];
+        f[0] += px, f[1] += py, f[2] += pz;
+        a[0] += qx, a[1] += qy, a[2] += qz;
+        const std::size_t j = 3 * std::size_t{partner[p]};
+        force_sums[j] -= px, force_sums[j + 1] -= py, force_sums[j + 2] -= pz;
+        axis_sums[j] += qx, axis_sums[j + 1] += qy, axis_sums[j + 2] += qz;
+      }
+      // Complete now: every pair naming i as partner has an owner below i.
+      const std::size_t c = 3 * i;
+      const double* g = force_sums + c;
+      const double* q = axis_sums + c;
+      force[c] = f[0] + g[0], force[c + 1] = f[1] + g[1], force[c + 2] = f[2] + g[2];
+      torque[c] = r[i] * a[0] + r[i] * q[0], torque[c + 1] = r[i] * a[1] + r[i] * q[1],
+      torque[c + 2] = r[i] * a[2] + r[i] * q[2];
+    }
+    return;
+  }
+  const Index* incoming_first = in.incoming_first;
+  const Index* incoming_pair = in.incoming_pair;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    double f[3], a[3] = {0.0, 0.0, 0.0}, s[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+    body_force(i, f);
+    for (Index p = first[i]; p < first[i + 1]; ++p) {
+      f[0] += fx[p], f[1] += fy[p], f[2] += fz[p];
+      a[0] += ax[p], a[1] += ay[p], a[2] += az[p];
+    }
+    for (Index k = incoming_first[i]; k < incoming_first[i + 1]; ++k) {
+      const Index p = incoming_pair[k];
+      s[0] -= fx[p], s[1] -= fy[p], s[2] -= fz[p];
+      s[3] += ax[p], s[4] += ay[p], s[5] += az[p];
+    }
+    const std::size_t c = 3 * i;
+    force[c] = f[0] + s[0], force[c + 1] = f[1] + s[1], force[c + 2] = f[2] + s[2];
+    torque[c] = r[i] * a[0] + r[i] * s[3], torque[c + 1] = r[i] * a[1] + r[i] * s[4],
+    torque[c + 2] = r[i] * a[2] + r[i] * s[5];
+  }
 }
 
 void evaluate_pair_gaps(const PairKernelInput& in, std::vector<double>& gaps) {

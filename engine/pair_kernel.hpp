@@ -52,6 +52,29 @@ struct PairKernelInput {
 // Threads share the pairs when `parallel`; each pair's result is the same either way.
 double evaluate_pair_contacts(const PairKernelInput& in, PairColumns& out, bool parallel, bool keep_normals);
 
+// What the per-grain sums read besides the pair columns.
+struct GrainSumInput {
+  const Index* first = nullptr;           // the neighbor list's rows (pairs owned by each grain)
+  const Index* partner = nullptr;
+  const Index* incoming_first = nullptr;  // and, per grain, the pairs where it is the partner
+  const Index* incoming_pair = nullptr;
+  const double* mass = nullptr;
+  const double* radius = nullptr;
+  const Vec3* velocity = nullptr;
+  const Vec3* applied_force = nullptr;
+  Vec3 gravity = Vec3::Zero();
+  double drag = 0.0;  // background damping, 1/s
+  std::size_t grains = 0;
+};
+
+// force_i = m_i (g - drag v_i) + applied_i + the pairs' forces (+f as owner, -f as partner) and
+// torque_i = r_i x (the pairs' axes). Each grain adds its own pairs in pair order, then those where it
+// is the partner in pair order, for any thread count: the sums are bit for bit the same. One thread
+// builds the partners' sums as the pairs stream by in `partner_sums` (zero between calls); several
+// gather them per grain.
+void sum_pair_forces(const PairColumns& pairs, const GrainSumInput& in, Vec3* force, Vec3* torque,
+                     std::vector<double>& partner_sums, bool parallel);
+
 // The gaps alone, bit for bit those evaluate_pair_contacts computes (for a restored state's flags).
 void evaluate_pair_gaps(const PairKernelInput& in, std::vector<double>& gaps);
 

@@ -415,56 +415,19 @@ void Simulation::add_capillary_forces(bool parallel) {
 }
 
 void Simulation::sum_pair_forces(bool parallel) {
-  const std::size_t n = particles_.size();
-  const auto& v = particles_.velocity;
-  const auto& r = particles_.radius;
-  const auto& m = particles_.mass;
-  const Vec3 gravity = settings_.gravity;
-  const double drag = settings_.background_damping;
-  // Each grain adds its own pairs in pair order, then the pairs where it is the partner, in pair
-  // order: on one thread the partners' sums are built as the pairs stream by (a partner's index is
-  // above its owner's, so its sum is complete when the loop reaches it), on several they are
-  // gathered per grain. The same terms in the same order: the forces are bit for bit the same for
-  // any thread count.
-  if (!parallel) {
-    incoming_force_.assign(n, Vec3::Zero());
-    incoming_torque_axis_.assign(n, Vec3::Zero());
-  }
-#pragma omp parallel for schedule(static) if (parallel)
-  for (std::size_t i = 0; i < n; ++i) {
-    Vec3 force = m[i] * (gravity - drag * v[i]) + particles_.applied_force[i];
-    Vec3 torque = Vec3::Zero();
-    for (Index p = neighbors_.first[i]; p < neighbors_.first[i + 1]; ++p) {
-      const Vec3 f = pair_.force(p);
-      const Vec3 axis = pair_.torque_axis(p);
-      force += f;
-      torque += r[i] * axis;
-      if (!parallel) {
-        const Index j = neighbors_.partner[p];
-        incoming_force_[j] -= f;
-        incoming_torque_axis_[j] += axis;
-      }
-    }
-    if (!parallel) {
-      force += incoming_force_[i];
-      torque += r[i] * incoming_torque_axis_[i];
-    }
-    particles_.force[i] = force;
-    particles_.torque[i] = torque;
-  }
-  if (!parallel) return;
-#pragma omp parallel for schedule(static)
-  for (std::size_t j = 0; j < n; ++j) {
-    Vec3 force = Vec3::Zero();
-    Vec3 torque = Vec3::Zero();
-    for (Index s = neighbors_.incoming_first[j]; s < neighbors_.incoming_first[j + 1]; ++s) {
-      const Index p = neighbors_.incoming_pair[s];
-      force -= pair_.force(p);
-      torque += pair_.torque_axis(p);
-    }
-    particles_.force[j] += force;
-    particles_.torque[j] += r[j] * torque;
-  }
+  GrainSumInput in;
+  in.first = neighbors_.first.data();
+  in.partner = neighbors_.partner.data();
+  in.incoming_first = neighbors_.incoming_first.data();
+  in.incoming_pair = neighbors_.incoming_pair.data();
+  in.mass = particles_.mass.data();
+  in.radius = particles_.radius.data();
+  in.velocity = particles_.velocity.data();
+  in.applied_force = particles_.applied_force.data();
+  in.gravity = settings_.gravity;
+  in.drag = settings_.background_damping;
+  in.grains = particles_.size();
+  pendular::sum_pair_forces(pair_, in, particles_.force.data(), particles_.torque.data(), partner_sums_, parallel);
 }
 
 void Simulation::accumulate_wall_forces() {
@@ -548,19 +511,21 @@ void Simulation::report_overlap() const {
 }
 
 void Simulation::kick(double half_dt) {
-  const std::size_t n = particles_.size();
-  auto& v = particles_.velocity;
-  auto& w = particles_.spin;
-  const auto& f = particles_.force;
-  const auto& t = particles_.torque;
-  const auto& inv_m = particles_.inverse_mass;
-  const auto& inv_inertia = particles_.inverse_inertia;
-#pragma omp parallel for schedule(static) if (n >= settings_.min_parallel_grains)
-  for (std::size_t i = 0; i < n; ++i) {
-    v[i] += (half_dt * inv_m[i]) * f[i];
-    w[i] += (half_dt * inv_inertia[i]) * t[i];
-  }
+  kick_grains(grain_columns(), half_dt, particles_.size() >= settings_.min_parallel_grains);
   kick_walls(half_dt);
+}
+
+GrainColumns Simulation::grain_columns() {
+  GrainColumns g;
+  g.position = particles_.position.data();
+  g.velocity = particles_.velocity.data();
+  g.spin = particles_.spin.data();
+  g.force = particles_.force.data();
+  g.torque = particles_.torque.data();
+  g.inverse_mass = particles_.inverse_mass.data();
+  g.inverse_inertia = particles_.inverse_inertia.data();
+  g.grains = particles_.size();
+  return g;
 }
 
 void Simulation::kick_walls(double half_dt) {
@@ -603,34 +568,16 @@ void Simulation::check_finite() const {
 }
 
 double Simulation::kick_and_drift(double dt) {
-  const std::size_t n = particles_.size();
-  auto& x = particles_.position;
-  auto& v = particles_.velocity;
-  auto& w = particles_.spin;
-  const auto& f = particles_.force;
-  const auto& t = particles_.torque;
-  const auto& inv_m = particles_.inverse_mass;
-  const auto& inv_inertia = particles_.inverse_inertia;
   const auto& reference = neighbors_.reference_positions();
-  const PeriodicFrame& frame = neighbors_.frame();
-  const double half_dt = 0.5 * dt;
-  const bool tracked = reference.size() == n;
-  double max_sq = 0.0;
-  bool bad = false;
-#pragma omp parallel for schedule(static) reduction(max : max_sq) reduction(|| : bad) if (n >= settings_.min_parallel_grains)
-  for (std::size_t i = 0; i < n; ++i) {
-    v[i] += (half_dt * inv_m[i]) * f[i];
-    w[i] += (half_dt * inv_inertia[i]) * t[i];
-    x[i] += dt * v[i];
-    bad = bad || !x[i].allFinite() || !v[i].allFinite() || !w[i].allFinite();
-    if (tracked) max_sq = std::max(max_sq, frame.wrap(x[i] - reference[i]).squaredNorm());
-  }
-  kick_walls(half_dt);
+  const bool tracked = reference.size() == particles_.size();
+  const DriftOutcome outcome = kick_and_drift_grains(grain_columns(), dt, tracked ? reference.data() : nullptr,
+                                                     neighbors_.frame(), particles_.size() >= settings_.min_parallel_grains);
+  kick_walls(0.5 * dt);
   for (auto& wall : walls_)
     if (wall.drive != WallDrive::fixed) wall.translate(dt * wall.current_velocity());
   sync_seams();
-  if (bad) check_finite();  // names the grain: before a non-finite position reaches the forces or the cells
-  return tracked ? std::sqrt(max_sq) : std::numeric_limits<double>::infinity();
+  if (!outcome.finite) check_finite();  // names the grain: before a non-finite position reaches the forces or the cells
+  return tracked ? std::sqrt(outcome.largest_squared_displacement) : std::numeric_limits<double>::infinity();
 }
 
 void Simulation::check_liquid() const {

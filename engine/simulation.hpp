@@ -9,6 +9,7 @@
 
 #include "engine/bridges.hpp"
 #include "engine/contact_law.hpp"
+#include "engine/integration.hpp"
 #include "engine/neighbors.hpp"
 #include "engine/pair_kernel.hpp"
 #include "engine/particles.hpp"
@@ -156,6 +157,7 @@ class Simulation {
   void update_bonds();
   void accumulate_wall_forces();
   void kick(double half_dt);
+  GrainColumns grain_columns();
   void kick_walls(double half_dt);
   // Half kick, drift and the checks on the new positions in one pass; returns the largest
   // displacement since the last neighbor-list build.
@@ -174,7 +176,7 @@ class Simulation {
   std::vector<Vec3> wall_contribution_force_, wall_contribution_torque_;
   PairLawColumns law_columns_;
   PairColumns pair_;  // what each listed pair exerted at the last evaluation
-  std::vector<Vec3> incoming_force_, incoming_torque_axis_;  // one thread: the partners' sums, built as the pairs stream by
+  std::vector<double> partner_sums_;  // one thread: the partners' sums, built as the pairs stream by (zero between steps)
   std::vector<double> pair_damping_;  // gamma_n of each listed pair, fixed between builds
   std::vector<Index> pair_law_;       // each listed pair's law, fixed between builds
   std::optional<LiquidBridges> liquid_;
