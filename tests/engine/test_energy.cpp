@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numeric>
 #include <vector>
 
@@ -43,22 +44,24 @@ EnergyError energy_error(Simulation sim, double duration) {
   return error;
 }
 
-// A dense jostling packing: a bed settled in a periodic box, made elastic and frictionless, every
-// grain given a random velocity of about 5 cm/s.
-Simulation jostling_bed(double dt) {
+// A dense jostling packing: a bed settled in a periodic box (once, then reused), made elastic and
+// frictionless, every grain given a random velocity of about 5 cm/s.
+Simulation jostling_bed(double dt, std::uint64_t velocity_seed = 5) {
   const double side = 8e-3;
-  Particles grains = random_grains(80, side, 12e-3, 11);
   SimulationSettings settings = periodic_settings(side, 4e-6);
-  settings.background_damping = 50;
-  const ContactLawParameters dissipative{1e3, 0.3, 0.4, 1.0};
-  Simulation settling(grains, InteractionTable::uniform(dissipative), {Wall::make_plane(Vec3::Zero(), Vec3::UnitZ(), dissipative)},
-                      settings);
-  settle(settling, {});
-  Particles bed = settling.particles();
-  Random random(5);
+  static const Particles settled = [&] {
+    SimulationSettings settling_settings = settings;
+    settling_settings.background_damping = 50;
+    const ContactLawParameters dissipative{1e3, 0.3, 0.4, 1.0};
+    Simulation settling(random_grains(80, side, 12e-3, 11), InteractionTable::uniform(dissipative),
+                        {Wall::make_plane(Vec3::Zero(), Vec3::UnitZ(), dissipative)}, settling_settings);
+    settle(settling, {});
+    return settling.particles();
+  }();
+  Particles bed = settled;
+  Random random(velocity_seed);
   for (auto& v : bed.velocity) v = 0.05 * Vec3(random.uniform(-1, 1), random.uniform(-1, 1), random.uniform(-1, 1));
   for (auto& w : bed.spin) w.setZero();
-  settings.background_damping = 0;
   settings.time_step = dt;
   return Simulation(std::move(bed), InteractionTable::uniform(elastic_frictionless),
                     {Wall::make_plane(Vec3::Zero(), Vec3::UnitZ(), elastic_frictionless)}, settings);
@@ -82,16 +85,22 @@ TEST_CASE("elastic frictionless collision conserves energy to second order", "[e
 }
 
 TEST_CASE("elastic frictionless dense packing conserves energy to second order", "[energy]") {
-  // Over 0.1 s (1e5 steps at 1e-6 s) the packing is chaotic: each run visits other configurations, so
-  // the error of one halving is a noisy ratio (2 to 9 seen). The order shows in the slope of
-  // log(error) against log(dt) over three halvings, 2e-6 s down to 2.5e-7 s.
+  // The packing is chaotic: each run visits other configurations, so the error of one halving is a
+  // noisy ratio, and the slope of log(error) against log(dt) over three halvings (2e-6 s down to
+  // 2.5e-7 s) still depends on the realization (1.67 to 2.0 over 0.1 s for four velocity seeds,
+  // measured). The order shows in the slope of the log error averaged over four seeds, 0.03 s each.
+  const std::vector<std::uint64_t> seeds = {5, 6, 7, 8};
   std::vector<double> log_dt, log_error;
   double error_at_1us = 0;
   for (const double dt : {2e-6, 1e-6, 0.5e-6, 0.25e-6}) {
-    const EnergyError error = energy_error(jostling_bed(dt), 0.1);
-    if (dt == 1e-6) error_at_1us = error.worst;
+    double sum = 0.0;
+    for (const std::uint64_t seed : seeds) {
+      const EnergyError error = energy_error(jostling_bed(dt, seed), 0.03);
+      if (dt == 1e-6) error_at_1us = std::max(error_at_1us, error.worst);
+      sum += std::log(error.mean);
+    }
     log_dt.push_back(std::log(dt));
-    log_error.push_back(std::log(error.mean));
+    log_error.push_back(sum / static_cast<double>(seeds.size()));
   }
   const double n = 4, sx = std::accumulate(log_dt.begin(), log_dt.end(), 0.0),
                sy = std::accumulate(log_error.begin(), log_error.end(), 0.0),
@@ -99,7 +108,8 @@ TEST_CASE("elastic frictionless dense packing conserves energy to second order",
                sxy = std::inner_product(log_dt.begin(), log_dt.end(), log_error.begin(), 0.0);
   const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
   CAPTURE(slope, error_at_1us);
-  // Second order: slope 2, i.e. about 4x per halving; 1.7 to 2.3 allows the chaotic scatter.
+  // Second order: slope 2, i.e. about 4x per halving; 1.7 to 2.3 allows the scatter of the average
+  // (the four seeds alone give 1.84 to 2.02 over 0.03 s).
   CHECK(slope == Approx(2.0).margin(0.3));
   // Smallest pair 1 mm + 1 mm: omega = 3.9e4 rad/s, (omega dt)^2 / 4 = 3.8e-4 of the energy in one
   // spring at dt = 1e-6 s; the worst error over the run stays below (omega dt)^2.
