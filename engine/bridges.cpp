@@ -66,16 +66,21 @@ AttributionReport attribute_bonds(Particles& particles, const NeighborList& list
   std::vector<Index> order(pairs);
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](Index a, Index b) { return threshold[a] < threshold[b]; });
-  // Longest prefix k with threshold[order[k-1]] <= V_w / W(k); thresholds rise and V_w / W falls with k.
+  // In threshold order, a pair joins when the lambda the set would have with it still covers it; the
+  // members' thresholds are then all at most the last one's, so every member stays covered. A pair
+  // that cannot join stays out even if a later, lighter one joins (lambda only falls); once a
+  // threshold exceeds V_w / W without any added weight, no later pair can join.
   double prefix_weight = 0.0;
-  std::size_t members = 0;
+  std::vector<Index> members;
   for (std::size_t k = 0; k < pairs; ++k) {
-    const double next_weight = prefix_weight + weight[order[k]];
-    if (threshold[order[k]] > bridges.water_volume / next_weight) break;
+    const Index p = order[k];
+    if (prefix_weight > 0.0 && threshold[p] > bridges.water_volume / prefix_weight) break;
+    const double next_weight = prefix_weight + weight[p];
+    if (threshold[p] > bridges.water_volume / next_weight) continue;
     prefix_weight = next_weight;
-    members = k + 1;
+    members.push_back(p);
   }
-  if (members == 0)
+  if (members.empty())
     throw std::runtime_error("liquid attribution: no grain pair lies within reach of a bond (grains are too far apart "
                              "for this water volume)");
   const double lambda = bridges.water_volume / prefix_weight;
@@ -84,16 +89,16 @@ AttributionReport attribute_bonds(Particles& particles, const NeighborList& list
   report.required_reach = shape * std::cbrt(lambda * largest_diameter * largest_diameter * (largest_diameter + list_range));
   // Volumes: lambda w_p for all but the last member, which takes the remainder, so the sum is V_w.
   CompensatedSum assigned;
-  for (std::size_t k = 0; k < members; ++k) {
-    const Index p = order[k];
-    const double v = k + 1 < members ? lambda * weight[p] : bridges.water_volume - assigned.value();
+  for (std::size_t k = 0; k < members.size(); ++k) {
+    const Index p = members[k];
+    const double v = k + 1 < members.size() ? lambda * weight[p] : bridges.water_volume - assigned.value();
     assigned.add(v);
     bridges.set_bond(p, v, particles.radius[list.owner[p]], particles.radius[list.partner[p]]);
   }
-  report.bonds = members;
+  report.bonds = members.size();
   report.lambda = lambda;
   report.largest_rupture_gap = bridges.largest_rupture_gap();
-  report.coordination = particles.size() ? 2.0 * static_cast<double>(members) / static_cast<double>(particles.size()) : 0.0;
+  report.coordination = particles.size() ? 2.0 * static_cast<double>(members.size()) / static_cast<double>(particles.size()) : 0.0;
   return report;
 }
 

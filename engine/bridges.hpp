@@ -66,9 +66,9 @@ struct LiquidBridges {
 // Every pair of the list within its de-bonding distance gets a bond with V_b = lambda d_i d_j l_ij and
 // the bond volumes add up to all the water (free liquid is reset to zero). The set is the fixed
 // point of PHYSICS.md, found exactly: a pair joins once lambda >= its threshold (gap / c)^3, where
-// delta_max = c lambda^(1/3) and c = (1 + theta/2) (d_i d_j l_ij)^(1/3), so sorting the thresholds and
-// taking the longest prefix whose own lambda still covers its last member gives the largest
-// self-consistent set (every bond within its rupture distance, total volume V_w) in one pass.
+// delta_max = c lambda^(1/3) and c = (1 + theta/2) (d_i d_j l_ij)^(1/3), so one pass over the sorted
+// thresholds, adding each pair that the set's lambda with it still covers, gives a self-consistent
+// set (every bond within its rupture distance, total volume V_w) that no further pair could join.
 AttributionReport attribute_bonds(Particles& particles, const NeighborList& list, LiquidBridges& bridges);
 
 // Splits a released volume between two grains in proportion to their diameters (method 2's rule; also

@@ -106,6 +106,37 @@ TEST_CASE("a bond ruptures exactly at delta_max, kept across many neighbor-list 
   }
 }
 
+TEST_CASE("attribution: a light pair joins the bonds after a heavier one that could not", "[bridges]") {
+  // Three pairs far apart. A: 1 mm radii touching (threshold 0, weight w = d_i d_j l = 8e-9 m^3).
+  // B: 1 mm radii 86.2 um apart (w 8.34e-9, threshold gap^3 / w = 7.67e-5). C: 0.5 mm radii 46.4 um
+  // apart (w 1.05e-9, threshold 9.56e-5). With V_w = 1e-12 m^3, B would need V_w / (w_A + w_B) =
+  // 6.12e-5 >= 7.67e-5 and stays out; C, later in threshold order but light, needs 1.105e-4 >=
+  // 9.56e-5 and joins. Stopping at the first pair that cannot join would leave C dry.
+  Particles particles;
+  particles.add(Vec3(0, 0, 0), 1e-3, glass_density);
+  particles.add(Vec3(2e-3, 0, 0), 1e-3, glass_density);
+  particles.add(Vec3(0, 10e-3, 0), 1e-3, glass_density);
+  particles.add(Vec3(2e-3 + 86.2e-6, 10e-3, 0), 1e-3, glass_density);
+  particles.add(Vec3(0, 20e-3, 0), 0.5e-3, glass_density);
+  particles.add(Vec3(1e-3 + 46.4e-6, 20e-3, 0), 0.5e-3, glass_density);
+  SimulationSettings settings;
+  settings.time_step = 1e-6;
+  settings.gravity = Vec3::Zero();
+  settings.skin = 1e-5;
+  Simulation sim(std::move(particles), InteractionTable::uniform(glass), {}, settings);
+  const AttributionReport report = sim.wet(1e-12, LiquidProperties{}, Redistribution::global);
+  const auto bonded = [&](Index i, Index j) {
+    const std::size_t q = sim.neighbors().find(i, j);
+    return q != NeighborList::npos && sim.liquid()->volume[q] > 0.0;
+  };
+  CAPTURE(report.bonds, report.lambda);
+  CHECK(bonded(0, 1));
+  CHECK_FALSE(bonded(2, 3));
+  CHECK(bonded(4, 5));
+  CHECK(report.bonds == 2);
+  CHECK(sim.liquid()->volume_in_bonds() == Approx(1e-12).epsilon(1e-12));
+}
+
 namespace {
 // A bed of 1 mm and 2 mm grains (half the volume each) settled in a periodic box.
 Simulation settled_bimodal_bed(std::size_t count, std::uint64_t seed) {
@@ -159,13 +190,16 @@ TEST_CASE("attribution: bond volumes span a factor 8 and rupture distances a fac
   CHECK(large_rupture / small_rupture == Approx(2.0).epsilon(1e-3));
   // All the water is in the bonds.
   CHECK(bonds.volume_in_bonds() == Approx(bonds.water_volume).epsilon(1e-12));
-  // The set is the largest self-consistent one: no unbonded pair of the list is within the rupture
-  // distance it would have with this lambda.
+  // No further pair could join: none of the unbonded pairs of the list is within the rupture distance
+  // it would have with the lambda of the set joined by it, V_w / (W + w_q). (With this set's lambda
+  // some can be: joining lowers lambda, and a pair can lie in between; this bed has one.)
+  const double set_weight = bonds.water_volume / report.lambda;
   for (std::size_t q = 0; q < list.pair_count(); ++q) {
     if (bonds.volume[q] > 0.0) continue;
     const Index i = list.owner[q], j = list.partner[q];
     const double distance = list.frame().wrap(p.position[j] - p.position[i]).norm();
-    const double would_be = rupture_distance(report.lambda * 4 * p.radius[i] * p.radius[j] * distance, 0.0);
+    const double weight = 4 * p.radius[i] * p.radius[j] * distance;
+    const double would_be = rupture_distance(bonds.water_volume / (set_weight + weight) * weight, 0.0);
     REQUIRE(distance - p.radius[i] - p.radius[j] > would_be);
   }
 }
