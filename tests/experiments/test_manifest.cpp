@@ -1,8 +1,10 @@
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
 #include "experiments/manifest.hpp"
+#include "experiments/orchestrator.hpp"
 #include "materials/config.hpp"
 
 using namespace pendular;
@@ -46,6 +48,25 @@ TEST_CASE("the repository's manifests load under both profiles", "[experiments]"
       if (m.kind == ManifestKind::shear) CHECK_FALSE(expand_cases(m).empty());
     }
   }
+}
+
+TEST_CASE("the full-scale yield locus of tests/bench is the paper run at one water content", "[experiments]") {
+  const Manifest locus = load_manifest(root / "tests/bench/paper-yield-locus.yaml", "paper");
+  const Manifest full = load_manifest(root / "experiments/yield-loci.yaml", "paper");
+  REQUIRE(expand_cases(locus).size() == 3);
+  // The same sample file, and each case stored where the full run's case of that id is.
+  CHECK(sample_file(locus, 0.01, "out") == sample_file(full, 0.01, "out"));
+  for (const ShearCase& c : expand_cases(locus)) {
+    CAPTURE(c.id);
+    CHECK(c.water_content == 0.01);
+    const auto cases = expand_cases(full);
+    CHECK(std::any_of(cases.begin(), cases.end(), [&](const ShearCase& f) {
+      return case_file(full, f, "out") == case_file(locus, c, "out") && f.confining_stress == c.confining_stress;
+    }));
+  }
+  CHECK(locus.shear.velocity == full.shear.velocity);
+  CHECK(locus.shear.distance == full.shear.distance);
+  CHECK(locus.shear.time_step == full.shear.time_step);
 }
 
 TEST_CASE("a profile overrides only what it names", "[experiments]") {
