@@ -42,7 +42,7 @@ DriftOutcome drift(const GrainColumns& g, double dt, const double* reference, co
   const double half_dt = 0.5 * dt;
   double largest = 0.0;
   // 0 x value is 0 for a finite value and NaN otherwise: one sum tells whether all were finite, in
-  // any order.
+  // any order (a sum of huge finite values that overflows is a false alarm the caller re-checks).
   double poison = 0.0;
 #pragma omp parallel for simd schedule(simd : static) reduction(max : largest) reduction(+ : poison) if (parallel : parallel)
   for (std::size_t i = 0; i < n; ++i) {

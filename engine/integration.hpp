@@ -1,5 +1,5 @@
 #pragma once
-// The velocity-Verlet updates of every grain (PHYSICS.md, "Integration") as flat loops over packed
+// The velocity-Verlet updates of every grain (the paper's integration scheme) as flat loops over packed
 // triples that the compiler vectorizes. Compiled with -ffp-contract=off like the pair kernel: the
 // vector body and the scalar remainder then give the same bits, whatever a thread's share.
 #include <cstddef>

@@ -70,8 +70,9 @@ struct GrainSumInput {
 // force_i = m_i (g - drag v_i) + applied_i + the pairs' forces (+f as owner, -f as partner) and
 // torque_i = r_i x (the pairs' axes). Each grain adds its own pairs in pair order, then those where it
 // is the partner in pair order, for any thread count: the sums are bit for bit the same. One thread
-// builds the partners' sums as the pairs stream by in `partner_sums` (zero between calls); several
-// gather them per grain.
+// builds the partners' sums as the pairs stream by in `partner_sums` (scratch, resized and zeroed
+// here; a partner's index is above its owner's, so its sum is complete when the loop reaches it);
+// several threads gather them per grain.
 void sum_pair_forces(const PairColumns& pairs, const GrainSumInput& in, Vec3* force, Vec3* torque,
                      std::vector<double>& partner_sums, bool parallel);
 

@@ -98,6 +98,19 @@ Manifest load_resolved(YAML::Node root, const std::filesystem::path& file, const
 
 }  // namespace
 
+std::string case_inputs(const std::string& resolved_yaml) {
+  YAML::Node root = YAML::Load(resolved_yaml);
+  for (const char* key : {"paper", "description", "checks", "material"}) root.remove(key);
+  const YAML::Node& view = root;  // a const lookup: a missing key stays missing
+  if (view["sweep"] && view["sweep"].IsMap()) {
+    YAML::Node sweep = root["sweep"];
+    sweep.remove("confining_stress");
+    sweep.remove("water_content");
+    if (sweep.size() == 0) root.remove("sweep");
+  }
+  return YAML::Dump(root);
+}
+
 Manifest load_manifest(const std::filesystem::path& file, const std::string& profile) {
   YAML::Node root = Section::load_file(file).node();
   if (root["profiles"]) {
@@ -120,6 +133,7 @@ Manifest load_resolved(YAML::Node root, const std::filesystem::path& file, const
   m.file = file.string();
   m.profile = profile;
   m.resolved_yaml = YAML::Dump(root);
+  m.case_inputs_yaml = case_inputs(m.resolved_yaml);
   Section s(root, m.file, "");
 
   m.experiment = s.text("experiment");

@@ -85,6 +85,7 @@ struct Manifest {
   std::vector<double> bond_removal_fractions;    // default: the shear section's
   std::vector<std::string> checks;         // references into validation/
   std::string resolved_yaml;               // the manifest after the profile's overrides
+  std::string case_inputs_yaml;            // what shapes its cases (see case_inputs)
   AnalysisSpec analysis;                   // analysis only
   StabilitySpec stability;                 // stability only
   StudySpec study;                         // speed_accuracy only
@@ -99,6 +100,12 @@ struct ShearCase {
   Redistribution method = Redistribution::global;
   double bond_removal_fraction = 0;
 };
+
+// A resolved manifest less what does not shape any one of its cases: its wording (paper,
+// description), its checks, its material card's path (the card's text is compared instead) and the
+// swept stresses and water contents (each case is compared on its own). Two manifests that agree on
+// this run the same case for the same stress and water content, so a stored case serves both.
+std::string case_inputs(const std::string& resolved_yaml);
 
 // Loads, merges the profile's overrides into the base, and checks every value; throws
 // config::ConfigError naming file, line, key and what was expected.

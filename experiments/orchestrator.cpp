@@ -715,12 +715,18 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
     if (!mine(k)) return;                              // another rank's case
     const ShearCase& c = cases[k];
     const auto target = case_file(manifest, c, options.out);
-    // A stored case (or checkpoint) counts only if it was made from these very inputs: the resolved
-    // manifest and the material card's text. One made from others is run again, never reused.
+    // A stored case (or checkpoint) counts only if it was made from these very inputs: what of the
+    // resolved manifest shapes a case (case_inputs: not its wording, checks or sweep lists), the
+    // material card's text, and for a finished case its own stress and water content. One made from
+    // others is run again, never reused.
     auto same_inputs = [&](const std::filesystem::path& file) {
       const store::File h5 = store::File::open(file);
-      return h5.has_attribute("manifest_resolved") && h5.string_attribute("manifest_resolved") == manifest.resolved_yaml &&
-             h5.has_attribute("material_card") && h5.string_attribute("material_card") == card_text;
+      if (!h5.has_attribute("manifest_resolved") || case_inputs(h5.string_attribute("manifest_resolved")) != manifest.case_inputs_yaml ||
+          !h5.has_attribute("material_card") || h5.string_attribute("material_card") != card_text)
+        return false;
+      for (const auto& [key, value] : {std::pair{"confining_stress_Pa", c.confining_stress}, std::pair{"water_content", c.water_content}})
+        if (h5.has_attribute(key) && h5.double_attribute(key) != value) return false;
+      return true;
     };
     if (std::filesystem::exists(target)) {
       if (same_inputs(target)) {

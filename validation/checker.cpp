@@ -284,7 +284,7 @@ const std::map<std::string, Measure>& measures() {
       {"yield-loci.w_m",
        [](Results& r) -> std::optional<Measurement> {
          const ExperimentAnalysis* a = r.experiment("yield-loci");
-         if (!a || a->cohesion.empty()) return std::nullopt;
+         if (!a || a->cohesion.size() < 2) return std::nullopt;  // where c saturates needs c at two water contents
          return Measurement{a->saturation_water_content, {}, {}, "c_m = " + format(a->saturated_cohesion) + " Pa"};
        }},
       {"yield-loci.gap_fraction_max",

@@ -270,6 +270,9 @@ ShearSummary run_shear(const PreparedSample& sample, const PreparationSpec& prep
                         w[lid_wall].force_from_grains.z() / area};
   };
   if (!resume) {
+    // The rest phase finishes the arrest of the lid that consolidation began (it stops while the lid
+    // still sinks), so it allows the overlaps consolidation allows; the shear then has the engine's.
+    sim.settings_mut().overlap_bound = std::max(settings.overlap_bound, preparation.consolidation_overlap_bound);
     // The sample was consolidated under consolidation_stress: move the lid's load to the case's over
     // the first half of relax_time, so a light lid does not hammer the grains with a sudden step in load.
     const auto relax_steps = static_cast<std::size_t>(std::llround(spec.relax_time / spec.time_step));
@@ -308,6 +311,7 @@ ShearSummary run_shear(const PreparedSample& sample, const PreparationSpec& prep
       summary.came_to_rest = quiet_windows >= 2;
     } while (!summary.came_to_rest && relaxed < spec.max_relax_time);
     summary.relaxation_time = relaxed;
+    sim.settings_mut().overlap_bound = settings.overlap_bound;
   }
 
   const double mean_diameter = preparation.material.sizes.volume_mean_diameter();

@@ -45,8 +45,9 @@ std::string first_difference(const std::string& stored, const std::string& now) 
   }
 }
 
-// Case files whose recorded inputs (the resolved manifest and the material card's text) differ from
-// the manifests given: results of other inputs must not be judged as these.
+// Result files whose recorded inputs (the resolved manifest, or for a shear case what of it shapes
+// the case, and the material card's text) differ from the manifests given: results of other inputs
+// must not be judged as these.
 std::vector<std::string> input_mismatches(const std::filesystem::path& results, const std::vector<std::string>& given) {
   std::vector<std::string> files = given;
   if (files.empty()) {
@@ -71,10 +72,15 @@ std::vector<std::string> input_mismatches(const std::filesystem::path& results, 
       auto key = std::pair{it->second, profile};
       if (!loaded.count(key)) loaded.emplace(key, load_manifest(it->second, profile));
       const Manifest& m = loaded.at(key);
-      const std::string stored = h5.string_attribute("manifest_resolved");
-      if (stored != m.resolved_yaml)
+      // A shear case is judged on what shapes it (case_inputs: a manifest that differs only in
+      // wording, checks or sweep lists ran the same case); any other result on the whole manifest.
+      const bool shear_case = h5.has_attribute("case");
+      const std::string stored = shear_case ? case_inputs(h5.string_attribute("manifest_resolved"))
+                                            : h5.string_attribute("manifest_resolved");
+      const std::string& now = shear_case ? m.case_inputs_yaml : m.resolved_yaml;
+      if (stored != now)
         out.push_back(fmt::format("{} was made from other inputs than {} (profile {}): {}", entry.path().string(), it->second,
-                                  profile, first_difference(stored, m.resolved_yaml)));
+                                  profile, first_difference(stored, now)));
       else if (h5.has_attribute("material_card") && h5.string_attribute("material_card") != read_text(m.material.file))
         out.push_back(fmt::format("{} was made with another material card than {}: {}", entry.path().string(), m.material.file,
                                   first_difference(h5.string_attribute("material_card"), read_text(m.material.file))));

@@ -64,9 +64,22 @@ TEST_CASE("the full-scale yield locus of tests/bench is the paper run at one wat
       return case_file(full, f, "out") == case_file(locus, c, "out") && f.confining_stress == c.confining_stress;
     }));
   }
-  CHECK(locus.shear.velocity == full.shear.velocity);
-  CHECK(locus.shear.distance == full.shear.distance);
-  CHECK(locus.shear.time_step == full.shear.time_step);
+  // And a case either runs serves the other: they differ only in wording, checks and sweep lists.
+  CHECK(locus.case_inputs_yaml == full.case_inputs_yaml);
+  CHECK(locus.resolved_yaml != full.resolved_yaml);
+}
+
+TEST_CASE("what shapes a case: not the wording, the checks or the swept lists, but every setting", "[experiments]") {
+  const std::string base = "experiment: x\npaper: P\ndescription: D\nmaterial: a.yaml\nshear: {velocity: 20 mm/s}\n"
+                           "sweep: {confining_stress: [200 Pa], water_content: [0.01]}\nchecks: [fig10.c_m]\n";
+  const std::string reworded = "experiment: x\npaper: Q\ndescription: E\nmaterial: ../b.yaml\nshear: {velocity: 20 mm/s}\n"
+                               "sweep: {confining_stress: [200 Pa, 400 Pa], water_content: [0.02]}\nchecks: []\n";
+  CHECK(case_inputs(base) == case_inputs(reworded));
+  CHECK(case_inputs(base) != case_inputs("experiment: x\nshear: {velocity: 10 mm/s}\n"));
+  // A swept method or removal fraction shapes its cases even as a single value.
+  const std::string method_two = "experiment: x\nshear: {velocity: 20 mm/s}\n"
+                                 "sweep: {confining_stress: [200 Pa], water_content: [0.01], method: [2]}\n";
+  CHECK(case_inputs(base) != case_inputs(method_two));
 }
 
 TEST_CASE("a profile overrides only what it names", "[experiments]") {
