@@ -167,8 +167,4 @@ double NeighborList::max_displacement(const Particles& particles) const {
   return std::sqrt(max_sq);
 }
 
-bool NeighborList::needs_rebuild(const Particles& particles) const {
-  return 2.0 * max_displacement(particles) > settings_.skin;
-}
-
 }  // namespace pendular

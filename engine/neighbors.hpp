@@ -48,7 +48,9 @@ struct MinimumImage {
 class NeighborList {
  public:
   void build(Particles& particles, const NeighborSettings& settings);
-  bool needs_rebuild(const Particles& particles) const;  // some grain moved more than skin/2
+  // A grain or wall that moved `largest_displacement` since the build may have left the list's
+  // reach: more than half the skin the list was built with (not the skin asked for since).
+  bool needs_rebuild(double largest_displacement) const { return 2.0 * largest_displacement > settings_.skin; }
   double max_displacement(const Particles& particles) const;
 
   std::size_t pair_count() const { return partner.size(); }

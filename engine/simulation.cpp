@@ -611,8 +611,7 @@ void Simulation::step() {
   start = Clock::now();
   double wall_motion = 0.0;
   for (const auto& wall : walls_) wall_motion = std::max(wall_motion, (wall.displacement - wall.displacement_at_build).norm());
-  // Rebuild once a grain or a wall has moved more than half the skin since the last build.
-  if (force_rebuild_ || 2.0 * moved > settings_.skin || 2.0 * wall_motion > settings_.skin) rebuild_neighbors();
+  if (force_rebuild_ || neighbors_.needs_rebuild(std::max(moved, wall_motion))) rebuild_neighbors();
   times_.neighbors += seconds_since(start);
 
   start = Clock::now();

@@ -81,3 +81,26 @@ TEST_CASE("a time step far above the guide is named as the likely cause", "[coll
   Simulation sim = head_on_pair(1e-3, 0.5, {1e3, 0.3, 0.4, 1.0}, 2e-4);
   REQUIRE_THROWS_WITH(sim.run(100), Catch::Contains("stability guide"));
 }
+
+TEST_CASE("a wider skin asked for between steps does not delay the next rebuild", "[collision][neighbors]") {
+  // Two grains 0.3 mm apart, beyond the 0.1 mm skin: not listed at the build. The skin then asked
+  // for (10 mm) applies from the next build; the rebuild must still come when a grain has moved half
+  // the skin the list was built with, or the pair is listed only after the grains have passed through
+  // each other (they meet after 1.5 ms, each having moved 0.15 mm).
+  const double radius = 1e-3;
+  Particles particles;
+  particles.add(Vec3(0, 0, 0), radius, glass_density);
+  particles.add(Vec3(2.0 * radius + 3e-4, 0, 0), radius, glass_density);
+  particles.velocity[0] = Vec3(0.1, 0, 0);
+  particles.velocity[1] = Vec3(-0.1, 0, 0);
+  SimulationSettings settings;
+  settings.time_step = 1e-6;
+  settings.gravity = Vec3::Zero();
+  settings.skin = 0.1 * radius;
+  Simulation sim(std::move(particles), InteractionTable::uniform({1e3, 0.9, 0.4, 1.0}), {}, settings);
+  REQUIRE(sim.neighbors().pair_count() == 0);
+  sim.settings_mut().skin = 10 * radius;
+  sim.run(4000);
+  CHECK(sim.particles().velocity[0].x() < 0.0);  // bounced back
+  CHECK(sim.particles().velocity[1].x() > 0.0);
+}

@@ -46,7 +46,7 @@ void check_against_brute_force(bool periodic) {
   int rebuilds = 0;
   for (int step = 0; step < 400; ++step) {
     for (std::size_t i = 0; i < p.size(); ++i) p.position[i] += 2e-5 * p.velocity[i];
-    if (list.needs_rebuild(p)) {
+    if (list.needs_rebuild(list.max_displacement(p))) {
       list.build(p, settings);
       ++rebuilds;
       // Right after a build the list is exactly the pairs within reach + skin.
