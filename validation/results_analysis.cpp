@@ -36,7 +36,8 @@ CaseStrength read_case(const std::filesystem::path& file) {
   const store::Group series = h5.open_group("series");
   const auto distance = series.read_doubles("shear_distance");
   // PHYSICS.md: tau_m is the mean over the steady state, delta_l >= <d>, to the end of the run.
-  c.tau = steady_state(distance, series.read_doubles("tau"), c.mean_diameter);
+  c.tau_series = series.read_doubles("tau");
+  c.tau = steady_state(distance, c.tau_series, c.mean_diameter);
   c.sigma = steady_mean(distance, series.read_doubles("sigma"), c.mean_diameter);
   c.z_gap = steady_mean(distance, series.read_doubles("z_gap"), c.mean_diameter);
   c.z_contact_tensile = steady_mean(distance, series.read_doubles("z_contact_tensile"), c.mean_diameter);
@@ -44,7 +45,10 @@ CaseStrength read_case(const std::filesystem::path& file) {
   c.gap_fraction = steady_mean(distance, series.read_doubles("gap_bond_fraction"), c.mean_diameter);
   c.solid_fraction = h5.double_attribute("sample_solid_fraction");
   c.distance = distance;
-  c.tau_series = series.read_doubles("tau");
+  c.wall_time = h5.double_attribute("wall_time_s");
+  c.grains = h5.double_attribute("grains");
+  c.steps = h5.double_attribute("steps");
+  c.threads = h5.double_attribute("threads");
   return c;
 }
 

@@ -25,6 +25,9 @@ struct CaseStrength {
   double z_gap = 0, z_contact_tensile = 0, z_contact_compressive = 0, gap_fraction = 0;  // steady means
   double solid_fraction = 0;                  // of the prepared sample the case sheared
   std::vector<double> distance, tau_series;   // m and Pa, every record (Figs. 9 and 17)
+  // What the case cost (the speed/accuracy study's abscissa).
+  double wall_time = 0;  // s
+  double grains = 0, steps = 0, threads = 1;
 };
 
 struct CohesionPoint {

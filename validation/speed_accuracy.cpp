@@ -69,11 +69,10 @@ std::optional<StudyAnalysis> analyze_study(const std::filesystem::path& dir, con
       s.sigma = wet->sigma;
       s.sigma_dry = dry->sigma;
       for (const auto* c : {dry, wet}) {
-        const store::File f = store::File::open(c->file);
-        s.cost += f.double_attribute("wall_time_s");
-        s.grains = f.double_attribute("grains");
-        s.steps = f.double_attribute("steps");
-        s.threads = f.double_attribute("threads");
+        s.cost += c->wall_time;
+        s.grains = c->grains;
+        s.steps = c->steps;
+        s.threads = c->threads;
       }
       s.ok = true;
     } catch (const std::exception& e) {
