@@ -38,39 +38,67 @@ void PairColumns::resize(std::size_t pairs, bool with_normals) {
 
 namespace {
 
-// UniformLaw: one law for every pair (one material), read once instead of gathered per pair.
+// The contact law of one listed pair, written to its columns; returns its overlap beyond the bound
+// (negative when within it). UniformLaw: one law for every pair (one material), read once instead
+// of gathered per pair. Inlined into the loops below, which the compiler vectorizes over pairs.
 template <bool UniformLaw, bool KeepNormals>
-double contacts(const PairKernelInput& in, PairColumns& out, bool parallel) {
-  const double* x = in.position->data();
-  const double* v = in.velocity->data();
-  const double* w = in.spin->data();
-  const double* r = in.radius;
-  const Index* owner = in.owner;
-  const Index* partner = in.partner;
-  const double* damping = in.damping;
-  const Index* law = in.law;
-  const double* stiffness = in.laws->stiffness.data();
-  const double* friction = in.laws->friction.data();
-  const double* tangential_ratio = in.laws->tangential_damping_ratio.data();
-  const MinimumImage image(in.frame);
-  const double bound = in.overlap_bound;
-  double* fx = out.force_x.data();
-  double* fy = out.force_y.data();
-  double* fz = out.force_z.data();
-  double* ax = out.axis_x.data();
-  double* ay = out.axis_y.data();
-  double* az = out.axis_z.data();
-  double* fn_out = out.normal_force.data();
-  double* gap_out = out.gap.data();
-  double* nx_out = out.normal_x.data();
-  double* ny_out = out.normal_y.data();
-  double* nz_out = out.normal_z.data();
-  const double uniform_stiffness = stiffness[0], uniform_friction = friction[0], uniform_ratio = tangential_ratio[0];
-  double worst_excess = -1.0;
-  const std::size_t pairs = in.pairs;
+struct ContactKernel {
+  const double* x;
+  const double* v;
+  const double* w;
+  const double* r;
+  const Index* owner;
+  const Index* partner;
+  const double* damping;
+  const Index* law;
+  const double* stiffness;
+  const double* friction;
+  const double* tangential_ratio;
+  MinimumImage image;
+  double bound;
+  double* fx;
+  double* fy;
+  double* fz;
+  double* ax;
+  double* ay;
+  double* az;
+  double* fn_out;
+  double* gap_out;
+  double* nx_out;
+  double* ny_out;
+  double* nz_out;
+  double uniform_stiffness, uniform_friction, uniform_ratio;
 
-#pragma omp parallel for simd schedule(simd : static) reduction(max : worst_excess) if (parallel : parallel)
-  for (std::size_t p = 0; p < pairs; ++p) {
+  ContactKernel(const PairKernelInput& in, PairColumns& out)
+      : x(in.position->data()),
+        v(in.velocity->data()),
+        w(in.spin->data()),
+        r(in.radius),
+        owner(in.owner),
+        partner(in.partner),
+        damping(in.damping),
+        law(in.law),
+        stiffness(in.laws->stiffness.data()),
+        friction(in.laws->friction.data()),
+        tangential_ratio(in.laws->tangential_damping_ratio.data()),
+        image(in.frame),
+        bound(in.overlap_bound),
+        fx(out.force_x.data()),
+        fy(out.force_y.data()),
+        fz(out.force_z.data()),
+        ax(out.axis_x.data()),
+        ay(out.axis_y.data()),
+        az(out.axis_z.data()),
+        fn_out(out.normal_force.data()),
+        gap_out(out.gap.data()),
+        nx_out(out.normal_x.data()),
+        ny_out(out.normal_y.data()),
+        nz_out(out.normal_z.data()),
+        uniform_stiffness(stiffness[0]),
+        uniform_friction(friction[0]),
+        uniform_ratio(tangential_ratio[0]) {}
+
+  [[gnu::always_inline]] inline double operator()(std::size_t p) const {
     const Separation s = separation(x, r, owner[p], partner[p], image.length_x, image.inverse_x, image.length_y,
                                     image.inverse_y);
     const std::size_t i = 3 * std::size_t{owner[p]}, j = 3 * std::size_t{partner[p]};
@@ -114,8 +142,26 @@ double contacts(const PairKernelInput& in, PairColumns& out, bool parallel) {
       nz_out[p] = nz;
     }
     // Non-touching pairs have gap >= 0, so their excess is negative: no mask needed.
-    worst_excess = std::max(worst_excess, -gap - bound * std::min(ri, rj));
+    return -gap - bound * std::min(ri, rj);
   }
+};
+
+template <bool UniformLaw, bool KeepNormals>
+double contacts(const PairKernelInput& in, PairColumns& out, bool parallel) {
+  const ContactKernel<UniformLaw, KeepNormals> kernel(in, out);
+  double worst_excess = -1.0;
+  const std::size_t pairs = in.pairs;
+#pragma omp parallel for simd schedule(simd : static) reduction(max : worst_excess) if (parallel : parallel)
+  for (std::size_t p = 0; p < pairs; ++p) worst_excess = std::max(worst_excess, kernel(p));
+  return worst_excess;
+}
+
+template <bool UniformLaw, bool KeepNormals>
+double contacts_in_range(const PairKernelInput& in, PairColumns& out, std::size_t begin, std::size_t end) {
+  const ContactKernel<UniformLaw, KeepNormals> kernel(in, out);
+  double worst_excess = -1.0;
+#pragma omp simd reduction(max : worst_excess)
+  for (std::size_t p = begin; p < end; ++p) worst_excess = std::max(worst_excess, kernel(p));
   return worst_excess;
 }
 
@@ -127,8 +173,80 @@ double evaluate_pair_contacts(const PairKernelInput& in, PairColumns& out, bool 
   return uniform ? contacts<true, false>(in, out, parallel) : contacts<false, false>(in, out, parallel);
 }
 
+double evaluate_pair_contacts(const PairKernelInput& in, PairColumns& out, std::size_t begin, std::size_t end,
+                              bool keep_normals) {
+  const bool uniform = in.laws->stiffness.size() == 1;
+  if (keep_normals)
+    return uniform ? contacts_in_range<true, true>(in, out, begin, end) : contacts_in_range<false, true>(in, out, begin, end);
+  return uniform ? contacts_in_range<true, false>(in, out, begin, end) : contacts_in_range<false, false>(in, out, begin, end);
+}
+
+namespace {
+
+// m (g - drag v) + applied, with v read only when there is a drag (0 v adds nothing to g).
+inline void body_force(const GrainSumInput& in, std::size_t i, double* f) {
+  const double* m = in.mass;
+  const double* v = in.velocity->data();
+  const double* applied = in.applied_force->data();
+  const std::size_t c = 3 * i;
+  const double drag = in.drag;
+  f[0] = m[i] * (drag != 0.0 ? in.gravity.x() - drag * v[c] : in.gravity.x()) + applied[c];
+  f[1] = m[i] * (drag != 0.0 ? in.gravity.y() - drag * v[c + 1] : in.gravity.y()) + applied[c + 1];
+  f[2] = m[i] * (drag != 0.0 ? in.gravity.z() - drag * v[c + 2] : in.gravity.z()) + applied[c + 2];
+}
+
+}  // namespace
+
+StreamingGrainSums::StreamingGrainSums(const PairColumns& pairs, const GrainSumInput& in, Vec3* force, Vec3* torque,
+                                       std::vector<double>& partner_sums)
+    : pairs_(pairs), in_(in), force_(force->data()), torque_(torque->data()) {
+  partner_sums.assign(6 * in.grains, 0.0);
+  force_sums_ = partner_sums.data();  // 3 per grain, then the axes' sums, 3 per grain
+  axis_sums_ = force_sums_ + 3 * in.grains;
+}
+
+void StreamingGrainSums::sum_up_to(std::size_t evaluated) {
+  const double* fx = pairs_.force_x.data();
+  const double* fy = pairs_.force_y.data();
+  const double* fz = pairs_.force_z.data();
+  const double* ax = pairs_.axis_x.data();
+  const double* ay = pairs_.axis_y.data();
+  const double* az = pairs_.axis_z.data();
+  const Index* first = in_.first;
+  const Index* partner = in_.partner;
+  const double* r = in_.radius;
+  double* force_sums = force_sums_;
+  double* axis_sums = axis_sums_;
+  std::size_t i = next_grain_;
+  for (; i < in_.grains && first[i + 1] <= evaluated; ++i) {
+    double f[3], a[3] = {0.0, 0.0, 0.0};
+    body_force(in_, i, f);
+    for (Index p = first[i]; p < first[i + 1]; ++p) {
+      const double px = fx[p], py = fy[p], pz = fz[p], qx = ax[p], qy = ay[p], qz = az[p];
+      f[0] += px, f[1] += py, f[2] += pz;
+      a[0] += qx, a[1] += qy, a[2] += qz;
+      const std::size_t j = 3 * std::size_t{partner[p]};
+      force_sums[j] -= px, force_sums[j + 1] -= py, force_sums[j + 2] -= pz;
+      axis_sums[j] += qx, axis_sums[j + 1] += qy, axis_sums[j + 2] += qz;
+    }
+    // Complete now: every pair naming i as partner has an owner below i.
+    const std::size_t c = 3 * i;
+    const double* g = force_sums + c;
+    const double* q = axis_sums + c;
+    force_[c] = f[0] + g[0], force_[c + 1] = f[1] + g[1], force_[c + 2] = f[2] + g[2];
+    torque_[c] = r[i] * a[0] + r[i] * q[0], torque_[c + 1] = r[i] * a[1] + r[i] * q[1],
+    torque_[c + 2] = r[i] * a[2] + r[i] * q[2];
+  }
+  next_grain_ = i;
+}
+
 void sum_pair_forces(const PairColumns& pairs, const GrainSumInput& in, Vec3* force_out, Vec3* torque_out,
                      std::vector<double>& partner_sums, bool parallel) {
+  if (!parallel) {
+    StreamingGrainSums sums(pairs, in, force_out, torque_out, partner_sums);
+    sums.finish();
+    return;
+  }
   const double* fx = pairs.force_x.data();
   const double* fy = pairs.force_y.data();
   const double* fz = pairs.force_z.data();
@@ -136,53 +254,16 @@ void sum_pair_forces(const PairColumns& pairs, const GrainSumInput& in, Vec3* fo
   const double* ay = pairs.axis_y.data();
   const double* az = pairs.axis_z.data();
   const Index* first = in.first;
-  const Index* partner = in.partner;
-  const double* m = in.mass;
   const double* r = in.radius;
-  const double* v = in.velocity->data();
-  const double* applied = in.applied_force->data();
   double* force = force_out->data();
   double* torque = torque_out->data();
-  const double gx = in.gravity.x(), gy = in.gravity.y(), gz = in.gravity.z(), drag = in.drag;
-  const std::size_t n = in.grains;
-  // m (g - drag v) + applied, with v read only when there is a drag (0 v adds nothing to g).
-  const auto body_force = [&](std::size_t i, double* f) {
-    const std::size_t c = 3 * i;
-    f[0] = m[i] * (drag != 0.0 ? gx - drag * v[c] : gx) + applied[c];
-    f[1] = m[i] * (drag != 0.0 ? gy - drag * v[c + 1] : gy) + applied[c + 1];
-    f[2] = m[i] * (drag != 0.0 ? gz - drag * v[c + 2] : gz) + applied[c + 2];
-  };
-  if (!parallel) {
-    partner_sums.assign(6 * n, 0.0);
-    double* force_sums = partner_sums.data();  // 3 per grain, then the axes' sums, 3 per grain
-    double* axis_sums = force_sums + 3 * n;
-    for (std::size_t i = 0; i < n; ++i) {
-      double f[3], a[3] = {0.0, 0.0, 0.0};
-      body_force(i, f);
-      for (Index p = first[i]; p < first[i + 1]; ++p) {
-        const double px = fx[p], py = fy[p], pz = fz[p], qx = ax[p], qy = ay[p], qz = az[p];
-        f[0] += px, f[1] += py, f[2] += pz;
-        a[0] += qx, a[1] += qy, a[2] += qz;
-        const std::size_t j = 3 * std::size_t{partner[p]};
-        force_sums[j] -= px, force_sums[j + 1] -= py, force_sums[j + 2] -= pz;
-        axis_sums[j] += qx, axis_sums[j + 1] += qy, axis_sums[j + 2] += qz;
-      }
-      // Complete now: every pair naming i as partner has an owner below i.
-      const std::size_t c = 3 * i;
-      const double* g = force_sums + c;
-      const double* q = axis_sums + c;
-      force[c] = f[0] + g[0], force[c + 1] = f[1] + g[1], force[c + 2] = f[2] + g[2];
-      torque[c] = r[i] * a[0] + r[i] * q[0], torque[c + 1] = r[i] * a[1] + r[i] * q[1],
-      torque[c + 2] = r[i] * a[2] + r[i] * q[2];
-    }
-    return;
-  }
   const Index* incoming_first = in.incoming_first;
   const Index* incoming_pair = in.incoming_pair;
+  const std::size_t n = in.grains;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     double f[3], a[3] = {0.0, 0.0, 0.0}, s[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-    body_force(i, f);
+    body_force(in, i, f);
     for (Index p = first[i]; p < first[i + 1]; ++p) {
       f[0] += fx[p], f[1] += fy[p], f[2] += fz[p];
       a[0] += ax[p], a[1] += ay[p], a[2] += az[p];

@@ -52,6 +52,11 @@ struct PairKernelInput {
 // Threads share the pairs when `parallel`; each pair's result is the same either way.
 double evaluate_pair_contacts(const PairKernelInput& in, PairColumns& out, bool parallel, bool keep_normals);
 
+// The same for the pairs [begin, end) only, on the calling thread (same bits pair by pair): one
+// thread evaluates a block at a time and sums it while it is still in cache (StreamingGrainSums).
+double evaluate_pair_contacts(const PairKernelInput& in, PairColumns& out, std::size_t begin, std::size_t end,
+                              bool keep_normals);
+
 // What the per-grain sums read besides the pair columns.
 struct GrainSumInput {
   const Index* first = nullptr;           // the neighbor list's rows (pairs owned by each grain)
@@ -75,6 +80,27 @@ struct GrainSumInput {
 // several threads gather them per grain.
 void sum_pair_forces(const PairColumns& pairs, const GrainSumInput& in, Vec3* force, Vec3* torque,
                      std::vector<double>& partner_sums, bool parallel);
+
+// One thread's sum_pair_forces, grain by grain as the pairs become final: sum_up_to(e) completes
+// every grain whose own pairs all lie below e (pairs [0, e) evaluated), so that the kernel and the
+// sums can take the pairs block by block. Same order of additions, same bits, as one call of
+// sum_pair_forces without threads. `partner_sums` is zeroed on construction.
+class StreamingGrainSums {
+ public:
+  StreamingGrainSums(const PairColumns& pairs, const GrainSumInput& in, Vec3* force, Vec3* torque,
+                     std::vector<double>& partner_sums);
+  void sum_up_to(std::size_t evaluated);
+  void finish() { sum_up_to(in_.first[in_.grains]); }  // every pair evaluated: the remaining grains
+
+ private:
+  const PairColumns& pairs_;
+  GrainSumInput in_;
+  double* force_;
+  double* torque_;
+  double* force_sums_ = nullptr;
+  double* axis_sums_ = nullptr;
+  std::size_t next_grain_ = 0;
+};
 
 // The gaps alone, bit for bit those evaluate_pair_contacts computes (for a restored state's flags).
 void evaluate_pair_gaps(const PairKernelInput& in, std::vector<double>& gaps);

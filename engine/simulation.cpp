@@ -364,41 +364,65 @@ PairKernelInput Simulation::pair_kernel_input() const {
 }
 
 // One contact kernel for dry and wet runs (vectorized over pairs); the capillary part is compiled in
-// only for Wet. A wet pair interacts while its bond holds, in contact or across a gap.
+// only for Wet. A wet pair interacts while its bond holds, in contact or across a gap. One thread
+// takes the pairs in blocks that stay in cache from the kernel through the capillary pass to the
+// sums (the order of every addition is unchanged, so the bits are those of one whole pass).
 template <bool Wet>
 void Simulation::accumulate_pair_forces() {
   const bool parallel = omp_get_max_threads() > 1 && particles_.size() >= settings_.min_parallel_grains;
   pair_.resize(neighbors_.pair_count(), Wet);  // a no-op between rebuilds; wetting a dry state adds the normals
-  const double worst_excess = evaluate_pair_contacts(pair_kernel_input(), pair_, parallel, Wet);
-  if constexpr (Wet) add_capillary_forces(parallel);
+  const PairKernelInput kernel_input = pair_kernel_input();
+  if constexpr (Wet) start_bond_events(parallel ? omp_get_max_threads() : 1);
+  if (parallel) {
+    const double worst_excess = evaluate_pair_contacts(kernel_input, pair_, true, Wet);
+    if constexpr (Wet) {
+#pragma omp parallel
+      {
+        // Static blocks, one a thread: in thread order the event lists are in pair order.
+        const std::size_t pairs = neighbors_.pair_count(), threads = static_cast<std::size_t>(omp_get_num_threads());
+        const std::size_t thread = static_cast<std::size_t>(omp_get_thread_num()), share = (pairs + threads - 1) / threads;
+        add_capillary_forces(std::min(pairs, thread * share), std::min(pairs, (thread + 1) * share), thread);
+      }
+    }
+    if (worst_excess > 0.0) report_overlap();
+    sum_pair_forces(true);
+    return;
+  }
+  constexpr std::size_t block = 256;  // pairs: their columns (64-88 B a pair) stay in the first-level cache
+  const GrainSumInput sum_input = grain_sum_input();
+  StreamingGrainSums sums(pair_, sum_input, particles_.force.data(), particles_.torque.data(), partner_sums_);
+  double worst_excess = -1.0;
+  for (std::size_t begin = 0, pairs = neighbors_.pair_count(); begin < pairs; begin += block) {
+    const std::size_t end = std::min(pairs, begin + block);
+    worst_excess = std::max(worst_excess, evaluate_pair_contacts(kernel_input, pair_, begin, end, Wet));
+    if constexpr (Wet) add_capillary_forces(begin, end, 0);
+    sums.sum_up_to(end);
+  }
+  sums.finish();
   if (worst_excess > 0.0) report_overlap();
-  sum_pair_forces(parallel);
 }
 
-void Simulation::add_capillary_forces(bool parallel) {
+void Simulation::start_bond_events(int threads) {
+  thread_broken_.resize(static_cast<std::size_t>(threads));
+  thread_touching_.resize(static_cast<std::size_t>(threads));
+  for (auto& list : thread_broken_) list.clear();
+  for (auto& list : thread_touching_) list.clear();
+}
+
+void Simulation::add_capillary_forces(std::size_t begin, std::size_t end, std::size_t thread) {
   LiquidBridges& bonds = *liquid_;
   const bool local_redistribution = bonds.method == Redistribution::local;
   const auto& free = particles_.free_liquid;
   const auto& owner = neighbors_.owner;
   const auto& partner = neighbors_.partner;
-  const std::size_t pairs = neighbors_.pair_count();
-  const int threads = omp_get_max_threads();
-  thread_broken_.resize(threads);
-  thread_touching_.resize(threads);
-  for (auto& list : thread_broken_) list.clear();
-  for (auto& list : thread_touching_) list.clear();
-  // Static schedule: each thread's lists hold a contiguous block of pairs, so in thread order they
-  // are in pair order whatever the thread count.
-#pragma omp parallel if (parallel)
-  {
-  const int thread = omp_get_thread_num();
-#pragma omp for schedule(static)
-  for (std::size_t p = 0; p < pairs; ++p) {
+  auto& broken = thread_broken_[thread];
+  auto& touching = thread_touching_[thread];
+  for (std::size_t p = begin; p < end; ++p) {
     const double gap = pair_.gap[p];
     if (bonds.volume[p] > 0.0) {
       const CapillaryBridge& bridge = bonds.bridge[p];
       if (gap > bridge.rupture_gap) {
-        thread_broken_[thread].push_back(static_cast<Index>(p));  // breaks for good; its liquid is released after the pass
+        broken.push_back(static_cast<Index>(p));  // breaks for good; its liquid is released after the pass
       } else {
         const double capillary = bridge.force(gap);  // Eq. cohesion-law
         pair_.normal_force[p] += capillary;
@@ -407,14 +431,13 @@ void Simulation::add_capillary_forces(bool parallel) {
         pair_.force_z[p] -= capillary * pair_.normal_z[p];
       }
     } else if (local_redistribution && gap < 0.0 && !bonds.touching[p] && (free[owner[p]] > 0.0 || free[partner[p]] > 0.0)) {
-      thread_touching_[thread].push_back(static_cast<Index>(p));  // a new contact: it did not touch at the last evaluation
+      touching.push_back(static_cast<Index>(p));  // a new contact: it did not touch at the last evaluation
     }
     if (local_redistribution) bonds.touching[p] = gap < 0.0;
   }
-  }
 }
 
-void Simulation::sum_pair_forces(bool parallel) {
+GrainSumInput Simulation::grain_sum_input() const {
   GrainSumInput in;
   in.first = neighbors_.first.data();
   in.partner = neighbors_.partner.data();
@@ -427,7 +450,12 @@ void Simulation::sum_pair_forces(bool parallel) {
   in.gravity = settings_.gravity;
   in.drag = settings_.background_damping;
   in.grains = particles_.size();
-  pendular::sum_pair_forces(pair_, in, particles_.force.data(), particles_.torque.data(), partner_sums_, parallel);
+  return in;
+}
+
+void Simulation::sum_pair_forces(bool parallel) {
+  pendular::sum_pair_forces(pair_, grain_sum_input(), particles_.force.data(), particles_.torque.data(), partner_sums_,
+                            parallel);
 }
 
 void Simulation::accumulate_wall_forces() {

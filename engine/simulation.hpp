@@ -150,7 +150,9 @@ class Simulation {
   template <bool Wet>
   void accumulate_pair_forces();
   PairKernelInput pair_kernel_input() const;
-  void add_capillary_forces(bool parallel);
+  void start_bond_events(int threads);
+  void add_capillary_forces(std::size_t begin, std::size_t end, std::size_t thread);  // pairs [begin, end)
+  GrainSumInput grain_sum_input() const;
   void sum_pair_forces(bool parallel);
   void sync_law_columns();
   void attribute_with_enough_reach();

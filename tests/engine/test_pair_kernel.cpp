@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstring>
 #include <random>
 #include <vector>
 
@@ -127,4 +128,160 @@ TEST_CASE("the vectorized pair kernel gives the scalar contact law pair by pair"
   SECTION("a table of laws") { check_against_scalar_law(random_pairs(1003, 3, false, 6), false); }
   SECTION("periodic in x and y") { check_against_scalar_law(random_pairs(1003, 1, true, 7), false); }
   SECTION("threads share the pairs") { check_against_scalar_law(random_pairs(1003, 3, true, 8), true); }
+}
+
+namespace {
+
+PairKernelInput kernel_input(const Scene& s) {
+  PairKernelInput in;
+  in.position = s.position.data();
+  in.velocity = s.velocity.data();
+  in.spin = s.spin.data();
+  in.radius = s.radius.data();
+  in.owner = s.owner.data();
+  in.partner = s.partner.data();
+  in.damping = s.damping.data();
+  in.law = s.law.data();
+  in.laws = &s.laws;
+  in.frame = s.frame;
+  in.pairs = s.owner.size();
+  return in;
+}
+
+bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+}
+
+// A neighbor list's shape: rows of pairs by owner, partners above their owner, some grains with no
+// row and some never a partner; pair results drawn at random, a third of them zero (apart).
+struct Rows {
+  std::vector<Index> first, partner, incoming_first, incoming_pair;
+  PairColumns pairs;
+  std::vector<double> mass, radius;
+  std::vector<Vec3> velocity, applied;
+};
+
+Rows random_rows(std::size_t grains, std::uint32_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::uniform_int_distribution<int> row_length(0, 6);
+  Rows r;
+  r.first.push_back(0);
+  for (std::size_t i = 0; i < grains; ++i) {
+    const int length = i + 1 < grains ? row_length(rng) : 0;
+    for (int k = 0; k < length; ++k) {
+      std::uniform_int_distribution<std::size_t> above(i + 1, std::min(grains - 1, i + 40));
+      r.partner.push_back(static_cast<Index>(above(rng)));
+    }
+    r.first.push_back(static_cast<Index>(r.partner.size()));
+    r.mass.push_back(1e-5 * (1.5 + unit(rng)));
+    r.radius.push_back(1e-3 * (1.5 + unit(rng)));
+    r.velocity.push_back(Vec3(unit(rng), unit(rng), unit(rng)));
+    r.applied.push_back(i % 7 == 0 ? Vec3(unit(rng), unit(rng), unit(rng)) : Vec3::Zero());
+  }
+  const std::size_t pairs = r.partner.size();
+  r.pairs.resize(pairs, false);
+  for (std::size_t p = 0; p < pairs; ++p) {
+    const bool apart = p % 3 == 0;
+    for (auto* column : {&r.pairs.force_x, &r.pairs.force_y, &r.pairs.force_z, &r.pairs.axis_x, &r.pairs.axis_y,
+                         &r.pairs.axis_z})
+      (*column)[p] = apart ? 0.0 : 1e-3 * unit(rng);
+  }
+  // Incoming lists: for each grain, the pairs naming it as partner, in pair order.
+  std::vector<std::vector<Index>> incoming(grains);
+  for (std::size_t i = 0; i < grains; ++i)
+    for (Index p = r.first[i]; p < r.first[i + 1]; ++p) incoming[r.partner[p]].push_back(p);
+  r.incoming_first.push_back(0);
+  for (const auto& list : incoming) {
+    r.incoming_pair.insert(r.incoming_pair.end(), list.begin(), list.end());
+    r.incoming_first.push_back(static_cast<Index>(r.incoming_pair.size()));
+  }
+  return r;
+}
+
+GrainSumInput sum_input(const Rows& r, double drag) {
+  GrainSumInput in;
+  in.first = r.first.data();
+  in.partner = r.partner.data();
+  in.incoming_first = r.incoming_first.data();
+  in.incoming_pair = r.incoming_pair.data();
+  in.mass = r.mass.data();
+  in.radius = r.radius.data();
+  in.velocity = r.velocity.data();
+  in.applied_force = r.applied.data();
+  in.gravity = Vec3(0.0, 0.0, -9.81);
+  in.drag = drag;
+  in.grains = r.mass.size();
+  return in;
+}
+
+std::vector<double> flat(const std::vector<Vec3>& v) {
+  std::vector<double> out;
+  for (const Vec3& x : v) out.insert(out.end(), {x.x(), x.y(), x.z()});
+  return out;
+}
+
+}  // namespace
+
+// One thread evaluates and sums the pairs block by block (engine/simulation.cpp); the results must
+// be bit for bit those of one pass over all pairs, and of the threads' gathered sums, or a run would
+// depend on the block size and the thread count.
+TEST_CASE("pairs taken in blocks give the bits of one pass", "[kernel][determinism]") {
+  SECTION("the kernel over blocks of pairs") {
+    const Scene s = random_pairs(1003, 3, true, 9);
+    const PairKernelInput in = kernel_input(s);
+    PairColumns whole, blocks;
+    whole.resize(in.pairs, true);
+    blocks.resize(in.pairs, true);
+    const double worst_whole = evaluate_pair_contacts(in, whole, false, true);
+    double worst_blocks = -1.0;
+    for (std::size_t begin = 0, size = 1; begin < in.pairs; begin += size, size = 2 * size + 1)
+      worst_blocks = std::max(worst_blocks, evaluate_pair_contacts(in, blocks, begin, std::min(in.pairs, begin + size), true));
+    CHECK(worst_blocks == worst_whole);
+    CHECK(same_bits(whole.force_x, blocks.force_x));
+    CHECK(same_bits(whole.force_y, blocks.force_y));
+    CHECK(same_bits(whole.force_z, blocks.force_z));
+    CHECK(same_bits(whole.axis_x, blocks.axis_x));
+    CHECK(same_bits(whole.axis_y, blocks.axis_y));
+    CHECK(same_bits(whole.axis_z, blocks.axis_z));
+    CHECK(same_bits(whole.normal_force, blocks.normal_force));
+    CHECK(same_bits(whole.gap, blocks.gap));
+    CHECK(same_bits(whole.normal_x, blocks.normal_x));
+  }
+  SECTION("the grains' sums, streamed, whole and threaded") {
+    const double drag = GENERATE(0.0, 3.0);
+    const Rows r = random_rows(2000, 11);
+    const GrainSumInput in = sum_input(r, drag);
+    const std::size_t n = in.grains, pairs = r.partner.size();
+    std::vector<Vec3> force_whole(n), torque_whole(n), force_stream(n), torque_stream(n), force_threads(n),
+        torque_threads(n);
+    std::vector<double> scratch;
+    sum_pair_forces(r.pairs, in, force_whole.data(), torque_whole.data(), scratch, false);
+    {
+      StreamingGrainSums sums(r.pairs, in, force_stream.data(), torque_stream.data(), scratch);
+      std::mt19937_64 rng(3);
+      std::uniform_int_distribution<std::size_t> step(0, 300);  // blocks that cut rows, and empty ones
+      for (std::size_t end = 0; end < pairs; end = std::min(pairs, end + step(rng))) sums.sum_up_to(end);
+      sums.finish();
+    }
+    sum_pair_forces(r.pairs, in, force_threads.data(), torque_threads.data(), scratch, true);
+    CHECK(same_bits(flat(force_whole), flat(force_stream)));
+    CHECK(same_bits(flat(torque_whole), flat(torque_stream)));
+    CHECK(same_bits(flat(force_whole), flat(force_threads)));
+    CHECK(same_bits(flat(torque_whole), flat(torque_threads)));
+    // And the sums are the sums: body force plus +f as owner, -f as partner; torque r x (axes).
+    std::vector<Vec3> force(n), axes(n, Vec3::Zero());
+    for (std::size_t i = 0; i < n; ++i)
+      force[i] = r.mass[i] * (in.gravity - drag * r.velocity[i]) + r.applied[i];
+    for (std::size_t i = 0; i < n; ++i)
+      for (Index p = r.first[i]; p < r.first[i + 1]; ++p) {
+        force[i] += r.pairs.force(p), force[r.partner[p]] -= r.pairs.force(p);
+        axes[i] += r.pairs.torque_axis(p), axes[r.partner[p]] += r.pairs.torque_axis(p);
+      }
+    for (std::size_t i = 0; i < n; ++i) {
+      INFO("grain " << i);
+      CHECK((force_stream[i] - force[i]).norm() <= 1e-15);
+      CHECK((torque_stream[i] - r.radius[i] * axes[i]).norm() <= 1e-18);
+    }
+  }
 }
