@@ -71,7 +71,7 @@ Scene random_pairs(std::size_t pairs, std::size_t law_count, bool periodic, std:
   return s;
 }
 
-void check_against_scalar_law(const Scene& s, bool parallel) {
+PairKernelInput kernel_input(const Scene& s) {
   PairKernelInput in;
   in.position = s.position.data();
   in.velocity = s.velocity.data();
@@ -83,8 +83,13 @@ void check_against_scalar_law(const Scene& s, bool parallel) {
   in.law = s.law.data();
   in.laws = &s.laws;
   in.frame = s.frame;
-  in.overlap_bound = 0.05;
   in.pairs = s.owner.size();
+  return in;
+}
+
+void check_against_scalar_law(const Scene& s, bool parallel) {
+  PairKernelInput in = kernel_input(s);
+  in.overlap_bound = 0.05;
   PairColumns out;
   out.resize(in.pairs, true);
   const double worst = evaluate_pair_contacts(in, out, parallel, true);
@@ -132,21 +137,6 @@ TEST_CASE("the vectorized pair kernel gives the scalar contact law pair by pair"
 
 namespace {
 
-PairKernelInput kernel_input(const Scene& s) {
-  PairKernelInput in;
-  in.position = s.position.data();
-  in.velocity = s.velocity.data();
-  in.spin = s.spin.data();
-  in.radius = s.radius.data();
-  in.owner = s.owner.data();
-  in.partner = s.partner.data();
-  in.damping = s.damping.data();
-  in.law = s.law.data();
-  in.laws = &s.laws;
-  in.frame = s.frame;
-  in.pairs = s.owner.size();
-  return in;
-}
 
 bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
