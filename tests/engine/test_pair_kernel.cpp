@@ -137,7 +137,6 @@ TEST_CASE("the vectorized pair kernel gives the scalar contact law pair by pair"
 
 namespace {
 
-
 bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
 }
