@@ -34,6 +34,36 @@ std::string num(double v, int digits = 4) {
   return out.str();
 }
 
+// What the stored files of each experiment directory record of their own cost: the shear cases'
+// wall_time_s (any depth: the study keeps a directory a scene) and, under "samples", the samples'
+// preparation_wall_time_s.
+struct StoredCost {
+  std::size_t files = 0;
+  double seconds = 0;
+};
+
+std::map<std::string, StoredCost> stored_costs(const std::filesystem::path& results) {
+  std::map<std::string, StoredCost> costs;
+  if (!std::filesystem::is_directory(results)) return costs;
+  for (const auto& dir : std::filesystem::directory_iterator(results)) {
+    if (!dir.is_directory()) continue;
+    const std::string name = dir.path().filename().string();
+    const char* attribute = name == "samples" ? "preparation_wall_time_s" : "wall_time_s";
+    for (const auto& entry : std::filesystem::recursive_directory_iterator(dir.path())) {
+      if (!entry.is_regular_file() || entry.path().extension() != ".h5") continue;
+      try {
+        const store::File file = store::File::open(entry.path());
+        if (!file.has_attribute(attribute)) continue;
+        costs[name].files += 1;
+        costs[name].seconds += file.double_attribute(attribute);
+      } catch (const std::exception&) {
+        // Not a readable result file (a checkpoint being written, a foreign file): it costs nothing here.
+      }
+    }
+  }
+  return costs;
+}
+
 std::string read_binary(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   return std::string(std::istreambuf_iterator<char>(in), {});
@@ -530,11 +560,34 @@ ReportSummary write_report(const ReportInputs& in) {
          << "(overlap bound or non-finite state); their files are missing and the checks that need them are not run or use "
          << "fewer points. The run log names them.</p>";
   }
-  md << "## Wall time per experiment\n\n| experiment | cases | failed | wall time (s) |\n| --- | --- | --- | --- |\n";
-  html << "<h2>Wall time per experiment</h2><table><tr><th>experiment</th><th>cases</th><th>failed</th><th>wall time (s)</th></tr>";
-  for (const auto& t : in.timings) {
-    md << "| " << t.experiment << " | " << t.cases << " | " << t.failed << " | " << num(t.wall_seconds, 4) << " |\n";
-    html << "<tr><td>" << t.experiment << "</td><td>" << t.cases << "</td><td>" << t.failed << "</td><td>" << num(t.wall_seconds, 4) << "</td></tr>";
+  // This run's wall time covers only what it ran (a reused case costs nothing); the case files keep
+  // what each case cost when it ran, so a run finished over several sessions still shows its price.
+  std::map<std::string, StoredCost> stored = stored_costs(in.results);
+  std::vector<std::string> experiments;
+  for (const auto& t : in.timings) experiments.push_back(t.experiment);
+  for (const auto& [name, cost] : stored)
+    if (std::find(experiments.begin(), experiments.end(), name) == experiments.end()) experiments.push_back(name);
+  md << "## Wall time per experiment\n\nThis run's wall time, and what the stored case files record of their own shears (one "
+        "thread each; a case resumed from a checkpoint records only its last part). Samples: "
+     << stored["samples"].files << " stored, " << num(std::round(stored["samples"].seconds), 9) << " s of preparation recorded.\n\n"
+     << "| experiment | cases | failed | this run's wall time (s) | case files | their recorded wall time (s) |\n"
+        "| --- | --- | --- | --- | --- | --- |\n";
+  html << "<h2>Wall time per experiment</h2><p>This run's wall time, and what the stored case files record of their own "
+          "shears (one thread each; a case resumed from a checkpoint records only its last part). Samples: "
+       << stored["samples"].files << " stored, " << num(std::round(stored["samples"].seconds), 9) << " s of preparation recorded.</p>"
+       << "<table><tr><th>experiment</th><th>cases</th><th>failed</th><th>this run's wall time (s)</th><th>case files</th>"
+          "<th>their recorded wall time (s)</th></tr>";
+  for (const auto& name : experiments) {
+    if (name == "samples") continue;
+    const auto t = std::find_if(in.timings.begin(), in.timings.end(), [&](const ExperimentTiming& x) { return x.experiment == name; });
+    const bool ran = t != in.timings.end();
+    const std::string cases = ran ? std::to_string(t->cases) : "", failed = ran ? std::to_string(t->failed) : "",
+                      wall = ran ? num(t->wall_seconds, 4) : "";
+    const StoredCost& c = stored[name];
+    const std::string files = c.files ? std::to_string(c.files) : "", recorded = c.files ? num(std::round(c.seconds), 9) : "";
+    md << "| " << name << " | " << cases << " | " << failed << " | " << wall << " | " << files << " | " << recorded << " |\n";
+    html << "<tr><td>" << name << "</td><td>" << cases << "</td><td>" << failed << "</td><td>" << wall << "</td><td>" << files
+         << "</td><td>" << recorded << "</td></tr>";
   }
   html << "</table>";
 

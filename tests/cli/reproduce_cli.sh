@@ -29,4 +29,11 @@ grep -q "^| speed.chosen_within | pass" "$report/report.md" || fail "the study's
 grep -q "^| table2.c_th | pass" "$report/report.md" || fail "no Table II verdict"
 grep -q "data:image/png;base64," "$report/report.html" || fail "the HTML does not embed its figures"
 grep -q "checks: \*\*" "$report/report.md" || fail "no summary line"
+# The cost table: this run's wall time and what the case files record; a report-only run (nothing
+# run) still shows the recorded cost of every stored case.
+grep -Eq '^\| yield-loci \| [0-9]+ \| 0 \| [0-9.e+]+ \| [1-9][0-9]* \| [0-9]+ \|$' "$report/report.md" ||
+  fail "no cost row for yield-loci: $(grep '^| yield-loci |' "$report/report.md")"
+"$program" reproduce --report-only --out "$out/results" 2>> "$out/log" || fail "reproduce --report-only exited $?"
+grep -Eq '^\| yield-loci \|  \|  \|  \| [1-9][0-9]* \| [0-9]+ \|$' "$report/report.md" ||
+  fail "report-only lost the recorded cost: $(grep '^| yield-loci |' "$report/report.md")"
 echo "reproduce CLI: all checks passed ($(grep -c '^| ' "$report/report.md") table rows)"
