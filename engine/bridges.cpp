@@ -38,7 +38,7 @@ double LiquidBridges::volume_in_bonds() const {
 double LiquidBridges::largest_rupture_gap() const {
   double largest = 0.0;
   for (std::size_t p = 0; p < volume.size(); ++p)
-    if (volume[p] > 0.0) largest = std::max(largest, bridge[p].rupture_gap);
+    if (volume[p] > 0.0) largest = std::max(largest, bridges.rupture_gap[p]);
   return largest;
 }
 

@@ -37,12 +37,29 @@ struct AttributionReport {
   double coordination = 0;          // z = 2 bonds / grains
 };
 
+// The bridges' law coefficients by pair, one column each, so that the capillary pass over the pairs
+// vectorizes (engine/pair_kernel.hpp, add_capillary_forces).
+struct CapillaryColumns {
+  std::vector<double> contact_force, scaled_exp_b, scaled_c, decay, rupture_gap;
+
+  void assign(std::size_t pairs) {
+    for (auto* column : {&contact_force, &scaled_exp_b, &scaled_c, &decay, &rupture_gap}) column->assign(pairs, 0.0);
+  }
+  void set(std::size_t p, const CapillaryBridge& b) {
+    contact_force[p] = b.contact_force, scaled_exp_b[p] = b.scaled_exp_b, scaled_c[p] = b.scaled_c;
+    decay[p] = b.decay, rupture_gap[p] = b.rupture_gap;
+  }
+  CapillaryBridge at(std::size_t p) const {
+    return {contact_force[p], scaled_exp_b[p], scaled_c[p], decay[p], rupture_gap[p]};
+  }
+};
+
 struct LiquidBridges {
   LiquidProperties liquid;
   Redistribution method = Redistribution::global;
   double water_volume = 0;                // V_w, m^3, constant over a run
   std::vector<double> volume;             // per neighbor pair; 0 = no bond
-  std::vector<CapillaryBridge> bridge;    // per neighbor pair, meaningful where volume > 0
+  CapillaryColumns bridges;               // per neighbor pair, meaningful where volume > 0
   // Method 2: whether the pair touched at the last force evaluation, so that only a contact made
   // since then counts as new ("used only if a new contact is formed"): a contact whose bond was
   // removed (Fig. 17) or broke stays dry until the grains part and meet again. Not checkpointed:
@@ -51,12 +68,12 @@ struct LiquidBridges {
 
   void resize(std::size_t pairs) {
     volume.assign(pairs, 0.0);
-    bridge.assign(pairs, CapillaryBridge{});
+    bridges.assign(pairs);
     touching.assign(pairs, 0);
   }
   void set_bond(std::size_t pair, double bond_volume, double radius_i, double radius_j) {
     volume[pair] = bond_volume;
-    bridge[pair] = make_capillary_bridge(radius_i, radius_j, bond_volume, liquid);
+    bridges.set(pair, make_capillary_bridge(radius_i, radius_j, bond_volume, liquid));
   }
   std::size_t bond_count() const;
   double volume_in_bonds() const;

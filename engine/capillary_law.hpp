@@ -2,7 +2,9 @@
 // Capillary attraction of a liquid bridge between two spheres, the paper's Eq. cohesion-law
 // (Soulie et al.), with the rupture distance of Lian et al. Negative = attractive (the paper's sign).
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 
 namespace pendular {
@@ -12,6 +14,30 @@ struct LiquidProperties {
   double contact_angle = 0.0;       // theta, rad (the paper's simulations: 0)
   double density = 1000.0;          // rho_w, kg/m^3
 };
+
+// exp(x) for x <= 0 from basic arithmetic only, so that a loop over bonds vectorizes (std::exp is a
+// library call) and its vector body and scalar remainder give the same bits under -ffp-contract=off.
+// x = k ln 2 + r with |r| <= ln 2 / 2 (ln 2 split in two so k ln2_hi is exact), exp(r) by its Taylor
+// series to r^13 (truncation below 1e-17), times 2^k built in the exponent bits. Within 2 ulp of
+// std::exp (tests/engine/test_capillary_law.cpp); below -700 it returns exp(-700), far below any force.
+inline double exp_of_nonpositive(double x) {
+  constexpr double log2_e = 1.4426950408889634074;
+  constexpr double ln2_hi = 6.93147180369123816490e-01, ln2_lo = 1.90821492927058770002e-10;
+  constexpr double round_magic = 6755399441055744.0;  // 1.5 * 2^52: adding it rounds to an integer
+  x = std::clamp(x, -700.0, 0.0);
+  const double shifted = x * log2_e + round_magic;
+  const double k = shifted - round_magic;  // nearest integer to x / ln 2, in [-1010, 0]
+  const double r = (x - k * ln2_hi) - k * ln2_lo;
+  double series = 1.0 / 6227020800.0;  // 1/13!
+  constexpr double inverse_factorials[] = {1.0 / 479001600.0, 1.0 / 39916800.0, 1.0 / 3628800.0, 1.0 / 362880.0,
+                                           1.0 / 40320.0,     1.0 / 5040.0,     1.0 / 720.0,     1.0 / 120.0,
+                                           1.0 / 24.0,        1.0 / 6.0,        0.5,             1.0,
+                                           1.0};
+  for (const double coefficient : inverse_factorials) series = series * r + coefficient;
+  // The low bits of `shifted` hold k; k + 1023 in the exponent field is 2^k.
+  const std::int64_t exponent = std::bit_cast<std::int64_t>(shifted) - std::bit_cast<std::int64_t>(round_magic) + 1023;
+  return series * std::bit_cast<double>(exponent << 52);
+}
 
 // The law's coefficients for one bridge, precomputed when the bridge's volume is set, so that the
 // force costs one exponential per step and nothing while grains touch.
@@ -26,7 +52,7 @@ struct CapillaryBridge {
   double force(double gap) const {
     if (gap <= 0.0) return contact_force;
     if (gap > rupture_gap) return 0.0;
-    return scaled_exp_b * std::exp(decay * gap) + scaled_c;
+    return scaled_exp_b * exp_of_nonpositive(decay * gap) + scaled_c;
   }
 };
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/capillary_law.hpp"
+
 namespace pendular {
 
 static_assert(sizeof(Vec3) == 3 * sizeof(double), "the kernel reads Vec3 arrays as packed triples");
@@ -179,6 +181,31 @@ double evaluate_pair_contacts(const PairKernelInput& in, PairColumns& out, std::
   if (keep_normals)
     return uniform ? contacts_in_range<true, true>(in, out, begin, end) : contacts_in_range<false, true>(in, out, begin, end);
   return uniform ? contacts_in_range<true, false>(in, out, begin, end) : contacts_in_range<false, false>(in, out, begin, end);
+}
+
+std::size_t add_capillary_forces(const CapillaryInput& in, PairColumns& out, std::size_t begin, std::size_t end) {
+  const double* gaps = out.gap.data();
+  const double *nx = out.normal_x.data(), *ny = out.normal_y.data(), *nz = out.normal_z.data();
+  double *fx = out.force_x.data(), *fy = out.force_y.data(), *fz = out.force_z.data(), *fn = out.normal_force.data();
+  // Local pointers, every coefficient read whether or not its lane needs it: plain vector loads
+  // (through `in` the compiler gathered each one).
+  const double *volume = in.volume, *rupture = in.rupture_gap, *contact_force = in.contact_force;
+  const double *scaled_exp_b = in.scaled_exp_b, *scaled_c = in.scaled_c, *decay = in.decay;
+  std::size_t stretched = 0;
+#pragma omp simd reduction(+ : stretched)
+  for (std::size_t p = begin; p < end; ++p) {
+    const double gap = gaps[p], contact = contact_force[p], exp_b = scaled_exp_b[p], c = scaled_c[p];
+    const bool bonded = volume[p] > 0.0, beyond = gap > rupture[p];
+    const double across = exp_b * exp_of_nonpositive(decay[p] * std::max(gap, 0.0)) + c;
+    const double capillary = gap <= 0.0 ? contact : across;  // Eq. cohesion-law
+    const bool holds = bonded && !beyond;
+    fn[p] = holds ? fn[p] + capillary : fn[p];
+    fx[p] = holds ? fx[p] - capillary * nx[p] : fx[p];
+    fy[p] = holds ? fy[p] - capillary * ny[p] : fy[p];
+    fz[p] = holds ? fz[p] - capillary * nz[p] : fz[p];
+    stretched += static_cast<std::size_t>(bonded && beyond);
+  }
+  return stretched;
 }
 
 namespace {

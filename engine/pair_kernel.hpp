@@ -1,10 +1,9 @@
 #pragma once
 // The grain-grain contact law of contact_law.hpp evaluated over every listed pair in one loop that
 // the compiler vectorizes (PHYSICS.md, "Contact law"): pairs in SIMD lanes, branches as masks, the
-// results in columns, one per component. The capillary part is added afterwards by the caller to
-// the bonded pairs only (it needs an exponential per bond, which does not vectorize without
-// -ffast-math). Compiled with -ffp-contract=off: the vector body and its scalar remainder then give
+// results in columns, one per component. Compiled with -ffp-contract=off: the vector body and its scalar remainder then give
 // the same bits for every pair, so results do not depend on where a thread's share of pairs starts.
+// The capillary pass is a second loop of the same kind over the pairs (add_capillary_forces).
 #include <cstddef>
 #include <vector>
 
@@ -56,6 +55,22 @@ double evaluate_pair_contacts(const PairKernelInput& in, PairColumns& out, bool 
 // thread evaluates a block at a time and sums it while it is still in cache (StreamingGrainSums).
 double evaluate_pair_contacts(const PairKernelInput& in, PairColumns& out, std::size_t begin, std::size_t end,
                               bool keep_normals);
+
+// The bonds' law coefficients by pair (engine/bridges.hpp, CapillaryColumns) and their volumes.
+struct CapillaryInput {
+  const double* volume = nullptr;  // m^3; 0 = no bond
+  const double* contact_force = nullptr;
+  const double* scaled_exp_b = nullptr;
+  const double* scaled_c = nullptr;
+  const double* decay = nullptr;
+  const double* rupture_gap = nullptr;
+};
+
+// Adds Eq. cohesion-law's attraction along the kept normals to every bonded pair of [begin, end)
+// whose gap is within its rupture distance, in one loop over the pairs with the bond and the
+// rupture as masks, and returns how many bonded pairs are beyond rupture (the caller breaks them).
+// Pairs without a force keep their columns' bits.
+std::size_t add_capillary_forces(const CapillaryInput& in, PairColumns& out, std::size_t begin, std::size_t end);
 
 // What the per-grain sums read besides the pair columns.
 struct GrainSumInput {

@@ -169,7 +169,7 @@ void Simulation::rebuild_neighbors() {
   if (liquid_ && liquid_->method == Redistribution::local)
     for (std::size_t p = 0; p < liquid_->volume.size(); ++p) {
       if (liquid_->volume[p] > 0.0)
-        kept.push_back({neighbors_.owner[p], neighbors_.partner[p], liquid_->volume[p], liquid_->bridge[p]});
+        kept.push_back({neighbors_.owner[p], neighbors_.partner[p], liquid_->volume[p], liquid_->bridges.at(p)});
       if (liquid_->touching[p]) touching.emplace_back(neighbors_.owner[p], neighbors_.partner[p]);
     }
   NeighborSettings ns{settings_.skin, settings_.reach, settings_.periodic, settings_.periodic_box,
@@ -188,7 +188,7 @@ void Simulation::rebuild_neighbors() {
                                   std::to_string(bond.i) + " and " + std::to_string(bond.j) +
                                   " fell out of the neighbor list at a rebuild (reach shorter than its rupture distance)");
       liquid_->volume[p] = bond.volume;
-      liquid_->bridge[p] = bond.bridge;
+      liquid_->bridges.set(p, bond.bridge);
     }
     for (const auto& [i, j] : touching)  // a touching pair is within the cutoff, so it is in the new list
       if (const std::size_t p = neighbors_.find(i, j); p != NeighborList::npos) liquid_->touching[p] = 1;
@@ -319,8 +319,8 @@ void Simulation::update_bonds() {
       }
       if (!(volume > 0.0)) continue;
       bonds.set_bond(p, volume, particles_.radius[owner[p]], particles_.radius[partner[p]]);
-      if (bonds.bridge[p].rupture_gap > settings_.reach) {  // the list must keep reaching this bond
-        settings_.reach = 1.1 * bonds.bridge[p].rupture_gap;
+      if (bonds.bridges.rupture_gap[p] > settings_.reach) {  // the list must keep reaching this bond
+        settings_.reach = 1.1 * bonds.bridges.rupture_gap[p];
         force_rebuild_ = true;
       }
     }
@@ -411,29 +411,25 @@ void Simulation::start_bond_events(int threads) {
 
 void Simulation::add_capillary_forces(std::size_t begin, std::size_t end, std::size_t thread) {
   LiquidBridges& bonds = *liquid_;
-  const bool local_redistribution = bonds.method == Redistribution::local;
+  const CapillaryColumns& law = bonds.bridges;
+  const CapillaryInput in{bonds.volume.data(), law.contact_force.data(), law.scaled_exp_b.data(),
+                          law.scaled_c.data(),  law.decay.data(),         law.rupture_gap.data()};
+  const std::size_t stretched = pendular::add_capillary_forces(in, pair_, begin, end);  // Eq. cohesion-law
+  if (stretched > 0) {
+    auto& broken = thread_broken_[thread];
+    for (std::size_t p = begin; p < end; ++p)  // they break for good; their liquid is released after the pass
+      if (bonds.volume[p] > 0.0 && pair_.gap[p] > law.rupture_gap[p]) broken.push_back(static_cast<Index>(p));
+  }
+  if (bonds.method != Redistribution::local) return;
   const auto& free = particles_.free_liquid;
   const auto& owner = neighbors_.owner;
   const auto& partner = neighbors_.partner;
-  auto& broken = thread_broken_[thread];
   auto& touching = thread_touching_[thread];
   for (std::size_t p = begin; p < end; ++p) {
     const double gap = pair_.gap[p];
-    if (bonds.volume[p] > 0.0) {
-      const CapillaryBridge& bridge = bonds.bridge[p];
-      if (gap > bridge.rupture_gap) {
-        broken.push_back(static_cast<Index>(p));  // breaks for good; its liquid is released after the pass
-      } else {
-        const double capillary = bridge.force(gap);  // Eq. cohesion-law
-        pair_.normal_force[p] += capillary;
-        pair_.force_x[p] -= capillary * pair_.normal_x[p];
-        pair_.force_y[p] -= capillary * pair_.normal_y[p];
-        pair_.force_z[p] -= capillary * pair_.normal_z[p];
-      }
-    } else if (local_redistribution && gap < 0.0 && !bonds.touching[p] && (free[owner[p]] > 0.0 || free[partner[p]] > 0.0)) {
+    if (!(bonds.volume[p] > 0.0) && gap < 0.0 && !bonds.touching[p] && (free[owner[p]] > 0.0 || free[partner[p]] > 0.0))
       touching.push_back(static_cast<Index>(p));  // a new contact: it did not touch at the last evaluation
-    }
-    if (local_redistribution) bonds.touching[p] = gap < 0.0;
+    bonds.touching[p] = gap < 0.0;
   }
 }
 

@@ -59,7 +59,7 @@ TEST_CASE("a bond ruptures exactly at delta_max, kept across many neighbor-list 
     CAPTURE(static_cast<int>(method));
     // A skin of 5 um against a 215 um rupture distance: the list is rebuilt dozens of times while stretched.
     Simulation sim = bonded_pair(method, 5e-6);
-    const double rupture = sim.liquid()->bridge[0].rupture_gap;
+    const double rupture = sim.liquid()->bridges.rupture_gap[0];
     REQUIRE(rupture == Approx(2.15443469e-4));
     const std::size_t builds_at_start = sim.neighbors().build_count();
     // Pull with 1.5 f_0: the pair separates steadily through the whole range of the bridge.
@@ -177,10 +177,10 @@ TEST_CASE("attribution: bond volumes span a factor 8 and rupture distances a fac
     const Index i = list.owner[q], j = list.partner[q];
     const double gap = list.frame().wrap(p.position[j] - p.position[i]).norm() - p.radius[i] - p.radius[j];
     // Every bond lies within its rupture distance (the fixed point is self-consistent).
-    REQUIRE(gap <= bonds.bridge[q].rupture_gap);
+    REQUIRE(gap <= bonds.bridges.rupture_gap[q]);
     if (gap > 0.0) continue;  // compare touching pairs, whose l_ij = d_i/2 + d_j/2 up to a tiny overlap
-    if (p.radius[i] < 0.75e-3 && p.radius[j] < 0.75e-3) small_volume = bonds.volume[q], small_rupture = bonds.bridge[q].rupture_gap;
-    if (p.radius[i] > 0.75e-3 && p.radius[j] > 0.75e-3) large_volume = bonds.volume[q], large_rupture = bonds.bridge[q].rupture_gap;
+    if (p.radius[i] < 0.75e-3 && p.radius[j] < 0.75e-3) small_volume = bonds.volume[q], small_rupture = bonds.bridges.rupture_gap[q];
+    if (p.radius[i] > 0.75e-3 && p.radius[j] > 0.75e-3) large_volume = bonds.volume[q], large_rupture = bonds.bridges.rupture_gap[q];
   }
   REQUIRE(small_volume > 0.0);
   REQUIRE(large_volume > 0.0);

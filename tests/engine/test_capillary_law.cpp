@@ -60,3 +60,22 @@ TEST_CASE("Eq. kappa: f_0 = kappa sqrt(R1 R2) with kappa near 0.40 N/m for water
     ++k;
   }
 }
+
+// The engine's exponential (capillary_law.hpp) replaces std::exp in the bond loop; it must be as
+// accurate as a library's: 2 ulp allows the rounding of its range reduction and of its series.
+TEST_CASE("the bond loop's exponential is within 2 ulp of std::exp on x <= 0", "[capillary]") {
+  CHECK(exp_of_nonpositive(0.0) == 1.0);  // so that f_c at delta_n = 0+ meets the contact value
+  CHECK(exp_of_nonpositive(-0.0) == 1.0);
+  double worst_ulps = 0.0;
+  auto check = [&](double x) {
+    const double expected = std::exp(x);
+    const double ulp = std::nextafter(expected, 2.0) - expected;
+    worst_ulps = std::max(worst_ulps, std::abs(exp_of_nonpositive(x) - expected) / ulp);
+  };
+  for (int k = 0; k <= 700000; ++k) check(-0.001 * k);         // the range reduction's every branch
+  for (int k = 0; k <= 1000; ++k) check(-std::ldexp(1.0, -k / 20));  // tiny arguments, down to 2^-50
+  for (int k = 0; k <= 4000; ++k) check(-0.5 * std::log(2.0) * (1.0 + 1e-4 * (k - 2000)));  // near |r| = ln 2 / 2
+  CHECK(worst_ulps <= 2.0);
+  CHECK(exp_of_nonpositive(-800.0) == exp_of_nonpositive(-700.0));  // clamped, finite and positive
+  CHECK(exp_of_nonpositive(-800.0) > 0.0);
+}

@@ -4,6 +4,8 @@
 #include <random>
 #include <vector>
 
+#include "engine/bridges.hpp"
+#include "engine/capillary_law.hpp"
 #include "engine/contact_law.hpp"
 #include "engine/pair_kernel.hpp"
 
@@ -273,4 +275,66 @@ TEST_CASE("pairs taken in blocks give the bits of one pass", "[kernel][determini
       CHECK((torque_stream[i] - r.radius[i] * axes[i]).norm() <= 1e-18);
     }
   }
+}
+
+// The capillary pass (a second loop over the pairs) must add Eq. cohesion-law as the bridge's own
+// force() gives it, to the bonded pairs within rupture only, leave every other pair's bits alone,
+// count the bonds beyond rupture, and give the same bits in blocks as in one pass.
+TEST_CASE("the capillary pass adds the bridges' force to bonded pairs within rupture", "[capillary][kernel]") {
+  const std::size_t pairs = 1003;
+  std::mt19937_64 rng(21);
+  std::uniform_real_distribution<double> fraction(0.0, 1.0);
+  const LiquidProperties water;
+  std::vector<double> volume(pairs, 0.0);
+  std::vector<CapillaryBridge> law(pairs);
+  PairColumns before;
+  before.resize(pairs, true);
+  std::size_t expected_beyond = 0;
+  for (std::size_t p = 0; p < pairs; ++p) {
+    if (fraction(rng) < 0.7) {
+      volume[p] = 1e-12 * (0.1 + 20.0 * fraction(rng));
+      law[p] = make_capillary_bridge(0.5e-3 + 0.5e-3 * fraction(rng), 0.5e-3 + 0.5e-3 * fraction(rng), volume[p], water);
+    }
+    // Gaps from 10 um of overlap to 0.5 mm apart (beyond every rupture distance here), some exactly 0.
+    before.gap[p] = p % 50 == 0 ? 0.0 : -1e-5 + 5.1e-4 * fraction(rng);
+    if (volume[p] > 0.0 && before.gap[p] > law[p].rupture_gap) ++expected_beyond;
+    const double theta = 3.1 * fraction(rng), phi = 6.2 * fraction(rng);
+    before.normal_x[p] = std::sin(theta) * std::cos(phi);
+    before.normal_y[p] = std::sin(theta) * std::sin(phi);
+    before.normal_z[p] = std::cos(theta);
+    for (auto* column : {&before.force_x, &before.force_y, &before.force_z, &before.normal_force})
+      (*column)[p] = before.gap[p] < 0.0 ? 1e-3 * (fraction(rng) - 0.5) : 0.0;
+  }
+  CapillaryColumns columns;  // as the engine keeps them (engine/bridges.hpp)
+  columns.assign(pairs);
+  for (std::size_t p = 0; p < pairs; ++p) columns.set(p, law[p]);
+  const CapillaryInput in{volume.data(), columns.contact_force.data(), columns.scaled_exp_b.data(),
+                          columns.scaled_c.data(), columns.decay.data(), columns.rupture_gap.data()};
+  PairColumns whole = before, blocks = before;
+  CHECK(add_capillary_forces(in, whole, 0, pairs) == expected_beyond);
+  REQUIRE(expected_beyond > 10);  // the scene tests both sides of rupture
+  std::size_t beyond_in_blocks = 0;
+  for (std::size_t begin = 0, size = 1; begin < pairs; begin += size, size = 2 * size + 1)
+    beyond_in_blocks += add_capillary_forces(in, blocks, begin, std::min(pairs, begin + size));
+  CHECK(beyond_in_blocks == expected_beyond);
+  CHECK(same_bits(whole.force_x, blocks.force_x));
+  CHECK(same_bits(whole.normal_force, blocks.normal_force));
+  std::size_t attracted = 0;
+  for (std::size_t p = 0; p < pairs; ++p) {
+    const bool holds = volume[p] > 0.0 && before.gap[p] <= law[p].rupture_gap;
+    if (!holds) {
+      CHECK(same_bits({whole.force_x[p], whole.force_y[p], whole.force_z[p], whole.normal_force[p]},
+                      {before.force_x[p], before.force_y[p], before.force_z[p], before.normal_force[p]}));
+      continue;
+    }
+    ++attracted;
+    const double f = law[p].force(before.gap[p]);  // negative: attraction
+    REQUIRE(f < 0.0);
+    // The test's own arithmetic may contract to FMAs; 1e-12 of the force is far below any physics.
+    CHECK(whole.normal_force[p] == Approx(before.normal_force[p] + f).epsilon(1e-12).margin(1e-18));
+    CHECK(whole.force_x[p] == Approx(before.force_x[p] - f * before.normal_x[p]).epsilon(1e-12).margin(1e-18));
+    CHECK(whole.force_y[p] == Approx(before.force_y[p] - f * before.normal_y[p]).epsilon(1e-12).margin(1e-18));
+    CHECK(whole.force_z[p] == Approx(before.force_z[p] - f * before.normal_z[p]).epsilon(1e-12).margin(1e-18));
+  }
+  CHECK(attracted > 200);  // 289 bonds hold in this draw
 }
