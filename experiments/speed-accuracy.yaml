@@ -8,8 +8,8 @@
 # knob without one (velocity, stiffness) is measured, not chosen: quick keeps the paper profile's
 # value. The reasons, and why the cell diameter is the budget's choice and fails the check
 # speed.chosen_within, are in tests/bench/README.md. Not a figure of the paper: the workbench's
-# own "model no more than a scene needs". The paper profile is the full study (about an hour on two
-# cores); the quick profile, part of the default reproduction, runs fewer values of each knob.
+# own "model no more than a scene needs". The paper profile is the full study (about 45 minutes on two
+# cores: 25 of its 30 scenes took 35 minutes on 2026-12-13, tests/bench/README.md); the quick profile, part of the default reproduction, runs fewer values of each knob.
 experiment: speed-accuracy
 kind: speed-accuracy
 paper: "speed/accuracy study (workbench)"
