@@ -93,8 +93,9 @@ void write_atomically(const std::filesystem::path& target, Write&& write) {
   if (ec) throw store::Hdf5Error("cannot rename " + temporary.string() + " to " + target.string() + ": " + ec.message());
 }
 
+// wall_seconds: every segment's; earlier_seconds: those before a resume (0 for one segment).
 void save_sample(const std::filesystem::path& path, const Manifest& m, double water_content, const PreparedSample& s,
-                 double wall_seconds, int threads) {
+                 double wall_seconds, double earlier_seconds, int threads) {
   write_atomically(path, [&](store::File& file) {
     write_provenance(file, m, threads);
     file.attribute("sample_identity", sample_identity(m, water_content));
@@ -109,6 +110,7 @@ void save_sample(const std::filesystem::path& path, const Manifest& m, double wa
     file.attribute("deposition_time_s", s.deposition_time);
     file.attribute("consolidation_time_s", s.consolidation_time);
     file.attribute("preparation_wall_time_s", wall_seconds);
+    file.attribute("preparation_earlier_wall_time_s", earlier_seconds);
     const auto& p = s.particles;
     std::vector<double> position, radius(p.radius), free(p.free_liquid);
     for (const auto& x : p.position) position.insert(position.end(), {x.x(), x.y(), x.z()});
@@ -551,10 +553,12 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
     // A preparation checkpoint counts only if made for this very sample (same identity).
     const std::filesystem::path checkpoint_path = checkpoint_file(path);
     std::optional<PreparationProgress> resume_from;
+    double earlier_wall = 0.0;  // the earlier segments' cost, each up to its last checkpoint
     if (options.resume && std::filesystem::exists(checkpoint_path)) {
       const store::File file = store::File::open(checkpoint_path);
       if (file.has_attribute("sample_identity") && file.string_attribute("sample_identity") == sample_identity(manifest, waters[k])) {
         resume_from = read_preparation_checkpoint(file, manifest.material.grain_density);
+        if (file.has_attribute("wall_time_s")) earlier_wall = file.double_attribute("wall_time_s");
         board.line(fmt::format("sample w = {:g}: resuming the {} from {}", waters[k],
                                resume_from->phase == 1 ? "deposition" : "consolidation", checkpoint_path.string()));
       } else {
@@ -576,6 +580,7 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
       write_atomically(checkpoint_path, [&](store::File& file) {
         write_provenance(file, manifest, threads_per_job);
         file.attribute("sample_identity", sample_identity(manifest, waters[k]));
+        file.attribute("wall_time_s", earlier_wall + std::chrono::duration<double>(Clock::now() - t0).count());
         write_preparation_checkpoint(file, progress);
       });
       last_checkpoint = Clock::now();
@@ -623,8 +628,8 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
       board.line(fmt::format("sample w = {:g}: FAILED: {}", waters[k], fault.what()));
       return;
     }
-    const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
-    save_sample(path, manifest, waters[k], s, wall, threads_per_job);
+    const double wall = earlier_wall + std::chrono::duration<double>(Clock::now() - t0).count();
+    save_sample(path, manifest, waters[k], s, wall, earlier_wall, threads_per_job);
     std::filesystem::remove(checkpoint_path);
     board.line(fmt::format("sample w = {:g}: {} grains, phi = {:.4f}{}, wet z = {:.2f}, {:.0f} s -> {}", waters[k],
                            s.particles.size(), s.solid_fraction,
@@ -757,6 +762,8 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
     std::vector<Snapshot> snapshots;
     const auto checkpoint_path = checkpoint_file(target);
     std::optional<ShearProgress> resume_from;
+    // The case's cost over all its segments: each earlier one up to its last checkpoint (the work kept).
+    double earlier_wall = 0.0;
     if (options.resume && std::filesystem::exists(checkpoint_path) && !same_inputs(checkpoint_path)) {
       board.line(fmt::format("[{}/{}] {}: the checkpoint {} was made from other inputs; starting the case afresh", k + 1,
                              cases.size(), c.id, checkpoint_path.string()));
@@ -777,12 +784,14 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
       const store::Group stored = file.open_group("snapshots");
       for (std::size_t n = 0; stored.has(fmt::format("{:03d}", n)); ++n) snapshots.emplace_back().read(stored.open_group(fmt::format("{:03d}", n)));
       resume_from = std::move(progress);
+      if (file.has_attribute("wall_time_s")) earlier_wall = file.double_attribute("wall_time_s");
       board.line(fmt::format("[{}/{}] {}: resuming from {} ({} records so far)", k + 1, cases.size(), c.id,
                              checkpoint_path.string(), series.time.size()));
     }
     const auto t0 = Clock::now();
     auto last = t0;
     auto last_checkpoint = t0;
+    double resumed_at_distance = -1.0;  // the shear distance this segment started from, for its ETA
     ShearHooks hooks;
     hooks.record = [&](const ShearRecord& r) { series.add(r); };
     hooks.checkpoint_due = [&] {
@@ -791,6 +800,7 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
     hooks.checkpoint = [&](const ShearProgress& progress) {
       write_atomically(checkpoint_path, [&](store::File& file) {
         write_provenance(file, manifest, threads_per_job);
+        file.attribute("wall_time_s", earlier_wall + std::chrono::duration<double>(Clock::now() - t0).count());
         store::write_state(file.create_group("state"), progress.simulation);
         file.write("loop", std::vector<double>{progress.next_record, static_cast<double>(progress.next_snapshot),
                                                progress.ring_start.x(), progress.ring_start.y(), progress.ring_start.z(),
@@ -803,10 +813,12 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
     };
     if (options.stop) hooks.stop_requested = [&] { return options.stop->load(); };
     hooks.progress = [&](double distance, double tau) {
+      if (resumed_at_distance < 0.0) resumed_at_distance = distance;
       if (Clock::now() - last < std::chrono::seconds(5)) return;
       last = Clock::now();
       const double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
-      const double eta = distance > 0 ? elapsed * (spec.distance - distance) / distance : 0.0;
+      const double done = distance - resumed_at_distance;  // in this segment
+      const double eta = done > 0 ? elapsed * (spec.distance - distance) / done : 0.0;
       board.line(fmt::format("[{}/{}] {}: shear {:.2f} of {:.2f} mm, tau {:.1f} Pa, ETA {:.0f} s", k + 1, cases.size(),
                              c.id, distance * 1e3, spec.distance * 1e3, tau, eta));
     };
@@ -838,7 +850,7 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
     try {
       const ShearSummary result =
           run_shear(sample, manifest.preparation, spec, hooks, resume_from ? &*resume_from : nullptr);
-      const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
+      const double wall = earlier_wall + std::chrono::duration<double>(Clock::now() - t0).count();
       write_atomically(target, [&](store::File& file) {
         write_provenance(file, manifest, threads_per_job);
         file.attribute("case", c.id);
@@ -861,6 +873,7 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
         file.attribute("sample_file", sample_file(manifest, c.water_content, options.out).string());
         file.attribute("steps", static_cast<std::int64_t>(result.steps));
         file.attribute("wall_time_s", wall);
+        file.attribute("earlier_wall_time_s", earlier_wall);  // the part of it before a resume
         file.attribute("mean_diameter_m", manifest.material.sizes.volume_mean_diameter());
         // The cell, for renders and readers that do not parse the manifest.
         file.attribute("cell_diameter_m", manifest.preparation.geometry.diameter);

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # A case killed with SIGKILL mid-shear and continued with --resume ends with the same series, bit for
-# bit, as an uninterrupted run; SIGTERM writes a checkpoint and exits with code 4 and a resume hint.
+# bit, as an uninterrupted run, and records the wall time of both segments; SIGTERM writes a
+# checkpoint and exits with code 4 and a resume hint.
 set -u
 program=$1
 source_dir=$2
@@ -25,12 +26,22 @@ for _ in $(seq 1 200); do [ -f "$checkpoint" ] && break; sleep 0.05; done
 sleep 0.5
 kill -9 "$pid"; wait "$pid" 2> /dev/null
 [ -f "$out/killed/tiny-shear/sigma-300Pa_w-0.01.h5" ] && fail "the killed run finished before the kill; nothing tested"
+attribute() { h5dump -a "/$2" "$1" 2> /dev/null | sed -n 's/.*(0): \([0-9.e+-]*\).*/\1/p'; }
+killed_wall=$(attribute "$checkpoint" wall_time_s)
+[ -n "$killed_wall" ] || fail "the checkpoint records no wall time"
 "$program" run "$manifest" --out "$out/killed" --resume 2> "$out/log2" || fail "resume failed: $(tail -3 "$out/log2")"
 grep -q "resuming from" "$out/log2" || fail "did not resume from the checkpoint"
 resumed="$out/killed/tiny-shear/sigma-300Pa_w-0.01.h5"
 [ -f "$resumed" ] || fail "no result after resume"
 [ -f "$checkpoint" ] && fail "the checkpoint was left behind"
 [ "$(series "$ref")" = "$(series "$resumed")" ] || fail "resumed series differ from the uninterrupted run"
+# The case's cost is both segments': the killed one up to its checkpoint, and the resumed one.
+resumed_wall=$(attribute "$resumed" wall_time_s)
+[ "$(attribute "$resumed" earlier_wall_time_s)" = "$killed_wall" ] ||
+  fail "the resumed case counts $(attribute "$resumed" earlier_wall_time_s) s before the resume, its checkpoint $killed_wall s"
+awk -v a="$resumed_wall" -v b="$killed_wall" 'BEGIN {exit !(a > b && b > 0)}' ||
+  fail "the resumed case records $resumed_wall s of wall time, the killed segment alone $killed_wall s"
+[ "$(attribute "$ref" earlier_wall_time_s)" = 0 ] || fail "an uninterrupted case counts time before a resume"
 
 # A preparation killed with SIGKILL after a checkpoint and continued with --resume gives the same
 # sample, bit for bit, as the uninterrupted run's.
@@ -46,11 +57,18 @@ name=$(basename "$ref_sample")
 if [ -f "$out/prep/samples/$name" ]; then
   echo "note: the preparation finished before the kill; the preparation resume was not exercised"
 else
+  prep_killed_wall=$(attribute "$(ls "$out"/prep/samples/*.checkpoint | head -1)" wall_time_s)
+  [ -n "$prep_killed_wall" ] || fail "the preparation checkpoint records no wall time"
   "$program" prepare "$manifest" --out "$out/prep" --resume 2> "$out/log5" || fail "prepare --resume failed: $(tail -3 "$out/log5")"
   grep -q "resuming the" "$out/log5" || fail "the preparation did not resume from its checkpoint"
   [ -f "$out/prep/samples/$name" ] || fail "no sample after the resumed preparation"
   ls "$out"/prep/samples/*.checkpoint > /dev/null 2>&1 && fail "the preparation checkpoint was left behind"
   [ "$(sample_data "$ref_sample")" = "$(sample_data "$out/prep/samples/$name")" ] || fail "the resumed sample differs from the uninterrupted one"
+  prep_wall=$(attribute "$out/prep/samples/$name" preparation_wall_time_s)
+  [ "$(attribute "$out/prep/samples/$name" preparation_earlier_wall_time_s)" = "$prep_killed_wall" ] ||
+    fail "the resumed sample does not count its checkpoint's $prep_killed_wall s of preparation"
+  awk -v a="$prep_wall" -v b="$prep_killed_wall" 'BEGIN {exit !(a > b && b > 0)}' ||
+    fail "the resumed sample records $prep_wall s of preparation, the killed segment alone $prep_killed_wall s"
 fi
 
 # SIGTERM: a clean stop with a checkpoint and a hint.
