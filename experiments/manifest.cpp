@@ -100,6 +100,7 @@ Manifest load_resolved(YAML::Node root, const std::filesystem::path& file, const
 
 std::string case_inputs(const std::string& resolved_yaml) {
   YAML::Node root = YAML::Load(resolved_yaml);
+  if (!root.IsMap()) return YAML::Dump(root);  // not a manifest: nothing to strip, and it matches no manifest
   for (const char* key : {"paper", "description", "checks", "material"}) root.remove(key);
   const YAML::Node& view = root;  // a const lookup: a missing key stays missing
   if (view["sweep"] && view["sweep"].IsMap()) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include <cmath>
+#include <fstream>
 #include <map>
 #include <numbers>
 #include <sstream>
@@ -10,6 +11,37 @@
 namespace pendular::config {
 
 namespace {
+// Where a YAML stream stops being text YAML accepts: the first byte that is not valid UTF-8 or is a
+// control character other than tab, line feed and carriage return (YAML 1.2, "printable"), as a
+// 1-based line and column (in bytes). yaml-cpp reads such bytes, but writes them back as another
+// document (found by the loaders' fuzzer: tests/fuzz/crashes/invalid-utf8-key.yaml).
+std::optional<std::pair<std::size_t, std::size_t>> first_unprintable(const std::string& text) {
+  std::size_t line = 1, line_start = 0;
+  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
+  const auto continuation = [&](std::size_t k, unsigned char low = 0x80, unsigned char high = 0xBF) {
+    return k < text.size() && byte(k) >= low && byte(k) <= high;
+  };
+  for (std::size_t k = 0; k < text.size();) {
+    const unsigned char c = byte(k);
+    std::size_t length = 0;
+    if (c < 0x80) {
+      length = (c >= 0x20 && c != 0x7F) || c == '\t' || c == '\n' || c == '\r' ? 1 : 0;
+    } else if (c >= 0xC2 && c <= 0xDF) {
+      length = continuation(k + 1) ? 2 : 0;
+    } else if (c >= 0xE0 && c <= 0xEF) {
+      const unsigned char low = c == 0xE0 ? 0xA0 : 0x80, high = c == 0xED ? 0x9F : 0xBF;  // no overlong, no surrogates
+      length = continuation(k + 1, low, high) && continuation(k + 2) ? 3 : 0;
+    } else if (c >= 0xF0 && c <= 0xF4) {
+      const unsigned char low = c == 0xF0 ? 0x90 : 0x80, high = c == 0xF4 ? 0x8F : 0xBF;  // up to U+10FFFF
+      length = continuation(k + 1, low, high) && continuation(k + 2) && continuation(k + 3) ? 4 : 0;
+    }
+    if (length == 0) return std::pair{line, k - line_start + 1};
+    if (c == '\n') ++line, line_start = k + 1;
+    k += length;
+  }
+  return std::nullopt;
+}
+
 // Levenshtein distance, for "did you mean" hints on short keys.
 std::size_t edit_distance(const std::string& a, const std::string& b) {
   std::vector<std::size_t> row(b.size() + 1);
@@ -111,10 +143,22 @@ Section Section::load_file(const std::filesystem::path& file) {
   // A directory opens as a stream but fails on the first read, with an exception YAML does not wrap
   // (found by the loaders' fuzzer: tests/fuzz/crashes/material-is-a-directory.yaml).
   if (std::filesystem::is_directory(file, ec)) throw ConfigError(file.string(), 0, "", "is a directory, not a YAML file");
+  std::string text;
   try {
-    root = YAML::LoadFile(file.string());
-  } catch (const YAML::BadFile&) {
-    throw ConfigError(file.string(), 0, "", "cannot open the file");
+    std::ifstream in(file, std::ios::binary);
+    if (!in) throw ConfigError(file.string(), 0, "", "cannot open the file");
+    std::ostringstream content;
+    content << in.rdbuf();
+    if (in.bad()) throw ConfigError(file.string(), 0, "", "cannot read the file");
+    text = content.str();
+  } catch (const std::ios_base::failure& e) {
+    throw ConfigError(file.string(), 0, "", std::string("cannot read the file: ") + e.what());
+  }
+  if (const auto at = first_unprintable(text))
+    throw ConfigError(file.string(), static_cast<int>(at->first), "",
+                      "column " + std::to_string(at->second) + ": not UTF-8 text (an invalid byte or a control character)");
+  try {
+    root = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     throw ConfigError(file.string(), e.mark.line + 1, "", "YAML syntax error: " + e.msg);
   } catch (const std::ios_base::failure& e) {
@@ -125,6 +169,9 @@ Section Section::load_file(const std::filesystem::path& file) {
 }
 
 Section Section::load_string(const std::string& text, const std::string& name) {
+  if (const auto at = first_unprintable(text))
+    throw ConfigError(name, static_cast<int>(at->first), "",
+                      "column " + std::to_string(at->second) + ": not UTF-8 text (an invalid byte or a control character)");
   YAML::Node root;
   try {
     root = YAML::Load(text);
