@@ -16,7 +16,7 @@ reproduce_args=(reproduce --profile test --jobs 2 --checkpoint-every 1 --out)  #
 # (wall times, the sample's path, whether a case was resumed).
 differing() {
   h5diff -r "$1" "$2" | awk '/^(attribute|dataset|group)/ {what = $0} /differences found/ {if ($1 != "0") print what}' \
-    | grep -v -E "<(wall_time_s|preparation_wall_time_s|sample_file|resumed) of|</wall_time>" || true
+    | grep -v -E "<(wall_time_s|earlier_wall_time_s|preparation_wall_time_s|preparation_earlier_wall_time_s|sample_file|resumed) of|</wall_time>" || true
 }
 # Every file with a final name opens: a partial one only ever carries the .partial suffix.
 all_whole() {
