@@ -8,6 +8,8 @@
 
 #include <sstream>
 
+#include "engine/wall_kernel.hpp"
+
 namespace pendular {
 
 namespace {
@@ -462,8 +464,26 @@ void Simulation::accumulate_wall_forces() {
     wall_contribution_torque_.resize(candidates.size());
     const Vec3 wall_velocity = wall.current_velocity();
     const Vec3 reference = wall.reference_point();
+    const bool parallel = omp_get_max_threads() > 1 && candidates.size() >= settings_.min_parallel_grains;
     double worst_overlap = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : worst_overlap) if (candidates.size() >= settings_.min_parallel_grains)
+    if (wall.shape == WallShapeKind::plane) {  // vectorized over the candidates (engine/wall_kernel.hpp)
+      PlaneWallInput in;
+      in.candidates = candidates.data();
+      in.count = candidates.size();
+      in.position = particles_.position.data();
+      in.velocity = particles_.velocity.data();
+      in.spin = particles_.spin.data();
+      in.radius = particles_.radius.data();
+      in.mass = particles_.mass.data();
+      in.point = wall.plane.point;
+      in.normal = wall.plane.normal;
+      in.wall_velocity = wall_velocity;
+      in.reference = reference;
+      in.law = wall.law;
+      worst_overlap = plane_wall_contacts(in, particles_.force.data(), particles_.torque.data(),
+                                          wall_contribution_force_.data(), wall_contribution_torque_.data(), parallel);
+    } else {
+#pragma omp parallel for schedule(static) reduction(max : worst_overlap) if (parallel)
     for (std::size_t c = 0; c < candidates.size(); ++c) {
       const Index i = candidates[c];
       const WallProximity near = wall_proximity(wall, particles_.position[i]);
@@ -483,6 +503,7 @@ void Simulation::accumulate_wall_forces() {
       const Vec3 contact_point = particles_.position[i] + ri * n;
       wall_contribution_force_[c] = -f.force_on_first;
       wall_contribution_torque_[c] = (contact_point - reference).cross(-f.force_on_first);
+    }
     }
     // Serial sum in candidate order: the wall's measured load is the same for any thread count.
     Vec3 total_force = Vec3::Zero();

@@ -15,6 +15,7 @@ add_executable(engine_tests
   engine/test_capillary_law.cpp
   engine/test_bridges.cpp
   engine/test_pair_kernel.cpp
+  engine/test_wall_kernel.cpp
 )
 target_link_libraries(engine_tests PRIVATE pendular_catch_main pendular_engine Catch2::Catch2 pendular_warnings)
 # Passive waiting: ctest runs tests side by side, and spinning OpenMP threads would starve each other.

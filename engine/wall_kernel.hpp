@@ -1,0 +1,36 @@
+#pragma once
+// The grain-wall contact law of contact_law.hpp over one plane wall's candidate grains in one loop that the
+// compiler vectorizes (candidates in SIMD lanes, touching and the Coulomb cap as masks), for the same reason
+// and under the same flags as the pair kernel (engine/pair_kernel.hpp): the vector body and its scalar
+// remainder give the same bits, so results do not depend on the threads. Cylinders keep the scalar
+// closest-point rule (engine/walls.cpp), which branches by region.
+#include <cstddef>
+
+#include "engine/contact_law.hpp"
+#include "engine/types.hpp"
+
+namespace pendular {
+
+struct PlaneWallInput {
+  const Index* candidates = nullptr;  // grains near the wall, each at most once
+  std::size_t count = 0;
+  const Vec3* position = nullptr;
+  const Vec3* velocity = nullptr;
+  const Vec3* spin = nullptr;
+  const double* radius = nullptr;
+  const double* mass = nullptr;
+  Vec3 point = Vec3::Zero();          // on the plane
+  Vec3 normal = Vec3::UnitZ();        // unit, towards the grains
+  Vec3 wall_velocity = Vec3::Zero();  // m/s
+  Vec3 reference = Vec3::Zero();      // the point the wall's torque is taken about
+  ContactLaw law;
+};
+
+// Adds each touching candidate's contact force and torque to `force` and `torque` (per grain), writes what
+// each candidate exerts on the wall (force and torque about the reference, zero where it does not touch) to
+// `on_wall_force` / `on_wall_torque` (per candidate), and returns the largest overlap over radius (0 when
+// none touches). Threads share the candidates when `parallel`.
+double plane_wall_contacts(const PlaneWallInput& in, Vec3* force, Vec3* torque, Vec3* on_wall_force,
+                           Vec3* on_wall_torque, bool parallel);
+
+}  // namespace pendular
