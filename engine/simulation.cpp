@@ -484,26 +484,26 @@ void Simulation::accumulate_wall_forces() {
                                           wall_contribution_force_.data(), wall_contribution_torque_.data(), parallel);
     } else {
 #pragma omp parallel for schedule(static) reduction(max : worst_overlap) if (parallel)
-    for (std::size_t c = 0; c < candidates.size(); ++c) {
-      const Index i = candidates[c];
-      const WallProximity near = wall_proximity(wall, particles_.position[i]);
-      const double ri = particles_.radius[i];
-      const double gap = near.distance - ri;
-      if (gap >= 0.0) {
-        wall_contribution_force_[c].setZero();
-        wall_contribution_torque_[c].setZero();
-        continue;
+      for (std::size_t c = 0; c < candidates.size(); ++c) {
+        const Index i = candidates[c];
+        const WallProximity near = wall_proximity(wall, particles_.position[i]);
+        const double ri = particles_.radius[i];
+        const double gap = near.distance - ri;
+        if (gap >= 0.0) {
+          wall_contribution_force_[c].setZero();
+          wall_contribution_torque_[c].setZero();
+          continue;
+        }
+        const Vec3& n = near.normal;  // grain towards wall
+        const Vec3 relative_velocity = wall_velocity - (particles_.velocity[i] + ri * particles_.spin[i].cross(n));
+        const PairForce f = evaluate_contact(wall.law, particles_.mass[i], n, gap, relative_velocity, 0.0);
+        worst_overlap = std::max(worst_overlap, -gap / ri);
+        particles_.force[i] += f.force_on_first;
+        particles_.torque[i] += ri * f.torque_axis;
+        const Vec3 contact_point = particles_.position[i] + ri * n;
+        wall_contribution_force_[c] = -f.force_on_first;
+        wall_contribution_torque_[c] = (contact_point - reference).cross(-f.force_on_first);
       }
-      const Vec3& n = near.normal;  // grain towards wall
-      const Vec3 relative_velocity = wall_velocity - (particles_.velocity[i] + ri * particles_.spin[i].cross(n));
-      const PairForce f = evaluate_contact(wall.law, particles_.mass[i], n, gap, relative_velocity, 0.0);
-      worst_overlap = std::max(worst_overlap, -gap / ri);
-      particles_.force[i] += f.force_on_first;
-      particles_.torque[i] += ri * f.torque_axis;
-      const Vec3 contact_point = particles_.position[i] + ri * n;
-      wall_contribution_force_[c] = -f.force_on_first;
-      wall_contribution_torque_[c] = (contact_point - reference).cross(-f.force_on_first);
-    }
     }
     // Serial sum in candidate order: the wall's measured load is the same for any thread count.
     Vec3 total_force = Vec3::Zero();
