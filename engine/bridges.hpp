@@ -40,17 +40,17 @@ struct AttributionReport {
 // The bridges' law coefficients by pair, one column each, so that the capillary pass over the pairs
 // vectorizes (engine/pair_kernel.hpp, add_capillary_forces).
 struct CapillaryColumns {
-  std::vector<double> contact_force, scaled_exp_b, scaled_c, decay, rupture_gap;
+  // f_c in contact is scaled_exp_b + scaled_c (make_capillary_bridge): not stored, the pass adds them.
+  std::vector<double> scaled_exp_b, scaled_c, decay, rupture_gap;
 
   void assign(std::size_t pairs) {
-    for (auto* column : {&contact_force, &scaled_exp_b, &scaled_c, &decay, &rupture_gap}) column->assign(pairs, 0.0);
+    for (auto* column : {&scaled_exp_b, &scaled_c, &decay, &rupture_gap}) column->assign(pairs, 0.0);
   }
   void set(std::size_t p, const CapillaryBridge& b) {
-    contact_force[p] = b.contact_force, scaled_exp_b[p] = b.scaled_exp_b, scaled_c[p] = b.scaled_c;
-    decay[p] = b.decay, rupture_gap[p] = b.rupture_gap;
+    scaled_exp_b[p] = b.scaled_exp_b, scaled_c[p] = b.scaled_c, decay[p] = b.decay, rupture_gap[p] = b.rupture_gap;
   }
   CapillaryBridge at(std::size_t p) const {
-    return {contact_force[p], scaled_exp_b[p], scaled_c[p], decay[p], rupture_gap[p]};
+    return {scaled_exp_b[p] + scaled_c[p], scaled_exp_b[p], scaled_c[p], decay[p], rupture_gap[p]};
   }
 };
 

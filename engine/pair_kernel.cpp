@@ -189,15 +189,16 @@ std::size_t add_capillary_forces(const CapillaryInput& in, PairColumns& out, std
   double *fx = out.force_x.data(), *fy = out.force_y.data(), *fz = out.force_z.data(), *fn = out.normal_force.data();
   // Local pointers, every coefficient read whether or not its lane needs it: plain vector loads
   // (through `in` the compiler gathered each one).
-  const double *volume = in.volume, *rupture = in.rupture_gap, *contact_force = in.contact_force;
+  const double *volume = in.volume, *rupture = in.rupture_gap;
   const double *scaled_exp_b = in.scaled_exp_b, *scaled_c = in.scaled_c, *decay = in.decay;
   std::size_t stretched = 0;
 #pragma omp simd reduction(+ : stretched)
   for (std::size_t p = begin; p < end; ++p) {
-    const double gap = gaps[p], contact = contact_force[p], exp_b = scaled_exp_b[p], c = scaled_c[p];
+    const double gap = gaps[p];
     const bool bonded = volume[p] > 0.0, beyond = gap > rupture[p];
-    const double across = exp_b * exp_of_nonpositive(decay[p] * std::max(gap, 0.0)) + c;
-    const double capillary = gap <= 0.0 ? contact : across;  // Eq. cohesion-law
+    // Eq. cohesion-law; in contact (gap <= 0) the exponential is exactly 1, so this is f_c(0), the
+    // contact value scaled_exp_b + scaled_c that make_capillary_bridge gives.
+    const double capillary = scaled_exp_b[p] * exp_of_nonpositive(decay[p] * std::max(gap, 0.0)) + scaled_c[p];
     const bool holds = bonded && !beyond;
     fn[p] = holds ? fn[p] + capillary : fn[p];
     fx[p] = holds ? fx[p] - capillary * nx[p] : fx[p];

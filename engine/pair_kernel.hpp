@@ -59,7 +59,6 @@ double evaluate_pair_contacts(const PairKernelInput& in, PairColumns& out, std::
 // The bonds' law coefficients by pair (engine/bridges.hpp, CapillaryColumns) and their volumes.
 struct CapillaryInput {
   const double* volume = nullptr;  // m^3; 0 = no bond
-  const double* contact_force = nullptr;
   const double* scaled_exp_b = nullptr;
   const double* scaled_c = nullptr;
   const double* decay = nullptr;

@@ -414,8 +414,8 @@ void Simulation::start_bond_events(int threads) {
 void Simulation::add_capillary_forces(std::size_t begin, std::size_t end, std::size_t thread) {
   LiquidBridges& bonds = *liquid_;
   const CapillaryColumns& law = bonds.bridges;
-  const CapillaryInput in{bonds.volume.data(), law.contact_force.data(), law.scaled_exp_b.data(),
-                          law.scaled_c.data(),  law.decay.data(),         law.rupture_gap.data()};
+  const CapillaryInput in{bonds.volume.data(), law.scaled_exp_b.data(), law.scaled_c.data(), law.decay.data(),
+                          law.rupture_gap.data()};
   const std::size_t stretched = pendular::add_capillary_forces(in, pair_, begin, end);  // Eq. cohesion-law
   if (stretched > 0) {
     auto& broken = thread_broken_[thread];

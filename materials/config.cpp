@@ -138,7 +138,6 @@ Section::Section(YAML::Node node, std::string file, std::string path)
 }
 
 Section Section::load_file(const std::filesystem::path& file) {
-  YAML::Node root;
   std::error_code ec;
   // A directory opens as a stream but fails on the first read, with an exception YAML does not wrap
   // (found by the loaders' fuzzer: tests/fuzz/crashes/material-is-a-directory.yaml).
@@ -154,18 +153,7 @@ Section Section::load_file(const std::filesystem::path& file) {
   } catch (const std::ios_base::failure& e) {
     throw ConfigError(file.string(), 0, "", std::string("cannot read the file: ") + e.what());
   }
-  if (const auto at = first_unprintable(text))
-    throw ConfigError(file.string(), static_cast<int>(at->first), "",
-                      "column " + std::to_string(at->second) + ": not UTF-8 text (an invalid byte or a control character)");
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw ConfigError(file.string(), e.mark.line + 1, "", "YAML syntax error: " + e.msg);
-  } catch (const std::ios_base::failure& e) {
-    throw ConfigError(file.string(), 0, "", std::string("cannot read the file: ") + e.what());
-  }
-  if (!root.IsMap()) throw ConfigError(file.string(), 1, "", "expected a mapping of keys to values at the top level");
-  return Section(root, file.string(), "");
+  return load_string(text, file.string());  // the same checks for a file as for text
 }
 
 Section Section::load_string(const std::string& text, const std::string& name) {

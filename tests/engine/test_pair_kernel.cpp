@@ -308,8 +308,8 @@ TEST_CASE("the capillary pass adds the bridges' force to bonded pairs within rup
   CapillaryColumns columns;  // as the engine keeps them (engine/bridges.hpp)
   columns.assign(pairs);
   for (std::size_t p = 0; p < pairs; ++p) columns.set(p, law[p]);
-  const CapillaryInput in{volume.data(), columns.contact_force.data(), columns.scaled_exp_b.data(),
-                          columns.scaled_c.data(), columns.decay.data(), columns.rupture_gap.data()};
+  const CapillaryInput in{volume.data(), columns.scaled_exp_b.data(), columns.scaled_c.data(), columns.decay.data(),
+                          columns.rupture_gap.data()};
   PairColumns whole = before, blocks = before;
   CHECK(add_capillary_forces(in, whole, 0, pairs) == expected_beyond);
   REQUIRE(expected_beyond > 10);  // the scene tests both sides of rupture
