@@ -56,11 +56,14 @@ profiles:
         - {name: shear distance, key: shear.distance, values: [6 mm, 4 mm, 2 mm], chosen: 4 mm}
         - {name: neighbor skin, key: preparation.skin, values: [0.1, 0.05, 0.02], chosen: 0.05}
         - {name: output interval, key: record.interval, values: [0.005 mm, 0.02 mm, 0.1 mm], chosen: 0.1 mm}
-  test:                        # a tiny cell and one knob, for the end-to-end tests
+  # A tiny cell and one knob, for the end-to-end tests. The knob is one without physics (the same
+  # trajectory, recorded more or less often), so that the check speed.chosen_within has a verdict
+  # the test can assert: a knob that changes the trajectory makes c of this 558-grain cell a draw.
+  test:
     geometry: {diameter: 14 mm, lower_height: 5 mm, upper_sample_height: 4 mm, upper_ring_height: 12 mm}
     preparation: {max_consolidation_time: 50 ms}
     shear: {distance: 2 mm}
     record: {interval: 0.05 mm}
     study:
       knobs:
-        - {name: time step, key: shear.time_step, values: [1 us, 2 us], chosen: 2 us}
+        - {name: output interval, key: record.interval, values: [0.05 mm, 0.1 mm], chosen: 0.1 mm}

@@ -23,13 +23,11 @@ grep -q "^### Stability map" "$report/report.md" || fail "the report does not sh
 grep -q "^### Speed against accuracy" "$report/report.md" || fail "the report does not show the speed/accuracy chart"
 grep -q "^## Speed against accuracy" "$report/report.md" || fail "the report has no speed/accuracy table"
 [ -s "$report/speed_accuracy.png" ] && [ -s "$report/speed_accuracy.csv" ] || fail "the speed/accuracy chart is incomplete"
-# Test profile: the base scene and the 1 us scene, each its knob's value once -> two table rows.
-[ "$(grep -c '^| time step |' "$report/report.md")" = 2 ] || fail "expected 2 speed/accuracy rows for the test profile's knob"
-# The study's check is computed from its two scenes (a verdict with a value, not "not run"); its
-# verdict is not asserted: c from one wet-dry pair in this 558-grain cell is a draw of a chaotic run
-# (the last bits of the exponential moved it from within 30 % of the reference to -34 %, 2026-12-15).
-grep -Eq '^\| speed.chosen_within \| (pass|fail) \| [0-9.]+ \|' "$report/report.md" ||
-  fail "the study's check has no value: $(grep '^| speed.chosen_within |' "$report/report.md")"
+# Test profile: the base scene and the 0.1 mm scene, each its knob's value once -> two table rows.
+[ "$(grep -c '^| output interval |' "$report/report.md")" = 2 ] || fail "expected 2 speed/accuracy rows for the test profile's knob"
+# Its knob records the same trajectory more or less often, so c and mu move by the records' sampling
+# only and the study's check passes (a knob that changed the trajectory would make it a draw).
+grep -q "^| speed.chosen_within | pass" "$report/report.md" || fail "the study's check did not pass: $(grep '^| speed.chosen_within |' "$report/report.md")"
 grep -q "^| table2.c_th | pass" "$report/report.md" || fail "no Table II verdict"
 grep -q "data:image/png;base64," "$report/report.html" || fail "the HTML does not embed its figures"
 grep -q "checks: \*\*" "$report/report.md" || fail "no summary line"
