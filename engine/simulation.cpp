@@ -81,12 +81,15 @@ Simulation::Simulation(const SimulationState& state, InteractionTable interactio
   if (settings_.reach != reach)
     throw std::runtime_error("simulation state: the neighbor list needed a wider reach than at capture");
   particles_.position.swap(current);
+  // The walls where they were captured, copied, not stepped forward again: (x - s) + s is not always x.
   for (std::size_t w = 0; w < walls_.size(); ++w) {
-    const Vec3 keep = walls_[w].displacement_at_build;
-    walls_[w].translate(wall_shift[w]);
-    walls_[w].displacement_at_build = keep;
-    walls_[w].force_from_grains = state.walls[w].force_from_grains;
-    walls_[w].torque_from_grains = state.walls[w].torque_from_grains;
+    const Wall& captured = state.walls[w];
+    walls_[w].plane = captured.plane;
+    walls_[w].cylinder = captured.cylinder;
+    walls_[w].displacement = captured.displacement;
+    walls_[w].displacement_at_build = captured.displacement_at_build;
+    walls_[w].force_from_grains = captured.force_from_grains;
+    walls_[w].torque_from_grains = captured.torque_from_grains;
   }
   sync_seams();
   particles_.free_liquid = free_liquid;

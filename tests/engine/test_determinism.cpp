@@ -97,3 +97,52 @@ TEST_CASE("a captured state continues bit for bit, dry and wet with either metho
     }
   }
 }
+
+TEST_CASE("a captured state with moving walls comes back bit for bit", "[determinism][checkpoint]") {
+  // A lid under a load and a side wall driven inwards: both move between neighbor-list builds, so a
+  // restore must put them back exactly where they were captured, not step them back to the build and
+  // forward again ((x - s) + s is not always x in floating point).
+  const double side = 10e-3;
+  const ContactLawParameters law{1e3, 0.3, 0.4, 1.0};
+  SimulationSettings settings;
+  settings.time_step = 4e-6;
+  settings.skin = 5e-5;
+  settings.background_damping = 30;
+  Wall lid = Wall::make_plane(Vec3(0, 0, 12e-3), -Vec3::UnitZ(), law);
+  lid.drive = WallDrive::force_controlled;
+  lid.mass = 2e-3;
+  lid.applied_load = 0.05;
+  Wall pusher = Wall::make_plane(Vec3(side, 0, 0), -Vec3::UnitX(), law);
+  pusher.drive = WallDrive::velocity;
+  pusher.velocity = Vec3(-1e-3, 0, 0);
+  std::vector<Wall> walls{Wall::make_plane(Vec3::Zero(), Vec3::UnitZ(), law),
+                          Wall::make_plane(Vec3::Zero(), Vec3::UnitX(), law),
+                          pusher,
+                          Wall::make_plane(Vec3::Zero(), Vec3::UnitY(), law),
+                          Wall::make_plane(Vec3(0, side, 0), -Vec3::UnitY(), law),
+                          lid};
+  Simulation original(random_grains(150, side, 10e-3, 41), InteractionTable::uniform(law), walls, settings);
+  original.run(1500);
+  auto same_wall = [](const Wall& a, const Wall& b) {
+    return std::memcmp(a.plane.point.data(), b.plane.point.data(), sizeof(Vec3)) == 0 &&
+           std::memcmp(a.displacement.data(), b.displacement.data(), sizeof(Vec3)) == 0 &&
+           std::memcmp(&a.normal_velocity, &b.normal_velocity, sizeof(double)) == 0;
+  };
+  int captures = 0, walls_back = 0;
+  SimulationState last;
+  for (int k = 0; k < 40; ++k) {
+    original.run(37);  // captures between builds, at shifts of every size
+    last = original.capture();
+    const Simulation resumed(last, InteractionTable::uniform(law));
+    ++captures;
+    bool all = true;
+    for (std::size_t w = 0; w < walls.size(); ++w) all = all && same_wall(last.walls[w], resumed.walls()[w]);
+    walls_back += all ? 1 : 0;
+  }
+  CHECK(walls_back == captures);
+  Simulation resumed(last, InteractionTable::uniform(law));
+  original.run(1000);
+  resumed.run(1000);
+  CHECK(bit_identical(original.particles().position, resumed.particles().position));
+  CHECK(same_wall(original.walls()[5], resumed.walls()[5]));
+}
