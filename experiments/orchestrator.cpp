@@ -781,6 +781,9 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
       progress.first_step = static_cast<std::size_t>(loop.at(6));
       progress.summary = read_summary(file);
       series.read(file.open_group("series"));
+      // The lid-load check's window is the series' last records (the checkpoint holds every record so far).
+      const std::size_t window = std::min(series.lid_stress.size(), spec.lid_check_records);
+      progress.recent_lid_stress.assign(series.lid_stress.end() - static_cast<std::ptrdiff_t>(window), series.lid_stress.end());
       const store::Group stored = file.open_group("snapshots");
       for (std::size_t n = 0; stored.has(fmt::format("{:03d}", n)); ++n) snapshots.emplace_back().read(stored.open_group(fmt::format("{:03d}", n)));
       resume_from = std::move(progress);

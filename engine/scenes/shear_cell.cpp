@@ -330,6 +330,9 @@ ShearSummary run_shear(const PreparedSample& sample, const PreparationSpec& prep
   std::sort(snapshots.begin(), snapshots.end());
   double next_record = resume ? resume->next_record : 0.0;
   const std::size_t first_step = resume ? resume->first_step : sim.step_count();
+  // The lid-load check's window continues across a resume, so a resumed case stops where it would have.
+  std::deque<double> lid_window;
+  if (resume) lid_window.assign(resume->recent_lid_stress.begin(), resume->recent_lid_stress.end());
   auto progress_state = [&] {
     ShearProgress state;
     state.simulation = sim.capture();
@@ -339,9 +342,9 @@ ShearSummary run_shear(const PreparedSample& sample, const PreparationSpec& prep
     state.start_time = start_time;
     state.first_step = first_step;
     state.summary = summary;
+    state.recent_lid_stress.assign(lid_window.begin(), lid_window.end());
     return state;
   };
-  std::deque<double> lid_window;
   auto check_lid_load = [&](const ShearRecord& r) {
     lid_window.push_back(r.lid_stress);
     if (lid_window.size() > spec.lid_check_records) lid_window.pop_front();

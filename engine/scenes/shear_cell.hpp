@@ -169,6 +169,7 @@ struct ShearProgress {
   double start_time = 0;           // s, simulation time when it started to move
   std::size_t first_step = 0;
   ShearSummary summary;
+  std::vector<double> recent_lid_stress;  // Pa, the lid-load check's window, oldest first
 };
 
 // Thrown when `stop_requested` said so; the last checkpoint was written just before.

@@ -193,3 +193,40 @@ TEST_CASE("one deposition serves every water content: the sample is the one depo
   const PreparedSample shared = prepare_sample(spec, PreparationHooks{}, nullptr, &*bed);
   check_same_sample(shared, straight);
 }
+
+TEST_CASE("a resumed shear keeps the lid-load check's window: it stops at the step the uninterrupted run stops", "[lab][faults][checkpoint]") {
+  // A margin tighter than the lid's fluctuations makes the check fire as soon as its window is full
+  // (10 records); a checkpoint after 5 records must carry those 5, or the resumed run would fire 5
+  // records late. Dry, so that the preparation is quick.
+  Manifest m = load_manifest(root / "tests/lab/tiny-shear.yaml", "quick");
+  const PreparedSample sample = prepare_sample(m.preparation);
+  ShearSpec spec = m.shear;
+  spec.confining_stress = 300.0;
+  spec.lid_stress_margin = 1e-6;
+  REQUIRE(spec.lid_check_records == 10);
+  auto fault_step = [&](const ShearHooks& hooks, const ShearProgress* resume) -> std::size_t {
+    try {
+      run_shear(sample, m.preparation, spec, hooks, resume);
+    } catch (const SimulationFault& fault) {
+      return fault.step();
+    }
+    return 0;
+  };
+  const std::size_t uninterrupted = fault_step({}, nullptr);
+  REQUIRE(uninterrupted > 0);
+  std::size_t records = 0;
+  std::optional<ShearProgress> saved;
+  ShearHooks stopping;
+  stopping.record = [&](const ShearRecord&) { ++records; };
+  stopping.checkpoint_due = [&] { return records == 5; };
+  stopping.checkpoint = [&](const ShearProgress& progress) { saved = progress; };
+  stopping.stop_requested = [&] { return records == 5; };
+  CHECK_THROWS_AS(run_shear(sample, m.preparation, spec, stopping), ShearInterrupted);
+  REQUIRE(saved.has_value());
+  CHECK(saved->recent_lid_stress.size() == 5);
+  CHECK(fault_step({}, &*saved) == uninterrupted);
+  // Without the window the check would fire later: the test can tell the two apart.
+  ShearProgress forgetful = *saved;
+  forgetful.recent_lid_stress.clear();
+  CHECK(fault_step({}, &forgetful) > uninterrupted);
+}
