@@ -229,8 +229,7 @@ StreamingGrainSums::StreamingGrainSums(const PairColumns& pairs, const GrainSumI
                                        std::vector<double>& partner_sums)
     : pairs_(pairs), in_(in), force_(force->data()), torque_(torque->data()) {
   partner_sums.assign(6 * in.grains, 0.0);
-  force_sums_ = partner_sums.data();  // 3 per grain, then the axes' sums, 3 per grain
-  axis_sums_ = force_sums_ + 3 * in.grains;
+  partner_records_ = partner_sums.data();
 }
 
 void StreamingGrainSums::sum_up_to(std::size_t evaluated) {
@@ -243,8 +242,7 @@ void StreamingGrainSums::sum_up_to(std::size_t evaluated) {
   const Index* first = in_.first;
   const Index* partner = in_.partner;
   const double* r = in_.radius;
-  double* force_sums = force_sums_;
-  double* axis_sums = axis_sums_;
+  double* records = partner_records_;
   std::size_t i = next_grain_;
   for (; i < in_.grains && first[i + 1] <= evaluated; ++i) {
     double f[3], a[3] = {0.0, 0.0, 0.0};
@@ -253,14 +251,15 @@ void StreamingGrainSums::sum_up_to(std::size_t evaluated) {
       const double px = fx[p], py = fy[p], pz = fz[p], qx = ax[p], qy = ay[p], qz = az[p];
       f[0] += px, f[1] += py, f[2] += pz;
       a[0] += qx, a[1] += qy, a[2] += qz;
-      const std::size_t j = 3 * std::size_t{partner[p]};
-      force_sums[j] -= px, force_sums[j + 1] -= py, force_sums[j + 2] -= pz;
-      axis_sums[j] += qx, axis_sums[j + 1] += qy, axis_sums[j + 2] += qz;
+      // One 6-double record a partner (force, then axis): one address for the six read-modify-writes.
+      double* record = records + 6 * std::size_t{partner[p]};
+      record[0] -= px, record[1] -= py, record[2] -= pz;
+      record[3] += qx, record[4] += qy, record[5] += qz;
     }
     // Complete now: every pair naming i as partner has an owner below i.
     const std::size_t c = 3 * i;
-    const double* g = force_sums + c;
-    const double* q = axis_sums + c;
+    const double* g = records + 2 * c;
+    const double* q = g + 3;
     force_[c] = f[0] + g[0], force_[c + 1] = f[1] + g[1], force_[c + 2] = f[2] + g[2];
     torque_[c] = r[i] * a[0] + r[i] * q[0], torque_[c + 1] = r[i] * a[1] + r[i] * q[1],
     torque_[c + 2] = r[i] * a[2] + r[i] * q[2];

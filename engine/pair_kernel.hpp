@@ -111,8 +111,7 @@ class StreamingGrainSums {
   GrainSumInput in_;
   double* force_;
   double* torque_;
-  double* force_sums_ = nullptr;
-  double* axis_sums_ = nullptr;
+  double* partner_records_ = nullptr;  // per grain: the partners' force sum, then their axes' sum
   std::size_t next_grain_ = 0;
 };
 
