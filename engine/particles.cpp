@@ -1,7 +1,12 @@
 #include "engine/particles.hpp"
 
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <numbers>
+#include <numeric>
 #include <stdexcept>
+#include <tuple>
 
 namespace pendular {
 
@@ -71,6 +76,22 @@ double Particles::total_mass() const {
   double sum = 0.0;
   for (double m : mass) sum += m;
   return sum;
+}
+
+void sort_spatially(Particles& particles, double cell_size) {
+  const std::size_t n = particles.size();
+  if (n == 0) return;
+  Vec3 lo = particles.position[0];
+  for (const auto& x : particles.position) lo = lo.cwiseMin(x);
+  std::vector<std::array<long, 3>> key(n);
+  for (std::size_t i = 0; i < n; ++i)
+    for (int a = 0; a < 3; ++a) key[i][a] = static_cast<long>(std::floor((particles.position[i][a] - lo[a]) / cell_size));
+  std::vector<Index> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](Index a, Index b) {
+    return std::tie(key[a][2], key[a][1], key[a][0]) < std::tie(key[b][2], key[b][1], key[b][0]);
+  });
+  particles.permute(order);
 }
 
 }  // namespace pendular

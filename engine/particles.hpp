@@ -30,4 +30,9 @@ struct Particles {
   double total_mass() const;
 };
 
+// Reorders grains along cells of the given size (z, then y, then x), so that neighbors in space are
+// near in memory (the pair kernel's gathers then hit nearby cache lines). Only for grains that are
+// not simulating: nothing else may hold grain indices.
+void sort_spatially(Particles& particles, double cell_size);
+
 }  // namespace pendular

@@ -1,9 +1,6 @@
 #include "engine/scenes/standard_bed.hpp"
 
 #include <algorithm>
-#include <cmath>
-#include <numeric>
-#include <tuple>
 
 #include "engine/scenes/placement.hpp"
 
@@ -48,22 +45,6 @@ SettleReport settle_standard_bed(Scene& scene, const StandardBedSpec& spec, cons
   for (auto& v : scene.particles.velocity) v.setZero();  // the drag-free timed phase starts from rest
   for (auto& w : scene.particles.spin) w.setZero();
   return report;
-}
-
-void sort_spatially(Particles& particles, double cell_size) {
-  const std::size_t n = particles.size();
-  if (n == 0) return;
-  Vec3 lo = particles.position[0];
-  for (const auto& x : particles.position) lo = lo.cwiseMin(x);
-  std::vector<std::array<long, 3>> key(n);
-  for (std::size_t i = 0; i < n; ++i)
-    for (int a = 0; a < 3; ++a) key[i][a] = static_cast<long>(std::floor((particles.position[i][a] - lo[a]) / cell_size));
-  std::vector<Index> order(n);
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](Index a, Index b) {
-    return std::tie(key[a][2], key[a][1], key[a][0]) < std::tie(key[b][2], key[b][1], key[b][0]);
-  });
-  particles.permute(order);
 }
 
 }  // namespace pendular

@@ -44,8 +44,4 @@ Scene make_standard_bed(const StandardBedSpec& spec, bool place_grains = true);
 // Settles the scene (dt and drag for settling, restored afterwards) and returns the report.
 SettleReport settle_standard_bed(Scene& scene, const StandardBedSpec& spec, const SettleProgress& progress = {});
 
-// Reorders grains along cells of the given size (z, then y, then x), so that neighbors in space are
-// near in memory. Only for a scene that is not yet simulating: nothing else may hold grain indices.
-void sort_spatially(Particles& particles, double cell_size);
-
 }  // namespace pendular
