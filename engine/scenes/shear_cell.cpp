@@ -255,9 +255,14 @@ ShearSummary run_shear(const PreparedSample& sample, const PreparationSpec& prep
   settings.time_step = spec.time_step;
   settings.skin = preparation.skin_fraction * preparation.material.sizes.number_mean_diameter();
   const InteractionTable interactions = InteractionTable::uniform(preparation.material.grain_law);
+  // The rest phase finishes the arrest of the lid that consolidation began (it stops while the lid
+  // still sinks), so from the first force evaluation on (here, and when the liquid is restored) it
+  // allows the overlaps consolidation allows; the shear then has the engine's.
+  SimulationSettings resting = settings;
+  resting.overlap_bound = std::max(settings.overlap_bound, preparation.consolidation_overlap_bound);
   Simulation sim = resume ? Simulation(resume->simulation, interactions)
                           : Simulation(sample.particles, interactions, cell_walls(preparation, sample.lid_height, lid_mass, load),
-                                       settings);
+                                       resting);
   ShearSummary summary = resume ? resume->summary : ShearSummary{};
   if (sample.water_volume > 0.0 && !resume) {
     sim.restore_liquid(sample.water_volume, preparation.material.liquid, spec.method, sample.bonds);
@@ -280,9 +285,6 @@ ShearSummary run_shear(const PreparedSample& sample, const PreparationSpec& prep
                         w[lid_wall].force_from_grains.z() / area};
   };
   if (!resume) {
-    // The rest phase finishes the arrest of the lid that consolidation began (it stops while the lid
-    // still sinks), so it allows the overlaps consolidation allows; the shear then has the engine's.
-    sim.settings_mut().overlap_bound = std::max(settings.overlap_bound, preparation.consolidation_overlap_bound);
     // The sample was consolidated under consolidation_stress: move the lid's load to the case's over
     // the first half of relax_time, so a light lid does not hammer the grains with a sudden step in load.
     const auto relax_steps = static_cast<std::size_t>(std::llround(spec.relax_time / spec.time_step));

@@ -230,3 +230,24 @@ TEST_CASE("a resumed shear keeps the lid-load check's window: it stops at the st
   forgetful.recent_lid_stress.clear();
   CHECK(fault_step({}, &forgetful) > uninterrupted);
 }
+
+TEST_CASE("a sample stored with a grain pressed into the lid beyond the engine's bound still rests and shears", "[lab][faults]") {
+  // Consolidation stops while the lid still sinks and allows 10 % overlaps; the shear's own cell is
+  // built around the stored sample, and its first force evaluation came before the rest phase raised
+  // the bound: a paper-scale sample with a grain 5.6 % into the lid stopped at "step 0". Here the top
+  // grain is lifted 7 % of its radius into the lid.
+  Manifest m = load_manifest(root / "tests/lab/tiny-shear.yaml", "quick");
+  PreparedSample sample = prepare_sample(m.preparation);
+  auto& p = sample.particles;
+  std::size_t top = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.position[i].z() + p.radius[i] > p.position[top].z() + p.radius[top]) top = i;
+  p.position[top].z() = sample.lid_height - 0.93 * p.radius[top];
+  REQUIRE(m.preparation.consolidation_overlap_bound > 0.07);
+  ShearSpec spec = m.shear;
+  spec.confining_stress = 300.0;
+  spec.distance = 0.1e-3;
+  ShearSummary summary;
+  REQUIRE_NOTHROW(summary = run_shear(sample, m.preparation, spec, {}));
+  CHECK(summary.steps > 0);
+}
