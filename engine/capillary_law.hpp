@@ -18,8 +18,9 @@ struct LiquidProperties {
 // exp(x) for x <= 0 from basic arithmetic only, so that a loop over bonds vectorizes (std::exp is a
 // library call) and its vector body and scalar remainder give the same bits under -ffp-contract=off.
 // x = k ln 2 + r with |r| <= ln 2 / 2 (ln 2 split in two so k ln2_hi is exact), exp(r) by its Taylor
-// series to r^13 (truncation below 1e-17), times 2^k built in the exponent bits. Within 2 ulp of
-// std::exp (tests/engine/test_capillary_law.cpp); below -700 it returns exp(-700), far below any force.
+// series to r^13 (truncation below 1e-17) in Estrin's scheme, times 2^k built in the exponent bits.
+// Within 2 ulp of std::exp (tests/engine/test_capillary_law.cpp); below -700 it returns exp(-700),
+// far below any force.
 inline double exp_of_nonpositive(double x) {
   constexpr double log2_e = 1.4426950408889634074;
   constexpr double ln2_hi = 6.93147180369123816490e-01, ln2_lo = 1.90821492927058770002e-10;
@@ -28,12 +29,14 @@ inline double exp_of_nonpositive(double x) {
   const double shifted = x * log2_e + round_magic;
   const double k = shifted - round_magic;  // nearest integer to x / ln 2, in [-1010, 0]
   const double r = (x - k * ln2_hi) - k * ln2_lo;
-  double series = 1.0 / 6227020800.0;  // 1/13!
-  constexpr double inverse_factorials[] = {1.0 / 479001600.0, 1.0 / 39916800.0, 1.0 / 3628800.0, 1.0 / 362880.0,
-                                           1.0 / 40320.0,     1.0 / 5040.0,     1.0 / 720.0,     1.0 / 120.0,
-                                           1.0 / 24.0,        1.0 / 6.0,        0.5,             1.0,
-                                           1.0};
-  for (const double coefficient : inverse_factorials) series = series * r + coefficient;
+  // Estrin's scheme: the same degree as Horner's rule in a quarter of its dependent operations.
+  const double r2 = r * r, r4 = r2 * r2, r8 = r4 * r4;
+  const double q0 = 1.0 + r, q1 = 0.5 + r * (1.0 / 6.0), q2 = 1.0 / 24.0 + r * (1.0 / 120.0),
+               q3 = 1.0 / 720.0 + r * (1.0 / 5040.0), q4 = 1.0 / 40320.0 + r * (1.0 / 362880.0),
+               q5 = 1.0 / 3628800.0 + r * (1.0 / 39916800.0), q6 = 1.0 / 479001600.0 + r * (1.0 / 6227020800.0);
+  const double s0 = q0 + r2 * q1, s1 = q2 + r2 * q3, s2 = q4 + r2 * q5;
+  const double t0 = s0 + r4 * s1, t1 = s2 + r4 * q6;
+  const double series = t0 + r8 * t1;
   // The low bits of `shifted` hold k; k + 1023 in the exponent field is 2^k.
   const std::int64_t exponent = std::bit_cast<std::int64_t>(shifted) - std::bit_cast<std::int64_t>(round_magic) + 1023;
   return series * std::bit_cast<double>(exponent << 52);
