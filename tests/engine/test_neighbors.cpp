@@ -1,9 +1,11 @@
 #include <catch2/catch.hpp>
 #include <set>
+#include <tuple>
 #include <utility>
 
 #include "engine/neighbors.hpp"
 #include "engine/random.hpp"
+#include "helpers.hpp"
 
 using namespace pendular;
 
@@ -90,4 +92,35 @@ TEST_CASE("a short periodic direction never lists a pair twice", "[neighbors]") 
   list.build(p, settings);
   CHECK(listed(list).size() == list.pair_count());
   CHECK(listed(list) == brute_force(p, list.frame(), settings.skin));
+}
+
+TEST_CASE("the spatial sort numbers grains cell by cell and keeps each grain whole", "[neighbors][sort]") {
+  Particles grains = pendular::testing::random_grains(300, 12e-3, 24e-3, 5);
+  for (std::size_t i = 0; i < grains.size(); ++i) grains.velocity[i] = Vec3(static_cast<double>(i), 0, 0);  // a tag
+  const Particles before = grains;
+  const double cell = 4e-3;
+  sort_spatially(grains, cell);
+  REQUIRE(grains.size() == before.size());
+  Vec3 lo = before.position[0];
+  for (const auto& x : before.position) lo = lo.cwiseMin(x);
+  auto key = [&](const Vec3& x) {
+    const Vec3 k = ((x - lo) / cell).array().floor();
+    return std::tuple(k.z(), k.y(), k.x());
+  };
+  std::set<std::size_t> tags;
+  for (std::size_t n = 0; n < grains.size(); ++n) {
+    const auto old = static_cast<std::size_t>(grains.velocity[n].x());
+    tags.insert(old);
+    // Every array moved together: the grain at n is the old grain `old`, whole.
+    CHECK(grains.position[n] == before.position[old]);
+    CHECK(grains.radius[n] == before.radius[old]);
+    CHECK(grains.mass[n] == before.mass[old]);
+    CHECK(grains.inverse_inertia[n] == before.inverse_inertia[old]);
+    if (n > 0) CHECK_FALSE(key(grains.position[n]) < key(grains.position[n - 1]));  // cells in z, y, x order
+  }
+  CHECK(tags.size() == grains.size());  // a permutation
+  // Sorting a sorted set changes nothing (a stored bed sorted again on reuse).
+  const Particles once = grains;
+  sort_spatially(grains, cell);
+  CHECK(grains.position == once.position);
 }
