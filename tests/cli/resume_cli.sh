@@ -18,12 +18,14 @@ ref="$out/straight/tiny-shear/sigma-300Pa_w-0.01.h5"
 
 # Killed: prepare first (so the kill lands in the shear), then shear with frequent checkpoints.
 "$program" prepare "$manifest" --out "$out/killed" 2> /dev/null || fail "prepare failed"
-"$program" run "$manifest" --out "$out/killed" --checkpoint-every 0.3 2> "$out/log" &
+# The kill comes 0.1 s after the first checkpoint (0.2 s into the shear), so that records after it are
+# lost and redone; the whole shear takes about a second here (0.5 s more once outran it).
+"$program" run "$manifest" --out "$out/killed" --checkpoint-every 0.2 2> "$out/log" &
 pid=$!
 checkpoint="$out/killed/tiny-shear/sigma-300Pa_w-0.01.h5.checkpoint"
-for _ in $(seq 1 200); do [ -f "$checkpoint" ] && break; sleep 0.05; done
+for _ in $(seq 1 400); do [ -f "$checkpoint" ] && break; sleep 0.02; done
 [ -f "$checkpoint" ] || fail "no checkpoint appeared"
-sleep 0.5
+sleep 0.1
 kill -9 "$pid"; wait "$pid" 2> /dev/null
 [ -f "$out/killed/tiny-shear/sigma-300Pa_w-0.01.h5" ] && fail "the killed run finished before the kill; nothing tested"
 attribute() { h5dump -a "/$2" "$1" 2> /dev/null | sed -n 's/.*(0): \([0-9.e+-]*\).*/\1/p'; }
