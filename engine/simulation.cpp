@@ -465,27 +465,15 @@ void Simulation::accumulate_wall_forces() {
     const auto& candidates = wall_candidates_[wi];
     wall_contribution_force_.resize(candidates.size());
     wall_contribution_torque_.resize(candidates.size());
-    const Vec3 wall_velocity = wall.current_velocity();
-    const Vec3 reference = wall.reference_point();
     const bool parallel = omp_get_max_threads() > 1 && candidates.size() >= settings_.min_parallel_grains;
     double worst_overlap = 0.0;
     if (wall.shape == WallShapeKind::plane) {  // vectorized over the candidates (engine/wall_kernel.hpp)
-      PlaneWallInput in;
-      in.candidates = candidates.data();
-      in.count = candidates.size();
-      in.position = particles_.position.data();
-      in.velocity = particles_.velocity.data();
-      in.spin = particles_.spin.data();
-      in.radius = particles_.radius.data();
-      in.mass = particles_.mass.data();
-      in.point = wall.plane.point;
-      in.normal = wall.plane.normal;
-      in.wall_velocity = wall_velocity;
-      in.reference = reference;
-      in.law = wall.law;
-      worst_overlap = plane_wall_contacts(in, particles_.force.data(), particles_.torque.data(),
-                                          wall_contribution_force_.data(), wall_contribution_torque_.data(), parallel);
+      worst_overlap = plane_wall_contacts(plane_wall_input(wall, candidates, particles_), particles_.force.data(),
+                                          particles_.torque.data(), wall_contribution_force_.data(),
+                                          wall_contribution_torque_.data(), parallel);
     } else {
+      const Vec3 wall_velocity = wall.current_velocity();
+      const Vec3 reference = wall.reference_point();
 #pragma omp parallel for schedule(static) reduction(max : worst_overlap) if (parallel)
       for (std::size_t c = 0; c < candidates.size(); ++c) {
         const Index i = candidates[c];

@@ -86,6 +86,23 @@ struct PlaneWallKernel {
 
 }  // namespace
 
+PlaneWallInput plane_wall_input(const Wall& wall, std::span<const Index> candidates, const Particles& grains) {
+  PlaneWallInput in;
+  in.candidates = candidates.data();
+  in.count = candidates.size();
+  in.position = grains.position.data();
+  in.velocity = grains.velocity.data();
+  in.spin = grains.spin.data();
+  in.radius = grains.radius.data();
+  in.mass = grains.mass.data();
+  in.point = wall.plane.point;
+  in.normal = wall.plane.normal;
+  in.wall_velocity = wall.current_velocity();
+  in.reference = wall.reference_point();
+  in.law = wall.law;
+  return in;
+}
+
 double plane_wall_contacts(const PlaneWallInput& in, Vec3* force, Vec3* torque, Vec3* on_wall_force,
                            Vec3* on_wall_torque, bool parallel) {
   const PlaneWallKernel kernel(in, force, torque, on_wall_force, on_wall_torque);

@@ -5,9 +5,12 @@
 // remainder give the same bits, so results do not depend on the threads. Cylinders keep the scalar
 // closest-point rule (engine/walls.cpp), which branches by region.
 #include <cstddef>
+#include <span>
 
 #include "engine/contact_law.hpp"
+#include "engine/particles.hpp"
 #include "engine/types.hpp"
+#include "engine/walls.hpp"
 
 namespace pendular {
 
@@ -25,6 +28,10 @@ struct PlaneWallInput {
   Vec3 reference = Vec3::Zero();      // the point the wall's torque is taken about
   ContactLaw law;
 };
+
+// The input for a plane wall as it stands (point, normal, velocity now, reference point, law) over the
+// given candidates among these grains.
+PlaneWallInput plane_wall_input(const Wall& wall, std::span<const Index> candidates, const Particles& grains);
 
 // Adds each touching candidate's contact force and torque to `force` and `torque` (per grain), writes what
 // each candidate exerts on the wall (force and torque about the reference, zero where it does not touch) to

@@ -16,33 +16,31 @@ using namespace pendular;
 namespace {
 
 struct Grains {
-  std::vector<Vec3> position, velocity, spin, force, torque;
-  std::vector<double> radius, mass;
+  Particles grains;
   std::vector<Index> candidates;
 };
 
 Grains grains_near(const Wall& wall, std::size_t n, std::uint32_t seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> unit(-1.0, 1.0), fraction(0.0, 1.0);
-  Grains g;
+  Grains scene;
+  Particles& g = scene.grains;
   const Vec3 n_hat = wall.plane.normal;
   for (std::size_t i = 0; i < n; ++i) {
     const double r = 0.5e-3 + 0.5e-3 * fraction(rng);
     // Centers from 2 % of r into the wall to 10 % apart, scattered along the plane.
     const Vec3 along(unit(rng) * 20e-3, unit(rng) * 20e-3, unit(rng) * 20e-3);
     const Vec3 in_plane = along - along.dot(n_hat) * n_hat;
-    g.position.push_back(wall.plane.point + in_plane + (r * (1.0 + 0.12 * fraction(rng) - 0.02)) * n_hat);
+    g.add(wall.plane.point + in_plane + (r * (1.0 + 0.12 * fraction(rng) - 0.02)) * n_hat, r, 2500.0);
     // Slow grains (rolling, sliding: below the cap) and fast ones (above it).
     const double speed = i % 3 == 0 ? 1.0 : 1e-3;
-    g.velocity.emplace_back(speed * unit(rng), speed * unit(rng), speed * unit(rng));
-    g.spin.emplace_back(100.0 * speed * unit(rng), 100.0 * speed * unit(rng), 100.0 * speed * unit(rng));
-    g.radius.push_back(r);
-    g.mass.push_back(2500.0 * 4.0 / 3.0 * 3.14159 * r * r * r);
-    g.force.emplace_back(1e-3 * unit(rng), 1e-3 * unit(rng), 1e-3 * unit(rng));
-    g.torque.emplace_back(1e-6 * unit(rng), 1e-6 * unit(rng), 1e-6 * unit(rng));
-    if (i % 7 != 3) g.candidates.push_back(static_cast<Index>(i));  // some grains are not candidates
+    g.velocity[i] = Vec3(speed * unit(rng), speed * unit(rng), speed * unit(rng));
+    g.spin[i] = Vec3(100.0 * speed * unit(rng), 100.0 * speed * unit(rng), 100.0 * speed * unit(rng));
+    g.force[i] = Vec3(1e-3 * unit(rng), 1e-3 * unit(rng), 1e-3 * unit(rng));
+    g.torque[i] = Vec3(1e-6 * unit(rng), 1e-6 * unit(rng), 1e-6 * unit(rng));
+    if (i % 7 != 3) scene.candidates.push_back(static_cast<Index>(i));  // some grains are not candidates
   }
-  return g;
+  return scene;
 }
 
 void check_against_scalar_law(bool parallel) {
@@ -50,33 +48,22 @@ void check_against_scalar_law(bool parallel) {
   law.friction = 0.4;
   law.tangential_damping_ratio = 2.0;  // so that a kernel ignoring the ratio fails
   Wall wall = Wall::make_plane(Vec3(1e-3, -2e-3, 3e-3), Vec3(0.3, -0.2, 1.0).normalized(), law);
+  wall.drive = WallDrive::velocity;
   wall.velocity = Vec3(0.02, 0.0, -0.001);
-  const Grains before = grains_near(wall, 1003, 17);
-  Grains after = before;
-  const std::size_t count = before.candidates.size();
+  const Grains scene = grains_near(wall, 1003, 17);
+  const Particles& before = scene.grains;
+  Particles after = before;
+  const std::size_t count = scene.candidates.size();
   std::vector<Vec3> on_wall_force(count), on_wall_torque(count);
-  const Vec3 reference(0.5e-3, 0.0, 1e-3);
-  PlaneWallInput in;
-  in.candidates = before.candidates.data();
-  in.count = count;
-  in.position = before.position.data();
-  in.velocity = before.velocity.data();
-  in.spin = before.spin.data();
-  in.radius = before.radius.data();
-  in.mass = before.mass.data();
-  in.point = wall.plane.point;
-  in.normal = wall.plane.normal;
-  in.wall_velocity = wall.velocity;
-  in.reference = reference;
-  in.law = wall.law;
-  const double worst = plane_wall_contacts(in, after.force.data(), after.torque.data(), on_wall_force.data(),
+  const Vec3 reference = wall.reference_point();
+  const double worst = plane_wall_contacts(plane_wall_input(wall, scene.candidates, before), after.force.data(), after.torque.data(), on_wall_force.data(),
                                            on_wall_torque.data(), parallel);
   double expected_worst = 0.0;
   std::size_t touching = 0, capped = 0;
   std::vector<bool> candidate(before.position.size(), false);
-  for (const Index i : before.candidates) candidate[i] = true;
+  for (const Index i : scene.candidates) candidate[i] = true;
   for (std::size_t c = 0; c < count; ++c) {
-    const Index i = before.candidates[c];
+    const Index i = scene.candidates[c];
     const WallProximity near = plane_proximity(wall.plane, before.position[i]);
     const double r = before.radius[i], gap = near.distance - r;
     Vec3 force = before.force[i], torque = before.torque[i], on_force = Vec3::Zero(), on_torque = Vec3::Zero();
