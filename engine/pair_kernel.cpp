@@ -13,10 +13,13 @@ namespace {
 
 // The separation of a pair under the minimum image along x and y (d -= L round(d / L); a direction
 // that is not periodic has L = 0) and its gap; shared by both loops so that they agree bit for bit.
+// Periodic = false (no direction periodic: walled scenes) leaves the image out; with L = 0 it
+// subtracts 0 x round(0) = 0, so both give the same bits.
 struct Separation {
   double dx, dy, dz, distance, gap;
 };
 
+template <bool Periodic>
 inline Separation separation(const double* x, const double* r, Index owner, Index partner, double length_x,
                              double inverse_x, double length_y, double inverse_y) {
   const std::size_t i = 3 * std::size_t{owner}, j = 3 * std::size_t{partner};
@@ -24,8 +27,10 @@ inline Separation separation(const double* x, const double* r, Index owner, Inde
   s.dx = x[j] - x[i];
   s.dy = x[j + 1] - x[i + 1];
   s.dz = x[j + 2] - x[i + 2];
-  s.dx -= length_x * std::nearbyint(s.dx * inverse_x);
-  s.dy -= length_y * std::nearbyint(s.dy * inverse_y);
+  if constexpr (Periodic) {
+    s.dx -= length_x * std::nearbyint(s.dx * inverse_x);
+    s.dy -= length_y * std::nearbyint(s.dy * inverse_y);
+  }
   s.distance = std::sqrt(s.dx * s.dx + s.dy * s.dy + s.dz * s.dz);
   s.gap = s.distance - (r[owner] + r[partner]);
   return s;
@@ -43,7 +48,7 @@ namespace {
 // The contact law of one listed pair, written to its columns; returns its overlap beyond the bound
 // (negative when within it). UniformLaw: one law for every pair (one material), read once instead
 // of gathered per pair. Inlined into the loops below, which the compiler vectorizes over pairs.
-template <bool UniformLaw, bool KeepNormals>
+template <bool UniformLaw, bool KeepNormals, bool Periodic>
 struct ContactKernel {
   const double* x;
   const double* v;
@@ -101,7 +106,7 @@ struct ContactKernel {
         uniform_ratio(tangential_ratio[0]) {}
 
   [[gnu::always_inline]] inline double operator()(std::size_t p) const {
-    const Separation s = separation(x, r, owner[p], partner[p], image.length_x, image.inverse_x, image.length_y,
+    const Separation s = separation<Periodic>(x, r, owner[p], partner[p], image.length_x, image.inverse_x, image.length_y,
                                     image.inverse_y);
     const std::size_t i = 3 * std::size_t{owner[p]}, j = 3 * std::size_t{partner[p]};
     const double ri = r[owner[p]], rj = r[partner[p]];
@@ -148,9 +153,9 @@ struct ContactKernel {
   }
 };
 
-template <bool UniformLaw, bool KeepNormals>
+template <bool UniformLaw, bool KeepNormals, bool Periodic>
 double contacts(const PairKernelInput& in, PairColumns& out, bool parallel) {
-  const ContactKernel<UniformLaw, KeepNormals> kernel(in, out);
+  const ContactKernel<UniformLaw, KeepNormals, Periodic> kernel(in, out);
   double worst_excess = -1.0;
   const std::size_t pairs = in.pairs;
 #pragma omp parallel for simd schedule(simd : static) reduction(max : worst_excess) if (parallel : parallel)
@@ -158,29 +163,40 @@ double contacts(const PairKernelInput& in, PairColumns& out, bool parallel) {
   return worst_excess;
 }
 
-template <bool UniformLaw, bool KeepNormals>
+template <bool UniformLaw, bool KeepNormals, bool Periodic>
 double contacts_in_range(const PairKernelInput& in, PairColumns& out, std::size_t begin, std::size_t end) {
-  const ContactKernel<UniformLaw, KeepNormals> kernel(in, out);
+  const ContactKernel<UniformLaw, KeepNormals, Periodic> kernel(in, out);
   double worst_excess = -1.0;
 #pragma omp simd reduction(max : worst_excess)
   for (std::size_t p = begin; p < end; ++p) worst_excess = std::max(worst_excess, kernel(p));
   return worst_excess;
 }
 
+// Calls run.template operator()<UniformLaw, KeepNormals, Periodic>() with the input's flags as
+// template arguments: each combination is its own loop, with no test of a flag inside it.
+template <typename Run>
+double with_kernel_flags(const PairKernelInput& in, bool keep_normals, Run&& run) {
+  const bool uniform = in.laws->stiffness.size() == 1;
+  const bool periodic = in.frame.periodic[0] || in.frame.periodic[1];
+  const auto with_periodic = [&]<bool U, bool K>() {
+    return periodic ? run.template operator()<U, K, true>() : run.template operator()<U, K, false>();
+  };
+  const auto with_normals = [&]<bool U>() {
+    return keep_normals ? with_periodic.template operator()<U, true>() : with_periodic.template operator()<U, false>();
+  };
+  return uniform ? with_normals.template operator()<true>() : with_normals.template operator()<false>();
+}
+
 }  // namespace
 
 double evaluate_pair_contacts(const PairKernelInput& in, PairColumns& out, bool parallel, bool keep_normals) {
-  const bool uniform = in.laws->stiffness.size() == 1;
-  if (keep_normals) return uniform ? contacts<true, true>(in, out, parallel) : contacts<false, true>(in, out, parallel);
-  return uniform ? contacts<true, false>(in, out, parallel) : contacts<false, false>(in, out, parallel);
+  return with_kernel_flags(in, keep_normals, [&]<bool U, bool K, bool P>() { return contacts<U, K, P>(in, out, parallel); });
 }
 
 double evaluate_pair_contacts(const PairKernelInput& in, PairColumns& out, std::size_t begin, std::size_t end,
                               bool keep_normals) {
-  const bool uniform = in.laws->stiffness.size() == 1;
-  if (keep_normals)
-    return uniform ? contacts_in_range<true, true>(in, out, begin, end) : contacts_in_range<false, true>(in, out, begin, end);
-  return uniform ? contacts_in_range<true, false>(in, out, begin, end) : contacts_in_range<false, false>(in, out, begin, end);
+  return with_kernel_flags(in, keep_normals,
+                           [&]<bool U, bool K, bool P>() { return contacts_in_range<U, K, P>(in, out, begin, end); });
 }
 
 std::size_t add_capillary_forces(const CapillaryInput& in, PairColumns& out, std::size_t begin, std::size_t end) {
@@ -311,7 +327,7 @@ void evaluate_pair_gaps(const PairKernelInput& in, std::vector<double>& gaps) {
   const MinimumImage image(in.frame);
   gaps.resize(in.pairs);
   for (std::size_t p = 0; p < in.pairs; ++p)
-    gaps[p] = separation(in.position->data(), in.radius, in.owner[p], in.partner[p], image.length_x, image.inverse_x,
+    gaps[p] = separation<true>(in.position->data(), in.radius, in.owner[p], in.partner[p], image.length_x, image.inverse_x,
                          image.length_y, image.inverse_y)
                   .gap;
 }
