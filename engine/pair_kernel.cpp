@@ -248,22 +248,37 @@ StreamingGrainSums::StreamingGrainSums(const PairColumns& pairs, const GrainSumI
   partner_records_ = partner_sums.data();
 }
 
-void StreamingGrainSums::sum_up_to(std::size_t evaluated) {
-  const double* fx = pairs_.force_x.data();
-  const double* fy = pairs_.force_y.data();
-  const double* fz = pairs_.force_z.data();
-  const double* ax = pairs_.axis_x.data();
-  const double* ay = pairs_.axis_y.data();
-  const double* az = pairs_.axis_z.data();
-  const Index* first = in_.first;
-  const Index* partner = in_.partner;
-  const double* r = in_.radius;
-  double* records = partner_records_;
-  std::size_t i = next_grain_;
-  for (; i < in_.grains && first[i + 1] <= evaluated; ++i) {
+namespace {
+
+// The loop of StreamingGrainSums::sum_up_to with everything it reads in locals (through the members,
+// GCC reloaded them at every grain: a store through a double* may alias them) and the drag's test
+// out of the loop. Returns the next grain to finish.
+template <bool Drag>
+std::size_t sum_finished_grains(const PairColumns& pairs, const GrainSumInput& in, double* __restrict force,
+                                double* __restrict torque, double* __restrict records, std::size_t i,
+                                std::size_t evaluated) {
+  const double* __restrict fx = pairs.force_x.data();
+  const double* __restrict fy = pairs.force_y.data();
+  const double* __restrict fz = pairs.force_z.data();
+  const double* __restrict ax = pairs.axis_x.data();
+  const double* __restrict ay = pairs.axis_y.data();
+  const double* __restrict az = pairs.axis_z.data();
+  const Index* __restrict first = in.first;
+  const Index* __restrict partner = in.partner;
+  const double* __restrict r = in.radius;
+  const double* __restrict m = in.mass;
+  const double* __restrict v = in.velocity->data();
+  const double* __restrict applied = in.applied_force->data();
+  const double gx = in.gravity.x(), gy = in.gravity.y(), gz = in.gravity.z(), drag = in.drag;
+  const std::size_t grains = in.grains;
+  for (; i < grains && first[i + 1] <= evaluated; ++i) {
+    const std::size_t c = 3 * i;
+    // m (g - drag v) + applied (body_force's terms, in its order)
     double f[3], a[3] = {0.0, 0.0, 0.0};
-    body_force(in_, i, f);
-    for (Index p = first[i]; p < first[i + 1]; ++p) {
+    f[0] = m[i] * (Drag ? gx - drag * v[c] : gx) + applied[c];
+    f[1] = m[i] * (Drag ? gy - drag * v[c + 1] : gy) + applied[c + 1];
+    f[2] = m[i] * (Drag ? gz - drag * v[c + 2] : gz) + applied[c + 2];
+    for (std::size_t p = first[i], end = first[i + 1]; p < end; ++p) {  // 64-bit: no rebasing at each grain
       const double px = fx[p], py = fy[p], pz = fz[p], qx = ax[p], qy = ay[p], qz = az[p];
       f[0] += px, f[1] += py, f[2] += pz;
       a[0] += qx, a[1] += qy, a[2] += qz;
@@ -273,14 +288,21 @@ void StreamingGrainSums::sum_up_to(std::size_t evaluated) {
       record[3] += qx, record[4] += qy, record[5] += qz;
     }
     // Complete now: every pair naming i as partner has an owner below i.
-    const std::size_t c = 3 * i;
     const double* g = records + 2 * c;
     const double* q = g + 3;
-    force_[c] = f[0] + g[0], force_[c + 1] = f[1] + g[1], force_[c + 2] = f[2] + g[2];
-    torque_[c] = r[i] * a[0] + r[i] * q[0], torque_[c + 1] = r[i] * a[1] + r[i] * q[1],
-    torque_[c + 2] = r[i] * a[2] + r[i] * q[2];
+    force[c] = f[0] + g[0], force[c + 1] = f[1] + g[1], force[c + 2] = f[2] + g[2];
+    torque[c] = r[i] * a[0] + r[i] * q[0], torque[c + 1] = r[i] * a[1] + r[i] * q[1],
+    torque[c + 2] = r[i] * a[2] + r[i] * q[2];
   }
-  next_grain_ = i;
+  return i;
+}
+
+}  // namespace
+
+void StreamingGrainSums::sum_up_to(std::size_t evaluated) {
+  next_grain_ = in_.drag != 0.0
+                    ? sum_finished_grains<true>(pairs_, in_, force_, torque_, partner_records_, next_grain_, evaluated)
+                    : sum_finished_grains<false>(pairs_, in_, force_, torque_, partner_records_, next_grain_, evaluated);
 }
 
 void sum_pair_forces(const PairColumns& pairs, const GrainSumInput& in, Vec3* force_out, Vec3* torque_out,
