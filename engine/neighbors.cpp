@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 namespace pendular {
 
@@ -21,6 +22,9 @@ void wrap_into_box(Particles& particles, const NeighborSettings& settings) {
 void NeighborList::build(Particles& particles, const NeighborSettings& settings) {
   settings_ = settings;
   const std::size_t n = particles.size();
+  if (n > max_listed_grains)
+    throw std::length_error("neighbor list: " + std::to_string(n) + " grains, more than the engine's " +
+                            std::to_string(max_listed_grains));
   frame_.periodic = settings.periodic;
   frame_.length = settings.periodic_box.extent();
   for (int axis = 0; axis < 2; ++axis)

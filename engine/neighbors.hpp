@@ -5,6 +5,8 @@
 // act across a gap up to their rupture distance).
 #include <algorithm>
 #include <array>
+#include <cstddef>
+#include <limits>
 #include <vector>
 
 #include "engine/particles.hpp"
@@ -41,6 +43,10 @@ struct MinimumImage {
         length_y(frame.periodic[1] ? frame.length.y() : 0.0),
         inverse_y(frame.periodic[1] ? 1.0 / frame.length.y() : 0.0) {}
 };
+
+// The most grains a list may hold: the pair kernel addresses a grain's packed triples with a signed
+// 32-bit offset, 3 i (engine/pair_kernel.cpp; with it GCC gathers, with a 64-bit one it did not).
+inline constexpr std::size_t max_listed_grains = static_cast<std::size_t>(std::numeric_limits<int>::max() / 3);
 
 // Half list in compressed rows: the pairs of grain i are first[i] .. first[i+1]-1, partner j > i,
 // sorted by j. incoming lists, for each grain j, the pairs where it is the partner, in pair order, so

@@ -22,7 +22,7 @@ struct Separation {
 template <bool Periodic>
 inline Separation separation(const double* x, const double* r, Index owner, Index partner, double length_x,
                              double inverse_x, double length_y, double inverse_y) {
-  const std::size_t i = 3 * std::size_t{owner}, j = 3 * std::size_t{partner};
+  const int i = 3 * static_cast<int>(owner), j = 3 * static_cast<int>(partner);
   Separation s;
   s.dx = x[j] - x[i];
   s.dy = x[j + 1] - x[i + 1];
@@ -108,7 +108,10 @@ struct ContactKernel {
   [[gnu::always_inline]] inline double operator()(std::size_t p) const {
     const Separation s = separation<Periodic>(x, r, owner[p], partner[p], image.length_x, image.inverse_x, image.length_y,
                                     image.inverse_y);
-    const std::size_t i = 3 * std::size_t{owner[p]}, j = 3 * std::size_t{partner[p]};
+    // Signed 32-bit offsets (below max_listed_grains): GCC then gathers all 20 values of a pair; with
+    // 64-bit ones it loaded six of them lane by lane through the stack (521 against 384 instructions
+    // per 8 pairs).
+    const int i = 3 * static_cast<int>(owner[p]), j = 3 * static_cast<int>(partner[p]);
     const double ri = r[owner[p]], rj = r[partner[p]];
     const double inverse_distance = 1.0 / s.distance;
     const double nx = s.dx * inverse_distance, ny = s.dy * inverse_distance, nz = s.dz * inverse_distance;
