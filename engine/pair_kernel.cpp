@@ -230,17 +230,31 @@ std::size_t add_capillary_forces(const CapillaryInput& in, PairColumns& out, std
 
 namespace {
 
-// m (g - drag v) + applied, with v read only when there is a drag (0 v adds nothing to g).
-inline void body_force(const GrainSumInput& in, std::size_t i, double* f) {
-  const double* m = in.mass;
-  const double* v = in.velocity->data();
-  const double* applied = in.applied_force->data();
-  const std::size_t c = 3 * i;
-  const double drag = in.drag;
-  f[0] = m[i] * (drag != 0.0 ? in.gravity.x() - drag * v[c] : in.gravity.x()) + applied[c];
-  f[1] = m[i] * (drag != 0.0 ? in.gravity.y() - drag * v[c + 1] : in.gravity.y()) + applied[c + 1];
-  f[2] = m[i] * (drag != 0.0 ? in.gravity.z() - drag * v[c + 2] : in.gravity.z()) + applied[c + 2];
-}
+// m (g - drag v) + applied, with v read only when there is a drag (0 v adds nothing to g); its inputs
+// in locals, so that a loop calling it keeps them in registers (through GrainSumInput GCC reloaded
+// them at every grain: a store through a double* may alias them).
+struct BodyForce {
+  const double* __restrict m;
+  const double* __restrict v;
+  const double* __restrict applied;
+  double gx, gy, gz, drag;
+
+  explicit BodyForce(const GrainSumInput& in)
+      : m(in.mass),
+        v(in.velocity->data()),
+        applied(in.applied_force->data()),
+        gx(in.gravity.x()),
+        gy(in.gravity.y()),
+        gz(in.gravity.z()),
+        drag(in.drag) {}
+
+  [[gnu::always_inline]] inline void operator()(std::size_t i, double* f) const {
+    const std::size_t c = 3 * i;
+    f[0] = m[i] * (drag != 0.0 ? gx - drag * v[c] : gx) + applied[c];
+    f[1] = m[i] * (drag != 0.0 ? gy - drag * v[c + 1] : gy) + applied[c + 1];
+    f[2] = m[i] * (drag != 0.0 ? gz - drag * v[c + 2] : gz) + applied[c + 2];
+  }
+};
 
 }  // namespace
 
@@ -248,64 +262,45 @@ StreamingGrainSums::StreamingGrainSums(const PairColumns& pairs, const GrainSumI
                                        std::vector<double>& partner_sums)
     : pairs_(pairs), in_(in), force_(force->data()), torque_(torque->data()) {
   partner_sums.assign(6 * in.grains, 0.0);
-  partner_records_ = partner_sums.data();
+  records_ = partner_sums.data();
 }
-
-namespace {
-
-// The loop of StreamingGrainSums::sum_up_to with everything it reads in locals (through the members,
-// GCC reloaded them at every grain: a store through a double* may alias them) and the drag's test
-// out of the loop. Returns the next grain to finish.
-template <bool Drag>
-std::size_t sum_finished_grains(const PairColumns& pairs, const GrainSumInput& in, double* __restrict force,
-                                double* __restrict torque, double* __restrict records, std::size_t i,
-                                std::size_t evaluated) {
-  const double* __restrict fx = pairs.force_x.data();
-  const double* __restrict fy = pairs.force_y.data();
-  const double* __restrict fz = pairs.force_z.data();
-  const double* __restrict ax = pairs.axis_x.data();
-  const double* __restrict ay = pairs.axis_y.data();
-  const double* __restrict az = pairs.axis_z.data();
-  const Index* __restrict first = in.first;
-  const Index* __restrict partner = in.partner;
-  const double* __restrict r = in.radius;
-  const double* __restrict m = in.mass;
-  const double* __restrict v = in.velocity->data();
-  const double* __restrict applied = in.applied_force->data();
-  const double gx = in.gravity.x(), gy = in.gravity.y(), gz = in.gravity.z(), drag = in.drag;
-  const std::size_t grains = in.grains;
-  for (; i < grains && first[i + 1] <= evaluated; ++i) {
-    const std::size_t c = 3 * i;
-    // m (g - drag v) + applied (body_force's terms, in its order)
-    double f[3], a[3] = {0.0, 0.0, 0.0};
-    f[0] = m[i] * (Drag ? gx - drag * v[c] : gx) + applied[c];
-    f[1] = m[i] * (Drag ? gy - drag * v[c + 1] : gy) + applied[c + 1];
-    f[2] = m[i] * (Drag ? gz - drag * v[c + 2] : gz) + applied[c + 2];
-    for (std::size_t p = first[i], end = first[i + 1]; p < end; ++p) {  // 64-bit: no rebasing at each grain
-      const double px = fx[p], py = fy[p], pz = fz[p], qx = ax[p], qy = ay[p], qz = az[p];
-      f[0] += px, f[1] += py, f[2] += pz;
-      a[0] += qx, a[1] += qy, a[2] += qz;
-      // One 6-double record a partner (force, then axis): one address for the six read-modify-writes.
-      double* record = records + 6 * std::size_t{partner[p]};
-      record[0] -= px, record[1] -= py, record[2] -= pz;
-      record[3] += qx, record[4] += qy, record[5] += qz;
-    }
-    // Complete now: every pair naming i as partner has an owner below i.
-    const double* g = records + 2 * c;
-    const double* q = g + 3;
-    force[c] = f[0] + g[0], force[c + 1] = f[1] + g[1], force[c + 2] = f[2] + g[2];
-    torque[c] = r[i] * a[0] + r[i] * q[0], torque[c + 1] = r[i] * a[1] + r[i] * q[1],
-    torque[c + 2] = r[i] * a[2] + r[i] * q[2];
-  }
-  return i;
-}
-
-}  // namespace
 
 void StreamingGrainSums::sum_up_to(std::size_t evaluated) {
-  next_grain_ = in_.drag != 0.0
-                    ? sum_finished_grains<true>(pairs_, in_, force_, torque_, partner_records_, next_grain_, evaluated)
-                    : sum_finished_grains<false>(pairs_, in_, force_, torque_, partner_records_, next_grain_, evaluated);
+  const double* __restrict fx = pairs_.force_x.data();
+  const double* __restrict fy = pairs_.force_y.data();
+  const double* __restrict fz = pairs_.force_z.data();
+  const double* __restrict ax = pairs_.axis_x.data();
+  const double* __restrict ay = pairs_.axis_y.data();
+  const double* __restrict az = pairs_.axis_z.data();
+  const Index* __restrict owner = in_.owner;
+  const Index* __restrict partner = in_.partner;
+  double* __restrict records = records_;
+  // Every new pair into both grains' records, in pair order: one flat loop, no branch on the rows
+  // (a loop over each grain's row mispredicted its exit once a grain, 2.8 pairs on the bench bed).
+  for (std::size_t p = next_pair_; p < evaluated; ++p) {
+    const double px = fx[p], py = fy[p], pz = fz[p], qx = ax[p], qy = ay[p], qz = az[p];
+    double* mine = records + 6 * std::size_t{owner[p]};
+    double* theirs = records + 6 * std::size_t{partner[p]};
+    mine[0] += px, mine[1] += py, mine[2] += pz, mine[3] += qx, mine[4] += qy, mine[5] += qz;
+    theirs[0] -= px, theirs[1] -= py, theirs[2] -= pz, theirs[3] += qx, theirs[4] += qy, theirs[5] += qz;
+  }
+  next_pair_ = std::max(next_pair_, evaluated);
+  // Grains whose rows are all in are complete: their partners' pairs have lower owners, so lie before.
+  const Index* __restrict first = in_.first;
+  const double* __restrict r = in_.radius;
+  const BodyForce body(in_);
+  double* __restrict force = force_;
+  double* __restrict torque = torque_;
+  std::size_t i = next_grain_;
+  for (; i < in_.grains && first[i + 1] <= evaluated; ++i) {
+    const std::size_t c = 3 * i;
+    const double* sum = records + 2 * c;
+    double f[3];
+    body(i, f);
+    force[c] = f[0] + sum[0], force[c + 1] = f[1] + sum[1], force[c + 2] = f[2] + sum[2];
+    torque[c] = r[i] * sum[3], torque[c + 1] = r[i] * sum[4], torque[c + 2] = r[i] * sum[5];
+  }
+  next_grain_ = i;
 }
 
 void sum_pair_forces(const PairColumns& pairs, const GrainSumInput& in, Vec3* force_out, Vec3* torque_out,
@@ -327,24 +322,26 @@ void sum_pair_forces(const PairColumns& pairs, const GrainSumInput& in, Vec3* fo
   double* torque = torque_out->data();
   const Index* incoming_first = in.incoming_first;
   const Index* incoming_pair = in.incoming_pair;
+  const BodyForce body(in);
   const std::size_t n = in.grains;
+  // Per grain, the additions of the one-thread records in their order: the pairs naming it as
+  // partner (in pair order), then its own.
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    double f[3], a[3] = {0.0, 0.0, 0.0}, s[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-    body_force(in, i, f);
-    for (Index p = first[i]; p < first[i + 1]; ++p) {
-      f[0] += fx[p], f[1] += fy[p], f[2] += fz[p];
-      a[0] += ax[p], a[1] += ay[p], a[2] += az[p];
-    }
+    double f[3], s[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+    body(i, f);
     for (Index k = incoming_first[i]; k < incoming_first[i + 1]; ++k) {
       const Index p = incoming_pair[k];
       s[0] -= fx[p], s[1] -= fy[p], s[2] -= fz[p];
       s[3] += ax[p], s[4] += ay[p], s[5] += az[p];
     }
+    for (Index p = first[i]; p < first[i + 1]; ++p) {
+      s[0] += fx[p], s[1] += fy[p], s[2] += fz[p];
+      s[3] += ax[p], s[4] += ay[p], s[5] += az[p];
+    }
     const std::size_t c = 3 * i;
     force[c] = f[0] + s[0], force[c + 1] = f[1] + s[1], force[c + 2] = f[2] + s[2];
-    torque[c] = r[i] * a[0] + r[i] * s[3], torque[c + 1] = r[i] * a[1] + r[i] * s[4],
-    torque[c + 2] = r[i] * a[2] + r[i] * s[5];
+    torque[c] = r[i] * s[3], torque[c + 1] = r[i] * s[4], torque[c + 2] = r[i] * s[5];
   }
 }
 

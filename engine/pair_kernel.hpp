@@ -74,6 +74,7 @@ std::size_t add_capillary_forces(const CapillaryInput& in, PairColumns& out, std
 // What the per-grain sums read besides the pair columns.
 struct GrainSumInput {
   const Index* first = nullptr;           // the neighbor list's rows (pairs owned by each grain)
+  const Index* owner = nullptr;           // of each pair
   const Index* partner = nullptr;
   const Index* incoming_first = nullptr;  // and, per grain, the pairs where it is the partner
   const Index* incoming_pair = nullptr;
@@ -86,19 +87,19 @@ struct GrainSumInput {
   std::size_t grains = 0;
 };
 
-// force_i = m_i (g - drag v_i) + applied_i + the pairs' forces (+f as owner, -f as partner) and
-// torque_i = r_i x (the pairs' axes). Each grain adds its own pairs in pair order, then those where it
-// is the partner in pair order, for any thread count: the sums are bit for bit the same. One thread
-// builds the partners' sums as the pairs stream by in `partner_sums` (scratch, resized and zeroed
-// here; a partner's index is above its owner's, so its sum is complete when the loop reaches it);
-// several threads gather them per grain.
+// force_i = m_i (g - drag v_i) + applied_i + the pairs' sum (-f as partner, +f as owner) and
+// torque_i = r_i x (the pairs' axes). The pairs' sum starts from 0 and adds, in pair order, those
+// naming i as partner and then i's own (pair order itself: a partner's pairs have lower owners), for
+// any thread count, so the sums are bit for bit the same. One thread adds every pair into both
+// grains' records in `partner_sums` (scratch, 6 doubles a grain, resized and zeroed here) as the pairs
+// stream by; several threads gather them per grain through the incoming lists.
 void sum_pair_forces(const PairColumns& pairs, const GrainSumInput& in, Vec3* force, Vec3* torque,
                      std::vector<double>& partner_sums, bool parallel);
 
-// One thread's sum_pair_forces, grain by grain as the pairs become final: sum_up_to(e) completes
-// every grain whose own pairs all lie below e (pairs [0, e) evaluated), so that the kernel and the
-// sums can take the pairs block by block. Same order of additions, same bits, as one call of
-// sum_pair_forces without threads. `partner_sums` is zeroed on construction.
+// One thread's sum_pair_forces as the pairs become final: sum_up_to(e) adds the pairs [previous e,
+// e) and completes every grain whose own pairs all lie below e, so that the kernel and the sums can
+// take the pairs block by block. Same order of additions, same bits, as one call of sum_pair_forces
+// without threads. `partner_sums` is zeroed on construction.
 class StreamingGrainSums {
  public:
   StreamingGrainSums(const PairColumns& pairs, const GrainSumInput& in, Vec3* force, Vec3* torque,
@@ -111,8 +112,9 @@ class StreamingGrainSums {
   GrainSumInput in_;
   double* force_;
   double* torque_;
-  double* partner_records_ = nullptr;  // per grain: the partners' force sum, then their axes' sum
+  double* records_ = nullptr;  // per grain: its pairs' force sum, then their axes' sum
   std::size_t next_grain_ = 0;
+  std::size_t next_pair_ = 0;
 };
 
 // The gaps alone, bit for bit those evaluate_pair_contacts computes (for a restored state's flags).

@@ -441,6 +441,7 @@ void Simulation::add_capillary_forces(std::size_t begin, std::size_t end, std::s
 GrainSumInput Simulation::grain_sum_input() const {
   GrainSumInput in;
   in.first = neighbors_.first.data();
+  in.owner = neighbors_.owner.data();
   in.partner = neighbors_.partner.data();
   in.incoming_first = neighbors_.incoming_first.data();
   in.incoming_pair = neighbors_.incoming_pair.data();

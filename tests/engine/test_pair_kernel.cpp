@@ -146,7 +146,7 @@ bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
 // A neighbor list's shape: rows of pairs by owner, partners above their owner, some grains with no
 // row and some never a partner; pair results drawn at random, a third of them zero (apart).
 struct Rows {
-  std::vector<Index> first, partner, incoming_first, incoming_pair;
+  std::vector<Index> first, owner, partner, incoming_first, incoming_pair;
   PairColumns pairs;
   std::vector<double> mass, radius;
   std::vector<Vec3> velocity, applied;
@@ -162,6 +162,7 @@ Rows random_rows(std::size_t grains, std::uint32_t seed) {
     const int length = i + 1 < grains ? row_length(rng) : 0;
     for (int k = 0; k < length; ++k) {
       std::uniform_int_distribution<std::size_t> above(i + 1, std::min(grains - 1, i + 40));
+      r.owner.push_back(static_cast<Index>(i));
       r.partner.push_back(static_cast<Index>(above(rng)));
     }
     r.first.push_back(static_cast<Index>(r.partner.size()));
@@ -193,6 +194,7 @@ Rows random_rows(std::size_t grains, std::uint32_t seed) {
 GrainSumInput sum_input(const Rows& r, double drag) {
   GrainSumInput in;
   in.first = r.first.data();
+  in.owner = r.owner.data();
   in.partner = r.partner.data();
   in.incoming_first = r.incoming_first.data();
   in.incoming_pair = r.incoming_pair.data();
