@@ -109,8 +109,8 @@ struct ContactKernel {
     const Separation s = separation<Periodic>(x, r, owner[p], partner[p], image.length_x, image.inverse_x, image.length_y,
                                     image.inverse_y);
     // Signed 32-bit offsets (below max_listed_grains): GCC then gathers all 20 values of a pair; with
-    // 64-bit ones it loaded six of them lane by lane through the stack (521 against 384 instructions
-    // per 8 pairs).
+    // 64-bit ones it loaded six of them lane by lane through the stack (with 256-bit vectors: 521
+    // against 384 instructions per 8 pairs).
     const int i = 3 * static_cast<int>(owner[p]), j = 3 * static_cast<int>(partner[p]);
     const double ri = r[owner[p]], rj = r[partner[p]];
     const double inverse_distance = 1.0 / s.distance;

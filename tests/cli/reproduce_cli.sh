@@ -25,9 +25,24 @@ grep -q "^## Speed against accuracy" "$report/report.md" || fail "the report has
 [ -s "$report/speed_accuracy.png" ] && [ -s "$report/speed_accuracy.csv" ] || fail "the speed/accuracy chart is incomplete"
 # Test profile: the base scene and the 0.1 mm scene, each its knob's value once -> two table rows.
 [ "$(grep -c '^| output interval |' "$report/report.md")" = 2 ] || fail "expected 2 speed/accuracy rows for the test profile's knob"
-# Its knob records the same trajectory more or less often, so c and mu move by the records' sampling
-# only and the study's check passes (a knob that changed the trajectory would make it a draw).
-grep -q "^| speed.chosen_within | pass" "$report/report.md" || fail "the study's check did not pass: $(grep '^| speed.chosen_within |' "$report/report.md")"
+# Its knob records the same trajectory less often: every record of the 0.1 mm scene is the base
+# scene's record at the same shear distance, bit for bit, dry and wet (a knob that leaked into the
+# dynamics would fail this). Whether the study's check then passes depends on the realization: c is
+# the difference of two noisy steady states, a few Pa in some 558-grain samples, and the sampling
+# alone can move it by more than its band. So the check must give a verdict, not a pass.
+records() {  # "distance tau", one record a line, at full precision
+  h5dump -m %.17g -y -w 0 -d /series/shear_distance -d /series/tau "$1" |
+    awk '/^ *DATASET/ {k++} /DATA \{/ {getline; if ($0 ~ /[0-9]/) {gsub(/ /, ""); line[k] = $0}}
+         END {n = split(line[1], d, ","); split(line[2], t, ","); for (i = 1; i <= n; i++) print d[i], t[i]}'
+}
+for w in 0 0.01; do
+  study="$out/results/speed-accuracy"
+  awk 'NR == FNR {base[$1] = $2; next} {n++; if (!($1 in base) || base[$1] != $2) bad++} END {exit !(n > 2 && bad == 0)}' \
+    <(records "$study/base/sigma-300Pa_w-$w.h5") <(records "$study/interval-0.1mm/sigma-300Pa_w-$w.h5") ||
+    fail "w = $w: the 0.1 mm output interval's records are not the base scene's (the knob changed the trajectory)"
+done
+grep -Eq "^\| speed.chosen_within \| (pass|fail) \| [0-9.e+-]+ \|" "$report/report.md" ||
+  fail "the study's check gave no verdict: $(grep '^| speed.chosen_within |' "$report/report.md")"
 grep -q "^| table2.c_th | pass" "$report/report.md" || fail "no Table II verdict"
 grep -q "data:image/png;base64," "$report/report.html" || fail "the HTML does not embed its figures"
 grep -q "checks: \*\*" "$report/report.md" || fail "no summary line"
