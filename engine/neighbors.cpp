@@ -19,12 +19,16 @@ void wrap_into_box(Particles& particles, const NeighborSettings& settings) {
   }
 }
 
+void require_listable(std::size_t grains) {
+  if (grains > max_listed_grains)
+    throw std::length_error("neighbor list: " + std::to_string(grains) + " grains, more than the engine's " +
+                            std::to_string(max_listed_grains));
+}
+
 void NeighborList::build(Particles& particles, const NeighborSettings& settings) {
   settings_ = settings;
   const std::size_t n = particles.size();
-  if (n > max_listed_grains)
-    throw std::length_error("neighbor list: " + std::to_string(n) + " grains, more than the engine's " +
-                            std::to_string(max_listed_grains));
+  require_listable(n);
   frame_.periodic = settings.periodic;
   frame_.length = settings.periodic_box.extent();
   for (int axis = 0; axis < 2; ++axis)

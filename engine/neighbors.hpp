@@ -48,6 +48,9 @@ struct MinimumImage {
 // 32-bit offset, 3 i (engine/pair_kernel.cpp; with it GCC gathers, with a 64-bit one it did not).
 inline constexpr std::size_t max_listed_grains = static_cast<std::size_t>(std::numeric_limits<int>::max() / 3);
 
+// Throws std::length_error, naming both counts, when `grains` is above max_listed_grains.
+void require_listable(std::size_t grains);
+
 // Half list in compressed rows: the pairs of grain i are first[i] .. first[i+1]-1, partner j > i,
 // sorted by j. incoming lists, for each grain j, the pairs where it is the partner, in pair order, so
 // forces can be gathered per grain without atomics in a fixed order (deterministic for any thread count).

@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
+#include <limits>
 #include <set>
+#include <stdexcept>
 #include <tuple>
 #include <utility>
 
@@ -123,4 +125,13 @@ TEST_CASE("the spatial sort numbers grains cell by cell and keeps each grain who
   const Particles once = grains;
   sort_spatially(grains, cell);
   CHECK(grains.position == once.position);
+}
+
+// The pair kernel addresses a grain's triple with a signed 32-bit offset 3 i; a list larger than that
+// must be refused before it is built, not wrap silently.
+TEST_CASE("a list refuses more grains than the kernel's 32-bit offsets address", "[neighbors]") {
+  CHECK(3 * max_listed_grains <= static_cast<std::size_t>(std::numeric_limits<int>::max()));
+  CHECK(3 * (max_listed_grains + 1) > static_cast<std::size_t>(std::numeric_limits<int>::max()));
+  CHECK_NOTHROW(require_listable(max_listed_grains));
+  CHECK_THROWS_AS(require_listable(max_listed_grains + 1), std::length_error);
 }
