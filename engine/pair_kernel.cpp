@@ -259,10 +259,10 @@ struct BodyForce {
 }  // namespace
 
 StreamingGrainSums::StreamingGrainSums(const PairColumns& pairs, const GrainSumInput& in, Vec3* force, Vec3* torque,
-                                       std::vector<double>& partner_sums)
+                                       std::vector<double>& grain_records)
     : pairs_(pairs), in_(in), force_(force->data()), torque_(torque->data()) {
-  partner_sums.assign(6 * in.grains, 0.0);
-  records_ = partner_sums.data();
+  grain_records.assign(6 * in.grains, 0.0);
+  records_ = grain_records.data();
 }
 
 void StreamingGrainSums::sum_up_to(std::size_t evaluated) {
@@ -304,9 +304,9 @@ void StreamingGrainSums::sum_up_to(std::size_t evaluated) {
 }
 
 void sum_pair_forces(const PairColumns& pairs, const GrainSumInput& in, Vec3* force_out, Vec3* torque_out,
-                     std::vector<double>& partner_sums, bool parallel) {
+                     std::vector<double>& grain_records, bool parallel) {
   if (!parallel) {
-    StreamingGrainSums sums(pairs, in, force_out, torque_out, partner_sums);
+    StreamingGrainSums sums(pairs, in, force_out, torque_out, grain_records);
     sums.finish();
     return;
   }

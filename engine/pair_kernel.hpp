@@ -91,19 +91,19 @@ struct GrainSumInput {
 // torque_i = r_i x (the pairs' axes). The pairs' sum starts from 0 and adds, in pair order, those
 // naming i as partner and then i's own (pair order itself: a partner's pairs have lower owners), for
 // any thread count, so the sums are bit for bit the same. One thread adds every pair into both
-// grains' records in `partner_sums` (scratch, 6 doubles a grain, resized and zeroed here) as the pairs
+// grains' records in `grain_records` (scratch, 6 doubles a grain, resized and zeroed here) as the pairs
 // stream by; several threads gather them per grain through the incoming lists.
 void sum_pair_forces(const PairColumns& pairs, const GrainSumInput& in, Vec3* force, Vec3* torque,
-                     std::vector<double>& partner_sums, bool parallel);
+                     std::vector<double>& grain_records, bool parallel);
 
 // One thread's sum_pair_forces as the pairs become final: sum_up_to(e) adds the pairs [previous e,
 // e) and completes every grain whose own pairs all lie below e, so that the kernel and the sums can
 // take the pairs block by block. Same order of additions, same bits, as one call of sum_pair_forces
-// without threads. `partner_sums` is zeroed on construction.
+// without threads. `grain_records` is zeroed on construction.
 class StreamingGrainSums {
  public:
   StreamingGrainSums(const PairColumns& pairs, const GrainSumInput& in, Vec3* force, Vec3* torque,
-                     std::vector<double>& partner_sums);
+                     std::vector<double>& grain_records);
   void sum_up_to(std::size_t evaluated);
   void finish() { sum_up_to(in_.first[in_.grains]); }  // every pair evaluated: the remaining grains
 

@@ -395,7 +395,7 @@ void Simulation::accumulate_pair_forces() {
   }
   constexpr std::size_t block = 256;  // pairs: their columns (64-88 B a pair) stay in the first-level cache
   const GrainSumInput sum_input = grain_sum_input();
-  StreamingGrainSums sums(pair_, sum_input, particles_.force.data(), particles_.torque.data(), partner_sums_);
+  StreamingGrainSums sums(pair_, sum_input, particles_.force.data(), particles_.torque.data(), grain_records_);
   double worst_excess = -1.0;
   for (std::size_t begin = 0, pairs = neighbors_.pair_count(); begin < pairs; begin += block) {
     const std::size_t end = std::min(pairs, begin + block);
@@ -456,7 +456,7 @@ GrainSumInput Simulation::grain_sum_input() const {
 }
 
 void Simulation::sum_pair_forces(bool parallel) {
-  pendular::sum_pair_forces(pair_, grain_sum_input(), particles_.force.data(), particles_.torque.data(), partner_sums_,
+  pendular::sum_pair_forces(pair_, grain_sum_input(), particles_.force.data(), particles_.torque.data(), grain_records_,
                             parallel);
 }
 

@@ -178,7 +178,7 @@ class Simulation {
   std::vector<Vec3> wall_contribution_force_, wall_contribution_torque_;
   PairLawColumns law_columns_;
   PairColumns pair_;  // what each listed pair exerted at the last evaluation
-  std::vector<double> partner_sums_;  // one thread: the partners' sums, built as the pairs stream by (scratch)
+  std::vector<double> grain_records_;  // one thread: each grain's pair sums, built as the pairs stream by (scratch)
   std::vector<double> pair_damping_;  // gamma_n of each listed pair, fixed between builds
   std::vector<Index> pair_law_;       // each listed pair's law, fixed between builds
   std::optional<LiquidBridges> liquid_;
