@@ -37,10 +37,10 @@ struct AttributionReport {
   double coordination = 0;          // z = 2 bonds / grains
 };
 
-// The bridges' law coefficients by pair, one column each, so that the capillary pass over the pairs
-// vectorizes (engine/pair_kernel.hpp, add_capillary_forces).
+// The bridges' law coefficients by pair, one column each, so that the pair kernel reads them with
+// vector loads (engine/pair_kernel.hpp, PairKernelInput::bonds).
 struct CapillaryColumns {
-  // f_c in contact is scaled_exp_b + scaled_c (make_capillary_bridge): not stored, the pass adds them.
+  // f_c in contact is scaled_exp_b + scaled_c (make_capillary_bridge): not stored, the kernel adds them.
   std::vector<double> scaled_exp_b, scaled_c, decay, rupture_gap;
 
   void assign(std::size_t pairs) {

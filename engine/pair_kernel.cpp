@@ -37,18 +37,18 @@ inline Separation separation(const double* x, const double* r, Index owner, Inde
 }
 }  // namespace
 
-void PairColumns::resize(std::size_t pairs, bool with_normals) {
+void PairColumns::resize(std::size_t pairs) {
   for (auto* column : {&force_x, &force_y, &force_z, &axis_x, &axis_y, &axis_z, &normal_force, &gap})
     column->resize(pairs);
-  for (auto* column : {&normal_x, &normal_y, &normal_z}) column->resize(with_normals ? pairs : 0);
 }
 
 namespace {
 
-// The contact law of one listed pair, written to its columns; returns its overlap beyond the bound
-// (negative when within it). UniformLaw: one law for every pair (one material), read once instead
-// of gathered per pair. Inlined into the loops below, which the compiler vectorizes over pairs.
-template <bool UniformLaw, bool KeepNormals, bool Periodic>
+// The contact law of one listed pair and (Wet) its bond's capillary force, written to its columns;
+// returns its overlap beyond the bound (negative when within it) and adds 1 to `stretched` when its
+// bond is beyond rupture (a double, so that both reductions run in the same lanes). UniformLaw: one law for every pair (one material), read once instead of gathered per pair.
+// Inlined into the loops below, which the compiler vectorizes over pairs.
+template <bool UniformLaw, bool Wet, bool Periodic>
 struct ContactKernel {
   const double* x;
   const double* v;
@@ -71,9 +71,12 @@ struct ContactKernel {
   double* az;
   double* fn_out;
   double* gap_out;
-  double* nx_out;
-  double* ny_out;
-  double* nz_out;
+  // The bonds' columns (Wet), each read whether or not its lane holds a bond: plain vector loads.
+  const double* volume;
+  const double* scaled_exp_b;
+  const double* scaled_c;
+  const double* decay;
+  const double* rupture_gap;
   double uniform_stiffness, uniform_friction, uniform_ratio;
 
   ContactKernel(const PairKernelInput& in, PairColumns& out)
@@ -98,14 +101,16 @@ struct ContactKernel {
         az(out.axis_z.data()),
         fn_out(out.normal_force.data()),
         gap_out(out.gap.data()),
-        nx_out(out.normal_x.data()),
-        ny_out(out.normal_y.data()),
-        nz_out(out.normal_z.data()),
+        volume(in.bonds ? in.bonds->volume : nullptr),
+        scaled_exp_b(in.bonds ? in.bonds->scaled_exp_b : nullptr),
+        scaled_c(in.bonds ? in.bonds->scaled_c : nullptr),
+        decay(in.bonds ? in.bonds->decay : nullptr),
+        rupture_gap(in.bonds ? in.bonds->rupture_gap : nullptr),
         uniform_stiffness(stiffness[0]),
         uniform_friction(friction[0]),
         uniform_ratio(tangential_ratio[0]) {}
 
-  [[gnu::always_inline]] inline double operator()(std::size_t p) const {
+  [[gnu::always_inline]] inline double operator()(std::size_t p, double& stretched) const {
     const Separation s = separation<Periodic>(x, r, owner[p], partner[p], image.length_x, image.inverse_x, image.length_y,
                                     image.inverse_y);
     // Signed 32-bit offsets (below max_listed_grains): GCC then gathers all 20 values of a pair; with
@@ -138,94 +143,77 @@ struct ContactKernel {
     const double capped = threshold / std::sqrt(sliding_sq);
     const double scale = touching ? (gamma_t * gamma_t * sliding_sq <= threshold * threshold ? gamma_t : capped) : 0.0;
     const double tx = scale * sx, ty = scale * sy, tz = scale * sz;
-    fx[p] = tx - normal_force * nx;
-    fy[p] = ty - normal_force * ny;
-    fz[p] = tz - normal_force * nz;
+    double force_x = tx - normal_force * nx, force_y = ty - normal_force * ny, force_z = tz - normal_force * nz;
+    double total_normal = normal_force;
+    if constexpr (Wet) {
+      // Eq. cohesion-law; in contact (gap <= 0) the exponential is exactly 1, so this is f_c(0), the
+      // contact value scaled_exp_b + scaled_c that make_capillary_bridge gives.
+      const bool bonded = volume[p] > 0.0, beyond = gap > rupture_gap[p];
+      const double capillary = scaled_exp_b[p] * exp_of_nonpositive(decay[p] * std::max(gap, 0.0)) + scaled_c[p];
+      const bool holds = bonded && !beyond;
+      total_normal = holds ? normal_force + capillary : normal_force;
+      force_x = holds ? force_x - capillary * nx : force_x;
+      force_y = holds ? force_y - capillary * ny : force_y;
+      force_z = holds ? force_z - capillary * nz : force_z;
+      stretched += bonded && beyond ? 1.0 : 0.0;
+    }
+    fx[p] = force_x;
+    fy[p] = force_y;
+    fz[p] = force_z;
     ax[p] = ny * tz - nz * ty;
     ay[p] = nz * tx - nx * tz;
     az[p] = nx * ty - ny * tx;
-    fn_out[p] = normal_force;
+    fn_out[p] = total_normal;
     gap_out[p] = gap;
-    if constexpr (KeepNormals) {
-      nx_out[p] = nx;
-      ny_out[p] = ny;
-      nz_out[p] = nz;
-    }
     // Non-touching pairs have gap >= 0, so their excess is negative: no mask needed.
     return -gap - bound * std::min(ri, rj);
   }
 };
 
-template <bool UniformLaw, bool KeepNormals, bool Periodic>
-double contacts(const PairKernelInput& in, PairColumns& out, bool parallel) {
-  const ContactKernel<UniformLaw, KeepNormals, Periodic> kernel(in, out);
-  double worst_excess = -1.0;
+template <bool UniformLaw, bool Wet, bool Periodic>
+PairOutcome contacts(const PairKernelInput& in, PairColumns& out, bool parallel) {
+  const ContactKernel<UniformLaw, Wet, Periodic> kernel(in, out);
+  double worst_excess = -1.0, stretched = 0.0;
   const std::size_t pairs = in.pairs;
-#pragma omp parallel for simd schedule(simd : static) reduction(max : worst_excess) if (parallel : parallel)
-  for (std::size_t p = 0; p < pairs; ++p) worst_excess = std::max(worst_excess, kernel(p));
-  return worst_excess;
+#pragma omp parallel for simd schedule(simd : static) reduction(max : worst_excess) reduction(+ : stretched) \
+    if (parallel : parallel)
+  for (std::size_t p = 0; p < pairs; ++p) worst_excess = std::max(worst_excess, kernel(p, stretched));
+  return {worst_excess, static_cast<std::size_t>(stretched)};
 }
 
-template <bool UniformLaw, bool KeepNormals, bool Periodic>
-double contacts_in_range(const PairKernelInput& in, PairColumns& out, std::size_t begin, std::size_t end) {
-  const ContactKernel<UniformLaw, KeepNormals, Periodic> kernel(in, out);
-  double worst_excess = -1.0;
-#pragma omp simd reduction(max : worst_excess)
-  for (std::size_t p = begin; p < end; ++p) worst_excess = std::max(worst_excess, kernel(p));
-  return worst_excess;
+template <bool UniformLaw, bool Wet, bool Periodic>
+PairOutcome contacts_in_range(const PairKernelInput& in, PairColumns& out, std::size_t begin, std::size_t end) {
+  const ContactKernel<UniformLaw, Wet, Periodic> kernel(in, out);
+  double worst_excess = -1.0, stretched = 0.0;
+#pragma omp simd reduction(max : worst_excess) reduction(+ : stretched)
+  for (std::size_t p = begin; p < end; ++p) worst_excess = std::max(worst_excess, kernel(p, stretched));
+  return {worst_excess, static_cast<std::size_t>(stretched)};
 }
 
-// Calls run.template operator()<UniformLaw, KeepNormals, Periodic>() with the input's flags as
-// template arguments: each combination is its own loop, with no test of a flag inside it.
+// Calls run.template operator()<UniformLaw, Wet, Periodic>() with the input's flags as template
+// arguments: each combination is its own loop, with no test of a flag inside it.
 template <typename Run>
-double with_kernel_flags(const PairKernelInput& in, bool keep_normals, Run&& run) {
+PairOutcome with_kernel_flags(const PairKernelInput& in, Run&& run) {
   const bool uniform = in.laws->stiffness.size() == 1;
   const bool periodic = in.frame.periodic[0] || in.frame.periodic[1];
-  const auto with_periodic = [&]<bool U, bool K>() {
-    return periodic ? run.template operator()<U, K, true>() : run.template operator()<U, K, false>();
+  const bool wet = in.bonds != nullptr;
+  const auto with_periodic = [&]<bool U, bool W>() {
+    return periodic ? run.template operator()<U, W, true>() : run.template operator()<U, W, false>();
   };
-  const auto with_normals = [&]<bool U>() {
-    return keep_normals ? with_periodic.template operator()<U, true>() : with_periodic.template operator()<U, false>();
+  const auto with_wet = [&]<bool U>() {
+    return wet ? with_periodic.template operator()<U, true>() : with_periodic.template operator()<U, false>();
   };
-  return uniform ? with_normals.template operator()<true>() : with_normals.template operator()<false>();
+  return uniform ? with_wet.template operator()<true>() : with_wet.template operator()<false>();
 }
 
 }  // namespace
 
-double evaluate_pair_contacts(const PairKernelInput& in, PairColumns& out, bool parallel, bool keep_normals) {
-  return with_kernel_flags(in, keep_normals, [&]<bool U, bool K, bool P>() { return contacts<U, K, P>(in, out, parallel); });
+PairOutcome evaluate_pair_contacts(const PairKernelInput& in, PairColumns& out, bool parallel) {
+  return with_kernel_flags(in, [&]<bool U, bool W, bool P>() { return contacts<U, W, P>(in, out, parallel); });
 }
 
-double evaluate_pair_contacts(const PairKernelInput& in, PairColumns& out, std::size_t begin, std::size_t end,
-                              bool keep_normals) {
-  return with_kernel_flags(in, keep_normals,
-                           [&]<bool U, bool K, bool P>() { return contacts_in_range<U, K, P>(in, out, begin, end); });
-}
-
-std::size_t add_capillary_forces(const CapillaryInput& in, PairColumns& out, std::size_t begin, std::size_t end) {
-  const double* gaps = out.gap.data();
-  const double *nx = out.normal_x.data(), *ny = out.normal_y.data(), *nz = out.normal_z.data();
-  double *fx = out.force_x.data(), *fy = out.force_y.data(), *fz = out.force_z.data(), *fn = out.normal_force.data();
-  // Local pointers, every coefficient read whether or not its lane needs it: plain vector loads
-  // (through `in` the compiler gathered each one).
-  const double *volume = in.volume, *rupture = in.rupture_gap;
-  const double *scaled_exp_b = in.scaled_exp_b, *scaled_c = in.scaled_c, *decay = in.decay;
-  std::size_t stretched = 0;
-#pragma omp simd reduction(+ : stretched)
-  for (std::size_t p = begin; p < end; ++p) {
-    const double gap = gaps[p];
-    const bool bonded = volume[p] > 0.0, beyond = gap > rupture[p];
-    // Eq. cohesion-law; in contact (gap <= 0) the exponential is exactly 1, so this is f_c(0), the
-    // contact value scaled_exp_b + scaled_c that make_capillary_bridge gives.
-    const double capillary = scaled_exp_b[p] * exp_of_nonpositive(decay[p] * std::max(gap, 0.0)) + scaled_c[p];
-    const bool holds = bonded && !beyond;
-    fn[p] = holds ? fn[p] + capillary : fn[p];
-    fx[p] = holds ? fx[p] - capillary * nx[p] : fx[p];
-    fy[p] = holds ? fy[p] - capillary * ny[p] : fy[p];
-    fz[p] = holds ? fz[p] - capillary * nz[p] : fz[p];
-    stretched += static_cast<std::size_t>(bonded && beyond);
-  }
-  return stretched;
+PairOutcome evaluate_pair_contacts(const PairKernelInput& in, PairColumns& out, std::size_t begin, std::size_t end) {
+  return with_kernel_flags(in, [&]<bool U, bool W, bool P>() { return contacts_in_range<U, W, P>(in, out, begin, end); });
 }
 
 namespace {

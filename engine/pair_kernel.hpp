@@ -3,7 +3,7 @@
 // the compiler vectorizes (PHYSICS.md, "Contact law"): pairs in SIMD lanes, branches as masks, the
 // results in columns, one per component. Compiled with -ffp-contract=off: the vector body and its scalar remainder then give
 // the same bits for every pair, so results do not depend on where a thread's share of pairs starts.
-// The capillary pass is a second loop of the same kind over the pairs (add_capillary_forces).
+// In wet runs the same loop adds the bonds' capillary force (Eq. cohesion-law) to each pair.
 #include <cstddef>
 #include <vector>
 
@@ -18,9 +18,8 @@ struct PairColumns {
   std::vector<double> axis_x, axis_y, axis_z;        // n x f_t: torque = radius x this, on both grains
   std::vector<double> normal_force;                  // f_n, positive in compression, N
   std::vector<double> gap;                           // delta_n, m (negative = overlap)
-  std::vector<double> normal_x, normal_y, normal_z;  // unit n from owner to partner (kept for wet runs only)
 
-  void resize(std::size_t pairs, bool with_normals);
+  void resize(std::size_t pairs);
   Vec3 force(std::size_t p) const { return {force_x[p], force_y[p], force_z[p]}; }
   Vec3 torque_axis(std::size_t p) const { return {axis_x[p], axis_y[p], axis_z[p]}; }
 };
@@ -28,6 +27,15 @@ struct PairColumns {
 // The pair laws by index (material_i * materials + material_j), as columns the kernel gathers from.
 struct PairLawColumns {
   std::vector<double> stiffness, friction, tangential_damping_ratio;
+};
+
+// The bonds' law coefficients by pair (engine/bridges.hpp, CapillaryColumns) and their volumes.
+struct CapillaryInput {
+  const double* volume = nullptr;  // m^3; 0 = no bond
+  const double* scaled_exp_b = nullptr;
+  const double* scaled_c = nullptr;
+  const double* decay = nullptr;
+  const double* rupture_gap = nullptr;
 };
 
 struct PairKernelInput {
@@ -42,34 +50,25 @@ struct PairKernelInput {
   const PairLawColumns* laws = nullptr;
   PeriodicFrame frame;
   double overlap_bound = 0.05;        // fraction of the smaller radius
+  const CapillaryInput* bonds = nullptr;  // wet runs: the bonds by pair; null: dry
   std::size_t pairs = 0;
 };
 
-// Fills `out` (sized to the pairs) with the contact forces of every pair, zero where the pair does
-// not touch, and returns the largest overlap beyond the bound, m (> 0: some pair is past it). With
-// `keep_normals` it also stores each pair's unit normal (the capillary pass adds along it).
-// Threads share the pairs when `parallel`; each pair's result is the same either way.
-double evaluate_pair_contacts(const PairKernelInput& in, PairColumns& out, bool parallel, bool keep_normals);
+// What one evaluation found besides the columns.
+struct PairOutcome {
+  double worst_excess = -1.0;  // the largest overlap beyond the bound, m (> 0: some pair is past it)
+  std::size_t stretched = 0;   // bonded pairs beyond their rupture distance (the caller breaks them)
+};
+
+// Fills `out` (sized to the pairs) with the force of every pair: the contact law (zero where the pair
+// does not touch) plus, with `in.bonds`, Eq. cohesion-law's attraction along the normal for every
+// bonded pair within its rupture distance, in contact or across a gap. Threads share the pairs when
+// `parallel`; each pair's result is the same either way.
+PairOutcome evaluate_pair_contacts(const PairKernelInput& in, PairColumns& out, bool parallel);
 
 // The same for the pairs [begin, end) only, on the calling thread (same bits pair by pair): one
 // thread evaluates a block at a time and sums it while it is still in cache (StreamingGrainSums).
-double evaluate_pair_contacts(const PairKernelInput& in, PairColumns& out, std::size_t begin, std::size_t end,
-                              bool keep_normals);
-
-// The bonds' law coefficients by pair (engine/bridges.hpp, CapillaryColumns) and their volumes.
-struct CapillaryInput {
-  const double* volume = nullptr;  // m^3; 0 = no bond
-  const double* scaled_exp_b = nullptr;
-  const double* scaled_c = nullptr;
-  const double* decay = nullptr;
-  const double* rupture_gap = nullptr;
-};
-
-// Adds Eq. cohesion-law's attraction along the kept normals to every bonded pair of [begin, end)
-// whose gap is within its rupture distance, in one loop over the pairs with the bond and the
-// rupture as masks, and returns how many bonded pairs are beyond rupture (the caller breaks them).
-// Pairs without a force keep their columns' bits.
-std::size_t add_capillary_forces(const CapillaryInput& in, PairColumns& out, std::size_t begin, std::size_t end);
+PairOutcome evaluate_pair_contacts(const PairKernelInput& in, PairColumns& out, std::size_t begin, std::size_t end);
 
 // What the per-grain sums read besides the pair columns.
 struct GrainSumInput {

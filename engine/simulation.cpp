@@ -370,37 +370,46 @@ PairKernelInput Simulation::pair_kernel_input() const {
 
 // One contact kernel for dry and wet runs (vectorized over pairs); the capillary part is compiled in
 // only for Wet. A wet pair interacts while its bond holds, in contact or across a gap. One thread
-// takes the pairs in blocks that stay in cache from the kernel through the capillary pass to the
-// sums (the order of every addition is unchanged, so the bits are those of one whole pass).
+// takes the pairs in blocks that stay in cache from the kernel to the sums (the order of every
+// addition is unchanged, so the bits are those of one whole pass).
 template <bool Wet>
 void Simulation::accumulate_pair_forces() {
   const bool parallel = omp_get_max_threads() > 1 && particles_.size() >= settings_.min_parallel_grains;
-  pair_.resize(neighbors_.pair_count(), Wet);  // a no-op between rebuilds; wetting a dry state adds the normals
-  const PairKernelInput kernel_input = pair_kernel_input();
-  if constexpr (Wet) start_bond_events(parallel ? omp_get_max_threads() : 1);
+  pair_.resize(neighbors_.pair_count());  // a no-op between rebuilds
+  PairKernelInput kernel_input = pair_kernel_input();
+  CapillaryInput bonds;
+  if constexpr (Wet) {
+    const LiquidBridges& liquid = *liquid_;
+    const CapillaryColumns& law = liquid.bridges;
+    bonds = {liquid.volume.data(), law.scaled_exp_b.data(), law.scaled_c.data(), law.decay.data(), law.rupture_gap.data()};
+    kernel_input.bonds = &bonds;
+    start_bond_events(parallel ? omp_get_max_threads() : 1);
+  }
   if (parallel) {
-    const double worst_excess = evaluate_pair_contacts(kernel_input, pair_, true, Wet);
+    const PairOutcome outcome = evaluate_pair_contacts(kernel_input, pair_, true);
     if constexpr (Wet) {
 #pragma omp parallel
       {
         // Static blocks, one a thread: in thread order the event lists are in pair order.
         const std::size_t pairs = neighbors_.pair_count(), threads = static_cast<std::size_t>(omp_get_num_threads());
         const std::size_t thread = static_cast<std::size_t>(omp_get_thread_num()), share = (pairs + threads - 1) / threads;
-        add_capillary_forces(std::min(pairs, thread * share), std::min(pairs, (thread + 1) * share), thread);
+        record_bond_events(std::min(pairs, thread * share), std::min(pairs, (thread + 1) * share), thread,
+                           outcome.stretched > 0);
       }
     }
-    if (worst_excess > 0.0) report_overlap();
+    if (outcome.worst_excess > 0.0) report_overlap();
     sum_pair_forces(true);
     return;
   }
-  constexpr std::size_t block = 256;  // pairs: their columns (64-88 B a pair) stay in the first-level cache
+  constexpr std::size_t block = 256;  // pairs: their columns (64 B a pair) stay in the first-level cache
   const GrainSumInput sum_input = grain_sum_input();
   StreamingGrainSums sums(pair_, sum_input, particles_.force.data(), particles_.torque.data(), grain_records_);
   double worst_excess = -1.0;
   for (std::size_t begin = 0, pairs = neighbors_.pair_count(); begin < pairs; begin += block) {
     const std::size_t end = std::min(pairs, begin + block);
-    worst_excess = std::max(worst_excess, evaluate_pair_contacts(kernel_input, pair_, begin, end, Wet));
-    if constexpr (Wet) add_capillary_forces(begin, end, 0);
+    const PairOutcome outcome = evaluate_pair_contacts(kernel_input, pair_, begin, end);
+    worst_excess = std::max(worst_excess, outcome.worst_excess);
+    if constexpr (Wet) record_bond_events(begin, end, 0, outcome.stretched > 0);
     sums.sum_up_to(end);
   }
   sums.finish();
@@ -414,13 +423,10 @@ void Simulation::start_bond_events(int threads) {
   for (auto& list : thread_touching_) list.clear();
 }
 
-void Simulation::add_capillary_forces(std::size_t begin, std::size_t end, std::size_t thread) {
+void Simulation::record_bond_events(std::size_t begin, std::size_t end, std::size_t thread, bool any_stretched) {
   LiquidBridges& bonds = *liquid_;
   const CapillaryColumns& law = bonds.bridges;
-  const CapillaryInput in{bonds.volume.data(), law.scaled_exp_b.data(), law.scaled_c.data(), law.decay.data(),
-                          law.rupture_gap.data()};
-  const std::size_t stretched = pendular::add_capillary_forces(in, pair_, begin, end);  // Eq. cohesion-law
-  if (stretched > 0) {
+  if (any_stretched) {
     auto& broken = thread_broken_[thread];
     for (std::size_t p = begin; p < end; ++p)  // they break for good; their liquid is released after the pass
       if (bonds.volume[p] > 0.0 && pair_.gap[p] > law.rupture_gap[p]) broken.push_back(static_cast<Index>(p));

@@ -151,7 +151,9 @@ class Simulation {
   void accumulate_pair_forces();
   PairKernelInput pair_kernel_input() const;
   void start_bond_events(int threads);
-  void add_capillary_forces(std::size_t begin, std::size_t end, std::size_t thread);  // pairs [begin, end)
+  // The kernel's bond events among pairs [begin, end): bonds stretched beyond rupture (scanned only
+  // when the kernel counted one) and, for method 2, new contacts.
+  void record_bond_events(std::size_t begin, std::size_t end, std::size_t thread, bool any_stretched);
   GrainSumInput grain_sum_input() const;
   void sum_pair_forces(bool parallel);
   void sync_law_columns();

@@ -93,8 +93,8 @@ void check_against_scalar_law(const Scene& s, bool parallel) {
   PairKernelInput in = kernel_input(s);
   in.overlap_bound = 0.05;
   PairColumns out;
-  out.resize(in.pairs, true);
-  const double worst = evaluate_pair_contacts(in, out, parallel, true);
+  out.resize(in.pairs);
+  const double worst = evaluate_pair_contacts(in, out, parallel).worst_excess;
   std::size_t touching = 0, capped = 0;
   double largest_overlap_excess = -1.0;
   for (std::size_t p = 0; p < in.pairs; ++p) {
@@ -112,7 +112,6 @@ void check_against_scalar_law(const Scene& s, bool parallel) {
     CHECK((out.force(p) - f.force_on_first).norm() <= scale);
     CHECK((out.torque_axis(p) - f.torque_axis).norm() <= scale);
     CHECK(std::abs(out.normal_force[p] - f.normal_force) <= scale);
-    CHECK((Vec3(out.normal_x[p], out.normal_y[p], out.normal_z[p]) - n).norm() <= 1e-14);
     if (gap < 0.0) {
       ++touching;
       const Vec3 slip = u - u.dot(n) * n;
@@ -172,7 +171,7 @@ Rows random_rows(std::size_t grains, std::uint32_t seed) {
     r.applied.push_back(i % 7 == 0 ? Vec3(unit(rng), unit(rng), unit(rng)) : Vec3::Zero());
   }
   const std::size_t pairs = r.partner.size();
-  r.pairs.resize(pairs, false);
+  r.pairs.resize(pairs);
   for (std::size_t p = 0; p < pairs; ++p) {
     const bool apart = p % 3 == 0;
     for (auto* column : {&r.pairs.force_x, &r.pairs.force_y, &r.pairs.force_z, &r.pairs.axis_x, &r.pairs.axis_y,
@@ -224,12 +223,13 @@ TEST_CASE("pairs taken in blocks give the bits of one pass", "[kernel][determini
     const Scene s = random_pairs(1003, 3, true, 9);
     const PairKernelInput in = kernel_input(s);
     PairColumns whole, blocks;
-    whole.resize(in.pairs, true);
-    blocks.resize(in.pairs, true);
-    const double worst_whole = evaluate_pair_contacts(in, whole, false, true);
+    whole.resize(in.pairs);
+    blocks.resize(in.pairs);
+    const double worst_whole = evaluate_pair_contacts(in, whole, false).worst_excess;
     double worst_blocks = -1.0;
     for (std::size_t begin = 0, size = 1; begin < in.pairs; begin += size, size = 2 * size + 1)
-      worst_blocks = std::max(worst_blocks, evaluate_pair_contacts(in, blocks, begin, std::min(in.pairs, begin + size), true));
+      worst_blocks =
+          std::max(worst_blocks, evaluate_pair_contacts(in, blocks, begin, std::min(in.pairs, begin + size)).worst_excess);
     CHECK(worst_blocks == worst_whole);
     CHECK(same_bits(whole.force_x, blocks.force_x));
     CHECK(same_bits(whole.force_y, blocks.force_y));
@@ -239,7 +239,6 @@ TEST_CASE("pairs taken in blocks give the bits of one pass", "[kernel][determini
     CHECK(same_bits(whole.axis_z, blocks.axis_z));
     CHECK(same_bits(whole.normal_force, blocks.normal_force));
     CHECK(same_bits(whole.gap, blocks.gap));
-    CHECK(same_bits(whole.normal_x, blocks.normal_x));
   }
   SECTION("the grains' sums, streamed, whole and threaded") {
     const double drag = GENERATE(0.0, 3.0);
@@ -279,64 +278,75 @@ TEST_CASE("pairs taken in blocks give the bits of one pass", "[kernel][determini
   }
 }
 
-// The capillary pass (a second loop over the pairs) must add Eq. cohesion-law as the bridge's own
-// force() gives it, to the bonded pairs within rupture only, leave every other pair's bits alone,
-// count the bonds beyond rupture, and give the same bits in blocks as in one pass.
-TEST_CASE("the capillary pass adds the bridges' force to bonded pairs within rupture", "[capillary][kernel]") {
-  const std::size_t pairs = 1003;
-  std::mt19937_64 rng(21);
+// In wet runs the kernel adds Eq. cohesion-law to every bonded pair within rupture, in contact or
+// across a gap: the pair's force must be the dry kernel's plus the bridge's own force() along the
+// normal, every other pair's bits the dry kernel's; the bonds beyond rupture are counted; blocks and
+// threads give the bits of one pass.
+TEST_CASE("the wet kernel adds the bridges' force to bonded pairs within rupture", "[capillary][kernel]") {
+  const Scene s = random_pairs(1003, 1, false, 21);
+  std::mt19937_64 rng(22);
   std::uniform_real_distribution<double> fraction(0.0, 1.0);
   const LiquidProperties water;
+  const std::size_t pairs = s.owner.size();
   std::vector<double> volume(pairs, 0.0);
   std::vector<CapillaryBridge> law(pairs);
-  PairColumns before;
-  before.resize(pairs, true);
-  std::size_t expected_beyond = 0;
-  for (std::size_t p = 0; p < pairs; ++p) {
+  for (std::size_t p = 0; p < pairs; ++p)
     if (fraction(rng) < 0.7) {
-      volume[p] = 1e-12 * (0.1 + 20.0 * fraction(rng));
-      law[p] = make_capillary_bridge(0.5e-3 + 0.5e-3 * fraction(rng), 0.5e-3 + 0.5e-3 * fraction(rng), volume[p], water);
+      // From 1e-16 m^3 (rupture at about 5 um, shorter than many of the scene's gaps) to 2e-11.
+      volume[p] = std::pow(10.0, -16.0 + 5.3 * fraction(rng));
+      law[p] = make_capillary_bridge(s.radius[s.owner[p]], s.radius[s.partner[p]], volume[p], water);
     }
-    // Gaps from 10 um of overlap to 0.5 mm apart (beyond every rupture distance here), some exactly 0.
-    before.gap[p] = p % 50 == 0 ? 0.0 : -1e-5 + 5.1e-4 * fraction(rng);
-    if (volume[p] > 0.0 && before.gap[p] > law[p].rupture_gap) ++expected_beyond;
-    const double theta = 3.1 * fraction(rng), phi = 6.2 * fraction(rng);
-    before.normal_x[p] = std::sin(theta) * std::cos(phi);
-    before.normal_y[p] = std::sin(theta) * std::sin(phi);
-    before.normal_z[p] = std::cos(theta);
-    for (auto* column : {&before.force_x, &before.force_y, &before.force_z, &before.normal_force})
-      (*column)[p] = before.gap[p] < 0.0 ? 1e-3 * (fraction(rng) - 0.5) : 0.0;
-  }
   CapillaryColumns columns;  // as the engine keeps them (engine/bridges.hpp)
   columns.assign(pairs);
   for (std::size_t p = 0; p < pairs; ++p) columns.set(p, law[p]);
-  const CapillaryInput in{volume.data(), columns.scaled_exp_b.data(), columns.scaled_c.data(), columns.decay.data(),
-                          columns.rupture_gap.data()};
-  PairColumns whole = before, blocks = before;
-  CHECK(add_capillary_forces(in, whole, 0, pairs) == expected_beyond);
-  REQUIRE(expected_beyond > 10);  // the scene tests both sides of rupture
-  std::size_t beyond_in_blocks = 0;
-  for (std::size_t begin = 0, size = 1; begin < pairs; begin += size, size = 2 * size + 1)
-    beyond_in_blocks += add_capillary_forces(in, blocks, begin, std::min(pairs, begin + size));
-  CHECK(beyond_in_blocks == expected_beyond);
-  CHECK(same_bits(whole.force_x, blocks.force_x));
-  CHECK(same_bits(whole.normal_force, blocks.normal_force));
-  std::size_t attracted = 0;
+  const CapillaryInput bonds{volume.data(), columns.scaled_exp_b.data(), columns.scaled_c.data(),
+                             columns.decay.data(), columns.rupture_gap.data()};
+  PairKernelInput in = kernel_input(s);
+  PairColumns dry, wet, blocks, threads;
+  for (PairColumns* out : {&dry, &wet, &blocks, &threads}) out->resize(pairs);
+  const PairOutcome dry_outcome = evaluate_pair_contacts(in, dry, false);
+  in.bonds = &bonds;
+  const PairOutcome wet_outcome = evaluate_pair_contacts(in, wet, false);
+  CHECK(wet_outcome.worst_excess == dry_outcome.worst_excess);
+  CHECK(dry_outcome.stretched == 0);
+  std::size_t expected_beyond = 0, attracted = 0, touching_bonds = 0;
   for (std::size_t p = 0; p < pairs; ++p) {
-    const bool holds = volume[p] > 0.0 && before.gap[p] <= law[p].rupture_gap;
+    const double gap = dry.gap[p];
+    CHECK(same_bits({wet.gap[p], wet.axis_x[p], wet.axis_y[p], wet.axis_z[p]},
+                    {gap, dry.axis_x[p], dry.axis_y[p], dry.axis_z[p]}));
+    if (volume[p] > 0.0 && gap > law[p].rupture_gap) ++expected_beyond;
+    const bool holds = volume[p] > 0.0 && gap <= law[p].rupture_gap;
     if (!holds) {
-      CHECK(same_bits({whole.force_x[p], whole.force_y[p], whole.force_z[p], whole.normal_force[p]},
-                      {before.force_x[p], before.force_y[p], before.force_z[p], before.normal_force[p]}));
+      CHECK(same_bits({wet.force_x[p], wet.force_y[p], wet.force_z[p], wet.normal_force[p]},
+                      {dry.force_x[p], dry.force_y[p], dry.force_z[p], dry.normal_force[p]}));
       continue;
     }
     ++attracted;
-    const double f = law[p].force(before.gap[p]);  // negative: attraction
+    touching_bonds += gap < 0.0;
+    const Vec3 n = s.frame.wrap(s.position[s.partner[p]] - s.position[s.owner[p]]).normalized();
+    const double f = law[p].force(gap);  // negative: attraction
     REQUIRE(f < 0.0);
-    // The test's own arithmetic may contract to FMAs; 1e-12 of the force is far below any physics.
-    CHECK(whole.normal_force[p] == Approx(before.normal_force[p] + f).epsilon(1e-12).margin(1e-18));
-    CHECK(whole.force_x[p] == Approx(before.force_x[p] - f * before.normal_x[p]).epsilon(1e-12).margin(1e-18));
-    CHECK(whole.force_y[p] == Approx(before.force_y[p] - f * before.normal_y[p]).epsilon(1e-12).margin(1e-18));
-    CHECK(whole.force_z[p] == Approx(before.force_z[p] - f * before.normal_z[p]).epsilon(1e-12).margin(1e-18));
+    // The test's own arithmetic may contract to FMAs and its normal is computed apart: 1e-12 of the
+    // largest term is far below any physics.
+    const double scale = 1e-12 * (std::abs(f) + std::abs(dry.normal_force[p]) + dry.force(p).norm());
+    INFO("pair " << p << ", gap " << gap);
+    CHECK(std::abs(wet.normal_force[p] - (dry.normal_force[p] + f)) <= scale);
+    CHECK((wet.force(p) - (dry.force(p) - f * n)).norm() <= scale);
   }
-  CHECK(attracted > 200);  // 289 bonds hold in this draw
+  CHECK(wet_outcome.stretched == expected_beyond);
+  CHECK(expected_beyond > 10);  // the scene tests both sides of rupture
+  CHECK(attracted > 200);
+  CHECK(touching_bonds > 20);   // and bonds in contact as well as across gaps
+  CHECK(touching_bonds < attracted);
+  std::size_t beyond_in_blocks = 0;
+  for (std::size_t begin = 0, size = 1; begin < pairs; begin += size, size = 2 * size + 1)
+    beyond_in_blocks += evaluate_pair_contacts(in, blocks, begin, std::min(pairs, begin + size)).stretched;
+  CHECK(beyond_in_blocks == expected_beyond);
+  CHECK(evaluate_pair_contacts(in, threads, true).stretched == expected_beyond);
+  for (const PairColumns* other : {&blocks, &threads}) {
+    CHECK(same_bits(wet.force_x, other->force_x));
+    CHECK(same_bits(wet.force_y, other->force_y));
+    CHECK(same_bits(wet.force_z, other->force_z));
+    CHECK(same_bits(wet.normal_force, other->normal_force));
+  }
 }
