@@ -156,6 +156,31 @@ Section Section::load_file(const std::filesystem::path& file) {
   return load_string(text, file.string());  // the same checks for a file as for text
 }
 
+namespace {
+
+// The longest key a card or manifest may have. YAML allows implicit keys of up to 1024 characters,
+// and a quoted key may run over several lines; yaml-cpp reads a longer one but writes it back as text
+// it cannot read, and the cases' inputs are compared as written-back text (a fuzzer finding:
+// tests/fuzz/crashes/long-quoted-key.yaml). No real key comes near this.
+constexpr std::size_t longest_key = 200;
+
+void refuse_long_keys(const YAML::Node& node, const std::string& name) {
+  if (node.IsMap()) {
+    for (const auto& entry : node) {
+      if (entry.first.IsScalar() && entry.first.Scalar().size() > longest_key)
+        throw ConfigError(name, entry.first.Mark().line + 1, "",
+                          "a key of " + std::to_string(entry.first.Scalar().size()) + " characters (at most " +
+                              std::to_string(longest_key) + "): a quote left open may have joined lines into one key");
+      refuse_long_keys(entry.first, name);
+      refuse_long_keys(entry.second, name);
+    }
+  } else if (node.IsSequence()) {
+    for (const auto& item : node) refuse_long_keys(item, name);
+  }
+}
+
+}  // namespace
+
 Section Section::load_string(const std::string& text, const std::string& name) {
   if (const auto at = first_unprintable(text))
     throw ConfigError(name, static_cast<int>(at->first), "",
@@ -167,6 +192,7 @@ Section Section::load_string(const std::string& text, const std::string& name) {
     throw ConfigError(name, e.mark.line + 1, "", "YAML syntax error: " + e.msg);
   }
   if (!root.IsMap()) throw ConfigError(name, 1, "", "expected a mapping of keys to values at the top level");
+  refuse_long_keys(root, name);
   return Section(root, name, "");
 }
 
