@@ -46,8 +46,9 @@ namespace {
 
 // The contact law of one listed pair and (Wet) its bond's capillary force, written to its columns;
 // returns its overlap beyond the bound (negative when within it) and adds 1 to `stretched` when its
-// bond is beyond rupture (a double, so that both reductions run in the same lanes). UniformLaw: one law for every pair (one material), read once instead of gathered per pair.
-// Inlined into the loops below, which the compiler vectorizes over pairs.
+// bond is beyond rupture (a double, so that both reductions run in the same lanes). UniformLaw: one
+// law for every pair (one material), read once instead of gathered per pair. Inlined into the loops
+// below, which the compiler vectorizes over pairs.
 template <bool UniformLaw, bool Wet, bool Periodic>
 struct ContactKernel {
   const double* x;

@@ -78,6 +78,12 @@ double Particles::total_mass() const {
   return sum;
 }
 
+double spatial_sort_cell(const Particles& particles) {
+  double largest = 0.0;
+  for (const double r : particles.radius) largest = std::max(largest, r);
+  return 4.0 * largest;
+}
+
 void sort_spatially(Particles& particles, double cell_size) {
   const std::size_t n = particles.size();
   if (n == 0) return;

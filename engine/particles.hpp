@@ -35,4 +35,7 @@ struct Particles {
 // not simulating: nothing else may hold grain indices.
 void sort_spatially(Particles& particles, double cell_size);
 
+// The sort's cell for these grains: two largest diameters (the bench bed and the lab use it).
+double spatial_sort_cell(const Particles& particles);
+
 }  // namespace pendular

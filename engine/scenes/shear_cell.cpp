@@ -22,13 +22,6 @@ double ShearCellGeometry::area() const { return std::numbers::pi * 0.25 * diamet
 
 namespace {
 
-// Cells of two largest diameters for the spatial sort of grains (as the bench bed's).
-double sort_cell(const Particles& particles) {
-  double largest = 0.0;
-  for (const double r : particles.radius) largest = std::max(largest, r);
-  return 4.0 * largest;
-}
-
 // Walls in a fixed order: floor, lower ring, upper ring, lid.
 enum WallIndex : std::size_t { floor_wall = 0, lower_ring = 1, upper_ring = 2, lid_wall = 3 };
 
@@ -141,7 +134,7 @@ PreparedSample prepare_sample(const PreparationSpec& spec, const PreparationHook
         Particles particles;
         particles.reserve(grains);
         for (std::size_t i = 0; i < grains; ++i) particles.add(centers[i], radii[i], spec.material.density);
-        sort_spatially(particles, sort_cell(particles));  // neighbors in space near in memory
+        sort_spatially(particles, spatial_sort_cell(particles));  // neighbors in space near in memory
         grain_mass = particles.total_mass();
         lid_mass = spec.lid_mass > 0 ? spec.lid_mass : 0.1 * grain_mass;
         // 2. Dry deposition under gravity until the kinetic energy is negligible; the lid waits far above.
@@ -164,7 +157,7 @@ PreparedSample prepare_sample(const PreparationSpec& spec, const PreparationHook
       if (hooks.deposited) hooks.deposited(DepositedBed{deposited, out.deposition_time});
     }
     // Again on the bed at rest (the fall mixes the placement's order); a bed from the cache included.
-    sort_spatially(deposited, sort_cell(deposited));
+    sort_spatially(deposited, spatial_sort_cell(deposited));
 
     // 3. Bonds for the case's water content on the deposited packing.
     settings.background_damping = 0.0;

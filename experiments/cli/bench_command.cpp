@@ -84,7 +84,7 @@ int run_bench(const BenchOptions& options) {
                progress.elapsed());
     save_bed(cache_file, spec, scene.particles);
   }
-  sort_spatially(scene.particles, 2.0 * spec.mix.classes.back().diameter);
+  sort_spatially(scene.particles, spatial_sort_cell(scene.particles));
   if (!options.export_bed.empty()) {
     export_lammps_bed(options.export_bed, scene.particles, spec);
     fmt::print(stderr, "bench: settled bed written to {} (LAMMPS data, atom_style sphere)\n", options.export_bed);
