@@ -56,8 +56,8 @@ void check_against_scalar_law(bool parallel) {
   const std::size_t count = scene.candidates.size();
   std::vector<Vec3> on_wall_force(count), on_wall_torque(count);
   const Vec3 reference = wall.reference_point();
-  const double worst = plane_wall_contacts(plane_wall_input(wall, scene.candidates, before), after.force.data(), after.torque.data(), on_wall_force.data(),
-                                           on_wall_torque.data(), parallel);
+  const double worst = plane_wall_contacts(plane_wall_input(wall, scene.candidates, before), after.force.data(),
+                                           after.torque.data(), on_wall_force.data(), on_wall_torque.data(), parallel);
   double expected_worst = 0.0;
   std::size_t touching = 0, capped = 0;
   std::vector<bool> candidate(before.position.size(), false);
