@@ -1,6 +1,6 @@
 #pragma once
 // The liquid bond set: which grain pairs hold a bridge and with what volume, the attribution of a
-// water content to bonds (PHYSICS.md, "Water content and bond volumes"), the two redistribution
+// water content to bonds (docs/physics.md, "Water content and bond volumes"), the two redistribution
 // methods, and the liquid budget. Bonds are stored aligned with the neighbor list's pairs.
 #include <cstdint>
 #include <vector>
@@ -82,7 +82,7 @@ struct LiquidBridges {
 
 // Every pair of the list within its de-bonding distance gets a bond with V_b = lambda d_i d_j l_ij and
 // the bond volumes add up to all the water (free liquid is reset to zero). The set is the fixed
-// point of PHYSICS.md, found exactly: a pair joins once lambda >= its threshold (gap / c)^3, where
+// point of docs/physics.md, found exactly: a pair joins once lambda >= its threshold (gap / c)^3, where
 // delta_max = c lambda^(1/3) and c = (1 + theta/2) (d_i d_j l_ij)^(1/3), so one pass over the sorted
 // thresholds, adding each pair that the set's lambda with it still covers, gives a self-consistent
 // set (every bond within its rupture distance, total volume V_w) that no further pair could join.

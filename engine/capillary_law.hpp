@@ -42,6 +42,12 @@ inline double exp_of_nonpositive(double x) {
   return series * std::bit_cast<double>(exponent << 52);
 }
 
+// Eq. cohesion-law from a bridge's precomputed coefficients (CapillaryBridge) at a gap short of rupture: in
+// contact (gap <= 0) the exponential is exactly 1, so this is the contact value, scaled exp(B) + C.
+inline double capillary_attraction(double scaled_exp_b, double scaled_c, double decay, double gap) {
+  return scaled_exp_b * exp_of_nonpositive(decay * std::max(gap, 0.0)) + scaled_c;
+}
+
 // The law's coefficients for one bridge, precomputed when the bridge's volume is set, so that the
 // force costs one exponential per step and nothing while grains touch.
 struct CapillaryBridge {
@@ -53,9 +59,7 @@ struct CapillaryBridge {
 
   // f_c(delta_n); zero beyond rupture.
   double force(double gap) const {
-    if (gap <= 0.0) return contact_force;
-    if (gap > rupture_gap) return 0.0;
-    return scaled_exp_b * exp_of_nonpositive(decay * gap) + scaled_c;
+    return gap > rupture_gap ? 0.0 : capillary_attraction(scaled_exp_b, scaled_c, decay, gap);
   }
 };
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "engine/capillary_law.hpp"
+#include "engine/contact/model.hpp"
 
 namespace pendular {
 
@@ -44,13 +44,15 @@ void PairColumns::resize(std::size_t pairs) {
 
 namespace {
 
-// The contact law of one listed pair and (Wet) its bond's capillary force, written to its columns;
-// returns its overlap beyond the bound (negative when within it) and adds 1 to `stretched` when its
-// bond is beyond rupture (a double, so that both reductions run in the same lanes). UniformLaw: one
-// law for every pair (one material), read once instead of gathered per pair. Inlined into the loops
-// below, which the compiler vectorizes over pairs.
-template <bool UniformLaw, bool Wet, bool Periodic>
+// The contact model of one listed pair and (Adhesive) its bond's capillary force, written to its
+// columns; returns its overlap beyond the bound (negative when within it) and adds 1 to `stretched`
+// when its bond is beyond rupture (a double, so that both reductions run in the same lanes).
+// UniformLaw: one law for every pair (one material), read once instead of gathered per pair. Inlined
+// into the loops below, which the compiler vectorizes over pairs.
+template <class Model, bool UniformLaw, bool Periodic>
 struct ContactKernel {
+  using Tangential = typename Model::tangential_part;
+  using Adhesive = typename Model::adhesive_part;
   const double* x;
   const double* v;
   const double* w;
@@ -58,12 +60,15 @@ struct ContactKernel {
   const Index* owner;
   const Index* partner;
   const double* damping;
+  const double* tangential_damping;
   const Index* law;
   const double* stiffness;
   const double* friction;
-  const double* tangential_ratio;
+  const double* tangential_stiffness;
+  const double* inverse_tangential_stiffness;
   MinimumImage image;
   double bound;
+  double advance;
   double* fx;
   double* fy;
   double* fz;
@@ -72,13 +77,20 @@ struct ContactKernel {
   double* az;
   double* fn_out;
   double* gap_out;
-  // The bonds' columns (Wet), each read whether or not its lane holds a bond: plain vector loads.
+  // The spring law's history columns, before and after.
+  const double* hx_in;
+  const double* hy_in;
+  const double* hz_in;
+  double* hx_out;
+  double* hy_out;
+  double* hz_out;
+  // The bonds' columns (wet), each read whether or not its lane holds a bond: plain vector loads.
   const double* volume;
   const double* scaled_exp_b;
   const double* scaled_c;
   const double* decay;
   const double* rupture_gap;
-  double uniform_stiffness, uniform_friction, uniform_ratio;
+  double uniform_stiffness, uniform_friction, uniform_k_t, uniform_inverse_k_t;
 
   ContactKernel(const PairKernelInput& in, PairColumns& out)
       : x(in.position->data()),
@@ -88,12 +100,15 @@ struct ContactKernel {
         owner(in.owner),
         partner(in.partner),
         damping(in.damping),
+        tangential_damping(in.tangential_damping),
         law(in.law),
         stiffness(in.laws->stiffness.data()),
         friction(in.laws->friction.data()),
-        tangential_ratio(in.laws->tangential_damping_ratio.data()),
+        tangential_stiffness(in.laws->tangential_stiffness.data()),
+        inverse_tangential_stiffness(in.laws->inverse_tangential_stiffness.data()),
         image(in.frame),
         bound(in.overlap_bound),
+        advance(in.advance),
         fx(out.force_x.data()),
         fy(out.force_y.data()),
         fz(out.force_z.data()),
@@ -102,6 +117,12 @@ struct ContactKernel {
         az(out.axis_z.data()),
         fn_out(out.normal_force.data()),
         gap_out(out.gap.data()),
+        hx_in(Tangential::has_history ? in.history_before->x.data() : nullptr),
+        hy_in(Tangential::has_history ? in.history_before->y.data() : nullptr),
+        hz_in(Tangential::has_history ? in.history_before->z.data() : nullptr),
+        hx_out(Tangential::has_history ? in.history_after->x.data() : nullptr),
+        hy_out(Tangential::has_history ? in.history_after->y.data() : nullptr),
+        hz_out(Tangential::has_history ? in.history_after->z.data() : nullptr),
         volume(in.bonds ? in.bonds->volume : nullptr),
         scaled_exp_b(in.bonds ? in.bonds->scaled_exp_b : nullptr),
         scaled_c(in.bonds ? in.bonds->scaled_c : nullptr),
@@ -109,7 +130,8 @@ struct ContactKernel {
         rupture_gap(in.bonds ? in.bonds->rupture_gap : nullptr),
         uniform_stiffness(stiffness[0]),
         uniform_friction(friction[0]),
-        uniform_ratio(tangential_ratio[0]) {}
+        uniform_k_t(tangential_stiffness[0]),
+        uniform_inverse_k_t(inverse_tangential_stiffness[0]) {}
 
   [[gnu::always_inline]] inline double operator()(std::size_t p, double& stretched) const {
     const Separation s = separation<Periodic>(x, r, owner[p], partner[p], image.length_x, image.inverse_x, image.length_y,
@@ -126,44 +148,33 @@ struct ContactKernel {
     const double wnx = rj * (w[j + 1] * nz - w[j + 2] * ny) + ri * (w[i + 1] * nz - w[i + 2] * ny);
     const double wny = rj * (w[j + 2] * nx - w[j] * nz) + ri * (w[i + 2] * nx - w[i] * nz);
     const double wnz = rj * (w[j] * ny - w[j + 1] * nx) + ri * (w[i] * ny - w[i + 1] * nx);
-    const double ux = v[j] - v[i] - wnx, uy = v[j + 1] - v[i + 1] - wny, uz = v[j + 2] - v[i + 2] - wnz;
-    const double normal_speed = ux * nx + uy * ny + uz * nz;  // > 0 when separating
-    const bool touching = gap < 0.0;
     const Index l = UniformLaw ? 0 : law[p];
-    const double k_n = UniformLaw ? uniform_stiffness : stiffness[l];
-    const double mu = UniformLaw ? uniform_friction : friction[l];
-    const double ratio = UniformLaw ? uniform_ratio : tangential_ratio[l];
-    const double gamma_n = damping[p];
-    const double elastic = touching ? -k_n * gap : 0.0;                    // f_e = k_n max(0, -delta_n)
-    const double normal_force = touching ? elastic - gamma_n * normal_speed : 0.0;  // + f_d = -gamma_n v_n
-    const double sx = ux - normal_speed * nx, sy = uy - normal_speed * ny, sz = uz - normal_speed * nz;
-    const double sliding_sq = sx * sx + sy * sy + sz * sz;
-    const double gamma_t = ratio * gamma_n;
-    const double threshold = mu * elastic;  // Coulomb threshold from f_e alone
-    // f_t = min(gamma_t |v_t|, mu f_e) v_t / |v_t|, on the owner along the partner's slip.
-    const double capped = threshold / std::sqrt(sliding_sq);
-    const double scale = touching ? (gamma_t * gamma_t * sliding_sq <= threshold * threshold ? gamma_t : capped) : 0.0;
-    const double tx = scale * sx, ty = scale * sy, tz = scale * sz;
-    double force_x = tx - normal_force * nx, force_y = ty - normal_force * ny, force_z = tz - normal_force * nz;
-    double total_normal = normal_force;
-    if constexpr (Wet) {
-      // Eq. cohesion-law; in contact (gap <= 0) the exponential is exactly 1, so this is f_c(0), the
-      // contact value scaled_exp_b + scaled_c that make_capillary_bridge gives.
+    ContactInput in{nx, ny, nz, gap, v[j] - v[i] - wnx, v[j + 1] - v[i + 1] - wny, v[j + 2] - v[i + 2] - wnz,
+                    UniformLaw ? uniform_stiffness : stiffness[l], damping[p], UniformLaw ? uniform_friction : friction[l],
+                    UniformLaw ? uniform_k_t : tangential_stiffness[l],
+                    UniformLaw ? uniform_inverse_k_t : inverse_tangential_stiffness[l], tangential_damping[p], advance,
+                    0.0, 0.0, 0.0};
+    if constexpr (Tangential::has_history) in.hx = hx_in[p], in.hy = hy_in[p], in.hz = hz_in[p];
+    const ContactResponse c = Model::respond(in);
+    double force_x = c.fx, force_y = c.fy, force_z = c.fz, total_normal = c.normal_force;
+    if constexpr (Adhesive::acts) {
+      // Eq. cohesion-law while the bond holds, in contact or across a gap.
       const bool bonded = volume[p] > 0.0, beyond = gap > rupture_gap[p];
-      const double capillary = scaled_exp_b[p] * exp_of_nonpositive(decay[p] * std::max(gap, 0.0)) + scaled_c[p];
+      const double capillary = Adhesive::attraction(scaled_exp_b[p], scaled_c[p], decay[p], gap);
       const bool holds = bonded && !beyond;
-      total_normal = holds ? normal_force + capillary : normal_force;
+      total_normal = holds ? total_normal + capillary : total_normal;
       force_x = holds ? force_x - capillary * nx : force_x;
       force_y = holds ? force_y - capillary * ny : force_y;
       force_z = holds ? force_z - capillary * nz : force_z;
       stretched += bonded && beyond ? 1.0 : 0.0;
     }
+    if constexpr (Tangential::has_history) hx_out[p] = c.hx, hy_out[p] = c.hy, hz_out[p] = c.hz;
     fx[p] = force_x;
     fy[p] = force_y;
     fz[p] = force_z;
-    ax[p] = ny * tz - nz * ty;
-    ay[p] = nz * tx - nx * tz;
-    az[p] = nx * ty - ny * tx;
+    ax[p] = ny * c.tz - nz * c.ty;
+    ay[p] = nz * c.tx - nx * c.tz;
+    az[p] = nx * c.ty - ny * c.tx;
     fn_out[p] = total_normal;
     gap_out[p] = gap;
     // Non-touching pairs have gap >= 0, so their excess is negative: no mask needed.
@@ -171,9 +182,9 @@ struct ContactKernel {
   }
 };
 
-template <bool UniformLaw, bool Wet, bool Periodic>
+template <class Model, bool UniformLaw, bool Periodic>
 PairOutcome contacts(const PairKernelInput& in, PairColumns& out, bool parallel) {
-  const ContactKernel<UniformLaw, Wet, Periodic> kernel(in, out);
+  const ContactKernel<Model, UniformLaw, Periodic> kernel(in, out);
   double worst_excess = -1.0, stretched = 0.0;
   const std::size_t pairs = in.pairs;
 #pragma omp parallel for simd schedule(simd : static) reduction(max : worst_excess) reduction(+ : stretched) \
@@ -182,39 +193,42 @@ PairOutcome contacts(const PairKernelInput& in, PairColumns& out, bool parallel)
   return {worst_excess, static_cast<std::size_t>(stretched)};
 }
 
-template <bool UniformLaw, bool Wet, bool Periodic>
+template <class Model, bool UniformLaw, bool Periodic>
 PairOutcome contacts_in_range(const PairKernelInput& in, PairColumns& out, std::size_t begin, std::size_t end) {
-  const ContactKernel<UniformLaw, Wet, Periodic> kernel(in, out);
+  const ContactKernel<Model, UniformLaw, Periodic> kernel(in, out);
   double worst_excess = -1.0, stretched = 0.0;
 #pragma omp simd reduction(max : worst_excess) reduction(+ : stretched)
   for (std::size_t p = begin; p < end; ++p) worst_excess = std::max(worst_excess, kernel(p, stretched));
   return {worst_excess, static_cast<std::size_t>(stretched)};
 }
 
-// Calls run.template operator()<UniformLaw, Wet, Periodic>() with the input's flags as template
-// arguments: each combination is its own loop, with no test of a flag inside it.
+// Calls run.template operator()<Model, UniformLaw, Periodic>() with the input's law and flags as
+// template arguments: each combination is its own loop, with no test of a flag inside it.
 template <typename Run>
 PairOutcome with_kernel_flags(const PairKernelInput& in, Run&& run) {
   const bool uniform = in.laws->stiffness.size() == 1;
   const bool periodic = in.frame.periodic[0] || in.frame.periodic[1];
   const bool wet = in.bonds != nullptr;
-  const auto with_periodic = [&]<bool U, bool W>() {
-    return periodic ? run.template operator()<U, W, true>() : run.template operator()<U, W, false>();
-  };
-  const auto with_wet = [&]<bool U>() {
-    return wet ? with_periodic.template operator()<U, true>() : with_periodic.template operator()<U, false>();
-  };
-  return uniform ? with_wet.template operator()<true>() : with_wet.template operator()<false>();
+  return with_tangential_law(in.tangential, [&]<class Tangential>() {
+    const auto with_periodic = [&]<class M, bool U>() {
+      return periodic ? run.template operator()<M, U, true>() : run.template operator()<M, U, false>();
+    };
+    const auto with_uniform = [&]<class M>() {
+      return uniform ? with_periodic.template operator()<M, true>() : with_periodic.template operator()<M, false>();
+    };
+    return wet ? with_uniform.template operator()<GranularModel<Tangential, SoulieCapillary>>()
+               : with_uniform.template operator()<GranularModel<Tangential, NoAdhesion>>();
+  });
 }
 
 }  // namespace
 
 PairOutcome evaluate_pair_contacts(const PairKernelInput& in, PairColumns& out, bool parallel) {
-  return with_kernel_flags(in, [&]<bool U, bool W, bool P>() { return contacts<U, W, P>(in, out, parallel); });
+  return with_kernel_flags(in, [&]<class M, bool U, bool P>() { return contacts<M, U, P>(in, out, parallel); });
 }
 
 PairOutcome evaluate_pair_contacts(const PairKernelInput& in, PairColumns& out, std::size_t begin, std::size_t end) {
-  return with_kernel_flags(in, [&]<bool U, bool W, bool P>() { return contacts_in_range<U, W, P>(in, out, begin, end); });
+  return with_kernel_flags(in, [&]<class M, bool U, bool P>() { return contacts_in_range<M, U, P>(in, out, begin, end); });
 }
 
 namespace {

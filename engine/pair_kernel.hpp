@@ -1,12 +1,13 @@
 #pragma once
-// The grain-grain contact law of contact_law.hpp evaluated over every listed pair in one loop that
-// the compiler vectorizes (PHYSICS.md, "Contact law"): pairs in SIMD lanes, branches as masks, the
+// The grain-grain contact model (engine/contact/model.hpp) evaluated over every listed pair in one loop
+// that the compiler vectorizes (docs/physics.md, "Contact law"): pairs in SIMD lanes, branches as masks, the
 // results in columns, one per component. Compiled with -ffp-contract=off: the vector body and its scalar remainder then give
 // the same bits for every pair, so results do not depend on where a thread's share of pairs starts.
 // In wet runs the same loop adds the bonds' capillary force (Eq. cohesion-law) to each pair.
 #include <cstddef>
 #include <vector>
 
+#include "engine/contact/parameters.hpp"
 #include "engine/neighbors.hpp"
 #include "engine/types.hpp"
 
@@ -26,7 +27,17 @@ struct PairColumns {
 
 // The pair laws by index (material_i * materials + material_j), as columns the kernel gathers from.
 struct PairLawColumns {
-  std::vector<double> stiffness, friction, tangential_damping_ratio;
+  std::vector<double> stiffness, friction, tangential_stiffness, inverse_tangential_stiffness;
+};
+
+// The spring law's tangential history by pair (or by wall candidate), m, one column per component.
+struct TangentialHistory {
+  std::vector<double> x, y, z;
+  void resize(std::size_t n) { x.resize(n), y.resize(n), z.resize(n); }
+  void assign_zero(std::size_t n) { x.assign(n, 0.0), y.assign(n, 0.0), z.assign(n, 0.0); }
+  std::size_t size() const { return x.size(); }
+  Vec3 at(std::size_t p) const { return {x[p], y[p], z[p]}; }
+  void set(std::size_t p, const Vec3& h) { x[p] = h.x(), y[p] = h.y(), z[p] = h.z(); }
 };
 
 // The bonds' law coefficients by pair (engine/bridges.hpp, CapillaryColumns) and their volumes.
@@ -46,8 +57,15 @@ struct PairKernelInput {
   const Index* owner = nullptr;
   const Index* partner = nullptr;
   const double* damping = nullptr;    // gamma_n of each pair
+  const double* tangential_damping = nullptr;  // gamma_t of each pair
   const Index* law = nullptr;         // index into the law columns, per pair
   const PairLawColumns* laws = nullptr;
+  TangentialLaw tangential = TangentialLaw::spring;  // one for every pair
+  // Spring law: the history before (read) and after (written) this evaluation, and the time it
+  // advances by (the time step in a step; 0 re-evaluates without moving it on).
+  const TangentialHistory* history_before = nullptr;
+  TangentialHistory* history_after = nullptr;
+  double advance = 0.0;
   PeriodicFrame frame;
   double overlap_bound = 0.05;        // fraction of the smaller radius
   const CapillaryInput* bonds = nullptr;  // wet runs: the bonds by pair; null: dry
@@ -60,8 +78,8 @@ struct PairOutcome {
   std::size_t stretched = 0;   // bonded pairs beyond their rupture distance (the caller breaks them)
 };
 
-// Fills `out` (sized to the pairs) with the force of every pair: the contact law (zero where the pair
-// does not touch) plus, with `in.bonds`, Eq. cohesion-law's attraction along the normal for every
+// Fills `out` (sized to the pairs) with the force of every pair: the contact model (zero where the pair
+// does not touch; the spring law writes each pair's history to history_after) plus, with `in.bonds`, Eq. cohesion-law's attraction along the normal for every
 // bonded pair within its rupture distance, in contact or across a gap. Threads share the pairs when
 // `parallel`; each pair's result is the same either way.
 PairOutcome evaluate_pair_contacts(const PairKernelInput& in, PairColumns& out, bool parallel);

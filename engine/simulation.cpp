@@ -35,6 +35,9 @@ Simulation::Simulation(Particles particles, InteractionTable interactions, std::
   for (const int m : particles_.material)
     if (m < 0 || m >= interactions_.materials) throw std::invalid_argument("simulation: grain with unknown material");
   for (const auto& p : interactions_.parameters) laws_.push_back(ContactLaw::from(p));
+  for (const auto& law : laws_)
+    if (law.tangential != laws_.front().tangential)
+      throw std::invalid_argument("simulation: every grain-grain law must have the same tangential law");
   sync_law_columns();
   for (auto& wall : walls_) {
     wall.law = ContactLaw::from(wall.law_parameters);
@@ -102,6 +105,7 @@ Simulation::Simulation(const SimulationState& state, InteractionTable interactio
       liquid_->set_bond(p, b.volume, particles_.radius[b.i], particles_.radius[b.j]);
     }
   }
+  restore_histories(state.pair_history, state.wall_history);
   force_rebuild_ = state.force_rebuild;
   // Forces and torques are the captured ones (evaluated with half-step velocities), not recomputed.
   // Method 2's "touched at the last evaluation" flags follow from the current positions, where that
@@ -122,6 +126,8 @@ SimulationState Simulation::capture() const {
   state.steps = steps_;
   state.force_rebuild = force_rebuild_;
   state.reference_positions = neighbors_.reference_positions();
+  state.pair_history = pair_history_records();
+  state.wall_history = wall_history_records();
   if (liquid_) {
     state.wet = true;
     state.liquid = liquid_->liquid;
@@ -152,7 +158,9 @@ void Simulation::sync_law_columns() {
   for (const auto& law : laws_) {
     law_columns_.stiffness.push_back(law.normal_stiffness);
     law_columns_.friction.push_back(law.friction);
-    law_columns_.tangential_damping_ratio.push_back(law.tangential_damping_ratio);
+    law_columns_.tangential_stiffness.push_back(law.tangential_stiffness);
+    law_columns_.inverse_tangential_stiffness.push_back(law.tangential_stiffness > 0.0 ? 1.0 / law.tangential_stiffness
+                                                                                       : 0.0);
   }
 }
 
@@ -177,6 +185,9 @@ void Simulation::rebuild_neighbors() {
         kept.push_back({neighbors_.owner[p], neighbors_.partner[p], liquid_->volume[p], liquid_->bridges.at(p)});
       if (liquid_->touching[p]) touching.emplace_back(neighbors_.owner[p], neighbors_.partner[p]);
     }
+  // The contacts' tangential histories belong to their grain pairs and walls, not to list slots.
+  const std::vector<PairHistoryRecord> pair_history = pair_history_records();
+  const std::vector<WallHistoryRecord> wall_history = wall_history_records();
   NeighborSettings ns{settings_.skin, settings_.reach, settings_.periodic, settings_.periodic_box,
                       settings_.min_parallel_grains};
   neighbors_.build(particles_, ns);
@@ -208,7 +219,52 @@ void Simulation::rebuild_neighbors() {
         list.push_back(static_cast<Index>(i));
   }
   for (auto& wall : walls_) wall.displacement_at_build = wall.displacement;
+  restore_histories(pair_history, wall_history);
   if (liquid_ && liquid_->method == Redistribution::global) attribute_with_enough_reach();
+}
+
+std::vector<PairHistoryRecord> Simulation::pair_history_records() const {
+  std::vector<PairHistoryRecord> out;
+  const TangentialHistory& h = pair_history_;
+  for (std::size_t p = 0; p < h.size(); ++p)
+    if (h.x[p] != 0.0 || h.y[p] != 0.0 || h.z[p] != 0.0) out.push_back({neighbors_.owner[p], neighbors_.partner[p], h.at(p)});
+  return out;
+}
+
+std::vector<WallHistoryRecord> Simulation::wall_history_records() const {
+  std::vector<WallHistoryRecord> out;
+  for (std::size_t w = 0; w < wall_history_.size(); ++w) {
+    const TangentialHistory& h = wall_history_[w];
+    for (std::size_t c = 0; c < h.size(); ++c)
+      if (h.x[c] != 0.0 || h.y[c] != 0.0 || h.z[c] != 0.0)
+        out.push_back({static_cast<Index>(w), wall_candidates_[w][c], h.at(c)});
+  }
+  return out;
+}
+
+void Simulation::restore_histories(const std::vector<PairHistoryRecord>& pairs, const std::vector<WallHistoryRecord>& walls) {
+  // A touching pair is within the list's cutoff and a touching grain within a wall's skin, so every
+  // contact that still touches finds its slot; one that does not has separated, and its history ends.
+  const bool spring = tangential_law() == TangentialLaw::spring;
+  pair_history_.assign_zero(spring ? neighbors_.pair_count() : 0);
+  pair_history_next_.assign_zero(pair_history_.size());
+  for (const auto& record : pairs)
+    if (const std::size_t p = neighbors_.find(record.i, record.j); spring && p != NeighborList::npos)
+      pair_history_.set(p, record.history);
+  wall_history_.resize(walls_.size());
+  wall_history_next_.resize(walls_.size());
+  for (std::size_t w = 0; w < walls_.size(); ++w) {
+    const std::size_t n = walls_[w].law.tangential == TangentialLaw::spring ? wall_candidates_[w].size() : 0;
+    wall_history_[w].assign_zero(n);
+    wall_history_next_[w].assign_zero(n);
+  }
+  for (const auto& record : walls) {
+    if (record.wall >= walls_.size() || wall_history_[record.wall].size() == 0) continue;
+    const auto& list = wall_candidates_[record.wall];
+    const auto found = std::lower_bound(list.begin(), list.end(), record.grain);  // candidates are in grain order
+    if (found != list.end() && *found == record.grain)
+      wall_history_[record.wall].set(static_cast<std::size_t>(found - list.begin()), record.history);
+  }
 }
 
 void Simulation::attribute_with_enough_reach() {
@@ -221,11 +277,13 @@ void Simulation::attribute_with_enough_reach() {
       throw std::runtime_error("liquid attribution did not settle: the neighbor list still misses candidate pairs "
                                "after 6 widenings (reach " + std::to_string(settings_.reach) + " m)");
     settings_.reach = 1.25 * last_attribution_.required_reach;
+    const std::vector<PairHistoryRecord> pair_history = pair_history_records();
     NeighborSettings ns{settings_.skin, settings_.reach, settings_.periodic, settings_.periodic_box,
                         settings_.min_parallel_grains};
     neighbors_.build(particles_, ns);
     liquid_->resize(neighbors_.pair_count());
     compute_pair_damping();
+    restore_histories(pair_history, wall_history_records());
   }
 }
 
@@ -335,15 +393,22 @@ void Simulation::compute_pair_damping() {
   const auto& m = particles_.mass;
   const auto& mat = particles_.material;
   pair_damping_.resize(neighbors_.pair_count());
+  pair_tangential_damping_.resize(neighbors_.pair_count());
   pair_law_.resize(neighbors_.pair_count());
+  damping_time_step_ = settings_.time_step;
   for (std::size_t p = 0; p < pair_damping_.size(); ++p) {
     const Index i = neighbors_.owner[p], j = neighbors_.partner[p];
     pair_law_[p] = static_cast<Index>(mat[i] * interactions_.materials + mat[j]);
-    pair_damping_[p] = laws_[pair_law_[p]].normal_damping(m[i] * m[j] / (m[i] + m[j]));
+    const double effective_mass = m[i] * m[j] / (m[i] + m[j]);
+    const ContactLaw& law = laws_[pair_law_[p]];
+    pair_damping_[p] = law.normal_damping(effective_mass);
+    pair_tangential_damping_[p] = law.tangential_damping(effective_mass, pair_damping_[p], damping_time_step_);
   }
 }
 
-void Simulation::compute_forces() {
+void Simulation::compute_forces(double advance) {
+  if (settings_.time_step != damping_time_step_) compute_pair_damping();  // the viscous law's gamma_t goes as 1 / dt
+  advance_ = advance;
   if (liquid_)
     accumulate_pair_forces<true>();
   else
@@ -351,7 +416,7 @@ void Simulation::compute_forces() {
   accumulate_wall_forces();
 }
 
-PairKernelInput Simulation::pair_kernel_input() const {
+PairKernelInput Simulation::pair_kernel_input() {
   PairKernelInput in;
   in.position = particles_.position.data();
   in.velocity = particles_.velocity.data();
@@ -360,6 +425,11 @@ PairKernelInput Simulation::pair_kernel_input() const {
   in.owner = neighbors_.owner.data();
   in.partner = neighbors_.partner.data();
   in.damping = pair_damping_.data();
+  in.tangential_damping = pair_tangential_damping_.data();
+  in.tangential = tangential_law();
+  in.history_before = &pair_history_;
+  in.history_after = &pair_history_next_;
+  in.advance = advance_;
   in.law = pair_law_.data();
   in.laws = &law_columns_;
   in.frame = neighbors_.frame();
@@ -474,13 +544,19 @@ void Simulation::accumulate_wall_forces() {
     wall_contribution_torque_.resize(candidates.size());
     const bool parallel = omp_get_max_threads() > 1 && candidates.size() >= settings_.min_parallel_grains;
     double worst_overlap = 0.0;
+    const bool spring = wall.law.tangential == TangentialLaw::spring;
     if (wall.shape == WallShapeKind::plane) {  // vectorized over the candidates (engine/wall_kernel.hpp)
-      worst_overlap = plane_wall_contacts(plane_wall_input(wall, candidates, particles_), particles_.force.data(),
-                                          particles_.torque.data(), wall_contribution_force_.data(),
-                                          wall_contribution_torque_.data(), parallel);
+      PlaneWallInput in = plane_wall_input(wall, candidates, particles_, settings_.time_step);
+      in.history_before = &wall_history_[wi];
+      in.history_after = &wall_history_next_[wi];
+      in.advance = advance_;
+      worst_overlap = plane_wall_contacts(in, particles_.force.data(), particles_.torque.data(),
+                                          wall_contribution_force_.data(), wall_contribution_torque_.data(), parallel);
     } else {
       const Vec3 wall_velocity = wall.current_velocity();
       const Vec3 reference = wall.reference_point();
+      const TangentialHistory& before = wall_history_[wi];
+      TangentialHistory& after = wall_history_next_[wi];
 #pragma omp parallel for schedule(static) reduction(max : worst_overlap) if (parallel)
       for (std::size_t c = 0; c < candidates.size(); ++c) {
         const Index i = candidates[c];
@@ -490,11 +566,14 @@ void Simulation::accumulate_wall_forces() {
         if (gap >= 0.0) {
           wall_contribution_force_[c].setZero();
           wall_contribution_torque_[c].setZero();
+          if (spring) after.set(c, Vec3::Zero());  // apart: the history ends
           continue;
         }
         const Vec3& n = near.normal;  // grain towards wall
         const Vec3 relative_velocity = wall_velocity - (particles_.velocity[i] + ri * particles_.spin[i].cross(n));
-        const PairForce f = evaluate_contact(wall.law, particles_.mass[i], n, gap, relative_velocity, 0.0);
+        const PairForce f = evaluate_contact(wall.law, particles_.mass[i], n, gap, relative_velocity, 0.0,
+                                             settings_.time_step, advance_, spring ? before.at(c) : Vec3::Zero());
+        if (spring) after.set(c, f.history);
         worst_overlap = std::max(worst_overlap, -gap / ri);
         particles_.force[i] += f.force_on_first;
         particles_.torque[i] += ri * f.torque_axis;
@@ -578,6 +657,11 @@ void Simulation::kick_walls(double half_dt) {
     const double push = wall.applied_load + wall.force_from_grains.dot(wall.plane.normal) -
                         wall.load_damping * wall.normal_velocity;
     wall.normal_velocity += half_dt * push / wall.mass;
+    if (wall.free_across) {  // Newtonian across the normal too, under the grains' pull alone
+      const Vec3 n = wall.plane.normal;
+      const Vec3 across = wall.force_from_grains - wall.force_from_grains.dot(n) * n;
+      wall.velocity += half_dt * across / wall.mass;
+    }
   }
 }
 
@@ -658,7 +742,10 @@ void Simulation::step() {
   times_.neighbors += seconds_since(start);
 
   start = Clock::now();
-  compute_forces();
+  compute_forces(dt);
+  pair_history_.x.swap(pair_history_next_.x), pair_history_.y.swap(pair_history_next_.y),
+      pair_history_.z.swap(pair_history_next_.z);
+  wall_history_.swap(wall_history_next_);
   if (liquid_) update_bonds();
   times_.forces += seconds_since(start);
   if (liquid_ && settings_.liquid_check_interval > 0 && steps_ % settings_.liquid_check_interval == 0) check_liquid();

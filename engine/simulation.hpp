@@ -8,7 +8,8 @@
 #include <vector>
 
 #include "engine/bridges.hpp"
-#include "engine/contact_law.hpp"
+#include "engine/contact/model.hpp"
+#include "engine/contact/model.hpp"
 #include "engine/integration.hpp"
 #include "engine/neighbors.hpp"
 #include "engine/pair_kernel.hpp"
@@ -62,10 +63,21 @@ class SimulationFault : public std::runtime_error {
   std::vector<Index> particles_;
 };
 
+// The spring law's tangential history of one contact (docs/physics.md, "Tangential force"), by the
+// bodies it joins, so that it outlives neighbor-list rebuilds and goes into checkpoints.
+struct PairHistoryRecord {
+  Index i = 0, j = 0;  // grains, i < j
+  Vec3 history = Vec3::Zero();  // m
+};
+struct WallHistoryRecord {
+  Index wall = 0, grain = 0;
+  Vec3 history = Vec3::Zero();  // m
+};
+
 // Everything a run needs to continue bit for bit from where it was captured (a checkpoint): the
 // grains with their forces, the walls with their measured loads, the clock, the settings that evolve
 // (reach), the neighbor list's reference positions (so rebuilds happen on the same steps, which
-// matters for method 1's re-attribution) and the liquid state.
+// matters for method 1's re-attribution), the contacts' tangential histories and the liquid state.
 struct SimulationState {
   Particles particles;
   std::vector<Wall> walls;
@@ -74,6 +86,8 @@ struct SimulationState {
   std::size_t steps = 0;
   bool force_rebuild = false;
   std::vector<Vec3> reference_positions;
+  std::vector<PairHistoryRecord> pair_history;
+  std::vector<WallHistoryRecord> wall_history;
   bool wet = false;
   LiquidProperties liquid;
   Redistribution method = Redistribution::global;
@@ -118,6 +132,11 @@ class Simulation {
   // Changes mu of every grain-grain law (consolidation runs frictionless, shear with mu = 0.4).
   void set_grain_friction(double friction);
   void set_time_step(double dt) { settings_.time_step = dt; }
+  // The tangential law of every grain-grain contact (walls have their own, Wall::law).
+  TangentialLaw tangential_law() const { return laws_.front().tangential; }
+  // The spring law's histories of the contacts that carry one (non-zero), by pair and by wall.
+  std::vector<PairHistoryRecord> pair_history_records() const;
+  std::vector<WallHistoryRecord> wall_history_records() const;
   // Settings that may change between steps (time step, drag, overlap bound); the geometry ones
   // (skin, reach, periodicity) take effect at the next neighbor-list build.
   SimulationSettings& settings_mut() { return settings_; }
@@ -146,10 +165,13 @@ class Simulation {
  private:
   void rebuild_neighbors();
   void compute_pair_damping();
-  void compute_forces();
+  // `advance`: the time the tangential histories move on by (the time step inside step(), 0 for a
+  // re-evaluation, which leaves them as they were).
+  void compute_forces(double advance = 0.0);
+  void restore_histories(const std::vector<PairHistoryRecord>& pairs, const std::vector<WallHistoryRecord>& walls);
   template <bool Wet>
   void accumulate_pair_forces();
-  PairKernelInput pair_kernel_input() const;
+  PairKernelInput pair_kernel_input();
   void start_bond_events(int threads);
   // The kernel's bond events among pairs [begin, end): bonds stretched beyond rupture (scanned only
   // when the kernel counted one) and, for method 2, new contacts.
@@ -182,6 +204,13 @@ class Simulation {
   PairColumns pair_;  // what each listed pair exerted at the last evaluation
   std::vector<double> grain_records_;  // one thread: each grain's pair sums, built as the pairs stream by (scratch)
   std::vector<double> pair_damping_;  // gamma_n of each listed pair, fixed between builds
+  std::vector<double> pair_tangential_damping_;  // gamma_t of each listed pair, fixed between builds
+  double damping_time_step_ = 0;      // the time step gamma_t was computed for (viscous law: eta m_t / dt)
+  // Spring law: the histories as of the last step (by pair; by wall and candidate) and the ones the
+  // evaluation in progress writes; a step's evaluation makes them the current ones.
+  TangentialHistory pair_history_, pair_history_next_;
+  std::vector<TangentialHistory> wall_history_, wall_history_next_;
+  double advance_ = 0;
   std::vector<Index> pair_law_;       // each listed pair's law, fixed between builds
   std::optional<LiquidBridges> liquid_;
   AttributionReport last_attribution_;

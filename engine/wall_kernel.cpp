@@ -10,11 +10,17 @@ namespace {
 // One candidate's contact, written to the grain's sums and the wall's columns; returns its overlap over
 // radius (0 when apart). Its fields are the loop's invariants, copied out of the input so that the compiler
 // keeps them in registers (through `in` it reloaded, or gathered, each of them).
+template <class Model>
 struct PlaneWallKernel {
+  using Tangential = typename Model::tangential_part;
   const Index* candidates;
   const double *x, *v, *w, *radius, *mass;
   double *force, *torque, *on_wall_force, *on_wall_torque;
-  double px, py, pz, nx, ny, nz, vwx, vwy, vwz, rx, ry, rz, k_n, mu, ratio, damping_scale;
+  const double *hx_in, *hy_in, *hz_in;
+  double *hx_out, *hy_out, *hz_out;
+  double px, py, pz, nx, ny, nz, vwx, vwy, vwz, rx, ry, rz, k_n, mu, k_t, inverse_k_t, damping_scale, advance;
+  ContactLaw law;
+  double time_step;
 
   PlaneWallKernel(const PlaneWallInput& in, Vec3* force_out, Vec3* torque_out, Vec3* on_wall_force_out,
                   Vec3* on_wall_torque_out)
@@ -28,6 +34,12 @@ struct PlaneWallKernel {
         torque(torque_out->data()),
         on_wall_force(on_wall_force_out->data()),
         on_wall_torque(on_wall_torque_out->data()),
+        hx_in(Tangential::has_history ? in.history_before->x.data() : nullptr),
+        hy_in(Tangential::has_history ? in.history_before->y.data() : nullptr),
+        hz_in(Tangential::has_history ? in.history_before->z.data() : nullptr),
+        hx_out(Tangential::has_history ? in.history_after->x.data() : nullptr),
+        hy_out(Tangential::has_history ? in.history_after->y.data() : nullptr),
+        hz_out(Tangential::has_history ? in.history_after->z.data() : nullptr),
         px(in.point.x()),
         py(in.point.y()),
         pz(in.point.z()),
@@ -42,39 +54,38 @@ struct PlaneWallKernel {
         rz(in.reference.z()),
         k_n(in.law.normal_stiffness),
         mu(in.law.friction),
-        ratio(in.law.tangential_damping_ratio),
-        damping_scale(in.law.damping_factor * in.law.sqrt_stiffness) {}
+        k_t(in.law.tangential_stiffness),
+        inverse_k_t(in.law.tangential_stiffness > 0.0 ? 1.0 / in.law.tangential_stiffness : 0.0),
+        damping_scale(in.law.damping_factor * in.law.sqrt_stiffness),
+        advance(in.advance),
+        law(in.law),
+        time_step(in.time_step) {}
 
   [[gnu::always_inline]] inline double operator()(std::size_t c) const {
     const std::size_t i = 3 * std::size_t{candidates[c]};
-    const double r = radius[candidates[c]];
+    const double r = radius[candidates[c]], m = mass[candidates[c]];
     // Distance of the center to the plane along its normal, less the radius (plane_proximity).
     const double gap = ((x[i] - px) * -nx + (x[i + 1] - py) * -ny + (x[i + 2] - pz) * -nz) - r;
     const bool touching = gap < 0.0;
-    // Relative velocity: the wall's minus the grain's surface point, v_i + r (w_i x n).
-    const double ux = vwx - (v[i] + r * (w[i + 1] * nz - w[i + 2] * ny));
-    const double uy = vwy - (v[i + 1] + r * (w[i + 2] * nx - w[i] * nz));
-    const double uz = vwz - (v[i + 2] + r * (w[i] * ny - w[i + 1] * nx));
-    const double normal_speed = ux * nx + uy * ny + uz * nz;
-    const double gamma_n = damping_scale * std::sqrt(mass[candidates[c]]);          // m_eff = m_i against a wall
-    const double elastic = touching ? -k_n * gap : 0.0;                             // f_e = k_n max(0, -delta_n)
-    const double normal_force = touching ? elastic - gamma_n * normal_speed : 0.0;  // + f_d
-    const double sx = ux - normal_speed * nx, sy = uy - normal_speed * ny, sz = uz - normal_speed * nz;
-    const double sliding_sq = sx * sx + sy * sy + sz * sz;
-    const double gamma_t = ratio * gamma_n;
-    const double threshold = mu * elastic;
-    const double capped = threshold / std::sqrt(sliding_sq);
-    const double scale = touching ? (gamma_t * gamma_t * sliding_sq <= threshold * threshold ? gamma_t : capped) : 0.0;
-    const double tx = scale * sx, ty = scale * sy, tz = scale * sz;
-    const double fx = tx - normal_force * nx, fy = ty - normal_force * ny, fz = tz - normal_force * nz;
-    const double ax = ny * tz - nz * ty, ay = nz * tx - nx * tz, az = nx * ty - ny * tx;
+    const double gamma_n = damping_scale * std::sqrt(m);  // m_eff = m_i against a wall
+    // The wall is the second body: its velocity minus the grain's surface point, v_i + r (w_i x n).
+    ContactInput in{nx, ny, nz, gap,
+                    vwx - (v[i] + r * (w[i + 1] * nz - w[i + 2] * ny)),
+                    vwy - (v[i + 1] + r * (w[i + 2] * nx - w[i] * nz)),
+                    vwz - (v[i + 2] + r * (w[i] * ny - w[i + 1] * nx)),
+                    k_n, gamma_n, mu, k_t, inverse_k_t, law.tangential_damping(m, gamma_n, time_step), advance,
+                    0.0, 0.0, 0.0};
+    if constexpr (Tangential::has_history) in.hx = hx_in[c], in.hy = hy_in[c], in.hz = hz_in[c];
+    const ContactResponse f = Model::respond(in);
+    if constexpr (Tangential::has_history) hx_out[c] = f.hx, hy_out[c] = f.hy, hz_out[c] = f.hz;
+    const double ax = ny * f.tz - nz * f.ty, ay = nz * f.tx - nx * f.tz, az = nx * f.ty - ny * f.tx;
     if (touching) {
-      force[i] += fx, force[i + 1] += fy, force[i + 2] += fz;
+      force[i] += f.fx, force[i + 1] += f.fy, force[i + 2] += f.fz;
       torque[i] += r * ax, torque[i + 1] += r * ay, torque[i + 2] += r * az;
     }
     // On the wall: -f at the contact point x_i + r n, its torque about the reference.
     const double lx = x[i] + r * nx - rx, ly = x[i + 1] + r * ny - ry, lz = x[i + 2] + r * nz - rz;
-    const double gx = touching ? -fx : 0.0, gy = touching ? -fy : 0.0, gz = touching ? -fz : 0.0;
+    const double gx = touching ? -f.fx : 0.0, gy = touching ? -f.fy : 0.0, gz = touching ? -f.fz : 0.0;
     const std::size_t k = 3 * c;
     on_wall_force[k] = gx, on_wall_force[k + 1] = gy, on_wall_force[k + 2] = gz;
     on_wall_torque[k] = touching ? ly * gz - lz * gy : 0.0;
@@ -84,9 +95,28 @@ struct PlaneWallKernel {
   }
 };
 
+template <class Model>
+double plane_wall_loop(const PlaneWallInput& in, Vec3* force, Vec3* torque, Vec3* on_wall_force, Vec3* on_wall_torque,
+                       bool parallel) {
+  const PlaneWallKernel<Model> kernel(in, force, torque, on_wall_force, on_wall_torque);
+  const std::size_t count = in.count;
+  double worst_overlap = 0.0;
+  // Two loops, not one with an `if` clause: the serial path of `parallel for simd if (...)` was compiled
+  // without vectors (perf showed scalar code on one thread).
+  if (parallel) {
+#pragma omp parallel for simd schedule(simd : static) reduction(max : worst_overlap)
+    for (std::size_t c = 0; c < count; ++c) worst_overlap = std::max(worst_overlap, kernel(c));
+  } else {
+#pragma omp simd reduction(max : worst_overlap)
+    for (std::size_t c = 0; c < count; ++c) worst_overlap = std::max(worst_overlap, kernel(c));
+  }
+  return worst_overlap;
+}
+
 }  // namespace
 
-PlaneWallInput plane_wall_input(const Wall& wall, std::span<const Index> candidates, const Particles& grains) {
+PlaneWallInput plane_wall_input(const Wall& wall, std::span<const Index> candidates, const Particles& grains,
+                                double time_step) {
   PlaneWallInput in;
   in.candidates = candidates.data();
   in.count = candidates.size();
@@ -100,24 +130,15 @@ PlaneWallInput plane_wall_input(const Wall& wall, std::span<const Index> candida
   in.wall_velocity = wall.current_velocity();
   in.reference = wall.reference_point();
   in.law = wall.law;
+  in.time_step = time_step;
   return in;
 }
 
 double plane_wall_contacts(const PlaneWallInput& in, Vec3* force, Vec3* torque, Vec3* on_wall_force,
                            Vec3* on_wall_torque, bool parallel) {
-  const PlaneWallKernel kernel(in, force, torque, on_wall_force, on_wall_torque);
-  const std::size_t count = in.count;
-  double worst_overlap = 0.0;
-  // Two loops, not one with an `if` clause: the serial path of `parallel for simd if (...)` was compiled
-  // without vectors (perf showed scalar code on one thread).
-  if (parallel) {
-#pragma omp parallel for simd schedule(simd : static) reduction(max : worst_overlap)
-    for (std::size_t c = 0; c < count; ++c) worst_overlap = std::max(worst_overlap, kernel(c));
-  } else {
-#pragma omp simd reduction(max : worst_overlap)
-    for (std::size_t c = 0; c < count; ++c) worst_overlap = std::max(worst_overlap, kernel(c));
-  }
-  return worst_overlap;
+  return with_tangential_law(in.law.tangential, [&]<class Tangential>() {
+    return plane_wall_loop<GranularModel<Tangential>>(in, force, torque, on_wall_force, on_wall_torque, parallel);
+  });
 }
 
 }  // namespace pendular

@@ -1,5 +1,5 @@
 #pragma once
-// The grain-wall contact law of contact_law.hpp over one plane wall's candidate grains in one loop that the
+// The grain-wall contact model (engine/contact/model.hpp) over one plane wall's candidate grains in one loop that the
 // compiler vectorizes (candidates in SIMD lanes, touching and the Coulomb cap as masks), for the same reason
 // and under the same flags as the pair kernel (engine/pair_kernel.hpp): the vector body and its scalar
 // remainder give the same bits, so results do not depend on the threads. Cylinders keep the scalar
@@ -7,7 +7,8 @@
 #include <cstddef>
 #include <span>
 
-#include "engine/contact_law.hpp"
+#include "engine/contact/model.hpp"
+#include "engine/pair_kernel.hpp"
 #include "engine/particles.hpp"
 #include "engine/types.hpp"
 #include "engine/walls.hpp"
@@ -27,11 +28,17 @@ struct PlaneWallInput {
   Vec3 wall_velocity = Vec3::Zero();  // m/s
   Vec3 reference = Vec3::Zero();      // the point the wall's torque is taken about
   ContactLaw law;
+  double time_step = 0;               // s (the viscous law's gamma_t)
+  // Spring law: each candidate's history before and after, and the time it advances by (PairKernelInput).
+  const TangentialHistory* history_before = nullptr;
+  TangentialHistory* history_after = nullptr;
+  double advance = 0;
 };
 
 // The input for a plane wall as it stands (point, normal, velocity now, reference point, law) over the
-// given candidates among these grains.
-PlaneWallInput plane_wall_input(const Wall& wall, std::span<const Index> candidates, const Particles& grains);
+// given candidates among these grains, at time step dt, without history (the caller sets it).
+PlaneWallInput plane_wall_input(const Wall& wall, std::span<const Index> candidates, const Particles& grains,
+                                double time_step);
 
 // Adds each touching candidate's contact force and torque to `force` and `torque` (per grain), writes what
 // each candidate exerts on the wall (force and torque about the reference, zero where it does not touch) to

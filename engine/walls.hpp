@@ -3,7 +3,7 @@
 // Each is fixed, driven at a prescribed velocity, or force-controlled along its normal (the lid).
 #include <vector>
 
-#include "engine/contact_law.hpp"
+#include "engine/contact/model.hpp"
 #include "engine/types.hpp"
 
 namespace pendular {
@@ -40,6 +40,9 @@ struct Wall {
   double mass = 0;               // kg, force-controlled walls only
   double applied_load = 0;       // N, pushes along +normal (into the grains); the lid's total load N
   double load_damping = 0;       // N s/m, optional viscous damping of the controlled motion
+  // Force-controlled walls: free across the normal as well (Newtonian under the grains' pull, with
+  // `velocity` as its state) instead of prescribed there: the shear cell's lid rides on the grains.
+  bool free_across = false;
   // Split cells: another cylinder this one meets at an end. Its end faces and rim edges are hidden
   // where they lie inside that partner's solid (the two rings form one wall there, with no seam);
   // only the parts exposed by an offset act. The simulation keeps seam_shape in step with the partner.

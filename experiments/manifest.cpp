@@ -7,7 +7,7 @@
 #include <numbers>
 #include <sstream>
 
-#include "engine/contact_law.hpp"
+#include "engine/contact/model.hpp"
 #include "materials/config.hpp"
 
 namespace pendular {
@@ -218,18 +218,32 @@ Manifest load_resolved(YAML::Node root, const std::filesystem::path& file, const
   geometry.finish();
 
   Section contact = s.section("contact");
-  prep.material.grain_law.normal_stiffness = contact.number("normal_stiffness", Quantity::stiffness);
-  contact.require(prep.material.grain_law.normal_stiffness > 0.0, "normal_stiffness", "must be positive");
-  prep.material.grain_law.restitution = contact.number("restitution");
-  contact.require(prep.material.grain_law.restitution > 0.0 && prep.material.grain_law.restitution <= 1.0,
-                  "restitution", "must lie in (0, 1]");
-  prep.material.grain_law.tangential_damping_ratio = contact.number_or("tangential_damping_ratio", 1.0);
-  contact.require(prep.material.grain_law.tangential_damping_ratio >= 0.0, "tangential_damping_ratio", "must be >= 0");
+  ContactLawParameters& law = prep.material.grain_law;
+  const std::string tangential = contact.text_or("tangential", std::string(keyword_of(law.tangential)));
+  const auto named = tangential_law_named(tangential);
+  std::string choices;
+  for (const auto& entry : tangential_laws) choices += (choices.empty() ? "" : ", ") + std::string(entry.keyword);
+  contact.require(named.has_value(), "tangential", "unknown tangential law '" + tangential + "' (one of: " + choices + ")");
+  law.tangential = *named;
+  for (const auto& field : contact_parameter_fields) {  // every parameter from its one description
+    if (field.source == ParameterSource::card) continue;
+    const std::string key(field.key);
+    const Quantity quantity = field.unit == "N/m" ? Quantity::stiffness : Quantity::dimensionless;
+    double& value = law.*field.member;
+    value = field.source == ParameterSource::manifest_required ? contact.number(key, quantity)
+                                                               : contact.number_or(key, value, quantity);
+    const bool above = field.lower_open ? value > field.lower : value >= field.lower;
+    const std::string lower = format_number(field.lower);
+    const std::string range =
+        std::isinf(field.upper) ? (field.lower_open ? (field.lower == 0.0 ? "be positive" : "exceed " + lower) : "be >= " + lower)
+                                : "lie in " + std::string(field.lower_open ? "(" : "[") + lower + ", " + format_number(field.upper) + "]";
+    contact.require(above && value <= field.upper, key, "must " + range);
+  }
   prep.material.wall_friction = contact.number("wall_friction");
   contact.require(prep.material.wall_friction >= 0.0, "wall_friction", "must be >= 0");
   contact.finish();
 
-  // dt against the guide of PHYSICS.md for the smallest pair of the card.
+  // dt against the guide of docs/physics.md for the smallest pair of the card.
   double smallest = largest;
   for (const auto& c : m.material.sizes.classes) smallest = std::min(smallest, c.diameter);
   const double smallest_mass = m.material.grain_density * std::numbers::pi / 6.0 * smallest * smallest * smallest;

@@ -90,7 +90,7 @@ struct Manifest {
   StabilitySpec stability;                 // stability only
   StudySpec study;                         // speed_accuracy only
   std::string study_base_yaml;             // speed_accuracy only: the resolved base scene, without `study`
-  double time_step_guide = 0;              // s, PHYSICS.md's guide for the card's smallest pair
+  double time_step_guide = 0;              // s, docs/physics.md's guide for the card's smallest pair
 };
 
 struct ShearCase {

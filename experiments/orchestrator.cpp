@@ -50,12 +50,13 @@ std::string sample_identity(const Manifest& m, double water_content) {
   const PreparationSpec& p = m.preparation;
   std::ostringstream id;
   id.precision(17);
-  id << "v1|" << read_text(m.material.file) << "|" << m.profile << "|" << p.seed << "|" << p.geometry.diameter << "|"
+  // v2: the contact law's every parameter (its description, engine/contact/parameters.hpp) and the free lid.
+  id << "v2|" << read_text(m.material.file) << "|" << m.profile << "|" << p.seed << "|" << p.geometry.diameter << "|"
      << p.geometry.lower_height << "|" << p.geometry.upper_sample_height << "|" << p.geometry.upper_ring_height << "|"
      << water_content << "|" << p.consolidation_stress << "|" << p.target_solid_fraction << "|" << p.time_step << "|"
-     << p.grains << "|" << p.max_consolidation_time << "|" << p.lid_mass << "|" << p.material.grain_law.normal_stiffness
-     << "|" << p.material.grain_law.restitution << "|" << p.material.grain_law.tangential_damping_ratio << "|"
-     << p.material.wall_friction << "|" << p.skin_fraction;
+     << p.grains << "|" << p.max_consolidation_time << "|" << p.lid_mass << "|" << p.material.wall_friction << "|"
+     << p.skin_fraction;
+  for_each_contact_value(p.material.grain_law, [&](std::string_view key, double value) { id << "|" << key << "=" << value; });
   return id.str();
 }
 
@@ -71,6 +72,10 @@ void write_provenance(const store::Group& root, const Manifest& m, int threads) 
   root.attribute("manifest_resolved", m.resolved_yaml);
   root.attribute("material_card_file", m.material.file);
   root.attribute("material_card", read_text(m.material.file));
+  // The contact law as run, from its one description (engine/contact/parameters.hpp).
+  const ContactLawParameters& law = m.preparation.material.grain_law;
+  root.attribute("tangential_law", std::string(keyword_of(law.tangential)));
+  for (const auto& field : contact_parameter_fields) root.attribute("contact_" + std::string(field.key), law.*field.member);
 }
 
 // Written under a temporary name and renamed when complete: a file with the final name is whole.
@@ -264,7 +269,8 @@ void write_snapshots(const store::Group& parent, const std::vector<Snapshot>& sn
 void write_summary(const store::Group& g, const ShearSummary& s) {
   g.write("summary", std::vector<double>{static_cast<double>(s.records), static_cast<double>(s.steps), s.inertial_number,
                                          static_cast<double>(s.bonds_removed), s.rest_sigma, s.rest_plane_stress,
-                                         s.rest_lid_stress, s.relaxation_time, s.came_to_rest ? 1.0 : 0.0});
+                                         s.rest_lid_stress, s.relaxation_time, s.came_to_rest ? 1.0 : 0.0,
+                                         s.rest_ring_stress});
 }
 
 ShearSummary read_summary(const store::Group& g) {
@@ -279,6 +285,7 @@ ShearSummary read_summary(const store::Group& g) {
   s.rest_lid_stress = v.at(6);
   s.relaxation_time = v.at(7);
   s.came_to_rest = v.at(8) != 0.0;
+  s.rest_ring_stress = v.at(9);
   return s;
 }
 
@@ -868,6 +875,7 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
         file.attribute("rest_sigma_Pa", result.rest_sigma);
         file.attribute("rest_plane_stress_Pa", result.rest_plane_stress);
         file.attribute("rest_lid_stress_Pa", result.rest_lid_stress);
+        file.attribute("rest_ring_stress_Pa", result.rest_ring_stress);
         file.attribute("relaxation_time_s", result.relaxation_time);
         file.attribute("came_to_rest", static_cast<std::int64_t>(result.came_to_rest));
         file.attribute("grains", static_cast<std::int64_t>(sample.particles.size()));

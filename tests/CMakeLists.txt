@@ -9,6 +9,9 @@ add_executable(engine_tests
   engine/test_collisions.cpp
   engine/test_energy.cpp
   engine/test_rolling.cpp
+  engine/test_tangential.cpp
+  engine/test_tangential_stability.cpp
+
   engine/test_neighbors.cpp
   engine/test_walls.cpp
   engine/test_determinism.cpp

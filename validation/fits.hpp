@@ -19,7 +19,7 @@ struct SteadyState {
   std::size_t samples = 0;
 };
 
-// tau_m: mean and spread of `value` once `distance` >= `start` (PHYSICS.md: start = <d>).
+// tau_m: mean and spread of `value` once `distance` >= `start` (docs/physics.md: start = <d>).
 SteadyState steady_state(const std::vector<double>& distance, const std::vector<double>& value, double start);
 
 // w_m: the smallest water content whose cohesion reaches `fraction` of the largest (c_m).

@@ -395,7 +395,7 @@ std::vector<ReportFigure> draw_figures(const fs::path& results, const fs::path& 
       plots::write_csv(csv, "time_step_over_guide,method", rows);
       curves.push_back({csv, 1, 2, names[c], std::string("points pointsize 2.5 pointtype ") + (c == 0 ? "7" : c == 1 ? "9" : "2")});
     }
-    plots::Figure fig{dir / "stability", "Stability map: shear time step over the guide of PHYSICS.md (1 = the guide)", "dt / guide",
+    plots::Figure fig{dir / "stability", "Stability map: shear time step over the guide of docs/physics.md (1 = the guide)", "dt / guide",
                       "redistribution method", true, curves, {}};
     fig.log_x = false;
     fig.extra = "set yrange [0.5:2.5]\nset ytics 1\nset xrange [0:*]\nset offsets 0, 0.25, 0, 0";
@@ -659,6 +659,25 @@ ReportSummary write_report(const ReportInputs& in) {
     html << "</p>";
   }
 
+  // Which tangential law the cases ran (docs/physics.md, "Tangential force"), counted over every case.
+  std::map<std::string, std::size_t> laws;
+  for (const auto& experiment : analyses)
+    for (const auto& c : experiment.cases) ++laws[c.tangential_law];
+  std::string laws_used;
+  for (const auto& [law, count] : laws) laws_used += (laws_used.empty() ? "" : ", ") + law + " (" + std::to_string(count) + " cases)";
+  md << "## Tangential contact law\n\nThis run's shear cases used: " << (laws_used.empty() ? "none ran" : laws_used)
+     << ". The default is the spring law (Cundall-Strack with the Coulomb cap): it gives static friction, "
+        "which a rate-independent quasi-static shear with a cohesionless dry yield locus needs. The viscous law "
+        "(the paper's sentence read literally: no spring, viscous up to the Coulomb cap) remains selectable with "
+        "`contact.tangential: viscous`; without static friction the friction a contact mobilizes depends on its "
+        "sliding speed, so tau_m depends on the shear velocity and a dry locus gains a false intercept. The two laws "
+        "side by side at five shear velocities: tests/bench/README.md, \"Tangential law against shear velocity\".\n\n";
+  html << "<h2>Tangential contact law</h2><p>This run's shear cases used: " << escape(laws_used.empty() ? "none ran" : laws_used)
+       << ". The default is the spring law (Cundall-Strack with the Coulomb cap): it gives static friction, which a "
+          "rate-independent quasi-static shear with a cohesionless dry yield locus needs. The viscous law (the paper's "
+          "sentence read literally) remains selectable with <code>contact.tangential: viscous</code>; the two side by side "
+          "at five shear velocities are in tests/bench/README.md.</p>";
+
   const std::string notes = R"(## Replication notes
 - **s and <d> of the simulation mix.** Table II's s = 0.79 is what the number distribution of 50/30/20 % by volume of 2/1.5/1 mm gives (0.796), while its <d> = 1.65 mm is the volume-weighted mean; with the number mean (1.30 mm) c_th would be 151 Pa instead of 119 Pa.
 - **z = 8 versus 9.** The text gives z = 8 at w = 0.01 after attribution, Table II z = 9; c_th scales with z, so 8 would give 106 Pa.
@@ -666,7 +685,7 @@ ReportSummary write_report(const ReportInputs& in) {
 - **kappa.** Eq. cohesion-law gives kappa = 0.393 to 0.413 N/m over V* = 1e-1 .. 1e-4; Table II's column uses 0.4.
 
 ## Parameters the paper leaves open, and the values used
-Shear velocity 20 mm/s (inertial number 4e-3 to 7e-3 with gamma_dot = v / (10 <d>)); restitution e_n = 0.3; tangential damping = normal damping; wall friction 0.4; a Newtonian lid of a tenth of the grains' mass under the constant load; consolidation at 300 Pa, frictionless until phi = 0.6; before shearing, 2 ms under the case's load and then on until at rest (the lid's push within 2 % of the load and the lid sinking slower than v/4 over two 1 ms windows, at most 0.2 s); glass density 2500 kg/m^3; the three confining stresses 200, 400, 600 Pa and the water contents of Fig. 10 (see experiments/yield-loci.yaml). The quick profile shrinks the cell to 20 mm (6 + 4 mm high, about 1,270 grains), prepares with dt = 2 us and shears 4 mm with dt = 4 us and records every 0.1 mm (Fig. 9 and Fig. 17 keep finer records): the time step, records and distance are the speed/accuracy study's choice, the diameter is the time budget's (speed.chosen_within says how far it is from the paper's 46 mm).
+Shear velocity 20 mm/s (inertial number 4e-3 to 7e-3 with gamma_dot = v / (10 <d>)); restitution e_n = 0.3; tangential spring k_t = 2/7 k_n with damping gamma_t = gamma_n; wall friction 0.4; a Newtonian lid of a tenth of the grains' mass under the constant load, free to ride sideways on the grains (only the upper ring is pulled; tau is its pull over the section); consolidation at 300 Pa, frictionless until phi = 0.6; before shearing, 2 ms under the case's load and then on until at rest (the lid's push within 2 % of the load and the lid sinking slower than v/4 over two 1 ms windows, at most 0.2 s); glass density 2500 kg/m^3; the three confining stresses 200, 400, 600 Pa and the water contents of Fig. 10 (see experiments/yield-loci.yaml). The quick profile shrinks the cell to 20 mm (6 + 4 mm high, about 1,270 grains), prepares with dt = 2 us and shears 4 mm with dt = 4 us and records every 0.1 mm (Fig. 9 and Fig. 17 keep finer records): the time step, records and distance are the speed/accuracy study's choice, the diameter is the time budget's (speed.chosen_within says how far it is from the paper's 46 mm).
 )";
   md << notes;
   std::string notes_html = escape(notes);

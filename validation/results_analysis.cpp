@@ -33,9 +33,11 @@ CaseStrength read_case(const std::filesystem::path& file) {
   c.method = static_cast<int>(h5.double_attribute("redistribution_method"));
   c.bond_removal_fraction = h5.double_attribute("bond_removal_fraction");
   c.mean_diameter = h5.double_attribute("mean_diameter_m");
+  // Files written before the law became a parameter (2026-12-18) ran the viscous law.
+  c.tangential_law = h5.has_attribute("tangential_law") ? h5.string_attribute("tangential_law") : "viscous";
   const store::Group series = h5.open_group("series");
   const auto distance = series.read_doubles("shear_distance");
-  // PHYSICS.md: tau_m is the mean over the steady state, delta_l >= <d>, to the end of the run.
+  // docs/physics.md: tau_m is the mean over the steady state, delta_l >= <d>, to the end of the run.
   c.tau_series = series.read_doubles("tau");
   c.tau = steady_state(distance, c.tau_series, c.mean_diameter);
   c.sigma = steady_mean(distance, series.read_doubles("sigma"), c.mean_diameter);

@@ -21,6 +21,7 @@ struct CaseStrength {
   int method = 1;
   double bond_removal_fraction = 0;
   double mean_diameter = 0;     // m, start of the steady state
+  std::string tangential_law;   // the contact law's tangential part (docs/physics.md, "Tangential force")
   SteadyState tau;              // tau_m = tau.mean
   double z_gap = 0, z_contact_tensile = 0, z_contact_compressive = 0, gap_fraction = 0;  // steady means
   double solid_fraction = 0;                  // of the prepared sample the case sheared

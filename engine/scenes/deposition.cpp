@@ -13,7 +13,11 @@ double kinetic_energy_ratio(const Simulation& simulation) {
   for (const double r : particles.radius) diameter_sum += 2.0 * r;
   const double mean_diameter = diameter_sum / static_cast<double>(particles.size());
   const double weight = particles.total_mass() * simulation.settings().gravity.norm();
-  return energy_budget(simulation).kinetic() / (weight * mean_diameter);
+  // Translation (grains and lid) alone: with no twisting resistance a grain resting on one contact
+  // can spin about that contact's normal indefinitely without moving the packing (seen with the spring
+  // law: 11.7 rad/s about z on the floor, the ratio stuck at 1.34e-5 while every velocity decayed).
+  const EnergyBudget energy = energy_budget(simulation);
+  return (energy.translational + energy.walls) / (weight * mean_diameter);
 }
 
 SettleReport settle(Simulation& simulation, const SettleSettings& settings, const SettleProgress& progress, double start) {

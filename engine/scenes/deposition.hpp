@@ -1,6 +1,6 @@
 #pragma once
 #include <cmath>
-// Deposition under gravity until the kinetic energy is negligible (PHYSICS.md, preparation step 2).
+// Deposition under gravity until the kinetic energy is negligible (docs/physics.md, preparation step 2).
 #include <functional>
 
 #include "engine/simulation.hpp"
@@ -8,10 +8,10 @@
 namespace pendular {
 
 struct SettleSettings {
-  // Settled when kinetic energy / (total weight x mean diameter) falls below this: 1e-5 means grains
-  // moving at about 0.6 mm/s for millimetre grains. The regularized Coulomb law has no static
-  // friction (a tangential force needs a slip speed f_t / gamma_t), so a frictional bed under gravity
-  // creeps at a fraction of a mm/s for a long time and a much lower target is never reached.
+  // Settled when translational kinetic energy (grains and moving walls) / (total weight x mean diameter) falls below this: 1e-5
+  // means grains moving at about 0.6 mm/s for millimetre grains. With the viscous tangential law (no
+  // static friction) a frictional bed under gravity creeps at a fraction of a mm/s for a long time, so
+  // a much lower target would never be reached with it.
   double kinetic_energy_ratio = 1e-5;
   double max_time = 1.0;       // s of simulated time before giving up
   double check_interval = 1e-3;  // s between checks

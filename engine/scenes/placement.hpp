@@ -1,5 +1,5 @@
 #pragma once
-// Random placement without overlap (PHYSICS.md, sample preparation step 1).
+// Random placement without overlap (docs/physics.md, sample preparation step 1).
 #include <cstdint>
 #include <vector>
 

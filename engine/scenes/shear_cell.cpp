@@ -43,6 +43,9 @@ std::vector<Wall> cell_walls(const PreparationSpec& spec, double lid_height, dou
   walls[upper_ring].seam_partner = lower_ring;
   Wall& lid = walls[lid_wall];
   lid.drive = WallDrive::force_controlled;  // Newtonian lid: its mass under the load and the grains' reaction
+  // Not driven sideways (the experiment pulls the upper ring alone): it rides on the grains, free in x
+  // and y with its mass and the wall friction, as a rigid lid resting on the sample would.
+  lid.free_across = true;
   lid.mass = lid_mass;
   lid.applied_load = load;
   return walls;
@@ -250,7 +253,7 @@ ShearSummary run_shear(const PreparedSample& sample, const PreparationSpec& prep
   const InteractionTable interactions = InteractionTable::uniform(preparation.material.grain_law);
   // The rest phase finishes the arrest of the lid that consolidation began (it stops while the lid
   // still sinks), so from the first force evaluation on (here, and when the liquid is restored) it
-  // allows the overlaps consolidation allows; the shear then has the engine's.
+  // allows the overlaps consolidation allows; the shear then has ShearSpec::overlap_bound.
   SimulationSettings resting = settings;
   resting.overlap_bound = std::max(settings.overlap_bound, preparation.consolidation_overlap_bound);
   Simulation sim = resume ? Simulation(resume->simulation, interactions)
@@ -263,7 +266,7 @@ ShearSummary run_shear(const PreparedSample& sample, const PreparationSpec& prep
   }
   const double gravity = sim.settings().gravity.norm();
   struct WallStresses {
-    double sigma, plane, lid;
+    double sigma, plane, lid, ring;
   };
   // sigma = (N + W_above) / S as the experiments define it; the plane's load from the floor and the
   // lower ring's vertical reactions less the weight below; what the grains push the lid up with.
@@ -275,7 +278,7 @@ ShearSummary run_shear(const PreparedSample& sample, const PreparationSpec& prep
     const auto& w = sim.walls();
     return WallStresses{(load + weight_above) / area,
                         (-w[floor_wall].force_from_grains.z() - w[lower_ring].force_from_grains.z() - weight_below) / area,
-                        w[lid_wall].force_from_grains.z() / area};
+                        w[lid_wall].force_from_grains.z() / area, -w[upper_ring].force_from_grains.z() / area};
   };
   if (!resume) {
     // The sample was consolidated under consolidation_stress: move the lid's load to the case's over
@@ -300,23 +303,24 @@ ShearSummary run_shear(const PreparedSample& sample, const PreparationSpec& prep
     };
     int quiet_windows = 0;  // in a row: one window can catch the lid passing through the load
     do {
-      WallStresses sum{0, 0, 0};
+      WallStresses sum{0, 0, 0, 0};
       const double lid_before = lid_height_of(sim);
       for (std::size_t s = 0; s < window; ++s) {
         sim.step();
         const WallStresses now = wall_stresses();
-        sum.sigma += now.sigma, sum.plane += now.plane, sum.lid += now.lid;
+        sum.sigma += now.sigma, sum.plane += now.plane, sum.lid += now.lid, sum.ring += now.ring;
       }
       relaxed += static_cast<double>(window) * spec.time_step;
       summary.rest_sigma = sum.sigma / static_cast<double>(window);
       summary.rest_plane_stress = sum.plane / static_cast<double>(window);
       summary.rest_lid_stress = sum.lid / static_cast<double>(window);
+      summary.rest_ring_stress = sum.ring / static_cast<double>(window);
       quiet_windows = at_rest((lid_height_of(sim) - lid_before) / (static_cast<double>(window) * spec.time_step))
                           ? quiet_windows + 1 : 0;
       summary.came_to_rest = quiet_windows >= 2;
     } while (!summary.came_to_rest && relaxed < spec.max_relax_time);
     summary.relaxation_time = relaxed;
-    sim.settings_mut().overlap_bound = settings.overlap_bound;
+    sim.settings_mut().overlap_bound = spec.overlap_bound;
   }
 
   const double mean_diameter = preparation.material.sizes.volume_mean_diameter();
@@ -327,7 +331,6 @@ ShearSummary run_shear(const PreparedSample& sample, const PreparationSpec& prep
   auto& walls = sim.walls();
   walls[upper_ring].drive = WallDrive::velocity;
   walls[upper_ring].velocity = Vec3(spec.velocity, 0, 0);
-  walls[lid_wall].velocity = Vec3(spec.velocity, 0, 0);  // prescribed across the lid's normal
   const Vec3 ring_start = resume ? resume->ring_start : walls[upper_ring].displacement;
   const double start_time = resume ? resume->start_time : sim.time();
   std::size_t next_snapshot = resume ? resume->next_snapshot : 0;
@@ -370,7 +373,7 @@ ShearSummary run_shear(const PreparedSample& sample, const PreparationSpec& prep
       ShearRecord r;
       r.time = sim.time() - start_time;
       r.shear_distance = shear_distance;
-      r.tau = -(walls[upper_ring].force_from_grains.x() + walls[lid_wall].force_from_grains.x()) / area;
+      r.tau = -walls[upper_ring].force_from_grains.x() / area;  // the pull on the upper part, T / S
       const WallStresses stresses = wall_stresses();
       r.sigma = stresses.sigma;
       r.plane_stress = stresses.plane;

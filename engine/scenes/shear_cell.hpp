@@ -1,5 +1,5 @@
 #pragma once
-// The paper's protocols in the split-cylinder direct shear cell (PHYSICS.md, "Sample preparation" and
+// The paper's protocols in the split-cylinder direct shear cell (docs/physics.md, "Sample preparation" and
 // "Direct shear cell"): a fixed lower ring on a floor, an upper ring above it, a rigid lid under a
 // constant vertical load. Plain descriptions in, records out through callbacks.
 #include <cstdint>
@@ -107,7 +107,7 @@ PreparedSample prepare_sample(const PreparationSpec& spec, const PreparationHook
 
 struct ShearSpec {
   double confining_stress = 300;      // Pa, N / S on the lid
-  double velocity = 0.02;             // m/s of the upper ring and lid
+  double velocity = 0.02;             // m/s of the upper ring (the lid rides free on the grains)
   double distance = 5e-3;             // m of shear displacement
   double time_step = 1e-6;            // s
   Redistribution method = Redistribution::global;
@@ -119,9 +119,9 @@ struct ShearSpec {
   // quarter of the shear velocity), for at most max_relax_time. Consolidation stops the moment phi
   // reaches its target, and in the paper's cell the lid is then still sinking at 26 mm/s (measured):
   // after the fixed 2 ms the grains pushed the lid 10 % above its load into the shear and the lid
-  // check stopped it. "A quarter", not less: with the regularized friction (PHYSICS.md's gamma_t =
-  // gamma_n) a loaded bed keeps creeping at a few mm/s (the paper's cell still sank at 4 mm/s on
-  // average after 0.2 s, with its push within 0.01 % of the load).
+  // check stopped it. "A quarter", not less: with the viscous tangential law (docs/physics.md,
+  // "Tangential force") a loaded bed keeps creeping at a few mm/s (the paper's cell still sank at
+  // 4 mm/s on average after 0.2 s, with its push within 0.01 % of the load).
   double max_relax_time = 0.2;        // s
   double record_interval = 2e-5;      // m of shear distance between records
   std::vector<double> snapshot_distances;  // m
@@ -130,14 +130,21 @@ struct ShearSpec {
   // `lid_check_records` records, differs from N / S by more than this fraction. Every quick-profile
   // case stays within 1 % over 10 records; 10 % means the lid no longer carries the load.
   double lid_stress_margin = 0.10;
+  // Largest overlap allowed while shearing, of the smaller radius. With static friction (the spring
+  // law) a grain wedged between the offset ring's rim edge and the packing below cannot creep out, and
+  // carries some 30 times the mean contact force: in the quick cell at 300 Pa, 3 of 5 wet cases went
+  // past the engine's 5 % there (5.00001 % and 5.00027 %, tests/bench/README.md). The bound guards
+  // against a time step too large for the stiffness, which overshoots far past 10 % within a few steps,
+  // so the shear allows what the rest and the consolidation allow.
+  double overlap_bound = 0.10;
   std::size_t lid_check_records = 10;
 };
 
-// One row of the time series, measured at the walls as the experiments do (PHYSICS.md).
+// One row of the time series, measured at the walls as the experiments do (docs/physics.md).
 struct ShearRecord {
   double time = 0;              // s since the ring started
   double shear_distance = 0;    // m, ring displacement
-  double tau = 0;               // Pa, -(F_x on ring + lid) / S
+  double tau = 0;               // Pa, -F_x(grains on the upper ring) / S: the pull on the upper part
   double sigma = 0;             // Pa, N / S + weight of the grains above the shear plane / S
   double lid_height = 0;        // m
   double lid_stress = 0;        // Pa, what the grains push the lid up with, / S (equals N / S at rest)
@@ -156,6 +163,7 @@ struct ShearSummary {
   std::size_t bonds_removed = 0;
   // Means over the last 1 ms window of the relaxation, before the ring moves (Pa).
   double rest_sigma = 0, rest_plane_stress = 0, rest_lid_stress = 0;
+  double rest_ring_stress = 0;  // Pa, the upper ring's vertical friction on the grains above the plane, / S
   double relaxation_time = 0;   // s, under the load before the ring moved
   bool came_to_rest = false;    // the rest criterion was met within max_relax_time
 };

@@ -14,7 +14,7 @@ struct StandardBedSpec {
   std::size_t particles = 10000;
   double box_side = 46e-3;  // m, the paper's cell diameter as a square
   double density = 2500;    // kg/m^3
-  ContactLawParameters law{1e3, 0.3, 0.4, 1.0};
+  ContactLawParameters law;  // k_n 1e3 N/m, e_n 0.3, mu 0.4, the spring law
   // 1, 1.5 and 2 mm at 20/30/50 % by volume.
   SizeDistribution mix{{{1.0e-3, 0.2}, {1.5e-3, 0.3}, {2.0e-3, 0.5}}, FractionBasis::volume};
   std::uint64_t seed = 1;

@@ -28,14 +28,11 @@ class Hasher {  // FNV-1a over the bytes of each value
 
 std::uint64_t bed_key(const StandardBedSpec& spec) {
   Hasher h;
-  h.add(std::uint64_t{2});  // layout and protocol version: bump when settling changes
+  h.add(std::uint64_t{3});  // layout and protocol version: bump when settling changes
   h.add(static_cast<std::uint64_t>(spec.particles));
   h.add(spec.box_side);
   h.add(spec.density);
-  h.add(spec.law.normal_stiffness);
-  h.add(spec.law.restitution);
-  h.add(spec.law.friction);
-  h.add(spec.law.tangential_damping_ratio);
+  for_each_contact_value(spec.law, [&](std::string_view, double value) { h.add(value); });
   for (const auto& c : spec.mix.classes) {
     h.add(c.diameter);
     h.add(c.fraction);

@@ -28,6 +28,7 @@ struct BenchOptions {
   std::uint64_t seed = 1;
   std::string cache_dir;
   std::string export_bed;  // a LAMMPS data file of the settled bed, for the peer comparison
+  std::string tangential = "spring";  // the timed phase's tangential law (the bed settles with the default)
 };
 
 // The settled bed as a LAMMPS data file (atom_style sphere: id type diameter density x y z).
@@ -90,6 +91,9 @@ int run_bench(const BenchOptions& options) {
     fmt::print(stderr, "bench: settled bed written to {} (LAMMPS data, atom_style sphere)\n", options.export_bed);
   }
 
+  const TangentialLaw timed_law = *tangential_law_named(options.tangential);
+  for (auto& law : scene.interactions.parameters) law.tangential = timed_law;
+  for (auto& wall : scene.walls) wall.law_parameters.tangential = timed_law;
   Simulation simulation(std::move(scene.particles), scene.interactions, scene.walls, scene.settings);
   AttributionReport attribution;
   if (options.wet) {
@@ -114,14 +118,14 @@ int run_bench(const BenchOptions& options) {
         "{{\"particle_steps_per_s\": {:.6g}, \"particles\": {}, \"steps\": {}, \"threads\": {}, "
         "\"contacts_per_particle\": {:.4f}, \"seconds\": {:.4f}, \"neighbor_share\": {:.4f}, \"force_share\": {:.4f}, "
         "\"integration_share\": {:.4f}, \"rebuilds\": {}, \"time_step_s\": {:g}, \"wet\": {}, "
-        "\"water_content\": {:g}, \"bonds_per_particle\": {:.4f}}}\n",
+        "\"water_content\": {:g}, \"bonds_per_particle\": {:.4f}, \"tangential\": \"{}\"}}\n",
         throughput, options.particles, options.steps, threads, contacts, seconds, t.neighbors / phases,
         t.forces / phases, t.integration / phases, rebuilds, spec.time_step, options.wet,
-        options.wet ? options.water_content : 0.0, bond_counts(simulation).z());
+        options.wet ? options.water_content : 0.0, bond_counts(simulation).z(), options.tangential);
   } else {
-    fmt::print("pendular bench: {} grains (standard settled bed, {}), {} steps at dt = {:g} s, {} thread(s)\n",
+    fmt::print("pendular bench: {} grains (standard settled bed, {}, {} tangential law), {} steps at dt = {:g} s, {} thread(s)\n",
                options.particles, options.wet ? fmt::format("wet, w = {:g}", options.water_content) : "dry",
-               options.steps, spec.time_step, threads);
+               options.tangential, options.steps, spec.time_step, threads);
     if (options.wet)
       fmt::print("  liquid bonds per particle : {:.2f} at the start ({} bonds), {:.2f} at the end\n",
                  attribution.coordination, attribution.bonds, bond_counts(simulation).z());
@@ -150,6 +154,10 @@ void register_bench(CLI::App& app, std::function<int()>& run) {
   bench->add_flag("--json", options->json, "Print one JSON object");
   bench->add_option("--export-bed", options->export_bed, "Also write the settled bed as a LAMMPS data file");
   bench->add_flag("--wet", options->wet, "Attribute liquid bonds (method 1) before timing");
+  std::vector<std::string> laws;
+  for (const auto& entry : tangential_laws) laws.emplace_back(entry.keyword);
+  bench->add_option("--tangential", options->tangential, "Tangential law of the timed steps (default: spring)")
+      ->check(CLI::IsMember(laws));
   bench->add_option("--water-content", options->water_content, "w = m_w / m_s for --wet (default 0.01)")
       ->check(CLI::Range(1e-6, 0.05));
   bench->callback([&run, options] { run = [options] { return run_bench(*options); }; });

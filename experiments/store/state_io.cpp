@@ -44,8 +44,8 @@ void put_wall(std::vector<double>& out, const Wall& w) {
   put(out, w.cylinder.axis_point);
   out.insert(out.end(), {w.cylinder.radius, w.cylinder.z_min, w.cylinder.z_max, static_cast<double>(w.drive)});
   put(out, w.velocity);
-  out.insert(out.end(), {w.mass, w.applied_load, w.load_damping, w.law_parameters.normal_stiffness,
-                         w.law_parameters.restitution, w.law_parameters.friction, w.law_parameters.tangential_damping_ratio});
+  out.insert(out.end(), {w.mass, w.applied_load, w.load_damping, static_cast<double>(w.free_across)});
+  for_each_contact_value(w.law_parameters, [&](std::string_view, double value) { out.push_back(value); });
   put(out, w.force_from_grains);
   put(out, w.torque_from_grains);
   out.push_back(w.normal_velocity);
@@ -68,10 +68,8 @@ Wall take_wall(Reader& in) {
   w.mass = in.next();
   w.applied_load = in.next();
   w.load_damping = in.next();
-  w.law_parameters.normal_stiffness = in.next();
-  w.law_parameters.restitution = in.next();
-  w.law_parameters.friction = in.next();
-  w.law_parameters.tangential_damping_ratio = in.next();
+  w.free_across = in.next() != 0.0;
+  w.law_parameters = read_contact_values([&] { return in.next(); });
   w.law = ContactLaw::from(w.law_parameters);
   w.force_from_grains = in.vec();
   w.torque_from_grains = in.vec();
@@ -83,7 +81,11 @@ Wall take_wall(Reader& in) {
 }
 }  // namespace
 
+// The layout of a state group; read_state refuses any other (a checkpoint of an older pendular).
+constexpr std::int64_t state_layout = 2;
+
 void write_state(const Group& g, const SimulationState& s) {
+  g.attribute("state_layout", state_layout);
   const Particles& p = s.particles;
   g.write("position", flatten(p.position), 3, "m");
   g.write("velocity", flatten(p.velocity), 3, "m/s");
@@ -115,6 +117,20 @@ void write_state(const Group& g, const SimulationState& s) {
   g.write("liquid", std::vector<double>{s.liquid.surface_tension, s.liquid.contact_angle, s.liquid.density,
                                          s.method == Redistribution::global ? 1.0 : 2.0, s.water_volume});
   write_bonds(g, s.bonds);
+  std::vector<std::int64_t> pair_bodies, wall_bodies;
+  std::vector<double> pair_history, wall_history;
+  for (const auto& h : s.pair_history) {
+    pair_bodies.insert(pair_bodies.end(), {h.i, h.j});
+    put(pair_history, h.history);
+  }
+  for (const auto& h : s.wall_history) {
+    wall_bodies.insert(wall_bodies.end(), {h.wall, h.grain});
+    put(wall_history, h.history);
+  }
+  g.write("pair_history_grains", pair_bodies, 2);
+  g.write("pair_history", pair_history, 3, "m");
+  g.write("wall_history_bodies", wall_bodies, 2);
+  g.write("wall_history", wall_history, 3, "m");
 }
 
 void write_bonds(const Group& g, const std::vector<BondRecord>& bonds) {
@@ -138,6 +154,10 @@ std::vector<BondRecord> read_bonds(const Group& g) {
 }
 
 SimulationState read_state(const Group& g, double density) {
+  const std::int64_t layout = g.has_attribute("state_layout") ? static_cast<std::int64_t>(g.double_attribute("state_layout")) : 1;
+  if (layout != state_layout)
+    throw std::runtime_error("checkpoint: state layout " + std::to_string(layout) + ", this pendular reads layout " +
+                             std::to_string(state_layout) + " (written by another version: delete the checkpoint to rerun the case)");
   SimulationState s;
   const auto position = unflatten(g.read_doubles("position"));
   const auto radius = g.read_doubles("radius");
@@ -178,6 +198,16 @@ SimulationState read_state(const Group& g, double density) {
   s.method = liquid.next() == 1.0 ? Redistribution::global : Redistribution::local;
   s.water_volume = liquid.next();
   s.bonds = read_bonds(g);
+  const auto pair_bodies = g.read_integers("pair_history_grains");
+  const auto pair_history = unflatten(g.read_doubles("pair_history"));
+  for (std::size_t k = 0; k < pair_history.size(); ++k)
+    s.pair_history.push_back({static_cast<Index>(pair_bodies.at(2 * k)), static_cast<Index>(pair_bodies.at(2 * k + 1)),
+                              pair_history[k]});
+  const auto wall_bodies = g.read_integers("wall_history_bodies");
+  const auto wall_history = unflatten(g.read_doubles("wall_history"));
+  for (std::size_t k = 0; k < wall_history.size(); ++k)
+    s.wall_history.push_back({static_cast<Index>(wall_bodies.at(2 * k)), static_cast<Index>(wall_bodies.at(2 * k + 1)),
+                              wall_history[k]});
   return s;
 }
 

@@ -12,7 +12,7 @@ using namespace pendular;
 using namespace pendular::testing;
 
 namespace {
-const ContactLawParameters glass{1e3, 0.3, 0.4, 1.0};
+const ContactLawParameters glass{1e3, 0.3, 0.4};
 
 // Two 1 mm-radius spheres just touching along x, no gravity, holding one bridge of 1e-11 m^3.
 Simulation bonded_pair(Redistribution method, double skin) {
@@ -219,7 +219,7 @@ ShearOutcome shear_wet_bed(Redistribution method, std::size_t steps, std::uint64
   for (std::size_t i = 0; i < bed.particles().size(); ++i)
     top = std::max(top, bed.particles().position[i].z() + bed.particles().radius[i]);
   const double side = 12e-3, area = side * side;
-  Wall lid = Wall::make_plane(Vec3(0, 0, top), -Vec3::UnitZ(), {1e3, 0.3, 0.8, 1.0});
+  Wall lid = Wall::make_plane(Vec3(0, 0, top), -Vec3::UnitZ(), {1e3, 0.3, 0.8});
   lid.drive = WallDrive::force_controlled;
   lid.mass = 2e-3;
   lid.applied_load = 300.0 * area;

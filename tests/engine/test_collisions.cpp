@@ -3,7 +3,7 @@
 #include <limits>
 #include <numbers>
 
-#include "engine/contact_law.hpp"
+#include "engine/contact/model.hpp"
 #include "helpers.hpp"
 
 using namespace pendular;
@@ -17,7 +17,7 @@ struct CollisionOutcome {
 
 CollisionOutcome collide(double restitution, double dt) {
   const double radius = 1e-3, closing = 0.2;
-  Simulation sim = head_on_pair(radius, closing, {1e3, restitution, 0.4, 1.0}, dt);
+  Simulation sim = head_on_pair(radius, closing, {1e3, restitution, 0.4}, dt);
   std::size_t contact_steps = 0;
   bool touched = false;
   for (int s = 0; s < 20000; ++s) {
@@ -53,7 +53,7 @@ TEST_CASE("head-on collision restores e_n and lasts pi / omega_d", "[collision]"
 
 TEST_CASE("an overlap beyond the bound stops the run with the culprits", "[collision][fault]") {
   // 20 m/s into a 1e3 N/m spring: the peak overlap would be v sqrt(m_eff/k) = 1.4 mm, far beyond 5 % of R.
-  Simulation sim = head_on_pair(1e-3, 20.0, {1e3, 0.3, 0.4, 1.0}, 1e-6);
+  Simulation sim = head_on_pair(1e-3, 20.0, {1e3, 0.3, 0.4}, 1e-6);
   try {
     sim.run(2000);
     FAIL("no fault raised");
@@ -64,7 +64,7 @@ TEST_CASE("an overlap beyond the bound stops the run with the culprits", "[colli
 }
 
 TEST_CASE("a non-finite velocity stops the run at once", "[collision][fault]") {
-  Simulation sim = head_on_pair(1e-3, 0.1, {1e3, 0.3, 0.4, 1.0}, 1e-6);
+  Simulation sim = head_on_pair(1e-3, 0.1, {1e3, 0.3, 0.4}, 1e-6);
   sim.particles().velocity[1].x() = std::numeric_limits<double>::quiet_NaN();
   try {
     sim.step();
@@ -78,7 +78,7 @@ TEST_CASE("a non-finite velocity stops the run at once", "[collision][fault]") {
 
 TEST_CASE("a time step far above the guide is named as the likely cause", "[collision][fault]") {
   // dt = 2e-4 s is 25 times the guide (8e-6 s for 1 mm grains): the pair overshoots into deep overlap.
-  Simulation sim = head_on_pair(1e-3, 0.5, {1e3, 0.3, 0.4, 1.0}, 2e-4);
+  Simulation sim = head_on_pair(1e-3, 0.5, {1e3, 0.3, 0.4}, 2e-4);
   REQUIRE_THROWS_WITH(sim.run(100), Catch::Contains("stability guide"));
 }
 
@@ -97,7 +97,7 @@ TEST_CASE("a wider skin asked for between steps does not delay the next rebuild"
   settings.time_step = 1e-6;
   settings.gravity = Vec3::Zero();
   settings.skin = 0.1 * radius;
-  Simulation sim(std::move(particles), InteractionTable::uniform({1e3, 0.9, 0.4, 1.0}), {}, settings);
+  Simulation sim(std::move(particles), InteractionTable::uniform({1e3, 0.9, 0.4}), {}, settings);
   REQUIRE(sim.neighbors().pair_count() == 0);
   sim.settings_mut().skin = 10 * radius;
   sim.run(4000);

@@ -16,7 +16,7 @@ std::vector<Vec3> falling_grains(int threads) {
   omp_set_num_threads(threads);
   const double side = 10e-3;
   Particles grains = random_grains(250, side, 20e-3, 33);
-  const ContactLawParameters law{1e3, 0.3, 0.4, 1.0};
+  const ContactLawParameters law{1e3, 0.3, 0.4};
   SimulationSettings settings;
   settings.time_step = 4e-6;
   settings.skin = 1e-4;
@@ -58,7 +58,7 @@ TEST_CASE("a captured state continues bit for bit, dry and wet with either metho
   for (const int mode : {0, 1, 2, 3}) {
     CAPTURE(mode);
     const double side = 10e-3;
-    const ContactLawParameters law{1e3, 0.3, 0.4, 1.0};
+    const ContactLawParameters law{1e3, 0.3, 0.4};
     SimulationSettings settings;
     settings.time_step = 4e-6;
     settings.skin = 5e-5;  // small, so that rebuilds (and method 1's re-attributions) happen often
@@ -76,6 +76,11 @@ TEST_CASE("a captured state continues bit for bit, dry and wet with either metho
     if (mode == 3) original.remove_bonds_at_random(0.5, 11);
     original.run(500);
     const SimulationState state = original.capture();
+    // The spring law's histories are part of the state (grain pairs and grain-wall contacts).
+    if (mode == 3) {  // the settled heap (the others are still falling, with few contacts)
+      CHECK(state.pair_history.size() > 100);
+      CHECK(state.wall_history.size() > 10);
+    }
     original.run(2000);
     Simulation resumed(state, InteractionTable::uniform(law));
     resumed.run(2000);
@@ -103,13 +108,14 @@ TEST_CASE("a captured state with moving walls comes back bit for bit", "[determi
   // restore must put them back exactly where they were captured, not step them back to the build and
   // forward again ((x - s) + s is not always x in floating point).
   const double side = 10e-3;
-  const ContactLawParameters law{1e3, 0.3, 0.4, 1.0};
+  const ContactLawParameters law{1e3, 0.3, 0.4};
   SimulationSettings settings;
   settings.time_step = 4e-6;
   settings.skin = 5e-5;
   settings.background_damping = 30;
   Wall lid = Wall::make_plane(Vec3(0, 0, 12e-3), -Vec3::UnitZ(), law);
   lid.drive = WallDrive::force_controlled;
+  lid.free_across = true;  // the shear cell's lid: its sideways velocity is state too
   lid.mass = 2e-3;
   lid.applied_load = 0.05;
   Wall pusher = Wall::make_plane(Vec3(side, 0, 0), -Vec3::UnitX(), law);
@@ -126,7 +132,8 @@ TEST_CASE("a captured state with moving walls comes back bit for bit", "[determi
   auto same_wall = [](const Wall& a, const Wall& b) {
     return std::memcmp(a.plane.point.data(), b.plane.point.data(), sizeof(Vec3)) == 0 &&
            std::memcmp(a.displacement.data(), b.displacement.data(), sizeof(Vec3)) == 0 &&
-           std::memcmp(&a.normal_velocity, &b.normal_velocity, sizeof(double)) == 0;
+           std::memcmp(&a.normal_velocity, &b.normal_velocity, sizeof(double)) == 0 &&
+           std::memcmp(a.velocity.data(), b.velocity.data(), sizeof(Vec3)) == 0;
   };
   int captures = 0, walls_back = 0;
   SimulationState last;
@@ -145,4 +152,59 @@ TEST_CASE("a captured state with moving walls comes back bit for bit", "[determi
   resumed.run(1000);
   CHECK(bit_identical(original.particles().position, resumed.particles().position));
   CHECK(same_wall(original.walls()[5], resumed.walls()[5]));
+}
+
+TEST_CASE("tangential histories belong to their contacts, not to list slots", "[determinism][tangential]") {
+  // A heap at rest has many stretched springs; a neighbor-list rebuild renumbers the pairs (and the
+  // wall candidates), and every history must come back on its own grain pair or wall contact, with
+  // the forces they give unchanged. With the viscous law there is no history to keep.
+  const double side = 10e-3;
+  const ContactLawParameters law{1e3, 0.3, 0.4};
+  SimulationSettings settings;
+  settings.time_step = 4e-6;
+  settings.skin = 5e-5;
+  settings.background_damping = 30;
+  std::vector<Wall> walls{Wall::make_plane(Vec3::Zero(), Vec3::UnitZ(), law), Wall::make_plane(Vec3::Zero(), Vec3::UnitX(), law),
+                          Wall::make_plane(Vec3(side, 0, 0), -Vec3::UnitX(), law)};
+  Simulation sim(random_grains(200, side, 20e-3, 35), InteractionTable::uniform(law), walls, settings);
+  sim.run(40000);  // 0.16 s: the heap has landed
+  const auto pairs = sim.pair_history_records();
+  const auto wall_contacts = sim.wall_history_records();
+  REQUIRE(pairs.size() > 100);
+  REQUIRE(wall_contacts.size() > 10);
+  const std::vector<Vec3> force = sim.particles().force;
+  const std::size_t builds = sim.neighbors().build_count();
+  // Grains nudged by a tenth of the skin and back would not force a build: ask for one.
+  sim.settings_mut().skin = 6e-5;
+  sim.refresh();
+  CHECK(sim.neighbors().build_count() == builds + 1);
+  const auto pairs_after = sim.pair_history_records();
+  const auto walls_after = sim.wall_history_records();
+  REQUIRE(pairs_after.size() == pairs.size());
+  REQUIRE(walls_after.size() == wall_contacts.size());
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    CHECK(pairs_after[k].i == pairs[k].i);
+    CHECK(pairs_after[k].j == pairs[k].j);
+    CHECK(pairs_after[k].history == pairs[k].history);
+  }
+  for (std::size_t k = 0; k < wall_contacts.size(); ++k) {
+    CHECK(walls_after[k].wall == wall_contacts[k].wall);
+    CHECK(walls_after[k].grain == wall_contacts[k].grain);
+    CHECK(walls_after[k].history == wall_contacts[k].history);
+  }
+  // A re-evaluation does not move the histories on; the forces are those of the step before, up to
+  // the velocities' half kick (the re-evaluation sees the step's end velocities).
+  double largest = 0.0, largest_change = 0.0;
+  for (std::size_t i = 0; i < force.size(); ++i) {
+    largest = std::max(largest, force[i].norm());
+    largest_change = std::max(largest_change, (sim.particles().force[i] - force[i]).norm());
+  }
+  CHECK(largest_change < 0.05 * largest);
+  ContactLawParameters viscous = law;
+  viscous.tangential = TangentialLaw::viscous;
+  for (auto& wall : walls) wall.law_parameters = viscous;
+  Simulation without(sim.particles(), InteractionTable::uniform(viscous), walls, settings);
+  without.run(10);
+  CHECK(without.pair_history_records().empty());
+  CHECK(without.wall_history_records().empty());
 }

@@ -14,7 +14,7 @@ using namespace pendular;
 using namespace pendular::testing;
 
 namespace {
-const ContactLawParameters elastic_frictionless{1e3, 1.0, 0.0, 1.0};  // e_n = 1: no damping; mu = 0
+const ContactLawParameters elastic_frictionless{1e3, 1.0, 0.0};  // e_n = 1: no damping; mu = 0
 
 struct EnergyError {
   double worst = 0;  // largest |E(t) - E(0)|
@@ -52,7 +52,7 @@ Simulation jostling_bed(double dt, std::uint64_t velocity_seed = 5) {
   static const Particles settled = [&] {
     SimulationSettings settling_settings = settings;
     settling_settings.background_damping = 50;
-    const ContactLawParameters dissipative{1e3, 0.3, 0.4, 1.0};
+    const ContactLawParameters dissipative{1e3, 0.3, 0.4};
     Simulation settling(random_grains(80, side, 12e-3, 11), InteractionTable::uniform(dissipative),
                         {Wall::make_plane(Vec3::Zero(), Vec3::UnitZ(), dissipative)}, settling_settings);
     settle(settling, {});

@@ -6,42 +6,56 @@
 
 #include "engine/bridges.hpp"
 #include "engine/capillary_law.hpp"
-#include "engine/contact_law.hpp"
+#include "engine/contact/model.hpp"
 #include "engine/pair_kernel.hpp"
 
 using namespace pendular;
 
-// The vectorized kernel is a second writing of the contact law; it must give what the scalar law of
-// contact_law.hpp (tested against hand values in test_contact_law.cpp) gives, pair by pair, in
-// every regime: apart, touching below and above the Coulomb cap, at rest, across a periodic edge,
-// with one law or with a table of them.
+// The vectorized kernel gathers each pair's geometry, velocities, law and history and calls the
+// contact model (engine/contact/model.hpp); it must give what the scalar evaluate_contact (tested
+// against hand values in test_contact_law.cpp) gives, pair by pair, in every regime: apart, touching
+// below and above the Coulomb cap, at rest, across a periodic edge, with one law or with a table of
+// them, for both tangential laws (the spring law with histories off the tangent plane).
 namespace {
 
 struct Scene {
   std::vector<Vec3> position, velocity, spin;
-  std::vector<double> radius, damping;
+  std::vector<double> radius, damping, effective_mass, tangential_damping;
+  TangentialHistory history;
+  mutable TangentialHistory history_after;  // what an evaluation writes
+  TangentialLaw tangential = TangentialLaw::spring;
+  double time_step = 2e-6;
   std::vector<Index> owner, partner, law;
   PairLawColumns laws;
   std::vector<ContactLaw> contact_laws;
   PeriodicFrame frame;
 };
 
-Scene random_pairs(std::size_t pairs, std::size_t law_count, bool periodic, std::uint32_t seed) {
+Scene random_pairs(std::size_t pairs, std::size_t law_count, bool periodic, std::uint32_t seed,
+                   TangentialLaw tangential = TangentialLaw::spring) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> unit(-1.0, 1.0), fraction(0.0, 1.0);
   Scene s;
+  s.tangential = tangential;
   const double side = 20e-3;
   if (periodic) {
     s.frame.periodic = {true, true};
     s.frame.length = Vec3(side, side, 0);
   }
   for (std::size_t l = 0; l < law_count; ++l) {
-    ContactLawParameters p{1e3 * (1.0 + static_cast<double>(l)), 0.3 + 0.2 * static_cast<double>(l),
-                           0.4 + 0.1 * static_cast<double>(l), 1.0 + 3.0 * static_cast<double>(l)};
+    ContactLawParameters p;
+    p.normal_stiffness = 1e3 * (1.0 + static_cast<double>(l));
+    p.restitution = 0.3 + 0.2 * static_cast<double>(l);
+    p.friction = 0.4 + 0.1 * static_cast<double>(l);
+    p.tangential = tangential;
+    p.tangential_stiffness_ratio = 2.0 / 7.0 + 0.1 * static_cast<double>(l);
+    p.tangential_damping_ratio = 1.0 + 3.0 * static_cast<double>(l);
+    p.viscous_fraction = 0.2 + 0.1 * static_cast<double>(l);
     s.contact_laws.push_back(ContactLaw::from(p));
     s.laws.stiffness.push_back(s.contact_laws.back().normal_stiffness);
     s.laws.friction.push_back(s.contact_laws.back().friction);
-    s.laws.tangential_damping_ratio.push_back(s.contact_laws.back().tangential_damping_ratio);
+    s.laws.tangential_stiffness.push_back(s.contact_laws.back().tangential_stiffness);
+    s.laws.inverse_tangential_stiffness.push_back(1.0 / s.contact_laws.back().tangential_stiffness);
   }
   for (std::size_t p = 0; p < pairs; ++p) {
     const double ri = 0.5e-3 + 0.5e-3 * fraction(rng), rj = 0.5e-3 + 0.5e-3 * fraction(rng);
@@ -68,7 +82,16 @@ Scene random_pairs(std::size_t pairs, std::size_t law_count, bool periodic, std:
     const Index l = static_cast<Index>(p % law_count);
     s.law.push_back(l);
     const double mi = 2500.0 * 4.0 / 3.0 * M_PI * ri * ri * ri, mj = 2500.0 * 4.0 / 3.0 * M_PI * rj * rj * rj;
-    s.damping.push_back(s.contact_laws[l].normal_damping(mi * mj / (mi + mj)));
+    const double m_eff = mi * mj / (mi + mj);
+    s.effective_mass.push_back(m_eff);
+    s.damping.push_back(s.contact_laws[l].normal_damping(m_eff));
+    s.tangential_damping.push_back(s.contact_laws[l].tangential_damping(m_eff, s.damping.back(), s.time_step));
+    // Histories of up to 1.5 times the cap's length (some slide at once), in any direction (the kernel
+    // must turn them into the tangent plane); a fifth of the pairs have none.
+    const ContactLaw& law = s.contact_laws[l];
+    const double cap_length = law.friction * law.normal_stiffness * std::max(0.0, -gap) / law.tangential_stiffness;
+    const Vec3 h = p % 5 == 1 ? Vec3(Vec3::Zero()) : Vec3(1.5 * fraction(rng) * cap_length * Vec3(unit(rng), unit(rng), unit(rng)));
+    s.history.x.push_back(h.x()), s.history.y.push_back(h.y()), s.history.z.push_back(h.z());
   }
   return s;
 }
@@ -82,6 +105,12 @@ PairKernelInput kernel_input(const Scene& s) {
   in.owner = s.owner.data();
   in.partner = s.partner.data();
   in.damping = s.damping.data();
+  in.tangential_damping = s.tangential_damping.data();
+  in.tangential = s.tangential;
+  in.history_before = &s.history;
+  s.history_after.resize(s.owner.size());
+  in.history_after = &s.history_after;
+  in.advance = s.time_step;
   in.law = s.law.data();
   in.laws = &s.laws;
   in.frame = s.frame;
@@ -94,6 +123,9 @@ void check_against_scalar_law(const Scene& s, bool parallel) {
   in.overlap_bound = 0.05;
   PairColumns out;
   out.resize(in.pairs);
+  TangentialHistory after;
+  after.resize(in.pairs);
+  in.history_after = &after;
   const double worst = evaluate_pair_contacts(in, out, parallel).worst_excess;
   std::size_t touching = 0, capped = 0;
   double largest_overlap_excess = -1.0;
@@ -104,18 +136,20 @@ void check_against_scalar_law(const Scene& s, bool parallel) {
     const double gap = d.norm() - s.radius[i] - s.radius[j];
     const Vec3 u = (s.velocity[j] - s.radius[j] * s.spin[j].cross(n)) - (s.velocity[i] + s.radius[i] * s.spin[i].cross(n));
     const ContactLaw& law = s.contact_laws[s.law[p]];
-    const PairForce f = evaluate_contact_damped(law, s.damping[p], n, gap, u, 0.0);
-    INFO("pair " << p << ", gap " << gap);
-    // Both are the same arithmetic in another order: agreement to round-off of the largest term.
-    const double scale = 1e-12 * (std::abs(f.normal_force) + f.force_on_first.norm() + 1e-12);
+    const PairForce f = evaluate_contact(law, s.effective_mass[p], n, gap, u, 0.0, s.time_step, s.time_step, s.history.at(p));
+    INFO("pair " << p << ", gap " << gap);    INFO("pair " << p << ", gap " << gap);
+    // Both are the same arithmetic in another order: agreement to round-off of the largest term, plus
+    // k_n times the gap's own round-off (1e-15 m, checked below; the gap is a difference of millimetres).
+    const double scale = 1e-12 * (std::abs(f.normal_force) + f.force_on_first.norm() + 1e-12) + law.normal_stiffness * 1e-15;
     CHECK(std::abs(out.gap[p] - gap) <= 1e-15);
     CHECK((out.force(p) - f.force_on_first).norm() <= scale);
     CHECK((out.torque_axis(p) - f.torque_axis).norm() <= scale);
     CHECK(std::abs(out.normal_force[p] - f.normal_force) <= scale);
+    if (s.tangential == TangentialLaw::spring) CHECK((after.at(p) - f.history).norm() <= 1e-12 * (f.history.norm() + 1e-12));
     if (gap < 0.0) {
       ++touching;
-      const Vec3 slip = u - u.dot(n) * n;
-      capped += law.tangential_damping_ratio * s.damping[p] * slip.norm() > law.friction * f.elastic_force;
+      const Vec3 t = f.torque_axis.cross(n);  // n x f_t crossed with n again: f_t itself
+      capped += std::abs(t.norm() - law.friction * f.elastic_force) <= 1e-9 * f.elastic_force;
     }
     largest_overlap_excess = std::max(largest_overlap_excess, -gap - 0.05 * std::min(s.radius[i], s.radius[j]));
   }
@@ -130,10 +164,20 @@ void check_against_scalar_law(const Scene& s, bool parallel) {
 }  // namespace
 
 TEST_CASE("the vectorized pair kernel gives the scalar contact law pair by pair", "[contact_law][kernel]") {
-  SECTION("one law") { check_against_scalar_law(random_pairs(1003, 1, false, 5), false); }
-  SECTION("a table of laws") { check_against_scalar_law(random_pairs(1003, 3, false, 6), false); }
-  SECTION("periodic in x and y") { check_against_scalar_law(random_pairs(1003, 1, true, 7), false); }
-  SECTION("threads share the pairs") { check_against_scalar_law(random_pairs(1003, 3, true, 8), true); }
+  for (const auto& entry : tangential_laws) {  // every registered law
+    const TangentialLaw law = entry.law;
+    INFO("tangential law " << keyword_of(law));
+    SECTION(std::string(keyword_of(law)) + ", one law") { check_against_scalar_law(random_pairs(1003, 1, false, 5, law), false); }
+    SECTION(std::string(keyword_of(law)) + ", a table of laws") {
+      check_against_scalar_law(random_pairs(1003, 3, false, 6, law), false);
+    }
+    SECTION(std::string(keyword_of(law)) + ", periodic in x and y") {
+      check_against_scalar_law(random_pairs(1003, 1, true, 7, law), false);
+    }
+    SECTION(std::string(keyword_of(law)) + ", threads share the pairs") {
+      check_against_scalar_law(random_pairs(1003, 3, true, 8, law), true);
+    }
+  }
 }
 
 namespace {
@@ -226,6 +270,7 @@ TEST_CASE("pairs taken in blocks give the bits of one pass", "[kernel][determini
     whole.resize(in.pairs);
     blocks.resize(in.pairs);
     const double worst_whole = evaluate_pair_contacts(in, whole, false).worst_excess;
+    const TangentialHistory history_whole = s.history_after;
     double worst_blocks = -1.0;
     for (std::size_t begin = 0, size = 1; begin < in.pairs; begin += size, size = 2 * size + 1)
       worst_blocks =
@@ -239,6 +284,9 @@ TEST_CASE("pairs taken in blocks give the bits of one pass", "[kernel][determini
     CHECK(same_bits(whole.axis_z, blocks.axis_z));
     CHECK(same_bits(whole.normal_force, blocks.normal_force));
     CHECK(same_bits(whole.gap, blocks.gap));
+    CHECK(same_bits(history_whole.x, s.history_after.x));
+    CHECK(same_bits(history_whole.y, s.history_after.y));
+    CHECK(same_bits(history_whole.z, s.history_after.z));
   }
   SECTION("the grains' sums, streamed, whole and threaded") {
     const double drag = GENERATE(0.0, 3.0);

@@ -12,7 +12,7 @@ TEST_CASE("a sphere launched sliding decelerates at mu g, then rolls at 5/7 of i
   // Resting at its equilibrium overlap m g / k_n, so the normal force starts steady at m g.
   particles.add(Vec3(0, 0, radius - mass * g / k), radius, glass_density);
   particles.velocity[0] = Vec3(v0, 0, 0);
-  ContactLawParameters law{k, 0.3, mu, 1.0};
+  ContactLawParameters law{k, 0.3, mu};
   SimulationSettings settings;
   settings.time_step = 1e-6;
   settings.skin = 1e-4;

@@ -1,9 +1,10 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <random>
+#include <string>
 #include <vector>
 
-#include "engine/contact_law.hpp"
+#include "engine/contact/model.hpp"
 #include "engine/wall_kernel.hpp"
 #include "engine/walls.hpp"
 
@@ -43,10 +44,14 @@ Grains grains_near(const Wall& wall, std::size_t n, std::uint32_t seed) {
   return scene;
 }
 
-void check_against_scalar_law(bool parallel) {
+void check_against_scalar_law(bool parallel, TangentialLaw tangential) {
   ContactLawParameters law;
   law.friction = 0.4;
+  law.tangential = tangential;
   law.tangential_damping_ratio = 2.0;  // so that a kernel ignoring the ratio fails
+  law.tangential_stiffness_ratio = 0.4;
+  law.viscous_fraction = 0.3;
+  const double dt = 2e-6;
   Wall wall = Wall::make_plane(Vec3(1e-3, -2e-3, 3e-3), Vec3(0.3, -0.2, 1.0).normalized(), law);
   wall.drive = WallDrive::velocity;
   wall.velocity = Vec3(0.02, 0.0, -0.001);
@@ -56,8 +61,21 @@ void check_against_scalar_law(bool parallel) {
   const std::size_t count = scene.candidates.size();
   std::vector<Vec3> on_wall_force(count), on_wall_torque(count);
   const Vec3 reference = wall.reference_point();
-  const double worst = plane_wall_contacts(plane_wall_input(wall, scene.candidates, before), after.force.data(),
-                                           after.torque.data(), on_wall_force.data(), on_wall_torque.data(), parallel);
+  // Histories of every size and direction (the kernel turns them into the tangent plane), some none.
+  TangentialHistory history, history_after;
+  std::mt19937_64 rng(23);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (std::size_t c = 0; c < count; ++c) {
+    const Vec3 h = c % 4 == 0 ? Vec3(Vec3::Zero()) : Vec3(2e-5 * Vec3(unit(rng), unit(rng), unit(rng)));
+    history.x.push_back(h.x()), history.y.push_back(h.y()), history.z.push_back(h.z());
+  }
+  history_after.resize(count);
+  PlaneWallInput in = plane_wall_input(wall, scene.candidates, before, dt);
+  in.history_before = &history;
+  in.history_after = &history_after;
+  in.advance = dt;
+  const double worst = plane_wall_contacts(in, after.force.data(), after.torque.data(), on_wall_force.data(),
+                                           on_wall_torque.data(), parallel);
   double expected_worst = 0.0;
   std::size_t touching = 0, capped = 0;
   std::vector<bool> candidate(before.position.size(), false);
@@ -71,7 +89,8 @@ void check_against_scalar_law(bool parallel) {
       ++touching;
       const Vec3& n = near.normal;
       const Vec3 u = wall.velocity - (before.velocity[i] + r * before.spin[i].cross(n));
-      const PairForce f = evaluate_contact(wall.law, before.mass[i], n, gap, u, 0.0);
+      const PairForce f = evaluate_contact(wall.law, before.mass[i], n, gap, u, 0.0, dt, dt, history.at(c));
+      if (tangential == TangentialLaw::spring) CHECK((history_after.at(c) - f.history).norm() <= 1e-9 * (1e-12 + f.history.norm()));
       if (std::abs(f.torque_axis.norm() - wall.law.friction * f.elastic_force) < 1e-9 * f.elastic_force) ++capped;
       expected_worst = std::max(expected_worst, -gap / r);
       force += f.force_on_first;
@@ -86,6 +105,7 @@ void check_against_scalar_law(bool parallel) {
     CHECK((on_wall_force[c] - on_force).norm() <= 1e-9 * scale);
     CHECK((on_wall_torque[c] - on_torque).norm() <= 1e-9 * (1e-12 + 0.05 * on_force.norm()));
     if (gap >= 0.0) CHECK((on_wall_force[c].norm() == 0.0 && after.force[i] == before.force[i]));
+    if (gap >= 0.0 && tangential == TangentialLaw::spring) CHECK(history_after.at(c).norm() == 0.0);
   }
   for (std::size_t i = 0; i < before.position.size(); ++i)
     if (!candidate[i]) CHECK((after.force[i] == before.force[i] && after.torque[i] == before.torque[i]));
@@ -98,6 +118,8 @@ void check_against_scalar_law(bool parallel) {
 }  // namespace
 
 TEST_CASE("the vectorized plane-wall loop gives the scalar grain-wall law grain by grain", "[walls][kernel]") {
-  SECTION("one thread") { check_against_scalar_law(false); }
-  SECTION("threads share the candidates") { check_against_scalar_law(true); }
+  for (const auto& entry : tangential_laws) {  // every registered law
+    SECTION(std::string(entry.keyword) + ", one thread") { check_against_scalar_law(false, entry.law); }
+    SECTION(std::string(entry.keyword) + ", threads share the candidates") { check_against_scalar_law(true, entry.law); }
+  }
 }

@@ -54,13 +54,13 @@ Simulation settled_periodic_bed(std::size_t count, std::vector<Wall> extra_walls
   Particles grains = random_grains(count, side, 14e-3, 21);
   SimulationSettings settings = periodic_settings(side, 4e-6);
   settings.background_damping = 50;
-  const ContactLawParameters law{1e3, 0.3, 0.4, 1.0};
+  const ContactLawParameters law{1e3, 0.3, 0.4};
   std::vector<Wall> walls{Wall::make_plane(Vec3::Zero(), Vec3::UnitZ(), law)};
   walls.insert(walls.end(), extra_walls.begin(), extra_walls.end());
   Simulation sim(std::move(grains), InteractionTable::uniform(law), walls, settings);
-  // The regularized friction has no static part, so the bed creeps and its kinetic energy falls to
-  // 1e-5 of weight x <d> at a time that depends on the round-off of a chaotic packing (measured:
-  // 0.4 s with one build of the kernel, 1.15 s with another), so it gets 3 s.
+  // The time the kinetic energy takes to fall to 1e-5 of weight x <d> depends on the round-off of a
+  // chaotic packing (measured with the viscous law: 0.4 s with one build of the kernel, 1.15 s with
+  // another; with the spring law 0.3 s), so it gets 3 s.
   SettleSettings spec;
   spec.max_time = 3.0;
   REQUIRE(settle(sim, spec).settled);
@@ -93,7 +93,7 @@ TEST_CASE("a force-controlled lid transmits its load to the floor", "[walls]") {
   for (std::size_t i = 0; i < sim.particles().size(); ++i)
     top = std::max(top, sim.particles().position[i].z() + sim.particles().radius[i]);
   // A lid of 1 g just above the bed, loaded with 0.05 N (347 Pa on the 12 mm x 12 mm section).
-  const ContactLawParameters law{1e3, 0.3, 0.4, 1.0};
+  const ContactLawParameters law{1e3, 0.3, 0.4};
   Wall lid = Wall::make_plane(Vec3(0, 0, top + 0.05e-3), -Vec3::UnitZ(), law);
   lid.drive = WallDrive::force_controlled;
   lid.mass = 1e-3;

@@ -192,8 +192,9 @@ TEST_CASE("the Pareto front keeps the points nothing beats on both cost and erro
 TEST_CASE("the friction-rate study of tests/bench loads", "[lab][study]") {
   const Manifest m = load_manifest(root / "tests/bench/friction-rate.yaml", "paper");
   CHECK(m.kind == ManifestKind::speed_accuracy);
-  CHECK(m.preparation.material.grain_law.tangential_damping_ratio == Approx(4));
-  CHECK(expand_study(m).size() == 8);  // base (20 mm/s, 4) + 4 velocities + 3 ratios
+  CHECK(m.preparation.material.grain_law.tangential == TangentialLaw::viscous);
+  CHECK(m.preparation.material.grain_law.viscous_fraction == Approx(0.5));
+  CHECK(expand_study(m).size() == 8);  // base (20 mm/s, 0.5) + 4 velocities + 3 fractions
 }
 
 TEST_CASE("the study reads its tolerances from the references", "[lab][study]") {

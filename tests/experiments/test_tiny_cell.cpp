@@ -109,11 +109,14 @@ TEST_CASE("a preparation continued from a checkpoint of either phase gives the s
 TEST_CASE("a tiny dry cell at rest: the plane carries N / S plus the weight above", "[lab]") {
   const auto path = run_tiny(0.0, "dry");
   const store::File file = store::File::open(path);
-  // Averaged over the second half of the 10 ms under the case's load, before the ring moves: the
-  // stress the floor and the lower ring measure through the plane equals sigma = N / S + W_above / S
-  // within 2 % (what friction on the upper ring takes from a 4 mm layer), and the lid carries N / S.
+  // Averaged over the last 1 ms window under the case's load, before the ring moves: the stress the
+  // floor and the lower ring measure through the plane plus what the upper ring's friction holds up
+  // (static friction can hold a share of the load, Janssen's effect) equals sigma = N / S + W_above / S
+  // within 0.5 % (the window's mean of a packing at rest), and the lid carries N / S.
   const double sigma = file.double_attribute("rest_sigma_Pa");
-  CHECK(file.double_attribute("rest_plane_stress_Pa") == Approx(sigma).epsilon(0.02));
+  const double ring = file.double_attribute("rest_ring_stress_Pa");
+  CHECK(file.double_attribute("rest_plane_stress_Pa") + ring == Approx(sigma).epsilon(0.005));
+  CHECK(ring >= 0.0);  // friction on the ring holds the grains up, never pulls them down at rest
   CHECK(file.double_attribute("rest_lid_stress_Pa") == Approx(300.0).epsilon(0.02));
 }
 

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Side-by-side throughput on the standard settled bed: pendular (1 thread), LAMMPS gran/hooke
-# (1 rank) and Yade (1 thread, dry ViscElMat and wet ViscElCapMat with the Soulie law), same grains,
-# same dt, same steps, in one run. Installs Debian's lammps and yade when missing (as root).
+# Side-by-side throughput on the standard settled bed: pendular (1 thread, both tangential laws),
+# LAMMPS (1 rank: gran/hooke/history against pendular's spring law, gran/hooke against its viscous law)
+# and Yade (1 thread, dry ViscElMat and wet ViscElCapMat with the Soulie law), same grains, same dt,
+# same steps, in one run. Installs Debian's lammps and yade when missing (as root).
 # PEERS=lammps or PEERS=yade runs one peer only; STEPS sets the timed steps (default 5000).
 # ROUNDS (default 3) repeats every measurement, interleaved, and keeps each code's best: on a
 # shared machine the noise only ever slows a run down, so the best of interleaved rounds is each
@@ -21,24 +22,28 @@ trap 'rm -rf "$work"' EXIT
 field() { echo "$1" | sed "s/.*\"$2\": \([0-9.e+-]*\).*/\1/"; }
 better() { awk -v a="$1" -v b="$2" 'BEGIN {print (b > a) ? b : a}'; }
 build/pendular bench --threads 1 --steps 10 --json --export-bed "$work/bed.data" > /dev/null
-ours_rate=0 ours_wet_rate=0 lammps_best=0 yade_dry_best=0 yade_wet_best=0 bonds=""
+ours_rate=0 ours_viscous_rate=0 ours_wet_rate=0 lammps_best=0 lammps_history_best=0 yade_dry_best=0 yade_wet_best=0 bonds=""
 for round in $(seq "$rounds"); do
   echo "round $round of $rounds"
-  ours=$(build/pendular bench --threads 1 --steps "$steps" --json)
+  ours=$(build/pendular bench --threads 1 --steps "$steps" --json --tangential spring)
+  ours_viscous=$(build/pendular bench --threads 1 --steps "$steps" --json --tangential viscous)
   ours_wet=$(build/pendular bench --threads 1 --steps "$steps" --json --wet)
   bonds=$(field "$ours_wet" bonds_per_particle)
-  echo "  pendular (1 thread, skin 2.6e-5 m): dry $(field "$ours" particle_steps_per_s), wet $(field "$ours_wet" particle_steps_per_s) particle-steps/s (w = 0.01, $bonds bonds per grain)"
+  echo "  pendular (1 thread, skin 2.6e-5 m): dry spring $(field "$ours" particle_steps_per_s), dry viscous $(field "$ours_viscous" particle_steps_per_s), wet spring $(field "$ours_wet" particle_steps_per_s) particle-steps/s (w = 0.01, $bonds bonds per grain)"
   ours_rate=$(better "$ours_rate" "$(field "$ours" particle_steps_per_s)")
+  ours_viscous_rate=$(better "$ours_viscous_rate" "$(field "$ours_viscous" particle_steps_per_s)")
   ours_wet_rate=$(better "$ours_wet_rate" "$(field "$ours_wet" particle_steps_per_s)")
   if [[ $peers == *lammps* ]]; then
     # LAMMPS at pendular's skin (0.02 <d>_number = 2.6e-5 m) and at the wider one it does best with here.
-    for skin in 2.6e-5 6.5e-5; do
-      (cd "$work" && OMP_NUM_THREADS=1 lmp -in "$OLDPWD/tests/bench/peers/lammps_bed.in" -var bed bed.data -var steps "$steps" \
-         -var skin "$skin" -log none > lammps.out)
-      loop=$(grep "^Loop time" "$work/lammps.out" | tail -1)  # "Loop time of T on 1 procs for N steps with M atoms"
-      rate=$(echo "$loop" | awk -v s="$steps" '{printf "%.4g", $12 * s / $4}')
-      echo "  LAMMPS gran/hooke (1 rank, skin $skin m): $rate particle-steps/s  ($loop)"
-      lammps_best=$(better "$lammps_best" "$rate")
+    for style in gran/hooke gran/hooke/history; do
+      for skin in 2.6e-5 6.5e-5; do
+        (cd "$work" && OMP_NUM_THREADS=1 lmp -in "$OLDPWD/tests/bench/peers/lammps_bed.in" -var bed bed.data -var steps "$steps" \
+           -var skin "$skin" -var style "$style" -var wall "${style#gran/}" -log none > lammps.out)
+        loop=$(grep "^Loop time" "$work/lammps.out" | tail -1)  # "Loop time of T on 1 procs for N steps with M atoms"
+        rate=$(echo "$loop" | awk -v s="$steps" '{printf "%.4g", $12 * s / $4}')
+        echo "  LAMMPS $style (1 rank, skin $skin m): $rate particle-steps/s  ($loop)"
+        if [ "$style" = gran/hooke ]; then lammps_best=$(better "$lammps_best" "$rate"); else lammps_history_best=$(better "$lammps_history_best" "$rate"); fi
+      done
     done
   fi
   if [[ $peers == *yade* ]]; then
@@ -56,10 +61,12 @@ for round in $(seq "$rounds"); do
   fi
 done
 echo "best of $rounds rounds, $steps steps each:"
-echo "pendular (1 thread): dry $ours_rate, wet $ours_wet_rate particle-steps/s"
+echo "pendular (1 thread): dry spring $ours_rate, dry viscous $ours_viscous_rate, wet spring $ours_wet_rate particle-steps/s"
 if [[ $peers == *lammps* ]]; then
   echo "LAMMPS gran/hooke (1 rank, best skin): $lammps_best particle-steps/s"
-  awk -v a="$ours_rate" -v b="$lammps_best" 'BEGIN {printf "ratio pendular / best LAMMPS (dry): %.2f (goal: 2)\n", a / b}'
+  echo "LAMMPS gran/hooke/history (1 rank, best skin): $lammps_history_best particle-steps/s"
+  awk -v a="$ours_rate" -v b="$lammps_history_best" 'BEGIN {printf "ratio pendular spring / best LAMMPS gran/hooke/history (dry): %.2f (goal: 2)\n", a / b}'
+  awk -v a="$ours_viscous_rate" -v b="$lammps_best" 'BEGIN {printf "ratio pendular viscous / best LAMMPS gran/hooke (dry): %.2f (goal: 2)\n", a / b}'
   lmp -h | sed -n 's/^Large-scale Atomic\/Molecular Massively Parallel Simulator - \(.*\)/LAMMPS version: \1/p' | head -1
 fi
 if [[ $peers == *yade* ]]; then

@@ -12,7 +12,7 @@ geometry:                      # the paper's cell
   upper_ring_height: 25 mm
 contact:
   normal_stiffness: 1000 N/m   # paper
-  restitution: 0.3             # PHYSICS.md default (the paper: "adjusted")
+  restitution: 0.3             # docs/physics.md default (the paper: "adjusted")
   wall_friction: 0.4           # not given by the paper; grain-wall as grain-grain
 preparation:
   seed: 1

@@ -1,5 +1,5 @@
 # Where the methods fail: the same short wet shear (w = 0.01, 300 Pa, 1 mm at 20 mm/s) of a small cell
-# at shear time steps from 0.1 to 3 times the stability guide of PHYSICS.md, for both redistribution
+# at shear time steps from 0.1 to 3 times the stability guide of docs/physics.md, for both redistribution
 # methods. Each run is stable, inaccurate (mean tau over its second half more than 20 % off the
 # smallest step's, or mean kinetic energy above 10 times it) or failed (the engine's overlap,
 # non-finite or lid-load stop). Not a figure of the paper: the workbench's own map of its methods.

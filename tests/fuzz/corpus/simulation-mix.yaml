@@ -2,7 +2,7 @@
 name: simulation mix
 description: glass beads of 2, 1.5 and 1 mm in proportions 50/30/20 % by volume
 grains:
-  density: 2500 kg/m^3        # glass; the paper gives none (PHYSICS.md assumption)
+  density: 2500 kg/m^3        # glass; the paper gives none (docs/physics.md assumption)
   friction: 0.4               # inter-particle, during shear (paper)
   size_distribution:
     basis: volume
