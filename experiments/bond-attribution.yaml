@@ -14,6 +14,7 @@ geometry:
 contact:
   normal_stiffness: 1000 N/m
   restitution: 0.3
+  tangential: spring           # static friction (docs/physics.md, "Tangential force"); viscous: the paper read literally
   wall_friction: 0.4
 preparation:
   seed: 1

@@ -15,6 +15,7 @@ geometry:                      # the paper's cell
 contact:
   normal_stiffness: 1000 N/m   # paper
   restitution: 0.3             # docs/physics.md default (the paper: "adjusted")
+  tangential: spring           # static friction (docs/physics.md, "Tangential force"); viscous: the paper read literally
   wall_friction: 0.4           # not given by the paper; grain-wall as grain-grain
 preparation:
   seed: 1

@@ -18,6 +18,7 @@ geometry:
 contact:
   normal_stiffness: 1000 N/m
   restitution: 0.3
+  tangential: spring
   wall_friction: 0.4
 preparation:
   seed: 1

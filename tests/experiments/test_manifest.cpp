@@ -50,6 +50,19 @@ TEST_CASE("the repository's manifests load under both profiles", "[experiments]"
   }
 }
 
+TEST_CASE("the benchmark manifests of tests/bench load", "[experiments]") {
+  // Not run by the tests (they take minutes to hours), but a user running one must not meet a load error.
+  std::size_t loaded = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(root / "tests/bench")) {
+    if (entry.path().extension() != ".yaml") continue;
+    CAPTURE(entry.path().string());
+    const Manifest m = load_manifest(entry.path(), "paper");
+    if (m.kind == ManifestKind::shear) CHECK_FALSE(expand_cases(m).empty());
+    ++loaded;
+  }
+  CHECK(loaded >= 9);
+}
+
 TEST_CASE("the full-scale yield locus of tests/bench is the paper run at one water content", "[experiments]") {
   const Manifest locus = load_manifest(root / "tests/bench/paper-yield-locus.yaml", "paper");
   const Manifest full = load_manifest(root / "experiments/yield-loci.yaml", "paper");
