@@ -77,13 +77,7 @@ struct ContactKernel {
   double* az;
   double* fn_out;
   double* gap_out;
-  // The spring law's history columns, before and after.
-  const double* hx_in;
-  const double* hy_in;
-  const double* hz_in;
-  double* hx_out;
-  double* hy_out;
-  double* hz_out;
+  HistoryColumns history;  // the spring law's, before and after
   // The bonds' columns (wet), each read whether or not its lane holds a bond: plain vector loads.
   const double* volume;
   const double* scaled_exp_b;
@@ -117,12 +111,7 @@ struct ContactKernel {
         az(out.axis_z.data()),
         fn_out(out.normal_force.data()),
         gap_out(out.gap.data()),
-        hx_in(Tangential::has_history ? in.history_before->x.data() : nullptr),
-        hy_in(Tangential::has_history ? in.history_before->y.data() : nullptr),
-        hz_in(Tangential::has_history ? in.history_before->z.data() : nullptr),
-        hx_out(Tangential::has_history ? in.history_after->x.data() : nullptr),
-        hy_out(Tangential::has_history ? in.history_after->y.data() : nullptr),
-        hz_out(Tangential::has_history ? in.history_after->z.data() : nullptr),
+        history(Tangential::has_history, in.history_before, in.history_after),
         volume(in.bonds ? in.bonds->volume : nullptr),
         scaled_exp_b(in.bonds ? in.bonds->scaled_exp_b : nullptr),
         scaled_c(in.bonds ? in.bonds->scaled_c : nullptr),
@@ -154,7 +143,7 @@ struct ContactKernel {
                     UniformLaw ? uniform_k_t : tangential_stiffness[l],
                     UniformLaw ? uniform_inverse_k_t : inverse_tangential_stiffness[l], tangential_damping[p], advance,
                     0.0, 0.0, 0.0};
-    if constexpr (Tangential::has_history) in.hx = hx_in[p], in.hy = hy_in[p], in.hz = hz_in[p];
+    if constexpr (Tangential::has_history) in.hx = history.x_in[p], in.hy = history.y_in[p], in.hz = history.z_in[p];
     const ContactResponse c = Model::respond(in);
     double force_x = c.fx, force_y = c.fy, force_z = c.fz, total_normal = c.normal_force;
     if constexpr (Adhesive::acts) {
@@ -168,7 +157,7 @@ struct ContactKernel {
       force_z = holds ? force_z - capillary * nz : force_z;
       stretched += bonded && beyond ? 1.0 : 0.0;
     }
-    if constexpr (Tangential::has_history) hx_out[p] = c.hx, hy_out[p] = c.hy, hz_out[p] = c.hz;
+    if constexpr (Tangential::has_history) history.x_out[p] = c.hx, history.y_out[p] = c.hy, history.z_out[p] = c.hz;
     fx[p] = force_x;
     fy[p] = force_y;
     fz[p] = force_z;

@@ -40,6 +40,19 @@ struct TangentialHistory {
   void set(std::size_t p, const Vec3& h) { x[p] = h.x(), y[p] = h.y(), z[p] = h.z(); }
 };
 
+// A kernel's view of the histories it reads and writes: raw columns (null for a law without history),
+// so that the loops hold plain pointers.
+struct HistoryColumns {
+  const double *x_in = nullptr, *y_in = nullptr, *z_in = nullptr;
+  double *x_out = nullptr, *y_out = nullptr, *z_out = nullptr;
+  HistoryColumns() = default;
+  HistoryColumns(bool has_history, const TangentialHistory* before, TangentialHistory* after) {
+    if (!has_history) return;
+    x_in = before->x.data(), y_in = before->y.data(), z_in = before->z.data();
+    x_out = after->x.data(), y_out = after->y.data(), z_out = after->z.data();
+  }
+};
+
 // The bonds' law coefficients by pair (engine/bridges.hpp, CapillaryColumns) and their volumes.
 struct CapillaryInput {
   const double* volume = nullptr;  // m^3; 0 = no bond

@@ -16,8 +16,7 @@ struct PlaneWallKernel {
   const Index* candidates;
   const double *x, *v, *w, *radius, *mass;
   double *force, *torque, *on_wall_force, *on_wall_torque;
-  const double *hx_in, *hy_in, *hz_in;
-  double *hx_out, *hy_out, *hz_out;
+  HistoryColumns history;  // the spring law's, before and after
   double px, py, pz, nx, ny, nz, vwx, vwy, vwz, rx, ry, rz, k_n, mu, k_t, inverse_k_t, damping_scale, advance;
   ContactLaw law;
   double time_step;
@@ -34,12 +33,7 @@ struct PlaneWallKernel {
         torque(torque_out->data()),
         on_wall_force(on_wall_force_out->data()),
         on_wall_torque(on_wall_torque_out->data()),
-        hx_in(Tangential::has_history ? in.history_before->x.data() : nullptr),
-        hy_in(Tangential::has_history ? in.history_before->y.data() : nullptr),
-        hz_in(Tangential::has_history ? in.history_before->z.data() : nullptr),
-        hx_out(Tangential::has_history ? in.history_after->x.data() : nullptr),
-        hy_out(Tangential::has_history ? in.history_after->y.data() : nullptr),
-        hz_out(Tangential::has_history ? in.history_after->z.data() : nullptr),
+        history(Tangential::has_history, in.history_before, in.history_after),
         px(in.point.x()),
         py(in.point.y()),
         pz(in.point.z()),
@@ -75,9 +69,9 @@ struct PlaneWallKernel {
                     vwz - (v[i + 2] + r * (w[i] * ny - w[i + 1] * nx)),
                     k_n, gamma_n, mu, k_t, inverse_k_t, law.tangential_damping(m, gamma_n, time_step), advance,
                     0.0, 0.0, 0.0};
-    if constexpr (Tangential::has_history) in.hx = hx_in[c], in.hy = hy_in[c], in.hz = hz_in[c];
+    if constexpr (Tangential::has_history) in.hx = history.x_in[c], in.hy = history.y_in[c], in.hz = history.z_in[c];
     const ContactResponse f = Model::respond(in);
-    if constexpr (Tangential::has_history) hx_out[c] = f.hx, hy_out[c] = f.hy, hz_out[c] = f.hz;
+    if constexpr (Tangential::has_history) history.x_out[c] = f.hx, history.y_out[c] = f.hy, history.z_out[c] = f.hz;
     const double ax = ny * f.tz - nz * f.ty, ay = nz * f.tx - nx * f.tz, az = nx * f.ty - ny * f.tx;
     if (touching) {
       force[i] += f.fx, force[i + 1] += f.fy, force[i + 2] += f.fz;

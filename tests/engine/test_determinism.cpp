@@ -35,6 +35,15 @@ std::vector<Vec3> falling_grains(int threads) {
   return state;
 }
 
+// A box of small skin (rebuilds, and method 1's re-attributions, happen often) with a drag.
+SimulationSettings often_rebuilt() {
+  SimulationSettings settings;
+  settings.time_step = 4e-6;
+  settings.skin = 5e-5;
+  settings.background_damping = 30;
+  return settings;
+}
+
 bool bit_identical(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec3)) == 0;
 }
@@ -59,10 +68,7 @@ TEST_CASE("a captured state continues bit for bit, dry and wet with either metho
     CAPTURE(mode);
     const double side = 10e-3;
     const ContactLawParameters law{1e3, 0.3, 0.4};
-    SimulationSettings settings;
-    settings.time_step = 4e-6;
-    settings.skin = 5e-5;  // small, so that rebuilds (and method 1's re-attributions) happen often
-    settings.background_damping = 30;
+    const SimulationSettings settings = often_rebuilt();
     std::vector<Wall> walls{Wall::make_plane(Vec3::Zero(), Vec3::UnitZ(), law),
                             Wall::make_plane(Vec3::Zero(), Vec3::UnitX(), law),
                             Wall::make_plane(Vec3(side, 0, 0), -Vec3::UnitX(), law),
@@ -109,10 +115,7 @@ TEST_CASE("a captured state with moving walls comes back bit for bit", "[determi
   // forward again ((x - s) + s is not always x in floating point).
   const double side = 10e-3;
   const ContactLawParameters law{1e3, 0.3, 0.4};
-  SimulationSettings settings;
-  settings.time_step = 4e-6;
-  settings.skin = 5e-5;
-  settings.background_damping = 30;
+  const SimulationSettings settings = often_rebuilt();
   Wall lid = Wall::make_plane(Vec3(0, 0, 12e-3), -Vec3::UnitZ(), law);
   lid.drive = WallDrive::force_controlled;
   lid.free_across = true;  // the shear cell's lid: its sideways velocity is state too
@@ -160,10 +163,7 @@ TEST_CASE("tangential histories belong to their contacts, not to list slots", "[
   // the forces they give unchanged. With the viscous law there is no history to keep.
   const double side = 10e-3;
   const ContactLawParameters law{1e3, 0.3, 0.4};
-  SimulationSettings settings;
-  settings.time_step = 4e-6;
-  settings.skin = 5e-5;
-  settings.background_damping = 30;
+  const SimulationSettings settings = often_rebuilt();
   std::vector<Wall> walls{Wall::make_plane(Vec3::Zero(), Vec3::UnitZ(), law), Wall::make_plane(Vec3::Zero(), Vec3::UnitX(), law),
                           Wall::make_plane(Vec3(side, 0, 0), -Vec3::UnitX(), law)};
   Simulation sim(random_grains(200, side, 20e-3, 35), InteractionTable::uniform(law), walls, settings);
