@@ -14,7 +14,7 @@ contact:
   normal_stiffness: 1000 N/m   # paper
   restitution: 0.3             # docs/physics.md default (the paper: "adjusted")
   tangential: spring           # static friction (docs/physics.md, "Tangential force"); viscous: the paper read literally
-  wall_friction: 0.4           # not given by the paper; grain-wall as grain-grain
+  wall_friction: 0             # not given by the paper; smooth walls give its mu = 0.48 (tests/bench/README.md)
 preparation:
   seed: 1
   consolidation_stress: 300 Pa

@@ -16,7 +16,7 @@ paper: "speed/accuracy study (workbench)"
 description: cost knobs one at a time, c and tau_m against wall time
 material: ../materials/cards/simulation-mix.yaml
 geometry: {diameter: 20 mm, lower_height: 6 mm, upper_sample_height: 4 mm, upper_ring_height: 12 mm}
-contact: {normal_stiffness: 1000 N/m, restitution: 0.3, wall_friction: 0.4}
+contact: {normal_stiffness: 1000 N/m, restitution: 0.3, wall_friction: 0}
 preparation: {seed: 1, consolidation_stress: 300 Pa, target_solid_fraction: 0.6, time_step: 2 us, skin: 0.05}
 shear: {velocity: 20 mm/s, distance: 4 mm, time_step: 2 us, redistribution: 1}
 record: {interval: 0.02 mm}

@@ -9,7 +9,7 @@ paper: "stability map (workbench)"
 description: shear time step against the stability guide, both redistribution methods
 material: ../materials/cards/simulation-mix.yaml
 geometry: {diameter: 14 mm, lower_height: 5 mm, upper_sample_height: 4 mm, upper_ring_height: 12 mm}
-contact: {normal_stiffness: 1000 N/m, restitution: 0.3, wall_friction: 0.4}
+contact: {normal_stiffness: 1000 N/m, restitution: 0.3, wall_friction: 0}
 preparation: {seed: 3, consolidation_stress: 300 Pa, time_step: 2 us, max_consolidation_time: 50 ms}
 shear: {velocity: 20 mm/s, distance: 1 mm, time_step: 2 us, redistribution: 1}
 record: {interval: 0.02 mm}

@@ -26,7 +26,7 @@ struct GrainMaterial {
   SizeDistribution sizes;
   double density = 2500;             // kg/m^3
   ContactLawParameters grain_law;    // k_n, e_n, mu (mu = the shear value; consolidation runs at 0)
-  double wall_friction = 0.4;        // grain-wall
+  double wall_friction = 0.4;        // grain-wall (the manifests set it; the reproduction uses 0, docs/physics.md)
   LiquidProperties liquid;
 };
 

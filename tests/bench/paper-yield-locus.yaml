@@ -19,7 +19,7 @@ contact:
   normal_stiffness: 1000 N/m
   restitution: 0.3
   tangential: spring
-  wall_friction: 0.4
+  wall_friction: 0             # not given by the paper; smooth walls give its mu = 0.48 (tests/bench/README.md)
 preparation:
   seed: 1
   consolidation_stress: 300 Pa

@@ -105,7 +105,7 @@ TEST_CASE("a force-controlled lid transmits its load to the floor", "[walls]") {
   walls.push_back(lid);
   settings.background_damping = 50;
   Simulation loaded(std::move(grains), sim.interactions(), walls, settings);
-  // Under the lid the bed creeps longer (no static friction): 2 s simulated at most, grains below ~1 mm/s.
+  // Under the lid the bed takes longer to come to rest: 2 s simulated at most, grains below ~1 mm/s.
   REQUIRE(settle(loaded, {3e-5, 2.0, 1e-3}).settled);
   loaded.settings_mut().background_damping = 0;
   const double weight = loaded.particles().total_mass() * 9.81;
