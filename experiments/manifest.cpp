@@ -138,6 +138,16 @@ Manifest load_resolved(YAML::Node root, const std::filesystem::path& file, const
   Section s(root, m.file, "");
 
   m.experiment = s.text("experiment");
+  // The name is the experiment's directory under --out: a plain name, never a path (`../x`, `/tmp/x`)
+  // nor a directory the results store keeps for itself.
+  bool plain = !m.experiment.empty() && m.experiment.size() <= 100 && m.experiment.front() != '.';
+  for (const char c : m.experiment)
+    plain = plain && (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.');
+  s.require(plain, "experiment",
+            "must be a plain name of at most 100 letters, digits, '-', '_' or '.' (not starting with '.'): it names the "
+            "experiment's directory under the results directory");
+  s.require(m.experiment != "samples" && m.experiment != "report", "experiment",
+            "'" + m.experiment + "' is a directory the results store keeps for itself (samples/, report/)");
   m.paper = s.text("paper");
   m.description = s.text_or("description", "");
   const std::string kind =
