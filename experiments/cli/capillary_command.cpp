@@ -38,6 +38,8 @@ std::vector<double> parse_range(const std::string& text) {
     throw CLI::ValidationError("--gaps", "expected <start>:<stop>:<count> with numbers, got '" + text + "'");
   }
   if (count < 1) throw CLI::ValidationError("--gaps", "count must be at least 1, got " + std::to_string(count));
+  // The same bound as a capillary-law manifest's gaps.count: a table, not a memory test.
+  if (count > 100000) throw CLI::ValidationError("--gaps", "count must be at most 100000, got " + std::to_string(count));
   if (!std::isfinite(start) || !std::isfinite(stop)) throw CLI::ValidationError("--gaps", "start and stop must be finite");
   std::vector<double> gaps;
   for (long k = 0; k < count; ++k)
@@ -73,6 +75,8 @@ void register_capillary(CLI::App& app, std::function<int()>& run) {
     if (options->gaps.empty() && options->range.empty())
       throw CLI::RequiredError("--gap or --gaps");
     if (!options->range.empty()) parse_range(options->range);  // report a bad range as a usage error
+    for (const double gap : options->gaps)
+      if (!std::isfinite(gap)) throw CLI::ValidationError("--gap", "every gap must be a finite number of metres");
     (void)cmd;
     run = [options] { return run_capillary(*options); };
   });

@@ -125,7 +125,7 @@ int run_validate(const ValidateOptions& o) {
 void register_validate(CLI::App& app, std::function<int()>& run) {
   auto o = std::make_shared<ValidateOptions>();
   CLI::App* cmd = app.add_subcommand("validate", "Check a results directory against the paper's reference values");
-  cmd->add_option("results", o->results, "Results directory (as written by run)")->required();
+  cmd->add_option("results", o->results, "Results directory (as written by run)")->required()->check(CLI::ExistingDirectory);
   cmd->add_option("--references", o->references, "Reference values (default: validation/references.yaml)")->check(CLI::ExistingFile);
   cmd->add_option("--cards", o->cards, "Material cards (default: materials/cards)")->check(CLI::ExistingDirectory);
   cmd->add_option("--manifest", o->manifests,

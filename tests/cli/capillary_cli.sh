@@ -30,4 +30,8 @@ check_usage_error --volume --r1 1e-3 --r2 1e-3 --volume 0 --gap 0
 check_usage_error --gaps --r1 1e-3 --r2 1e-3 --volume 1e-11 --gaps 0:1e-4:0
 check_usage_error --gaps --r1 1e-3 --r2 1e-3 --volume 1e-11 --gaps 0:x:3
 check_usage_error --gap --r1 1e-3 --r2 1e-3 --volume 1e-11
+# Hostile sizes and values (issue 23, item 9 and 11): a count of 1e10 aborted on std::bad_alloc, a nan gap printed nan.
+check_usage_error "at most 100000" --r1 1e-3 --r2 1e-3 --volume 1e-11 --gaps 0:1e-3:10000000000
+check_usage_error "finite" --r1 1e-3 --r2 1e-3 --volume 1e-11 --gap nan
+check_usage_error "finite" --r1 1e-3 --r2 1e-3 --volume 1e-11 --gap 1e-5 inf
 echo "capillary CLI: all checks passed"

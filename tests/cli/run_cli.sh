@@ -38,6 +38,9 @@ case "$err" in *"bad-water.yaml:10: sweep.water_content: every value must lie in
 grep -q "not run" "$out/verdicts.md" || fail "validate reported no check as not run"
 sed 's/tolerance: 0.015/tolerance: 0.000001/' "$source_dir/validation/references.yaml" > "$out/strict.yaml"
 "$program" validate "$out/results" --references "$out/strict.yaml" > /dev/null; [ $? -eq 1 ] || fail "a failing check must exit 1"
+# A results directory that is not there is a usage error (exit 2), not "1 passed, 25 not run" (issue 23, item 12).
+"$program" validate "$out/no-such-results" > /dev/null 2>&1; code=$?
+[ "$code" -eq 2 ] || fail "validate of a missing directory exited $code, expected 2"
 # validate refuses results made from other inputs than the manifest it is given.
 "$program" validate "$out/results" --manifest "$source_dir/tests/lab/tiny-shear.yaml" > /dev/null || fail "validate with the run's own manifest exited $?"
 sed 's|shear: {velocity: 50 mm/s|shear: {velocity: 30 mm/s|' "$source_dir/tests/lab/tiny-shear.yaml" > "$out/tree/tests/lab/tiny-shear.yaml"
