@@ -117,6 +117,9 @@ double parse_quantity(const std::string& raw, Quantity quantity) {
     if (text == special) throw std::invalid_argument("expected a finite number, got '" + raw + "'");
   try {
     value = std::stod(text, &used);
+  } catch (const std::out_of_range&) {  // overflow, or a subnormal std::stod will not round to zero
+    throw std::invalid_argument("a number a double cannot hold (its magnitude must lie between 2.2e-308 and 1.8e308, or "
+                                "be 0), got '" + raw + "'");
   } catch (const std::exception&) {
     throw std::invalid_argument("expected a number" + std::string(quantity == Quantity::dimensionless ? "" : " with a unit (" + units_of(quantity) + ")") +
                                 ", got '" + raw + "'");
@@ -127,7 +130,12 @@ double parse_quantity(const std::string& raw, Quantity quantity) {
   unit.erase(0, unit.find_first_not_of(" \t"));
   if (unit.empty()) return value;  // plain numbers are SI
   for (const auto& [name, factor] : unit_table().at(quantity))
-    if (unit == name) return value * factor;
+    if (unit == name) {
+      // Checked again after the unit: 1e308 kPa is finite as written and infinite in Pa.
+      if (!std::isfinite(value * factor))
+        throw std::invalid_argument("'" + raw + "' is beyond what a double holds in SI units (about 1.8e308)");
+      return value * factor;
+    }
   if (quantity == Quantity::dimensionless) throw std::invalid_argument("expected a plain number, got '" + raw + "'");
   throw std::invalid_argument("unknown unit '" + unit + "' (expected " + units_of(quantity) + ")");
 }
