@@ -159,8 +159,7 @@ void Simulation::sync_law_columns() {
     law_columns_.stiffness.push_back(law.normal_stiffness);
     law_columns_.friction.push_back(law.friction);
     law_columns_.tangential_stiffness.push_back(law.tangential_stiffness);
-    law_columns_.inverse_tangential_stiffness.push_back(law.tangential_stiffness > 0.0 ? 1.0 / law.tangential_stiffness
-                                                                                       : 0.0);
+    law_columns_.inverse_tangential_stiffness.push_back(law.inverse_tangential_stiffness);
   }
 }
 

@@ -49,7 +49,7 @@ struct PlaneWallKernel {
         k_n(in.law.normal_stiffness),
         mu(in.law.friction),
         k_t(in.law.tangential_stiffness),
-        inverse_k_t(in.law.tangential_stiffness > 0.0 ? 1.0 / in.law.tangential_stiffness : 0.0),
+        inverse_k_t(in.law.inverse_tangential_stiffness),
         damping_scale(in.law.damping_factor * in.law.sqrt_stiffness),
         advance(in.advance),
         law(in.law),

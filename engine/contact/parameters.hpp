@@ -115,6 +115,7 @@ struct ContactLaw {
   double friction = 0;
   TangentialLaw tangential = TangentialLaw::spring;
   double tangential_stiffness = 0;  // k_t, N/m
+  double inverse_tangential_stiffness = 0;  // 1 / k_t (0 when k_t = 0): the kernels multiply
   double tangential_damping_ratio = 1;
   double viscous_fraction = 0;
 
@@ -144,6 +145,7 @@ inline ContactLaw ContactLaw::from(const ContactLawParameters& p) {
   law.friction = p.friction;
   law.tangential = p.tangential;
   law.tangential_stiffness = p.tangential_stiffness_ratio * p.normal_stiffness;
+  law.inverse_tangential_stiffness = law.tangential_stiffness > 0.0 ? 1.0 / law.tangential_stiffness : 0.0;
   law.tangential_damping_ratio = p.tangential_damping_ratio;
   law.viscous_fraction = p.viscous_fraction;
   return law;
