@@ -96,6 +96,15 @@ std::string slug_of(const std::string& key, const std::string& value) {
 
 Manifest load_resolved(YAML::Node root, const std::filesystem::path& file, const std::string& profile);
 
+// What one manifest may ask of the machine, so that a typo (a time step of 1e-30 s, a distance of
+// 1e300 m, a cell of a metre) is refused at load with its estimate instead of running for ever or
+// exhausting memory. The paper profile needs about 17,000 grains, at most 2.5 million preparation
+// steps and 450,000 shear steps per case, 2,500 records: these limits are 100 times that or more.
+constexpr double most_grains = 2e6;   // about 2 GB of particles, neighbour lists and histories
+constexpr double most_steps = 5e8;    // per preparation and per shear: days for the paper's cell
+constexpr double most_records = 1e6;  // rows of a case's series
+constexpr std::size_t most_snapshots = 1000;
+
 }  // namespace
 
 std::string case_inputs(const std::string& resolved_yaml) {
@@ -117,6 +126,12 @@ Manifest load_manifest(const std::filesystem::path& file, const std::string& pro
   if (root["profiles"]) {
     Section profiles(root["profiles"], file.string(), "profiles");
     if (!profiles.has(profile)) profiles.fail(profile, "no such profile in this manifest (expected quick or paper)");
+    // An empty profile changes nothing; anything but a mapping would be ignored, so every profile
+    // (not only the one that runs) must be one.
+    for (const auto& entry : root["profiles"])
+      if (!entry.second.IsNull() && !entry.second.IsMap())
+        profiles.fail(entry.first.Scalar(), "a profile is a mapping of the keys it changes (or empty), got a " +
+                                                std::string(entry.second.IsSequence() ? "list" : "single value"));
     const YAML::Node overrides = root["profiles"][profile];
     if (overrides.IsMap()) merge_into(root, overrides);
     root.remove("profiles");
@@ -280,6 +295,22 @@ Manifest load_resolved(YAML::Node root, const std::filesystem::path& file, const
                       "must lie in (0, 1] (Verlet skin over the number-mean diameter)");
   prep.lid_mass = preparation.number_or("lid_mass", 0.0);
   preparation.require(prep.lid_mass >= 0.0, "lid_mass", "must be >= 0 kg (0: the grains' mass)");
+  {
+    const double area = std::numbers::pi * 0.25 * prep.geometry.diameter * prep.geometry.diameter;
+    const double estimated =
+        prep.grains > 0 ? double(prep.grains)
+                        : prep.target_solid_fraction * area * (prep.geometry.lower_height + prep.geometry.upper_sample_height) /
+                              m.material.sizes.mean_grain_volume();
+    if (!(estimated <= most_grains))
+      (prep.grains > 0 ? preparation : geometry)
+          .fail(prep.grains > 0 ? "grains" : "diameter", "the sample would hold about " + format_number(estimated) + " grains, more than the limit " +
+                                                              format_number(most_grains) + " (the paper's cell holds about 17,000)");
+    const double steps = (prep.deposition.max_time + prep.max_consolidation_time) / prep.time_step;
+    if (!(steps <= most_steps))
+      preparation.fail("time_step", "the preparation may take up to " + format_number(steps) +
+                                        " steps ((deposition's 2 s + max_consolidation_time) / time_step), more than the limit " +
+                                        format_number(most_steps));
+  }
   preparation.finish();
 
   if (m.kind == ManifestKind::bond_attribution) {
@@ -310,8 +341,16 @@ Manifest load_resolved(YAML::Node root, const std::filesystem::path& file, const
   shear.require(m.shear.bond_removal_fraction >= 0.0 && m.shear.bond_removal_fraction < 1.0, "bond_removal_fraction",
                 "must lie in [0, 1)");
   m.shear.relax_time = shear.number_or("relax_time", 2e-3, Quantity::time);
+  shear.require(m.shear.relax_time > 0.0, "relax_time", "must be positive (the load is ramped over its first half)");
   m.shear.max_relax_time = shear.number_or("max_relax_time", 0.2, Quantity::time);
   shear.require(m.shear.max_relax_time >= m.shear.relax_time, "max_relax_time", "must be at least relax_time");
+  const double shear_steps = (m.shear.distance / m.shear.velocity + m.shear.max_relax_time) / m.shear.time_step;
+  if (!(shear_steps <= most_steps))
+    shear.fail(m.shear.time_step < 1e-3 * guide                              ? "time_step"
+               : m.shear.distance / m.shear.velocity > m.shear.max_relax_time ? "distance"
+                                                                              : "max_relax_time",
+               "the shear may take up to " + format_number(shear_steps) +
+                   " steps ((distance / velocity + max_relax_time) / time_step), more than the limit " + format_number(most_steps));
   m.shear.seed = prep.seed;
   shear.finish();
   if (m.kind == ManifestKind::stability) {
@@ -380,7 +419,12 @@ Manifest load_resolved(YAML::Node root, const std::filesystem::path& file, const
   Section record = s.section("record");
   m.shear.record_interval = record.number("interval", Quantity::length);
   record.require(m.shear.record_interval > 0.0, "interval", "must be positive");
+  const double records = m.shear.distance / m.shear.record_interval;
+  record.require(records <= most_records, "interval",
+                 "gives " + format_number(records) + " records over the shear distance, more than the limit " + format_number(most_records));
   if (record.has("snapshots")) m.shear.snapshot_distances = record.numbers("snapshots", Quantity::length);
+  record.require(m.shear.snapshot_distances.size() <= most_snapshots, "snapshots",
+                 "at most " + std::to_string(most_snapshots) + " snapshots");
   for (double d : m.shear.snapshot_distances)
     record.require(d >= 0.0 && d <= m.shear.distance, "snapshots",
                    "every snapshot must lie within the shear distance (0 to " + format_number(m.shear.distance * 1e3) +

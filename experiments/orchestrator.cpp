@@ -32,13 +32,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 std::uint64_t fnv1a(const std::string& text) {
   std::uint64_t h = 0xcbf29ce484222325ull;
   for (const unsigned char c : text) h = (h ^ c) * 0x100000001b3ull;
@@ -51,7 +44,7 @@ std::string sample_identity(const Manifest& m, double water_content) {
   std::ostringstream id;
   id.precision(17);
   // v2: the contact law's every parameter (its description, engine/contact/parameters.hpp) and the free lid.
-  id << "v2|" << read_text(m.material.file) << "|" << m.profile << "|" << p.seed << "|" << p.geometry.diameter << "|"
+  id << "v2|" << m.material.text << "|" << m.profile << "|" << p.seed << "|" << p.geometry.diameter << "|"
      << p.geometry.lower_height << "|" << p.geometry.upper_sample_height << "|" << p.geometry.upper_ring_height << "|"
      << water_content << "|" << p.consolidation_stress << "|" << p.target_solid_fraction << "|" << p.time_step << "|"
      << p.grains << "|" << p.max_consolidation_time << "|" << p.lid_mass << "|" << p.material.wall_friction << "|"
@@ -71,7 +64,7 @@ void write_provenance(const store::Group& root, const Manifest& m, int threads) 
   root.attribute("manifest_file", m.file);
   root.attribute("manifest_resolved", m.resolved_yaml);
   root.attribute("material_card_file", m.material.file);
-  root.attribute("material_card", read_text(m.material.file));
+  root.attribute("material_card", m.material.text);
   // The contact law as run, from its one description (engine/contact/parameters.hpp).
   const ContactLawParameters& law = m.preparation.material.grain_law;
   root.attribute("tangential_law", std::string(keyword_of(law.tangential)));
@@ -721,7 +714,7 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
     return summary;
   }
 
-  const std::string card_text = read_text(manifest.material.file);  // what stored cases are compared with
+  const std::string card_text = manifest.material.text;  // what stored cases are compared with
   parallel_for(cases.size(), [&](std::size_t k) {
     if (options.stop && options.stop->load()) return;  // interrupted: start nothing new
     if (!mine(k)) return;                              // another rank's case

@@ -55,9 +55,11 @@ std::optional<double> maybe(Section& s, const std::string& key, Quantity q = Qua
 }  // namespace
 
 namespace {
-MaterialCard parse_material_card(Section root, const std::string& file) {
+MaterialCard parse_material_card(const std::string& text, const std::string& file) {
+  Section root = Section::load_string(text, file);
   MaterialCard card;
   card.file = file;
+  card.text = text;
   card.name = root.text("name");
   card.description = root.text_or("description", "");
 
@@ -101,10 +103,12 @@ MaterialCard parse_material_card(Section root, const std::string& file) {
 }
 }  // namespace
 
-MaterialCard load_material_card(const std::filesystem::path& file) { return parse_material_card(Section::load_file(file), file.string()); }
+MaterialCard load_material_card(const std::filesystem::path& file) {
+  return parse_material_card(config::read_input(file), file.string());
+}
 
 MaterialCard load_material_card_text(const std::string& text, const std::string& name) {
-  return parse_material_card(Section::load_string(text, name), name);
+  return parse_material_card(text, name);
 }
 
 }  // namespace pendular

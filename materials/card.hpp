@@ -25,6 +25,7 @@ struct PaperReference {
 
 struct MaterialCard {
   std::string file;
+  std::string text;  // the card as read, once: what every result records and is compared with
   std::string name;
   std::string description;
   SizeDistribution sizes;

@@ -1,5 +1,8 @@
 #include "materials/config.hpp"
 
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
+
 #include <algorithm>
 
 #include <cmath>
@@ -145,23 +148,40 @@ Section::Section(YAML::Node node, std::string file, std::string path)
   if (!node_.IsMap()) throw ConfigError(file_, node_.Mark().line + 1, path_, "expected a mapping of keys to values");
 }
 
-Section Section::load_file(const std::filesystem::path& file) {
+std::string read_input(const std::filesystem::path& file) {
+  // Regular files only, and at most largest_input bytes of them: a device (/dev/zero), a FIFO or a
+  // directory would grow without end, block, or fail on the first read.
   std::error_code ec;
-  // A directory opens as a stream but fails on the first read, with an exception YAML does not wrap
-  // (found by the loaders' fuzzer: tests/fuzz/crashes/material-is-a-directory.yaml).
-  if (std::filesystem::is_directory(file, ec)) throw ConfigError(file.string(), 0, "", "is a directory, not a YAML file");
+  const auto status = std::filesystem::status(file, ec);
+  if (ec) {
+    if (ec == std::errc::too_many_symbolic_link_levels)
+      throw ConfigError(file.string(), 0, "", "a loop of symbolic links, not a YAML file");
+    if (ec == std::errc::no_such_file_or_directory) throw ConfigError(file.string(), 0, "", "no such file");
+    throw ConfigError(file.string(), 0, "", "cannot open the file: " + ec.message());
+  }
+  if (std::filesystem::is_directory(status)) throw ConfigError(file.string(), 0, "", "is a directory, not a YAML file");
+  if (!std::filesystem::is_regular_file(status))
+    throw ConfigError(file.string(), 0, "", "not a regular file (a device, a FIFO or a socket): cards and manifests are files");
   std::string text;
   try {
     std::ifstream in(file, std::ios::binary);
     if (!in) throw ConfigError(file.string(), 0, "", "cannot open the file");
-    std::ostringstream content;
-    content << in.rdbuf();
+    text.resize(largest_input + 1);
+    in.read(text.data(), static_cast<std::streamsize>(text.size()));
     if (in.bad()) throw ConfigError(file.string(), 0, "", "cannot read the file");
-    text = content.str();
+    text.resize(static_cast<std::size_t>(in.gcount()));
   } catch (const std::ios_base::failure& e) {
     throw ConfigError(file.string(), 0, "", std::string("cannot read the file: ") + e.what());
   }
-  return load_string(text, file.string());  // the same checks for a file as for text
+  if (text.size() > largest_input)
+    throw ConfigError(file.string(), 0, "", "more than " + std::to_string(largest_input) +
+                                                " bytes: every result file records its card and manifest as text, which HDF5 keeps "
+                                                "under 64 KiB (the largest shipped file is under 5 KB)");
+  return text;
+}
+
+Section Section::load_file(const std::filesystem::path& file) {
+  return load_string(read_input(file), file.string());  // the same checks for a file as for text
 }
 
 namespace {
@@ -189,12 +209,114 @@ void refuse_long_keys(const YAML::Node& node, const std::string& name) {
 
 }  // namespace
 
+namespace {
+
+// Bounds on a document's shape, checked on the parser's events before any node is built: aliases
+// let a few bytes stand for a structure that is endless (an alias inside its own anchor) or
+// exponentially large (aliases of aliases), and every later walk over the nodes would recurse or
+// expand without end. The largest card or manifest is a few hundred nodes, ten levels deep.
+constexpr std::size_t deepest_nesting = 64;
+constexpr std::size_t most_nodes = 100000;  // counted with every alias expanded
+
+class ShapeCheck : public YAML::EventHandler {
+ public:
+  explicit ShapeCheck(std::string name) : name_(std::move(name)) {}
+  int documents = 0;
+
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    if (++documents > 1)
+      fail(mark, "a second YAML document ('---'): only the first would be read, so the file holds one document");
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override { leaf(mark, anchor, nullptr); }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor, const std::string& value) override {
+    leaf(mark, anchor, &value);
+  }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
+    const auto found = anchored_size_.find(anchor);
+    if (found == anchored_size_.end())
+      fail(mark, "an alias ('*') inside the node it refers to: the structure would contain itself without end");
+    count(mark, found->second);
+    child_done(mark, nullptr);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor, YAML::EmitterStyle::value) override {
+    open(mark, anchor, false);
+  }
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor, YAML::EmitterStyle::value) override {
+    open(mark, anchor, true);
+  }
+  void OnSequenceEnd() override { close(); }
+  void OnMapEnd() override { close(); }
+
+ private:
+  struct Frame {
+    bool mapping;
+    YAML::anchor_t anchor;
+    std::size_t nodes_before;
+    YAML::Mark mark;
+    bool at_key = true;
+    std::map<std::string, int> keys;  // key -> 1-based line
+  };
+
+  [[noreturn]] void fail(const YAML::Mark& mark, const std::string& message) const {
+    throw ConfigError(name_, mark.line + 1, "", message);
+  }
+  void count(const YAML::Mark& mark, std::size_t nodes) {
+    nodes_ += nodes;
+    if (nodes_ > most_nodes)
+      fail(mark, "more than " + std::to_string(most_nodes) +
+                     " values once its aliases ('*') are expanded: no card or manifest is near this size");
+  }
+  void leaf(const YAML::Mark& mark, YAML::anchor_t anchor, const std::string* value) {
+    count(mark, 1);
+    if (anchor != YAML::NullAnchor) anchored_size_[anchor] = 1;
+    child_done(mark, value);
+  }
+  void open(const YAML::Mark& mark, YAML::anchor_t anchor, bool mapping) {
+    if (stack_.size() >= deepest_nesting)
+      fail(mark, "nested more than " + std::to_string(deepest_nesting) + " levels deep: no card or manifest is near this depth");
+    count(mark, 1);
+    stack_.push_back(Frame{mapping, anchor, nodes_ - 1, mark, true, {}});
+  }
+  void close() {
+    const Frame frame = std::move(stack_.back());
+    stack_.pop_back();
+    if (frame.anchor != YAML::NullAnchor) anchored_size_[frame.anchor] = nodes_ - frame.nodes_before;
+    child_done(frame.mark, nullptr);
+  }
+  // A node is complete: in a mapping it was a key or a value, in turn. A plain key seen twice is
+  // refused, since yaml-cpp keeps the first and drops the second without a word.
+  void child_done(const YAML::Mark& mark, const std::string* scalar) {
+    if (stack_.empty() || !stack_.back().mapping) return;
+    Frame& parent = stack_.back();
+    if (parent.at_key && scalar) {
+      const auto [where, inserted] = parent.keys.emplace(*scalar, mark.line + 1);
+      if (!inserted)
+        fail(mark, "the key '" + *scalar + "' appears twice in one mapping (first on line " + std::to_string(where->second) +
+                       "): only one would be read");
+    }
+    parent.at_key = !parent.at_key;
+  }
+
+  std::string name_;
+  std::vector<Frame> stack_;
+  std::map<YAML::anchor_t, std::size_t> anchored_size_;  // only anchors whose node is complete
+  std::size_t nodes_ = 0;
+};
+
+}  // namespace
+
 Section Section::load_string(const std::string& text, const std::string& name) {
   if (const auto at = first_unprintable(text))
     throw ConfigError(name, static_cast<int>(at->first), "",
                       "column " + std::to_string(at->second) + ": not UTF-8 text (an invalid byte or a control character)");
   YAML::Node root;
   try {
+    std::istringstream stream(text);
+    YAML::Parser parser(stream);
+    ShapeCheck shape(name);
+    while (parser.HandleNextDocument(shape)) {
+    }
     root = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     throw ConfigError(name, e.mark.line + 1, "", "YAML syntax error: " + e.msg);

@@ -37,6 +37,14 @@ class ConfigError : public std::runtime_error {
 double parse_quantity(const std::string& text, Quantity quantity);
 std::string units_of(Quantity quantity);  // e.g. "m, mm, um" for messages
 
+// The most bytes a card or manifest may have: each result file records both as text attributes,
+// which HDF5 keeps under 64 KiB.
+constexpr std::size_t largest_input = 32768;
+
+// A card's or manifest's text, read once: regular files only, at most largest_input bytes.
+// Throws ConfigError naming the file.
+std::string read_input(const std::filesystem::path& file);
+
 // One mapping of a YAML document. Reads keys by name, remembers which were read, and on finish()
 // rejects any other key. Paths such as "grains.size_distribution" appear in messages.
 class Section {

@@ -25,13 +25,6 @@ struct ValidateOptions {
   std::vector<std::string> manifests;  // empty: the repository's experiments/*.yaml
 };
 
-std::string read_text(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 // "line N: stored '...', now '...'" for the first line where two texts differ.
 std::string first_difference(const std::string& stored, const std::string& now) {
   std::istringstream a(stored), b(now);
@@ -81,9 +74,9 @@ std::vector<std::string> input_mismatches(const std::filesystem::path& results, 
       if (stored != now)
         out.push_back(fmt::format("{} was made from other inputs than {} (profile {}): {}", entry.path().string(), it->second,
                                   profile, first_difference(stored, now)));
-      else if (h5.has_attribute("material_card") && h5.string_attribute("material_card") != read_text(m.material.file))
+      else if (h5.has_attribute("material_card") && h5.string_attribute("material_card") != m.material.text)
         out.push_back(fmt::format("{} was made with another material card than {}: {}", entry.path().string(), m.material.file,
-                                  first_difference(h5.string_attribute("material_card"), read_text(m.material.file))));
+                                  first_difference(h5.string_attribute("material_card"), m.material.text)));
     }
   }
   std::sort(out.begin(), out.end());

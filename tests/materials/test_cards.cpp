@@ -1,6 +1,9 @@
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+
+#include <sys/stat.h>
 
 #include "materials/card.hpp"
 #include "materials/config.hpp"
@@ -115,6 +118,69 @@ TEST_CASE("bad cards give errors naming file, line, key and what was expected", 
     CHECK_THAT(e, Catch::Contains("YAML syntax error"));
   }
   SECTION("missing file") {
-    CHECK_THROWS_WITH(load_material_card("/nonexistent/card.yaml"), Catch::Contains("/nonexistent/card.yaml: cannot open the file"));
+    CHECK_THROWS_WITH(load_material_card("/nonexistent/card.yaml"), Catch::Contains("/nonexistent/card.yaml: no such file"));
   }
+}
+
+TEST_CASE("a card is read from a regular file of bounded size, once", "[materials][hostile]") {
+  SECTION("a device would grow without end") {
+    CHECK_THROWS_WITH(load_material_card("/dev/zero"), Catch::Contains("/dev/zero: not a regular file"));
+  }
+  SECTION("a FIFO would block") {
+    const auto fifo = std::filesystem::temp_directory_path() / "pendular-test-card.fifo";
+    std::filesystem::remove(fifo);
+    REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+    CHECK_THROWS_WITH(load_material_card(fifo), Catch::Contains("not a regular file"));
+    std::filesystem::remove(fifo);
+  }
+  SECTION("a loop of symbolic links") {
+    const auto a = std::filesystem::temp_directory_path() / "pendular-test-loop-a.yaml";
+    const auto b = std::filesystem::temp_directory_path() / "pendular-test-loop-b.yaml";
+    std::filesystem::remove(a), std::filesystem::remove(b);
+    std::filesystem::create_symlink(b, a), std::filesystem::create_symlink(a, b);
+    CHECK_THROWS_WITH(load_material_card(a), Catch::Contains("a loop of symbolic links"));
+    std::filesystem::remove(a), std::filesystem::remove(b);
+  }
+  SECTION("one byte over the limit is refused, the limit itself loads") {
+    std::string text = std::string(good_card) + "# ";
+    const std::string at_limit = text + std::string(config::largest_input - text.size() - 1, 'x') + "\n";
+    REQUIRE(at_limit.size() == config::largest_input);
+    CHECK_NOTHROW(load_material_card(write_temp("at-limit.yaml", at_limit)));
+    CHECK_THROWS_WITH(load_material_card(write_temp("over-limit.yaml", at_limit + "#")),
+                      Catch::Contains("more than 32768 bytes"));
+  }
+  SECTION("the text recorded is the text parsed, not the file as it is later") {
+    const auto path = write_temp("recorded.yaml", good_card);
+    const MaterialCard card = load_material_card(path);
+    std::ofstream(path) << replace(good_card, "friction: 0.4", "friction: 0.9");
+    CHECK(card.text == good_card);
+    CHECK(card.grain_friction == 0.4);
+  }
+}
+
+TEST_CASE("YAML whose shape would recurse, explode or drop a key is refused before it is built", "[materials][hostile]") {
+  const auto error = [](const std::string& text) {
+    try {
+      config::Section::load_string(text, "t.yaml");
+    } catch (const config::ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  CHECK_THAT(error("a: &a [*a]\n"), Catch::Contains("t.yaml:1: an alias ('*') inside the node it refers to"));
+  CHECK_THAT(error("a: &a {b: *a}\n"), Catch::Contains("inside the node it refers to"));
+  std::ostringstream bomb;  // 10^6 values once expanded
+  bomb << "l0: &l0 [x, x, x, x, x, x, x, x, x, x]\n";
+  for (int k = 1; k <= 5; ++k) {
+    bomb << "l" << k << ": &l" << k << " [*l" << k - 1;
+    for (int j = 1; j < 10; ++j) bomb << ", *l" << k - 1;
+    bomb << "]\n";
+  }
+  CHECK_THAT(error(bomb.str()), Catch::Contains("more than 100000 values once its aliases"));
+  CHECK_THAT(error(std::string(70, '[') + std::string(70, ']') + "\n"), Catch::Contains("nested more than 64 levels"));
+  CHECK_THAT(error("a: 1\nb: {c: 2, c: 3}\n"), Catch::Contains("t.yaml:2: the key 'c' appears twice in one mapping (first on line 2)"));
+  CHECK_THAT(error("a: 1\n---\nb: 2\n"), Catch::Contains("a second YAML document"));
+  // What stays allowed: an alias to a finished node, the same key in two mappings, a scalar equal to a key.
+  CHECK(error("a: &x {k: 1}\nb: *x\nc: {k: 2}\nd: k\n") == "no error");
+  CHECK_THAT(error(std::string(60, '[') + std::string(60, ']') + "\n"), Catch::Contains("expected a mapping"));  // 60 deep passes the bound
 }

@@ -1,0 +1,35 @@
+# A bad card for the catalogue: an alias bomb, 9 levels of 9 aliases (9^9 values from 1.5 KB).
+bomb0: &b0 [x, x, x, x, x, x, x, x, x]
+bomb1: &b1 [*b0, *b0, *b0, *b0, *b0, *b0, *b0, *b0, *b0]
+bomb2: &b2 [*b1, *b1, *b1, *b1, *b1, *b1, *b1, *b1, *b1]
+bomb3: &b3 [*b2, *b2, *b2, *b2, *b2, *b2, *b2, *b2, *b2]
+bomb4: &b4 [*b3, *b3, *b3, *b3, *b3, *b3, *b3, *b3, *b3]
+bomb5: &b5 [*b4, *b4, *b4, *b4, *b4, *b4, *b4, *b4, *b4]
+bomb6: &b6 [*b5, *b5, *b5, *b5, *b5, *b5, *b5, *b5, *b5]
+bomb7: &b7 [*b6, *b6, *b6, *b6, *b6, *b6, *b6, *b6, *b6]
+bomb8: &b8 [*b7, *b7, *b7, *b7, *b7, *b7, *b7, *b7, *b7]
+bomb9: &b9 [*b8, *b8, *b8, *b8, *b8, *b8, *b8, *b8, *b8]
+name: GB1
+description: tightly graded polydisperse glass beads, 0.4 to 0.5 mm
+grains:
+  density: 2500 kg/m^3
+  friction: 0.4
+  size_distribution:
+    basis: number
+    uniform: {min: 0.4 mm, max: 0.5 mm, classes: 64}
+    note: "a uniform number distribution over the range gives s = 0.989, the paper's 0.99"
+liquid:
+  surface_tension: 0.0728 N/m
+  contact_angle: 0 deg
+  density: 1000 kg/m^3
+paper:
+  source: "Table II (GB1), Fig. 3"
+  mean_diameter: 0.45 mm
+  s: 0.99
+  z: 6
+  phi: 0.6
+  mu: 0.58
+  friction_angle: 30 deg
+  c_m: 350 Pa
+  w_m: 0.025
+  c_th: 438 Pa
