@@ -8,6 +8,11 @@ if(GIT_FOUND)
                   OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
 endif()
 
+# Writing without following links: below both the store and the renderer, so a target of its own.
+add_library(pendular_safe_files store/safe_files.cpp)
+target_include_directories(pendular_safe_files PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(pendular_safe_files PRIVATE pendular_warnings)
+
 add_library(pendular_experiments
   manifest.cpp
   orchestrator.cpp
@@ -17,7 +22,7 @@ add_library(pendular_experiments
   store/output_lock.cpp
 )
 target_include_directories(pendular_experiments PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(pendular_experiments PUBLIC pendular_materials hdf5::hdf5 fmt::fmt PRIVATE pendular_warnings)
+target_link_libraries(pendular_experiments PUBLIC pendular_materials pendular_safe_files hdf5::hdf5 fmt::fmt PRIVATE pendular_warnings)
 # Recorded in every result file (revision at configure time).
 target_compile_definitions(pendular_experiments PRIVATE
   PENDULAR_GIT_REVISION="${PENDULAR_GIT_REVISION}"

@@ -38,6 +38,28 @@ std::string format_number(double value) {
   return out.str();
 }
 
+// A number as a case id writes it (six significant digits): two sweep values that print the same
+// would share one case file, so the loader refuses them.
+std::string id_number(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
+// Refuses a sweep list in which two values are equal or print the same in a case id.
+void refuse_colliding_values(const Section& sweep, const std::string& key, const std::vector<double>& values) {
+  const YAML::Node written = sweep.node()[key];
+  const auto as_written = [&](std::size_t k) {
+    return written.IsSequence() && k < written.size() ? written[k].Scalar() : id_number(values[k]);
+  };
+  for (std::size_t a = 0; a < values.size(); ++a)
+    for (std::size_t b = a + 1; b < values.size(); ++b)
+      if (id_number(values[a]) == id_number(values[b]))
+        sweep.fail(key, "the values '" + as_written(a) + "' and '" + as_written(b) + "' " +
+                            (values[a] == values[b] ? "are equal" : "both print as " + id_number(values[a]) + " in a case id") +
+                            ": they would run as one case, in one file; give each value once");
+}
+
 std::vector<std::string> split_key(const std::string& dotted) {
   std::vector<std::string> parts;
   std::size_t from = 0;
@@ -319,6 +341,7 @@ Manifest load_resolved(YAML::Node root, const std::filesystem::path& file, const
     for (double w : m.water_contents)
       sweep.require(w > 0.0 && w < 0.05, "water_content",
                     "every value must lie in the pendular range 0 < w < 0.05, got " + format_number(w));
+    refuse_colliding_values(sweep, "water_content", m.water_contents);
     sweep.finish();
     s.finish();
     return m;
@@ -384,6 +407,11 @@ Manifest load_resolved(YAML::Node root, const std::filesystem::path& file, const
       k.require(has_parent(base, parts), "key", "no such section in the manifest for this key");
       knob.values = k.strings("values");
       k.require(knob.values.size() >= 2, "values", "expected at least two values, the first the reference");
+      for (std::size_t a = 0; a < knob.values.size(); ++a)  // each value's scene has its own directory
+        for (std::size_t b = a + 1; b < knob.values.size(); ++b)
+          k.require(slug_of(knob.key, knob.values[a]) != slug_of(knob.key, knob.values[b]), "values",
+                    "the values '" + knob.values[a] + "' and '" + knob.values[b] + "' name the same scene directory (" +
+                        slug_of(knob.key, knob.values[a]) + "); give each value once");
       if (auto with = k.optional_section("with")) {
         for (const auto& entry : with->node()) {
           const std::string key = entry.first.as<std::string>();
@@ -438,11 +466,15 @@ Manifest load_resolved(YAML::Node root, const std::filesystem::path& file, const
   for (double w : m.water_contents)
     sweep.require(w >= 0.0 && w < 0.05, "water_content",
                   "every value must lie in the pendular range 0 <= w < 0.05, got " + format_number(w));
+  refuse_colliding_values(sweep, "confining_stress", m.confining_stresses);
+  refuse_colliding_values(sweep, "water_content", m.water_contents);
   if (sweep.has("redistribution")) {
-    for (const double v : sweep.numbers("redistribution")) {
+    const auto methods = sweep.numbers("redistribution");
+    for (const double v : methods) {
       sweep.require(v == 1.0 || v == 2.0, "redistribution", "every value must be 1 or 2");
       m.methods.push_back(v == 1.0 ? Redistribution::global : Redistribution::local);
     }
+    refuse_colliding_values(sweep, "redistribution", methods);
   } else {
     m.methods = {m.shear.method};
   }
@@ -450,6 +482,7 @@ Manifest load_resolved(YAML::Node root, const std::filesystem::path& file, const
     m.bond_removal_fractions = sweep.numbers("bond_removal_fraction");
     for (double f : m.bond_removal_fractions)
       sweep.require(f >= 0.0 && f < 1.0, "bond_removal_fraction", "every value must lie in [0, 1)");
+    refuse_colliding_values(sweep, "bond_removal_fraction", m.bond_removal_fractions);
   } else {
     m.bond_removal_fractions = {m.shear.bond_removal_fraction};
   }
@@ -473,9 +506,9 @@ std::vector<ShearCase> expand_cases(const Manifest& manifest) {
           if (w == 0.0 && removal > 0.0) continue;  // a dry sample has no bond to remove
           if (w == 0.0 && methods_swept && method != manifest.methods.front()) continue;  // nor liquid to move
           std::ostringstream id;
-          id << "sigma-" << sigma << "Pa_w-" << w;
+          id << "sigma-" << id_number(sigma) << "Pa_w-" << id_number(w);
           if (methods_swept) id << "_method-" << (method == Redistribution::global ? 1 : 2);
-          if (removal_swept) id << "_removed-" << removal;
+          if (removal_swept) id << "_removed-" << id_number(removal);
           cases.push_back({id.str(), sigma, w, method, removal});
         }
   return cases;

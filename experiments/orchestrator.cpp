@@ -17,6 +17,7 @@
 
 #include "engine/simulation.hpp"
 #include "experiments/store/hdf5_file.hpp"
+#include "experiments/store/safe_files.hpp"
 #include "experiments/store/state_io.hpp"
 
 #ifndef PENDULAR_GIT_REVISION
@@ -77,7 +78,9 @@ void write_atomically(const std::filesystem::path& target, Write&& write) {
   std::error_code ec;
   std::filesystem::create_directories(target.parent_path(), ec);
   if (ec) throw store::Hdf5Error("cannot create the directory " + target.parent_path().string() + ": " + ec.message());
+  store::refuse_linked_directories(target.parent_path());
   const std::filesystem::path temporary = target.string() + ".partial";
+  store::clear_temporary(temporary);  // a stale one, or a link planted there: never written through
   try {
     store::File file = store::File::create(temporary);
     write(file);
@@ -434,6 +437,7 @@ static RunSummary run_study(const Manifest& m, const RunOptions& options) {
     total.resumed += s.resumed;
     total.samples_prepared += s.samples_prepared;
     total.samples_reused += s.samples_reused;
+    total.samples_failed += s.samples_failed;
     total.failed += s.failed;
     total.interrupted += s.interrupted;
     for (const auto& f : s.failures) total.failures.push_back(setting.slug + "/" + f);
@@ -626,6 +630,8 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
       // Its cases are marked FAILED below; the other samples and cases go on.
       sample_failures[k] = fault.what();
       board.line(fmt::format("sample w = {:g}: FAILED: {}", waters[k], fault.what()));
+      std::lock_guard lock(summary_mutex);
+      ++summary.samples_failed;
       return;
     }
     const double wall = earlier_wall + std::chrono::duration<double>(Clock::now() - t0).count();
@@ -674,6 +680,7 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
     RunSummary map = run_stability(manifest, *samples[0], options, threads_per_job, start);
     map.samples_prepared = summary.samples_prepared;
     map.samples_reused = summary.samples_reused;
+    map.samples_failed = summary.samples_failed;
     return map;
   }
   if (attribution && !mine(0)) return summary;

@@ -27,7 +27,7 @@ struct RunOptions {
 
 struct RunSummary {
   std::size_t cases = 0, ran = 0, reused = 0, resumed = 0, samples_prepared = 0, samples_reused = 0, failed = 0,
-              interrupted = 0;
+              interrupted = 0, samples_failed = 0;
   double wall_seconds = 0;
   std::vector<std::string> failures;  // "case: why it stopped", one per failed case
 };

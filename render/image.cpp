@@ -1,6 +1,9 @@
 #include "render/image.hpp"
 
 #include <png.h>
+#include <unistd.h>
+
+#include "experiments/store/safe_files.hpp"
 
 #include <cerrno>
 #include <csetjmp>
@@ -86,8 +89,19 @@ void write_png(const std::filesystem::path& file, const Image& image) {
   const std::filesystem::path temporary = file.string() + ".partial";
   std::string failure;
   {
-    FileHandle out(std::fopen(temporary.c_str(), "wb"));
-    if (!out) throw ImageError(temporary.string() + ": cannot open for writing: " + std::strerror(errno));
+    int descriptor = -1;
+    try {  // created new, never through a link (experiments/store/safe_files.hpp)
+      if (!file.parent_path().empty()) store::refuse_linked_directories(file.parent_path());
+      store::clear_temporary(temporary);
+      descriptor = store::create_new_file(temporary);
+    } catch (const store::UnsafePath& e) {
+      throw ImageError(e.what());
+    }
+    FileHandle out(::fdopen(descriptor, "wb"));
+    if (!out) {
+      ::close(descriptor);
+      throw ImageError(temporary.string() + ": cannot open for writing: " + std::strerror(errno));
+    }
     PngErrors errors;
     if (const char* message = write_guarded(out.get(), image, errors)) failure = message;
     else if (std::fflush(out.get()) != 0 || std::ferror(out.get())) failure = std::string("write failed: ") + std::strerror(errno);

@@ -7,6 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "experiments/store/safe_files.hpp"
+
 namespace pendular::plots {
 
 namespace {
@@ -19,24 +21,11 @@ std::string quoted(const std::string& text) {
 }  // namespace
 
 void write_text(const std::filesystem::path& path, const std::string& text) {
-  std::error_code ec;
-  std::filesystem::create_directories(path.parent_path(), ec);
-  if (ec) throw std::runtime_error("cannot create the directory " + path.parent_path().string() + ": " + ec.message());
-  const auto temporary = std::filesystem::path(path.string() + ".partial");
-  bool written = false;
-  {
-    std::ofstream out(temporary);
-    if (!out) throw std::runtime_error("cannot write " + temporary.string() + ": " + std::strerror(errno));
-    out << text;
-    out.close();
-    written = !out.fail();
+  try {
+    store::write_file_atomically(path, text);
+  } catch (const store::UnsafePath& e) {
+    throw std::runtime_error(e.what());
   }
-  if (!written) {  // nothing half-written stays behind
-    std::filesystem::remove(temporary, ec);
-    throw std::runtime_error("cannot write " + path.string() + " (disk full?)");
-  }
-  std::filesystem::rename(temporary, path, ec);
-  if (ec) throw std::runtime_error("cannot rename " + temporary.string() + " to " + path.string() + ": " + ec.message());
 }
 
 void write_csv(const std::filesystem::path& path, const std::string& header, const std::vector<std::vector<double>>& rows) {

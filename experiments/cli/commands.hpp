@@ -1,9 +1,11 @@
 #pragma once
 // Subcommands of build/pendular; each registers its options and returns its exit code.
 #include <CLI/CLI.hpp>
+#include <cctype>
 #include <cmath>
 #include <functional>
 #include <string>
+#include <string_view>
 
 namespace pendular::cli {
 
@@ -22,6 +24,18 @@ inline const CLI::Validator positive_number(
       return {};
     },
     "POSITIVE");
+
+// A word as a POSIX shell reads it back: unchanged when it is plain, else in single quotes (a
+// resume hint must work when --out holds a space or a quote).
+inline std::string shell_quoted(const std::string& word) {
+  bool plain = !word.empty();
+  for (const char c : word)
+    plain = plain && (std::isalnum(static_cast<unsigned char>(c)) || std::string_view("/._-+=:,@").find(c) != std::string_view::npos);
+  if (plain) return word;
+  std::string out = "'";
+  for (const char c : word) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
 
 // Adds `bench` to the app; the callback stored in `run` executes it after parsing.
 void register_bench(CLI::App& app, std::function<int()>& run);

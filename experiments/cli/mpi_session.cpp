@@ -50,10 +50,10 @@ RunSummary MpiSession::combine(const RunSummary& mine) const {
   RunSummary all = mine;
 #ifdef PENDULAR_MPI
   if (!active_) return all;
-  long counts[7] = {long(mine.ran), long(mine.reused), long(mine.resumed), long(mine.samples_prepared),
-                    long(mine.samples_reused), long(mine.failed), long(mine.interrupted)};
-  long sums[7] = {};
-  MPI_Allreduce(counts, sums, 7, MPI_LONG, MPI_SUM, MPI_COMM_WORLD);
+  long counts[8] = {long(mine.ran), long(mine.reused), long(mine.resumed), long(mine.samples_prepared),
+                    long(mine.samples_reused), long(mine.failed), long(mine.interrupted), long(mine.samples_failed)};
+  long sums[8] = {};
+  MPI_Allreduce(counts, sums, 8, MPI_LONG, MPI_SUM, MPI_COMM_WORLD);
   double wall = 0;
   MPI_Allreduce(&mine.wall_seconds, &wall, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
   all.ran = std::size_t(sums[0]);
@@ -63,6 +63,7 @@ RunSummary MpiSession::combine(const RunSummary& mine) const {
   all.samples_reused = std::size_t(sums[4]);
   all.failed = std::size_t(sums[5]);
   all.interrupted = std::size_t(sums[6]);
+  all.samples_failed = std::size_t(sums[7]);
   all.wall_seconds = wall;
 #endif
   return all;

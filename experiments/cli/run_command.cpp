@@ -59,22 +59,25 @@ int run_command(const RunCommandOptions& o, bool prepare_only) {
   std::signal(SIGTERM, request_stop);
   mpi.split(options);
   const RunSummary s = mpi.combine(run_manifest(manifest, options));
-  if (mpi.rank() != 0) return s.interrupted > 0 ? 4 : s.failed > 0 ? 3 : 0;
+  // Exit codes (README, "Exit codes"): 4 interrupted, 3 a case or a sample failed, 0 all done.
+  const bool failed = s.failed > 0 || s.samples_failed > 0;
+  if (mpi.rank() != 0) return s.interrupted > 0 ? 4 : failed ? 3 : 0;
   fmt::print(stderr,
-             "{}: {} sample(s) prepared, {} reused; {} case(s) run ({} resumed), {} reused, {} failed, {} interrupted; "
-             "{:.0f} s; results in {}\n",
-             manifest.experiment, s.samples_prepared, s.samples_reused, s.ran, s.resumed, s.reused, s.failed,
+             "{}: {} sample(s) prepared, {} reused, {} failed; {} case(s) run ({} resumed), {} reused, {} failed, {} "
+             "interrupted; {:.0f} s; results in {}\n",
+             manifest.experiment, s.samples_prepared, s.samples_reused, s.samples_failed, s.ran, s.resumed, s.reused, s.failed,
              s.interrupted, s.wall_seconds, o.out);
   if (s.interrupted > 0) {
-    fmt::print(stderr, "{}: interrupted; continue with: pendular {} {} --profile {} --out {} --resume\n",
-               manifest.experiment, prepare_only ? "prepare" : "run", o.manifest, o.profile, o.out);
+    fmt::print(stderr, "{}: interrupted; continue with: pendular {} {} --profile {} --out {} --resume\n", manifest.experiment,
+               prepare_only ? "prepare" : "run", shell_quoted(o.manifest), o.profile, shell_quoted(o.out));
     return 4;
   }
-  return s.failed > 0 ? 3 : 0;
+  return failed ? 3 : 0;
 }
 
 void add_common(CLI::App* cmd, const std::shared_ptr<RunCommandOptions>& o) {
-  cmd->add_option("manifest", o->manifest, "Experiment manifest (experiments/*.yaml)")->required()->check(CLI::ExistingFile);
+  // No existence check here: the loader names a missing file, a device, a FIFO or a link loop.
+  cmd->add_option("manifest", o->manifest, "Experiment manifest (experiments/*.yaml)")->required();
   cmd->add_option("--profile", o->profile, "quick (default), paper, or test (a tiny cell, for the tests)")->check(CLI::IsMember({"quick", "paper", "test"}));
   cmd->add_option("--out", o->out, "Results directory (default: results)");
   cmd->add_option("--jobs", o->jobs, "Cases run at once; threads are split among them")->check(CLI::Range(1, 256));

@@ -162,8 +162,9 @@ double Group::double_attribute(const std::string& name) const {
 
 File File::create(const std::filesystem::path& path) {
   quiet_errors();
-  const hid_t id = check(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT),
-                         "cannot create " + path.string() + " (is the directory writable?)");
+  // Exclusive: a file (or a link) already there is an error, so nothing is written through a link.
+  const hid_t id = check(H5Fcreate(path.c_str(), H5F_ACC_EXCL, H5P_DEFAULT, H5P_DEFAULT),
+                         "cannot create " + path.string() + " (is the directory writable, and the name free?)");
   return File(id, path.string(), "");
 }
 

@@ -50,7 +50,7 @@ class Group {
 
 class File : public Group {
  public:
-  static File create(const std::filesystem::path& path);  // truncates
+  static File create(const std::filesystem::path& path);  // new: fails if anything is there
   static File open(const std::filesystem::path& path);    // read-only
   void flush() const;
   void close();  // throws when the data cannot reach the disk; the destructor closes silently

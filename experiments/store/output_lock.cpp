@@ -12,10 +12,17 @@ namespace pendular::store {
 
 OutputLock::OutputLock(const std::filesystem::path& directory, const std::string& command) {
   std::error_code ec;
+  // A results directory is pendular's own: the root of the filesystem never is (as root, every
+  // experiment would be a directory at /).
+  const std::filesystem::path resolved = std::filesystem::weakly_canonical(directory, ec);
+  if (!ec && resolved == resolved.root_path())
+    throw OutputError("--out " + directory.string() + " is the root of the filesystem; give a directory of its own for the results");
   std::filesystem::create_directories(directory, ec);
   if (ec) throw OutputError("cannot create the output directory " + directory.string() + ": " + ec.message());
   const std::filesystem::path file = directory / ".pendular.lock";
-  descriptor_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  descriptor_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0644);
+  if (descriptor_ < 0 && errno == ELOOP)
+    throw OutputError(file.string() + " is a symbolic link: pendular writes nothing through links (remove it)");
   if (descriptor_ < 0)
     throw OutputError("cannot write in the output directory " + directory.string() + " (" + file.string() + ": " + std::strerror(errno) + ")");
   if (::flock(descriptor_, LOCK_EX | LOCK_NB) != 0) {

@@ -8,7 +8,7 @@ fail() { echo "FAIL: $*"; exit 1; }
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 "$program" run "$source_dir/tests/lab/load-100.yaml" --out "$out/results" --jobs 2 2> "$out/log" || fail "run exited $?: $(tail -3 "$out/log")"
-grep -q "load-100: 4 sample(s) prepared, 0 reused; 100 case(s) run (0 resumed), 0 reused, 0 failed, 0 interrupted" "$out/log" \
+grep -q "load-100: 4 sample(s) prepared, 0 reused, 0 failed; 100 case(s) run (0 resumed), 0 reused, 0 failed, 0 interrupted" "$out/log" \
   || fail "unexpected summary: $(tail -1 "$out/log")"
 dir="$out/results/load-100"
 [ "$(ls "$dir" | grep -c '\.h5$')" -eq 100 ] || fail "$(ls "$dir" | grep -c '\.h5$') case files, expected 100"

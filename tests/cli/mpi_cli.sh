@@ -12,7 +12,7 @@ mpi() { mpirun -np 2 "$program" "$@"; }
 
 mpi run "$source_dir/tests/lab/load-100.yaml" --mpi --out "$out/mpi" --jobs 1 2> "$out/mpi.log" || fail "mpirun run exited $?: $(tail -3 "$out/mpi.log")"
 grep -q "load-100: 2 MPI ranks, cases dealt round-robin" "$out/mpi.log" || fail "no MPI line: $(head -3 "$out/mpi.log")"
-[ "$(grep -c "load-100: 4 sample(s) prepared, 0 reused; 100 case(s) run (0 resumed), 0 reused, 0 failed" "$out/mpi.log")" -eq 1 ] \
+[ "$(grep -c "load-100: 4 sample(s) prepared, 0 reused, 0 failed; 100 case(s) run (0 resumed), 0 reused, 0 failed" "$out/mpi.log")" -eq 1 ] \
   || fail "rank 0 did not report all 100 cases once: $(grep 'case(s) run' "$out/mpi.log")"
 [ "$(ls "$out/mpi/load-100" | grep -c '\.h5$')" -eq 100 ] || fail "$(ls "$out/mpi/load-100" | grep -c '\.h5$') case files, expected 100"
 [ -z "$(find "$out/mpi" -name '*.partial' -o -name '*.checkpoint')" ] || fail "partial files left behind"

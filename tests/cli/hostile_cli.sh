@@ -1,0 +1,83 @@
+#!/usr/bin/env bash
+# Hostile and careless inputs at the command line (issue "hostile inputs"): nothing is written
+# through a symbolic link planted in the results directory, --out / is refused, devices, FIFOs and
+# link loops given as manifests are refused at once, and exit codes say what happened.
+set -u
+program=$1
+source_dir=$2
+fail() { echo "FAIL: $*"; exit 1; }
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+capillary=("$source_dir/experiments/capillary-law.yaml" --profile test)
+
+# A victim outside the results directory, and links to it where pendular writes.
+echo "precious" > "$out/victim"
+mkdir -p "$out/r1/capillary-law"
+ln -s "$out/victim" "$out/r1/capillary-law/curves.h5.partial"
+"$program" run "${capillary[@]}" --out "$out/r1" 2> "$out/log1" || fail "a planted .partial link stopped the run: $(cat "$out/log1")"
+[ "$(cat "$out/victim")" = precious ] || fail "the .partial link's target was written"
+[ -f "$out/r1/capillary-law/curves.h5" ] && [ ! -L "$out/r1/capillary-law/curves.h5" ] || fail "no curves.h5 of its own"
+
+mkdir -p "$out/r2"
+ln -s "$out/victim" "$out/r2/.pendular.lock"
+"$program" run "${capillary[@]}" --out "$out/r2" 2> "$out/log2"
+code=$?
+[ "$code" -ne 0 ] || fail "a lock that is a link was accepted"
+grep -q ".pendular.lock is a symbolic link" "$out/log2" || fail "the lock link was not named: $(cat "$out/log2")"
+[ "$(cat "$out/victim")" = precious ] || fail "the lock link's target was truncated"
+
+mkdir -p "$out/r3" "$out/elsewhere"
+"$program" run "${capillary[@]}" --out "$out/r3" 2> /dev/null || fail "a plain run failed"
+rm -rf "$out/r3/capillary-law"
+ln -s "$out/elsewhere" "$out/r3/capillary-law"
+"$program" run "${capillary[@]}" --out "$out/r3" 2> "$out/log3" && fail "an experiment directory that is a link was written into"
+grep -q "is a symbolic link inside the results directory" "$out/log3" || fail "the directory link was not named: $(cat "$out/log3")"
+[ -z "$(ls -A "$out/elsewhere")" ] || fail "files were written through the directory link"
+
+# The results directory itself may be a link (the user chose it).
+mkdir -p "$out/real"
+ln -s "$out/real" "$out/r4"
+"$program" run "${capillary[@]}" --out "$out/r4" 2> "$out/log4" || fail "--out given as a link failed: $(cat "$out/log4")"
+[ -f "$out/real/capillary-law/curves.h5" ] || fail "--out as a link: no results in its target"
+
+"$program" run "${capillary[@]}" --out / 2> "$out/log5" && fail "--out / was accepted"
+grep -q "is the root of the filesystem" "$out/log5" || fail "--out / not explained: $(cat "$out/log5")"
+[ ! -e /capillary-law ] || fail "--out / wrote /capillary-law"
+
+# Inputs that are not regular files: refused at once (timeout guards a hang), exit 2.
+mkfifo "$out/fifo.yaml"
+ln -s "$out/loop-b.yaml" "$out/loop-a.yaml"
+ln -s "$out/loop-a.yaml" "$out/loop-b.yaml"
+for input in /dev/zero /dev/urandom "$out/fifo.yaml" "$out/loop-a.yaml"; do
+  timeout 20 "$program" prepare "$input" --out "$out/r6" 2> "$out/log6"
+  code=$?
+  [ "$code" -eq 2 ] || fail "$input: exit $code, expected 2 ($(cat "$out/log6"))"
+  grep -q -E "not a regular file|a loop of symbolic links" "$out/log6" || fail "$input: $(cat "$out/log6")"
+done
+# Exit codes say what happened: a preparation whose every sample stops on a fault exits 3, not 0
+# (a lid load of 1 MPa on the tiny cell presses grains into the lid beyond the engine's bound).
+mkdir -p "$out/tree/tests/lab" "$out/tree/materials/cards"
+cp "$source_dir/materials/cards/simulation-mix.yaml" "$out/tree/materials/cards/"
+sed 's/consolidation_stress: 300 Pa/consolidation_stress: 1e6 Pa/' "$source_dir/tests/lab/tiny-shear.yaml" > "$out/tree/tests/lab/fault.yaml"
+"$program" prepare "$out/tree/tests/lab/fault.yaml" --out "$out/r7" 2> "$out/log7"
+code=$?
+[ "$code" -eq 3 ] || fail "every sample failed, but prepare exited $code: $(tail -2 "$out/log7")"
+grep -q "0 sample(s) prepared, 0 reused, 1 failed" "$out/log7" || fail "the failed sample was not counted: $(tail -1 "$out/log7")"
+
+# The resume hint is a command a shell runs as printed, even with a space and a quote in --out.
+cp "$source_dir/tests/lab/tiny-shear.yaml" "$out/tree/tests/lab/tiny shear.yaml"
+odd="$out/results with a space and a ' quote"
+"$program" prepare "$out/tree/tests/lab/tiny shear.yaml" --out "$odd" 2> "$out/log8" &
+pid=$!
+sleep 1
+kill -TERM $pid
+wait $pid
+code=$?
+[ "$code" -eq 4 ] || fail "an interrupted prepare exited $code, expected 4: $(tail -2 "$out/log8")"
+hint=$(sed -n 's/.*interrupted; continue with: pendular //p' "$out/log8")
+[ -n "$hint" ] || fail "no resume hint: $(tail -2 "$out/log8")"
+eval "set -- $hint"
+"$program" "$@" 2> "$out/log9" || fail "the resume hint, run as printed, exited $?: $hint"
+grep -q "1 sample(s) prepared" "$out/log9" || fail "the resume hint did not finish the sample: $(tail -1 "$out/log9")"
+
+echo "hostile inputs: links, --out /, devices, FIFOs and loops all refused as they should be"
