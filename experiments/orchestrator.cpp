@@ -506,6 +506,23 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
   const int jobs = std::max(1, options.jobs);
   const int threads_per_job = std::max(1, omp_get_max_threads() / jobs);
   Board board;
+  // A stored file (sample, case, checkpoint) that does not open whole, or whose content digest no
+  // longer matches, is moved to NAME.rejected (kept for a look, replacing an older one) and its work
+  // is done again; the other cases go on. False when the file is not (or no longer) there.
+  const auto whole = [&](const std::filesystem::path& file) {
+    if (!std::filesystem::exists(file)) return false;
+    try {
+      store::File::open(file);
+      return true;
+    } catch (const store::Hdf5Error& e) {
+      const std::filesystem::path aside = file.string() + ".rejected";
+      std::error_code ec;
+      std::filesystem::rename(file, aside, ec);
+      if (ec) throw store::Hdf5Error(std::string(e.what()) + "; it cannot be set aside: " + ec.message());
+      board.line(fmt::format("{}; set aside as {}, its work is done again", e.what(), aside.string()));
+      return false;
+    }
+  };
   std::mutex summary_mutex;
 
   // Samples first, one per water content, in parallel.
@@ -542,7 +559,7 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
     if (options.stop && options.stop->load()) return;
     if (!mine(k)) return;  // another rank prepares it
     const auto path = sample_file(manifest, waters[k], options.out);
-    if (auto cached = load_sample(path, manifest, waters[k])) {
+    if (auto cached = whole(path) ? load_sample(path, manifest, waters[k]) : std::nullopt) {
       samples[k] = std::move(cached);
       std::lock_guard lock(summary_mutex);
       ++summary.samples_reused;
@@ -558,7 +575,7 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
     const std::filesystem::path checkpoint_path = checkpoint_file(path);
     std::optional<PreparationProgress> resume_from;
     double earlier_wall = 0.0;  // the earlier segments' cost, each up to its last checkpoint
-    if (options.resume && std::filesystem::exists(checkpoint_path)) {
+    if (options.resume && whole(checkpoint_path)) {
       const store::File file = store::File::open(checkpoint_path);
       if (file.has_attribute("sample_identity") && file.string_attribute("sample_identity") == sample_identity(manifest, waters[k])) {
         resume_from = read_preparation_checkpoint(file, manifest.material.grain_density);
@@ -654,7 +671,7 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
       for (std::size_t c = 0; c < cases.size() && !needed; ++c) needed = mine(c) && cases[c].water_content == waters[k];
       if (!needed) continue;
       const auto path = sample_file(manifest, waters[k], options.out);
-      samples[k] = load_sample(path, manifest, waters[k]);
+      samples[k] = whole(path) ? load_sample(path, manifest, waters[k]) : std::nullopt;
       if (!samples[k] && !(options.stop && options.stop->load()))  // its preparation failed there: that rank's log says why
         sample_failures[k] = "the sample another rank was to prepare is missing (" + path.string() + "); see that rank's log";
     }
@@ -740,7 +757,7 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
         if (h5.has_attribute(key) && h5.double_attribute(key) != value) return false;
       return true;
     };
-    if (std::filesystem::exists(target)) {
+    if (whole(target)) {
       if (same_inputs(target)) {
         std::lock_guard lock(summary_mutex);
         ++summary.reused;
@@ -771,7 +788,7 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
     std::optional<ShearProgress> resume_from;
     // The case's cost over all its segments: each earlier one up to its last checkpoint (the work kept).
     double earlier_wall = 0.0;
-    if (options.resume && std::filesystem::exists(checkpoint_path) && !same_inputs(checkpoint_path)) {
+    if (options.resume && whole(checkpoint_path) && !same_inputs(checkpoint_path)) {
       board.line(fmt::format("[{}/{}] {}: the checkpoint {} was made from other inputs; starting the case afresh", k + 1,
                              cases.size(), c.id, checkpoint_path.string()));
       std::filesystem::remove(checkpoint_path);

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <map>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "experiments/cli/commands.hpp"
@@ -57,7 +58,14 @@ std::vector<std::string> input_mismatches(const std::filesystem::path& results, 
     if (!dir.is_directory() || dir.path().filename() == "samples") continue;  // samples are shared by identity hash
     for (const auto& entry : std::filesystem::directory_iterator(dir.path())) {
       if (entry.path().extension() != ".h5") continue;
-      const store::File h5 = store::File::open(entry.path());
+      std::optional<store::File> opened;
+      try {
+        opened.emplace(store::File::open(entry.path()));
+      } catch (const store::Hdf5Error& e) {  // an edited or damaged file judges nothing
+        out.push_back(fmt::format("{}; `pendular run` of its manifest sets it aside and runs it again", e.what()));
+        continue;
+      }
+      const store::File& h5 = *opened;
       if (!h5.has_attribute("experiment") || !h5.has_attribute("manifest_resolved")) continue;
       const auto it = by_experiment.find(h5.string_attribute("experiment"));
       if (it == by_experiment.end()) continue;

@@ -1,6 +1,7 @@
 #include "experiments/store/hdf5_file.hpp"
 
 #include <algorithm>
+#include <cstdio>
 
 namespace pendular::store {
 
@@ -160,18 +161,118 @@ double Group::double_attribute(const std::string& name) const {
   return value;
 }
 
+namespace {
+constexpr const char* digest_attribute = "content_digest";
+
+// FNV-1a, 64 bits: an edit or a flipped bit changes it; not a defence against a forger, who could
+// recompute it (the files are the user's own).
+struct Digest {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  void add(const void* data, std::size_t size) {
+    const auto* bytes = static_cast<const unsigned char*>(data);
+    for (std::size_t k = 0; k < size; ++k) h = (h ^ bytes[k]) * 0x100000001b3ull;
+  }
+  void add(const std::string& text) {
+    const std::uint64_t size = text.size();
+    add(&size, sizeof size);
+    add(text.data(), text.size());
+  }
+};
+
+std::vector<std::string> names_in_order(hid_t group, bool attributes) {
+  std::vector<std::string> names;
+  hsize_t index = 0;
+  if (attributes) {
+    const auto collect = [](hid_t, const char* name, const H5A_info_t*, void* out) -> herr_t {
+      static_cast<std::vector<std::string>*>(out)->emplace_back(name);
+      return 0;
+    };
+    check_status(H5Aiterate2(group, H5_INDEX_NAME, H5_ITER_INC, &index, collect, &names), "cannot list attributes");
+  } else {
+    const auto collect = [](hid_t, const char* name, const H5L_info_t*, void* out) -> herr_t {
+      static_cast<std::vector<std::string>*>(out)->emplace_back(name);
+      return 0;
+    };
+    check_status(H5Literate(group, H5_INDEX_NAME, H5_ITER_INC, &index, collect, &names), "cannot list a group");
+  }
+  return names;
+}
+
+// The stored bytes of an attribute or dataset, read in its file type (no conversion).
+void add_attributes(Digest& digest, hid_t object, const std::string& path, bool skip_digest) {
+  for (const auto& name : names_in_order(object, true)) {
+    if (skip_digest && name == digest_attribute) continue;
+    Handle attr{check(H5Aopen(object, name.c_str(), H5P_DEFAULT), "cannot open attribute " + name), H5Aclose};
+    Handle type{check(H5Aget_type(attr.id), "attribute type"), H5Tclose};
+    Handle space{check(H5Aget_space(attr.id), "attribute space"), H5Sclose};
+    const auto count = static_cast<std::size_t>(H5Sget_simple_extent_npoints(space.id));
+    std::vector<unsigned char> bytes(count * H5Tget_size(type.id));
+    if (!bytes.empty()) check_status(H5Aread(attr.id, type.id, bytes.data()), "cannot read attribute " + name);
+    digest.add("attribute " + path + "@" + name);
+    digest.add(bytes.data(), bytes.size());
+  }
+}
+
+void add_group(Digest& digest, hid_t group, const std::string& path) {
+  add_attributes(digest, group, path, path == "/");
+  for (const auto& name : names_in_order(group, false)) {
+    const std::string child = (path == "/" ? "/" : path + "/") + name;
+    const hid_t object = check(H5Oopen(group, name.c_str(), H5P_DEFAULT), "cannot open " + child);
+    Handle owner{object, H5Oclose};
+    if (H5Iget_type(object) == H5I_GROUP) {
+      digest.add("group " + child);
+      add_group(digest, object, child);
+      continue;
+    }
+    if (H5Iget_type(object) != H5I_DATASET) continue;
+    Handle type{check(H5Dget_type(object), "dataset type"), H5Tclose};
+    Handle space{check(H5Dget_space(object), "dataspace"), H5Sclose};
+    const int rank = H5Sget_simple_extent_ndims(space.id);
+    std::vector<hsize_t> dims(static_cast<std::size_t>(std::max(rank, 0)));
+    if (rank > 0) H5Sget_simple_extent_dims(space.id, dims.data(), nullptr);
+    const auto count = static_cast<std::size_t>(H5Sget_simple_extent_npoints(space.id));
+    std::vector<unsigned char> bytes(count * H5Tget_size(type.id));
+    if (!bytes.empty()) check_status(H5Dread(object, type.id, H5S_ALL, H5S_ALL, H5P_DEFAULT, bytes.data()), "cannot read " + child);
+    digest.add("dataset " + child);
+    digest.add(dims.data(), dims.size() * sizeof(hsize_t));
+    digest.add(bytes.data(), bytes.size());
+    add_attributes(digest, object, child, false);
+  }
+}
+}  // namespace
+
+std::string content_digest(hid_t file) {
+  Digest digest;
+  add_group(digest, file, "/");
+  char text[32];
+  std::snprintf(text, sizeof text, "fnv1a64:%016llx", static_cast<unsigned long long>(digest.h));
+  return text;
+}
+
 File File::create(const std::filesystem::path& path) {
   quiet_errors();
   // Exclusive: a file (or a link) already there is an error, so nothing is written through a link.
   const hid_t id = check(H5Fcreate(path.c_str(), H5F_ACC_EXCL, H5P_DEFAULT, H5P_DEFAULT),
                          "cannot create " + path.string() + " (is the directory writable, and the name free?)");
-  return File(id, path.string(), "");
+  return File(id, path.string(), "", true);
 }
 
 File File::open(const std::filesystem::path& path) {
   quiet_errors();
   const hid_t id = check(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), "cannot open " + path.string());
-  return File(id, path.string(), "");
+  File file(id, path.string(), "", false);
+  if (!file.has_attribute(digest_attribute))
+    throw IntegrityError(path.string() + " has no content digest: not written whole by this version of pendular");
+  const std::string stored = file.string_attribute(digest_attribute);
+  std::string now;
+  try {
+    now = content_digest(id);
+  } catch (const Hdf5Error& e) {
+    throw IntegrityError(path.string() + " cannot be read through: " + e.what());
+  }
+  if (stored != now)
+    throw IntegrityError(path.string() + " has changed since pendular wrote it (content digest " + now + ", recorded " + stored + ")");
+  return file;
 }
 
 void File::flush() const {
@@ -180,6 +281,10 @@ void File::flush() const {
 
 void File::close() {
   if (id_ < 0) return;
+  if (writable_) {
+    writable_ = false;
+    attribute(digest_attribute, content_digest(id_));
+  }
   const hid_t id = id_;
   id_ = -1;  // a failed close is not retried by the destructor
   check_status(H5Fclose(id), "cannot write " + file_ + " (disk full?)");

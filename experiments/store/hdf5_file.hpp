@@ -15,6 +15,13 @@ class Hdf5Error : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A file that opens but is not as pendular wrote it: no content digest, or one that no longer
+// matches (an edited dataset or attribute, a flipped bit). Its reader sets it aside and redoes it.
+class IntegrityError : public Hdf5Error {
+ public:
+  using Hdf5Error::Hdf5Error;
+};
+
 // A group (or the file's root) that datasets and attributes are written into and read from.
 class Group {
  public:
@@ -48,16 +55,25 @@ class Group {
   std::string path_;
 };
 
+// Every file pendular writes carries a digest of its whole content (each dataset's and attribute's
+// name, shape and stored bytes, in name order) as the root attribute "content_digest", written by
+// close(); open() recomputes it and throws IntegrityError when it is missing or differs.
 class File : public Group {
  public:
   static File create(const std::filesystem::path& path);  // new: fails if anything is there
-  static File open(const std::filesystem::path& path);    // read-only
+  static File open(const std::filesystem::path& path);    // read-only, digest verified
   void flush() const;
-  void close();  // throws when the data cannot reach the disk; the destructor closes silently
+  // Seals (writes the content digest) and closes; throws when the data cannot reach the disk. The
+  // destructor closes silently without sealing: such a file will not open.
+  void close();
   File(File&&) = default;
 
  private:
-  using Group::Group;
+  File(hid_t id, std::string file, std::string path, bool writable) : Group(id, std::move(file), std::move(path)), writable_(writable) {}
+  bool writable_ = false;
 };
+
+// The content digest of an open file (what close() records), e.g. "fnv1a64:0123456789abcdef".
+std::string content_digest(hid_t file);
 
 }  // namespace pendular::store

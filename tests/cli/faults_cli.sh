@@ -13,10 +13,10 @@ export OMP_NUM_THREADS=2  # the same thread count for every run: results are com
 reproduce_args=(reproduce --profile test --jobs 2 --checkpoint-every 1 --out)  # run directly, so that $! is pendular itself
 
 # Objects that differ between two HDF5 files, less those that record the run rather than the result
-# (wall times, the sample's path, whether a case was resumed).
+# (wall times, the sample's path, whether a case was resumed, and the content digest that covers them).
 differing() {
   h5diff -r "$1" "$2" | awk '/^(attribute|dataset|group)/ {what = $0} /differences found/ {if ($1 != "0") print what}' \
-    | grep -v -E "<(wall_time_s|earlier_wall_time_s|preparation_wall_time_s|preparation_earlier_wall_time_s|sample_file|resumed) of|</wall_time>" || true
+    | grep -v -E "<(wall_time_s|earlier_wall_time_s|preparation_wall_time_s|preparation_earlier_wall_time_s|sample_file|resumed|content_digest) of|<\/wall_time>" || true
 }
 # Every file with a final name opens: a partial one only ever carries the .partial suffix.
 all_whole() {

@@ -80,4 +80,31 @@ eval "set -- $hint"
 "$program" "$@" 2> "$out/log9" || fail "the resume hint, run as printed, exited $?: $hint"
 grep -q "1 sample(s) prepared" "$out/log9" || fail "the resume hint did not finish the sample: $(tail -1 "$out/log9")"
 
+# Integrity: a case file whose tau was changed on disk, and a sample with a flipped byte, are named
+# by validate (which refuses to judge them) and set aside by run, which redoes them; nothing else stops.
+if command -v h5dump > /dev/null; then
+  tiny=("$source_dir/tests/lab/tiny-shear.yaml" --out "$out/r10" --jobs 1)
+  "$program" run "${tiny[@]}" 2> "$out/log10" || fail "the tiny shear failed: $(tail -2 "$out/log10")"
+  case_file="$out/r10/tiny-shear/sigma-300Pa_w-0.01.h5"
+  sample=$(ls "$out/r10"/samples/sample-*.h5)
+  flip() {  # the first byte of a contiguous dataset, changed in place
+    local offset
+    offset=$(h5dump -p -H -d "$2" "$1" | awk '/OFFSET/ {print $2; exit}')
+    [ -n "$offset" ] || fail "no offset for $2 in $1"
+    printf '\x5a' | dd of="$1" bs=1 seek="$offset" count=1 conv=notrunc status=none
+  }
+  flip "$case_file" /series/tau
+  flip "$sample" /position
+  "$program" validate "$out/r10" --manifest "$source_dir/tests/lab/tiny-shear.yaml" > /dev/null 2> "$out/log11"
+  code=$?
+  [ "$code" -eq 2 ] || fail "validate of an edited case exited $code: $(tail -2 "$out/log11")"
+  grep -q "sigma-300Pa_w-0.01.h5 has changed since pendular wrote it" "$out/log11" || fail "validate did not name the edited case: $(cat "$out/log11")"
+  "$program" run "${tiny[@]}" 2> "$out/log12" || fail "a rerun over damaged files exited $?: $(tail -2 "$out/log12")"
+  grep -q "set aside as $case_file.rejected" "$out/log12" || fail "the edited case was not set aside: $(cat "$out/log12")"
+  grep -q "set aside as $sample.rejected" "$out/log12" || fail "the damaged sample was not set aside: $(cat "$out/log12")"
+  grep -q "1 sample(s) prepared, 0 reused, 0 failed; 1 case(s) run" "$out/log12" || fail "not redone: $(tail -1 "$out/log12")"
+  "$program" validate "$out/r10" --manifest "$source_dir/tests/lab/tiny-shear.yaml" > /dev/null 2> "$out/log13"
+  [ $? -ne 2 ] || fail "validate still refuses after the rerun: $(tail -2 "$out/log13")"
+fi
+
 echo "hostile inputs: links, --out /, devices, FIFOs and loops all refused as they should be"

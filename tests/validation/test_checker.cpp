@@ -16,8 +16,9 @@ std::filesystem::path crafted_results(const std::string& name, const std::vector
   const auto dir = std::filesystem::temp_directory_path() / ("pendular-crafted-" + name);
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir / "capillary-law");
-  const store::File file = store::File::create(dir / "capillary-law" / "curves.h5");
+  store::File file = store::File::create(dir / "capillary-law" / "curves.h5");
   file.write("kappa", kappa, 1, "N/m");
+  file.close();  // seals it: a file without its content digest does not open
   return dir;
 }
 
