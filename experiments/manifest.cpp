@@ -116,7 +116,9 @@ std::string slug_of(const std::string& key, const std::string& value) {
   return slug;
 }
 
-Manifest load_resolved(YAML::Node root, const std::filesystem::path& file, const std::string& profile);
+// `known`: a card already read (a study's own), used instead of reading its file again.
+Manifest load_resolved(YAML::Node root, const std::filesystem::path& file, const std::string& profile,
+                       const MaterialCard* known = nullptr);
 
 // What one manifest may ask of the machine, so that a typo (a time step of 1e-30 s, a distance of
 // 1e300 m, a cell of a metre) is refused at load with its estimate instead of running for ever or
@@ -166,7 +168,7 @@ Manifest load_manifest(const std::filesystem::path& file, const std::string& pro
 namespace {
 
 // A manifest with its profile merged in: every section read and checked.
-Manifest load_resolved(YAML::Node root, const std::filesystem::path& file, const std::string& profile) {
+Manifest load_resolved(YAML::Node root, const std::filesystem::path& file, const std::string& profile, const MaterialCard* known) {
   Manifest m;
   m.file = file.string();
   m.profile = profile;
@@ -198,7 +200,8 @@ Manifest load_resolved(YAML::Node root, const std::filesystem::path& file, const
   const std::filesystem::path card = file.parent_path() / s.text("material");
   if (!std::filesystem::exists(card)) s.fail("material", "no material card at " + card.string());
   if (std::filesystem::is_directory(card)) s.fail("material", "expected a material card file, got the directory " + card.string());
-  m.material = load_material_card(card);
+  // Read once: a study's scenes run with the card its load read, even if the file changes meanwhile.
+  m.material = known && known->file == card.string() ? *known : load_material_card(card);
   if (s.has("checks")) m.checks = s.strings("checks");
 
   if (m.kind == ManifestKind::analysis) {
@@ -436,7 +439,7 @@ Manifest load_resolved(YAML::Node root, const std::filesystem::path& file, const
         try {
           Section scene = Section::load_string(scene_yaml(m, i, v), m.file);
           YAML::Node node = scene.node();
-          load_resolved(node, file, profile);
+          load_resolved(node, file, profile, &m.material);
         } catch (const ConfigError& e) {
           knobs[i].fail("values", "the scene with " + m.study.knobs[i].key + " = " + m.study.knobs[i].values[v] +
                                       " is not a valid manifest: " + e.key() + ": " + e.message());
@@ -545,7 +548,7 @@ Manifest study_setting_manifest(const Manifest& study, const StudySetting& setti
                            : setting.combined   ? scene_yaml(study, chosen_values(study))
                                                 : study.study_base_yaml;
   Section scene = Section::load_string(yaml, study.file);
-  Manifest m = load_resolved(scene.node(), study.file, study.profile);
+  Manifest m = load_resolved(scene.node(), study.file, study.profile, &study.material);
   m.experiment = study.experiment + "/" + setting.slug;
   return m;
 }

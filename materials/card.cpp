@@ -15,6 +15,12 @@ double polydispersity_factor(const SizeDistribution& sizes) {
 
 namespace {
 
+// Grain diameters a card may give: far wider than any wet granular test (the paper's grains are
+// 0.1 to 2 mm), and narrow enough that d^3 and the number fractions (f / d^3) stay well inside a
+// double (a diameter of 1e-120 m made them overflow and read as "fractions sum to zero").
+constexpr double smallest_grain = 1e-6, largest_grain = 0.1;  // m
+const char* const grain_range = "must lie between 1 um and 10 cm";
+
 SizeDistribution read_sizes(Section& section) {
   SizeDistribution sizes;
   const std::string basis = section.choice("basis", {"volume", "number"});
@@ -23,7 +29,7 @@ SizeDistribution read_sizes(Section& section) {
     for (Section entry : section.sections("classes")) {
       const double diameter = entry.number("diameter", Quantity::length);
       const double fraction = entry.number("fraction");
-      entry.require(diameter > 0.0, "diameter", "must be positive");
+      entry.require(diameter >= smallest_grain && diameter <= largest_grain, "diameter", grain_range);
       entry.require(fraction >= 0.0 && fraction <= 1.0, "fraction", "must lie in [0, 1]");
       entry.finish();
       sizes.classes.push_back({diameter, fraction});
@@ -33,8 +39,8 @@ SizeDistribution read_sizes(Section& section) {
     Section law = section.section("uniform");
     const double lo = law.number("min", Quantity::length), hi = law.number("max", Quantity::length);
     const long count = law.integer_or("classes", 64);
-    law.require(lo > 0.0, "min", "must be positive");
-    law.require(hi > lo, "max", "must exceed min");
+    law.require(lo >= smallest_grain && lo <= largest_grain, "min", grain_range);
+    law.require(hi > lo && hi <= largest_grain, "max", "must exceed min and be at most 10 cm");
     law.require(count >= 1 && count <= 10000, "classes", "must lie in 1 .. 10000");
     law.finish();
     for (long k = 0; k < count; ++k)

@@ -18,6 +18,8 @@ OutputLock::OutputLock(const std::filesystem::path& directory, const std::string
   if (!ec && resolved == resolved.root_path())
     throw OutputError("--out " + directory.string() + " is the root of the filesystem; give a directory of its own for the results");
   std::filesystem::create_directories(directory, ec);
+  if (ec == std::errc::too_many_symbolic_link_levels)
+    throw OutputError("--out " + directory.string() + " is a loop of symbolic links, not a directory");
   if (ec) throw OutputError("cannot create the output directory " + directory.string() + ": " + ec.message());
   const std::filesystem::path file = directory / ".pendular.lock";
   descriptor_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0644);
