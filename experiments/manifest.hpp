@@ -23,7 +23,7 @@ struct StabilitySpec {
   double energy_bound = 10;               // mean kinetic energy over the reference's beyond which too
 };
 
-// An analysis row of EXPERIMENTS.md (coordination, force-pdf, force-network, fabric, cohesion-model):
+// An analysis row of docs/experiments.md (coordination, force-pdf, force-network, fabric, cohesion-model):
 // it runs nothing of its own but says which stored runs of another experiment the report and the
 // checks read, and how.
 struct AnalysisSpec {

@@ -33,7 +33,7 @@ CohesionModelRow cohesion_model_row(const MaterialCard& card) {
   row.c_th_number = theoretical_cohesion(row.mu, row.s, row.kappa, row.phi, row.z, row.d_mean_number);
   row.c_th_volume = theoretical_cohesion(row.mu, row.s, row.kappa, row.phi, row.z, row.d_mean_volume);
   // Table II lists a number mean for the experiments and the volume-weighted mean for the simulation
-  // mix (EXPERIMENTS.md): use whichever of ours matches the listed <d>.
+  // mix (docs/experiments.md, Table II): use whichever of ours matches the listed <d>.
   const double listed = paper.mean_diameter.value_or(row.d_mean_number);
   const bool volume = std::abs(row.d_mean_volume - listed) < std::abs(row.d_mean_number - listed);
   row.mean_used = volume ? "volume" : "number";

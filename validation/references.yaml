@@ -1,4 +1,4 @@
-# Reference values of the paper (EXPERIMENTS.md) with their tolerances. Each names the measurement
+# Reference values of the paper (docs/experiments.md) with their tolerances. Each names the measurement
 # that yields our value (validation/checker.cpp), how to compare, the source in the paper, and why
 # the tolerance is what it is. Table II's rows live in the material cards and are read from there
 # (compare: card); no reference number is repeated in code.

@@ -59,6 +59,7 @@ int run_analyze(const std::string& results) {
 void register_analyze(CLI::App& app, std::function<int()>& run) {
   auto results = std::make_shared<std::string>();
   CLI::App* cmd = app.add_subcommand("analyze", "Shear strengths tau_m and Mohr-Coulomb fits of a results directory");
+  cmd->footer("Example (after a run or a reproduction into results/):\n  build/pendular analyze results");
   cmd->add_option("results", *results, "Results directory (as written by run)")->required()->check(CLI::ExistingDirectory);
   cmd->callback([&run, results] { run = [results] { return run_analyze(*results); }; });
 }

@@ -146,19 +146,20 @@ int run_bench(const BenchOptions& options) {
 void register_bench(CLI::App& app, std::function<int()>& run) {
   auto options = std::make_shared<BenchOptions>();
   CLI::App* bench = app.add_subcommand("bench", "Throughput on the standard settled bed (particle-steps per second)");
-  bench->add_option("--particles", options->particles, "Number of grains")->check(CLI::Range(1ul, 10000000ul));
-  bench->add_option("--steps", options->steps, "Timed steps")->check(CLI::Range(1ul, 100000000ul));
+  bench->footer("Examples:\n  build/pendular bench --steps 2000 --threads 1\n  build/pendular bench --wet --tangential viscous --json");
+  bench->add_option("--particles", options->particles, "Number of grains of the settled bed")->check(CLI::Range(1ul, 10000000ul));
+  bench->add_option("--steps", options->steps, "Timed steps (after a warm-up)")->check(CLI::Range(1ul, 100000000ul));
   bench->add_option("--threads", options->threads, "OpenMP threads (default: all cores)")->check(CLI::Range(1, 1024));
-  bench->add_option("--seed", options->seed, "Seed of the bed");
+  bench->add_option("--seed", options->seed, "Seed of the bed's random placement");
   bench->add_option("--cache-dir", options->cache_dir, "Where settled beds are kept (default: bench-cache beside the program)");
   bench->add_flag("--json", options->json, "Print one JSON object");
   bench->add_option("--export-bed", options->export_bed, "Also write the settled bed as a LAMMPS data file");
   bench->add_flag("--wet", options->wet, "Attribute liquid bonds (method 1) before timing");
   std::vector<std::string> laws;
   for (const auto& entry : tangential_laws) laws.emplace_back(entry.keyword);
-  bench->add_option("--tangential", options->tangential, "Tangential law of the timed steps (default: spring)")
+  bench->add_option("--tangential", options->tangential, "Tangential law of the timed steps")
       ->check(CLI::IsMember(laws));
-  bench->add_option("--water-content", options->water_content, "w = m_w / m_s for --wet (default 0.01)")
+  bench->add_option("--water-content", options->water_content, "w = m_w / m_s for --wet")
       ->check(CLI::Range(1e-6, 0.05));
   bench->callback([&run, options] { run = [options] { return run_bench(*options); }; });
 }

@@ -62,11 +62,12 @@ int run_capillary(const CapillaryOptions& options) {
 void register_capillary(CLI::App& app, std::function<int()>& run) {
   auto options = std::make_shared<CapillaryOptions>();
   CLI::App* cmd = app.add_subcommand("capillary", "Capillary force f_c(gap) of one liquid bridge (Eq. cohesion-law), CSV");
+  cmd->footer("Example (two 1 mm grains, a 1e-11 m^3 bridge, five gaps from contact to 0.2 mm):\n  build/pendular capillary --r1 1e-3 --r2 1e-3 --volume 1e-11 --gaps 0:2e-4:5");
   cmd->add_option("--r1", options->r1, "Radius of the first grain, m")->required()->check(positive_number);
   cmd->add_option("--r2", options->r2, "Radius of the second grain, m")->required()->check(positive_number);
   cmd->add_option("--volume", options->volume, "Bridge volume V_b, m^3")->required()->check(positive_number);
-  cmd->add_option("--theta", options->theta, "Contact angle, rad (default 0)")->check(CLI::Range(0.0, 1.5707963267948966));
-  cmd->add_option("--gamma", options->gamma, "Surface tension, N/m (default 0.0728, water)")->check(positive_number);
+  cmd->add_option("--theta", options->theta, "Contact angle, rad")->check(CLI::Range(0.0, 1.5707963267948966));
+  cmd->add_option("--gamma", options->gamma, "Surface tension, N/m (water)")->check(positive_number);
   auto* list = cmd->add_option("--gap", options->gaps, "Gap(s), m (negative = overlap)")->expected(1, -1);
   auto* range = cmd->add_option("--gaps", options->range, "Evenly spaced gaps <start>:<stop>:<count>, m");
   list->excludes(range);

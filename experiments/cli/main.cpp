@@ -11,6 +11,8 @@
 int main(int argc, char** argv) {
   CLI::App app{"pendular: wet granular shear tests after Richefeu, El Youssoufi & Radjai, PRE 73, 051304 (2006)"};
   app.require_subcommand(1);
+  // Every option shows its default in --help, read from the value it is bound to (never retyped).
+  app.option_defaults()->always_capture_default();
   // One line per usage error, naming the option; --help still shows the full usage.
   app.failure_message([](const CLI::App*, const CLI::Error& e) { return std::string("pendular: ") + e.what() + "\n"; });
   std::function<int()> run;

@@ -180,6 +180,7 @@ int run_render(const RenderOptions& o) {
 void register_render(CLI::App& app, std::function<int()>& run) {
   auto o = std::make_shared<RenderOptions>();
   CLI::App* cmd = app.add_subcommand("render", "Off-screen image of a stored snapshot: its force network (Fig. 11) or its grains");
+  cmd->footer("Example (the tensile network of the last snapshot of a yield-loci case):\n  build/pendular render results/yield-loci/sigma-300Pa_w-0.01.h5 --network tensile --out tensile.png");
   cmd->add_option("case_file", o->case_file, "a case file (DIR/<experiment>/<case>.h5) holding snapshots")->required()->check(CLI::ExistingFile);
   cmd->add_option("--what", o->what, "network (bonds, width ~ |f_n|) or grains (lit spheres)")->check(CLI::IsMember({"network", "grains"}));
   cmd->add_option("--network", o->network, "which network: compressive, tensile, combined, or all three as -compressive/-tensile/-combined.png")

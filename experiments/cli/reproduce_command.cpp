@@ -96,10 +96,11 @@ int run_reproduce(const ReproduceOptions& o) {
 void register_reproduce(CLI::App& app, std::function<int()>& run) {
   auto o = std::make_shared<ReproduceOptions>();
   CLI::App* cmd = app.add_subcommand("reproduce", "Run every manifest, then the analysis, the verdicts and the report");
-  cmd->add_option("--profile", o->profile, "quick (default), paper, or test (a tiny cell, for the tests)")->check(CLI::IsMember({"quick", "paper", "test"}));
-  cmd->add_option("--out", o->out, "Results directory (default: results)");
+  cmd->footer("Examples:\n  build/pendular reproduce --profile quick --out results\n  build/pendular reproduce --profile quick --out results --report-only");
+  cmd->add_option("--profile", o->profile, "quick, paper (the paper's 46 mm cell, hours), or test (a tiny cell, for the tests)")->check(CLI::IsMember({"quick", "paper", "test"}));
+  cmd->add_option("--out", o->out, "Results directory");
   cmd->add_option("--jobs", o->jobs, "Cases run at once (default: one per core)")->check(CLI::Range(1, 256));
-  cmd->add_option("--checkpoint-every", o->checkpoint_every, "Seconds of wall time between checkpoints of a running case (default 60)")
+  cmd->add_option("--checkpoint-every", o->checkpoint_every, "Seconds of wall time between checkpoints of a running case")
       ->check(positive_number);
   cmd->add_flag("--mpi", o->mpi, "Spread each manifest's cases over MPI ranks (run under mpirun); rank 0 writes the report");
   cmd->add_flag("--report-only", o->report_only, "Run nothing: the analysis, the verdicts and the report of what --out holds");

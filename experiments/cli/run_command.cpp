@@ -78,11 +78,11 @@ int run_command(const RunCommandOptions& o, bool prepare_only) {
 void add_common(CLI::App* cmd, const std::shared_ptr<RunCommandOptions>& o) {
   // No existence check here: the loader names a missing file, a device, a FIFO or a link loop.
   cmd->add_option("manifest", o->manifest, "Experiment manifest (experiments/*.yaml)")->required();
-  cmd->add_option("--profile", o->profile, "quick (default), paper, or test (a tiny cell, for the tests)")->check(CLI::IsMember({"quick", "paper", "test"}));
-  cmd->add_option("--out", o->out, "Results directory (default: results)");
+  cmd->add_option("--profile", o->profile, "quick, paper (the paper's 46 mm cell, hours), or test (a tiny cell, for the tests)")->check(CLI::IsMember({"quick", "paper", "test"}));
+  cmd->add_option("--out", o->out, "Results directory");
   cmd->add_option("--jobs", o->jobs, "Cases run at once; threads are split among them")->check(CLI::Range(1, 256));
   cmd->add_flag("--resume", o->resume, "Continue interrupted cases and sample preparations from their checkpoints");
-  cmd->add_option("--checkpoint-every", o->checkpoint_every, "Seconds of wall time between checkpoints (default 60)")
+  cmd->add_option("--checkpoint-every", o->checkpoint_every, "Seconds of wall time between checkpoints")
       ->check(positive_number);
   cmd->add_flag("--mpi", o->mpi, "Spread the cases over MPI ranks (run under mpirun; each rank writes its own case files)");
 }
@@ -92,10 +92,14 @@ void register_run(CLI::App& app, std::function<int()>& run) {
   auto o = std::make_shared<RunCommandOptions>();
   CLI::App* cmd = app.add_subcommand("run", "Run every case of a manifest (prepared samples and finished cases are reused)");
   add_common(cmd, o);
+  cmd->footer("Examples:\n  build/pendular run experiments/yield-loci.yaml --profile quick --out results --jobs 2\n"
+              "  build/pendular run experiments/stress-strain.yaml --out results --resume");
   cmd->callback([&run, o] { run = [o] { return run_command(*o, false); }; });
   auto p = std::make_shared<RunCommandOptions>();
   CLI::App* prep = app.add_subcommand("prepare", "Only prepare the samples of a manifest");
   add_common(prep, p);
+  prep->footer("Example (the samples of the tiny test cell, in seconds):\n"
+               "  build/pendular prepare experiments/stress-strain.yaml --profile test --out /tmp/samples");
   prep->callback([&run, p] { run = [p] { return run_command(*p, true); }; });
 }
 

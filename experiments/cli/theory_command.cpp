@@ -89,8 +89,9 @@ int run_theory(const TheoryOptions& o) {
 void register_theory(CLI::App& app, std::function<int()>& run) {
   auto o = std::make_shared<TheoryOptions>();
   CLI::App* cmd = app.add_subcommand("theory", "Table II: s and c_th (Eq. cth) for every material card, beside the paper's");
+  cmd->footer("Examples:\n  build/pendular theory\n  build/pendular theory materials/cards/gb1.yaml --format csv");
   cmd->add_option("cards", o->cards, "Material cards (default: materials/cards/*.yaml)")->check(CLI::ExistingFile);
-  cmd->add_option("--format", o->format, "md (default), csv or json")->check(CLI::IsMember({"md", "csv", "json"}));
+  cmd->add_option("--format", o->format, "md, csv or json")->check(CLI::IsMember({"md", "csv", "json"}));
   cmd->add_option("--results", o->results, "Also Eq. cth with the measured z, mu and phi of the yield-loci runs in DIR")
       ->check(CLI::ExistingDirectory);
   cmd->callback([&run, o] { run = [o] { return run_theory(*o); }; });

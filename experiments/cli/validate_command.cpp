@@ -126,9 +126,10 @@ int run_validate(const ValidateOptions& o) {
 void register_validate(CLI::App& app, std::function<int()>& run) {
   auto o = std::make_shared<ValidateOptions>();
   CLI::App* cmd = app.add_subcommand("validate", "Check a results directory against the paper's reference values");
+  cmd->footer("Example (exit 0 all pass, 1 a check fails, 2 stale or damaged result files):\n  build/pendular validate results");
   cmd->add_option("results", o->results, "Results directory (as written by run)")->required()->check(CLI::ExistingDirectory);
-  cmd->add_option("--references", o->references, "Reference values (default: validation/references.yaml)")->check(CLI::ExistingFile);
-  cmd->add_option("--cards", o->cards, "Material cards (default: materials/cards)")->check(CLI::ExistingDirectory);
+  cmd->add_option("--references", o->references, "Reference values")->check(CLI::ExistingFile);
+  cmd->add_option("--cards", o->cards, "Directory of material cards")->check(CLI::ExistingDirectory);
   cmd->add_option("--manifest", o->manifests,
                   "Manifest the results must come from (repeatable; default: the repository's experiments/*.yaml); "
                   "case files of the same experiment made from other inputs are refused")

@@ -55,7 +55,7 @@ TEST_CASE("units convert at parse time", "[materials]") {
 }
 
 TEST_CASE("polydispersity factor s from the cards matches Table II", "[materials]") {
-  // s = <d^1/2><d><d^3/2>/<d^3> over the number distribution (EXPERIMENTS.md): simulation mix 0.796,
+  // s = <d^1/2><d><d^3/2>/<d^3> over the number distribution (docs/experiments.md, Table II): simulation mix 0.796,
   // GB1 (uniform 0.4-0.5 mm) 0.989, GB2 (uniform 0.4-0.8 mm) 0.908, GB3 1, sand (reconstructed) 0.500.
   CHECK(polydispersity_factor(load_material_card(cards / "simulation-mix.yaml").sizes) == Approx(0.796).margin(0.0015));
   CHECK(polydispersity_factor(load_material_card(cards / "gb1.yaml").sizes) == Approx(0.989).margin(0.001));

@@ -28,7 +28,7 @@ TEST_CASE("Table II's s and c_th from the cards alone", "[validation][theory]") 
   }
   // The simulation mix: s = 0.796 from the number distribution; with the volume-weighted <d> = 1.65 mm
   // c_th = 119.4 Pa, within 1 % of the 118.5 Pa that s = 0.79 gives (Table II rounds to 118); with the
-  // number mean 1.30 mm it would be 151 Pa (EXPERIMENTS.md).
+  // number mean 1.30 mm it would be 151 Pa (docs/experiments.md, Table II).
   const CohesionModelRow mix = cohesion_model_row(load_material_card(cards / "simulation-mix.yaml"));
   CHECK(mix.s == Approx(0.796).margin(0.0015));
   CHECK(mix.mean_used == "volume");
