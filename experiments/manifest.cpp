@@ -16,6 +16,14 @@ using config::ConfigError;
 using config::Quantity;
 using config::Section;
 
+double estimated_grains(const Manifest& m) {
+  const PreparationSpec& prep = m.preparation;
+  if (prep.grains > 0) return double(prep.grains);
+  const double area = std::numbers::pi * 0.25 * prep.geometry.diameter * prep.geometry.diameter;
+  return prep.target_solid_fraction * area * (prep.geometry.lower_height + prep.geometry.upper_sample_height) /
+         m.material.sizes.mean_grain_volume();
+}
+
 namespace {
 
 // Deep merge in place: mappings merge key by key, anything else is replaced by the override. Done on
@@ -321,11 +329,7 @@ Manifest load_resolved(YAML::Node root, const std::filesystem::path& file, const
   prep.lid_mass = preparation.number_or("lid_mass", 0.0);
   preparation.require(prep.lid_mass >= 0.0, "lid_mass", "must be >= 0 kg (0: the grains' mass)");
   {
-    const double area = std::numbers::pi * 0.25 * prep.geometry.diameter * prep.geometry.diameter;
-    const double estimated =
-        prep.grains > 0 ? double(prep.grains)
-                        : prep.target_solid_fraction * area * (prep.geometry.lower_height + prep.geometry.upper_sample_height) /
-                              m.material.sizes.mean_grain_volume();
+    const double estimated = estimated_grains(m);
     if (!(estimated <= most_grains))
       (prep.grains > 0 ? preparation : geometry)
           .fail(prep.grains > 0 ? "grains" : "diameter", "the sample would hold about " + format_number(estimated) + " grains, more than the limit " +
@@ -565,6 +569,36 @@ std::map<std::string, AnalysisSpec> load_analysis_manifests(const std::filesyste
     if (m.kind == ManifestKind::analysis) out[m.experiment] = m.analysis;
   }
   return out;
+}
+
+double estimated_work(const Manifest& m) {
+  const auto shear_steps = [](const ShearSpec& spec) { return (spec.distance / spec.velocity + spec.max_relax_time) / spec.time_step; };
+  const double preparation_steps = 0.2 / m.preparation.time_step;
+  switch (m.kind) {
+    case ManifestKind::capillary_law:
+    case ManifestKind::analysis:
+      return 0.0;
+    case ManifestKind::bond_attribution:
+      return estimated_grains(m) * preparation_steps;
+    case ManifestKind::stability: {
+      double steps = preparation_steps;
+      for (const double factor : m.stability.time_step_factors) {
+        ShearSpec spec = m.shear;
+        spec.time_step = factor * m.time_step_guide;
+        steps += double(m.methods.size()) * shear_steps(spec);
+      }
+      return estimated_grains(m) * steps;
+    }
+    case ManifestKind::speed_accuracy: {
+      double work = 0.0;
+      for (const StudySetting& setting : expand_study(m)) work += estimated_work(study_setting_manifest(m, setting));
+      return work;
+    }
+    case ManifestKind::shear:
+      break;
+  }
+  return estimated_grains(m) *
+         (double(m.water_contents.size()) * preparation_steps + double(expand_cases(m).size()) * shear_steps(m.shear));
 }
 
 }  // namespace pendular

@@ -122,4 +122,13 @@ std::vector<ShearCase> expand_cases(const Manifest& manifest);
 std::vector<StudySetting> expand_study(const Manifest& study);
 Manifest study_setting_manifest(const Manifest& study, const StudySetting& setting);
 
+// Grains of the sample a manifest prepares (its `grains`, or the count that fills the cell at the
+// target solid fraction).
+double estimated_grains(const Manifest& manifest);
+// The work a manifest asks for, in grain-steps, for progress estimates: each case's shear steps
+// (distance / velocity + max_relax_time, over dt) and each sample's preparation (counted as 0.2 s
+// of simulated time: deposition and consolidation usually end well before their limits), times
+// the grains. Reused results count too; the rate that turns it into seconds is measured.
+double estimated_work(const Manifest& manifest);
+
 }  // namespace pendular

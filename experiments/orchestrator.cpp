@@ -524,6 +524,7 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
     }
   };
   std::mutex summary_mutex;
+  double case_seconds = 0.0;  // wall time of the cases run in this call, for the experiment's ETA (under summary_mutex)
 
   // Samples first, one per water content, in parallel.
   // Fig. 16 attributes every water content on one dry sample; shear tests need one sample per w.
@@ -912,11 +913,19 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
         write_snapshots(file, snapshots);
       });
       std::filesystem::remove(checkpoint_path);
-      board.line(fmt::format("[{}/{}] {}: done in {:.0f} s ({} steps, I = {:.2g}) -> {}", k + 1, cases.size(), c.id, wall,
-                             result.steps, result.inertial_number, target.string()));
       std::lock_guard lock(summary_mutex);
       ++summary.ran;
       if (resume_from) ++summary.resumed;
+      // The experiment's ETA: the cases left, at the mean wall time of those run here, over the jobs.
+      case_seconds += std::chrono::duration<double>(Clock::now() - t0).count();
+      const std::size_t finished = summary.ran + summary.reused + summary.failed + summary.interrupted;
+      const std::size_t left = cases.size() - std::min(cases.size(), finished);
+      const double parallel = double(std::max<std::size_t>(1, std::min<std::size_t>(left, std::size_t(options.jobs))));
+      board.line(fmt::format("[{}/{}] {}: done in {:.0f} s ({} steps, I = {:.2g}) -> {}; {}: {} of {} cases done{}", k + 1,
+                             cases.size(), c.id, wall, result.steps, result.inertial_number, target.string(),
+                             manifest.experiment, finished, cases.size(),
+                             left > 0 ? fmt::format(", about {:.0f} s left", case_seconds / double(summary.ran) * double(left) / parallel)
+                                      : std::string()));
     } catch (const ShearInterrupted& stop) {
       board.line(fmt::format("[{}/{}] {}: {}; checkpoint {}", k + 1, cases.size(), c.id, stop.what(),
                              checkpoint_path.string()));

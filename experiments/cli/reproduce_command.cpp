@@ -8,6 +8,7 @@
 #include <csignal>
 #include <filesystem>
 #include <memory>
+#include <numeric>
 #include <optional>
 
 #include "experiments/cli/commands.hpp"
@@ -61,9 +62,34 @@ int run_reproduce(const ReproduceOptions& o) {
   const int jobs = o.jobs > 0 ? o.jobs : omp_get_max_threads();
   const auto start = std::chrono::steady_clock::now();
   std::size_t failed = 0;
+  // Every manifest loaded first (a bad one stops the run before any work), with the work it asks
+  // for: the whole run's ETA is the work left at the rate measured on the work done so far.
+  const auto case_count = [](const Manifest& m) {  // a study's scenes expand their own cases
+    std::size_t count = expand_cases(m).size();
+    if (m.kind == ManifestKind::speed_accuracy)
+      for (const StudySetting& setting : expand_study(m)) count += expand_cases(study_setting_manifest(m, setting)).size();
+    return count;
+  };
+  std::vector<Manifest> loaded;
+  std::vector<double> work;
+  std::size_t total_cases = 0, cases_done = 0;
   for (std::size_t k = 0; k < manifests.size() && !o.report_only; ++k) {
-    const Manifest manifest = load_manifest(manifests[k], o.profile);
-    fmt::print(stderr, "reproduce [{}/{}]: {} ({})\n", k + 1, manifests.size(), manifest.experiment, manifest.paper);
+    loaded.push_back(load_manifest(manifests[k], o.profile));
+    work.push_back(estimated_work(loaded.back()));
+    total_cases += case_count(loaded.back());
+  }
+  const double total_work = std::accumulate(work.begin(), work.end(), 0.0);
+  double work_done = 0.0;
+  for (std::size_t k = 0; k < loaded.size(); ++k) {
+    const Manifest& manifest = loaded[k];
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    // The rate once some work has taken measurable time (reused results take none and count as done).
+    const std::string eta = work_done > 0.0 && elapsed > 1.0
+                                ? fmt::format("about {:.0f} s left", elapsed * (total_work - work_done) / work_done)
+                                : std::string("no ETA yet");
+    fmt::print(stderr, "reproduce [{}/{}]: {} ({}); whole run: {} of {} shear cases done (or reused), {:.0f} % of the work, {:.0f} s, {}\n",
+               k + 1, loaded.size(), manifest.experiment, manifest.paper, cases_done, total_cases,
+               total_work > 0 ? 100.0 * work_done / total_work : 100.0, elapsed, eta);
     RunOptions options;
     options.out = o.out;
     options.jobs = jobs;
@@ -73,6 +99,8 @@ int run_reproduce(const ReproduceOptions& o) {
     mpi.split(options);
     const RunSummary s = mpi.combine(run_manifest(manifest, options));
     inputs.timings.push_back({manifest.experiment, s.wall_seconds, s.cases, s.failed});
+    work_done += work[k];
+    cases_done += case_count(manifest);
     failed += s.failed;
     if (s.interrupted > 0 || stop_reproduce) {
       fmt::print(stderr, "reproduce: interrupted; run the same command again to continue from the checkpoints\n");
