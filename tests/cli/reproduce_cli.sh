@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # A tiny end-to-end reproduce (the manifests' `test` profile): every manifest runs, the report is
-# written in Markdown and HTML, every file the report links exists, and it holds the verdicts.
+# written in Markdown and HTML, every file the report links exists, it holds the verdicts, and the
+# HTML loads in chromium without an error (browser_check.sh).
 set -u
 program=$1
 fail() { echo "FAIL: $*"; exit 1; }
@@ -53,4 +54,7 @@ grep -Eq '^\| yield-loci \| [0-9]+ \| 0 \| [0-9.e+]+ \| [1-9][0-9]* \| [0-9]+ \|
 "$program" reproduce --report-only --out "$out/results" 2>> "$out/log" || fail "reproduce --report-only exited $?"
 grep -Eq '^\| yield-loci \|  \|  \|  \| [1-9][0-9]* \| [0-9]+ \|$' "$report/report.md" ||
   fail "report-only lost the recorded cost: $(grep '^| yield-loci |' "$report/report.md")"
+# What a reader sees: the HTML in a real browser, every image and link loaded, no console error; the
+# screenshot stays under build/ (beside the program) for a look.
+"$(dirname "$0")/browser_check.sh" "$report" "$(dirname "$program")/report-screenshot.png" || exit 1
 echo "reproduce CLI: all checks passed ($(grep -c '^| ' "$report/report.md") table rows)"
