@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -409,6 +410,90 @@ std::vector<ReportFigure> draw_figures(const fs::path& results, const fs::path& 
   return figures;
 }
 
+// A check's reference as the tables show it: the value and its band.
+std::string reference_text(const CheckResult& c) {
+  return c.compare == "relative"   ? num(c.reference) + " +- " + num(100 * c.tolerance) + " %"
+         : c.compare == "absolute" ? num(c.reference) + " +- " + num(c.tolerance)
+         : c.compare == "below"    ? "< " + num(c.reference)
+         : c.compare == "above"    ? "> " + num(c.reference)
+         : c.compare == "card"     ? "Table II, " + num(100 * c.tolerance) + " %"
+                                   : "rises then saturates";
+}
+
+// The anchor of a figure's heading, from its label ("Fig. 10(a)" -> "fig-10-a").
+std::string anchor_of(const std::string& label) {
+  std::string out;
+  for (const char c : label) {
+    if (std::isalnum(static_cast<unsigned char>(c))) out += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    else if (!out.empty() && out.back() != '-') out += '-';
+  }
+  while (!out.empty() && out.back() == '-') out.pop_back();
+  return out;
+}
+
+// The report's first screen: one row per figure or table of the paper, with what the paper states,
+// what this run measured, the verdicts, and a thumbnail linking to the figure.
+struct PaperItem {
+  const char* label;   // as the paper names it, and as the figures are labelled
+  const char* prefix;  // of the ids of its checks in references.yaml
+  const char* what;
+};
+constexpr PaperItem paper_items[] = {
+    {"Fig. 8", "fig8.", "capillary force of one bridge"},      {"Fig. 9", "fig9.", "shear stress against displacement"},
+    {"Fig. 10", "fig10.", "yield loci and cohesion c(w)"},      {"Fig. 11", "fig11.", "compressive and tensile force networks"},
+    {"Fig. 12", "fig12.", "coordination during shear"},         {"Fig. 13", "fig13.", "normal force distribution"},
+    {"Fig. 14", "fig14.", "fabric: bond directions"},           {"Fig. 16", "fig16.", "wet coordination z(w)"},
+    {"Fig. 17", "fig17.", "half of the bonds removed"},         {"Table II", "table2.", "the cohesion model, Eq. cth"},
+    {"text", "text.", "the two liquid redistribution methods"},
+};
+
+bool labels_figure(const std::string& item, const std::string& figure) {  // "Fig. 1" is not "Fig. 10(a)"
+  return figure.rfind(item, 0) == 0 && (figure.size() == item.size() || figure[item.size()] == '(' || figure[item.size()] == ' ');
+}
+
+void paper_summary(const std::vector<CheckResult>& checks, const std::vector<ReportFigure>& figures, std::ostream& md,
+                   std::ostream& html, const char* colour_pass, const char* colour_fail, const char* colour_none) {
+  md << "## What reproduces\n\n| paper | what | the paper says | this run | verdict |\n| --- | --- | --- | --- | --- |\n";
+  html << "<h2>What reproduces</h2><table><tr><th>paper</th><th>what</th><th>the paper says</th><th>this run</th><th>verdict</th>"
+          "<th>figure</th></tr>";
+  for (const PaperItem& item : paper_items) {
+    std::vector<const CheckResult*> mine;
+    for (const auto& c : checks)
+      if (c.id.rfind(item.prefix, 0) == 0) mine.push_back(&c);
+    std::size_t passed = 0, failed = 0;
+    std::string says, ours;
+    for (const CheckResult* c : mine) {
+      passed += c->verdict == Verdict::pass, failed += c->verdict == Verdict::fail;
+      const std::string name = c->id.substr(std::string(item.prefix).size());
+      says += (says.empty() ? "" : "; ") + name + " " + reference_text(*c);
+      ours += (ours.empty() ? "" : "; ") + name + " " + (c->verdict == Verdict::not_run ? std::string("not run") : num(c->measured, 3));
+    }
+    const std::string verdict = mine.empty() ? "no check (the paper shows pictures)"
+                                             : std::to_string(passed) + " of " + std::to_string(mine.size()) + " pass";
+    const char* colour = mine.empty() ? colour_none : failed > 0 ? colour_fail : passed == mine.size() ? colour_pass : colour_none;
+    const ReportFigure* shown = nullptr;
+    for (const auto& f : figures)
+      if (labels_figure(item.label, f.paper) && !f.png.empty()) {
+        shown = &f;
+        break;
+      }
+    md << "| " << item.label << " | " << item.what << " | " << says << " | " << ours << " | " << verdict << " |\n";
+    html << "<tr style='background:" << colour << "'><td>" << item.label << "</td><td>" << item.what << "</td><td>" << escape(says)
+         << "</td><td>" << escape(ours) << "</td><td>" << verdict << "</td><td>";
+    if (shown)
+      html << "<a href='#" << anchor_of(shown->paper) << "'><img alt='" << shown->paper << " (thumbnail)' width='160' src='data:image/png;base64,"
+           << base64(read_binary(shown->png)) << "'></a>";
+    else if (std::string(item.label) == "Table II")
+      html << "<a href='#table-ii'>the table below</a>";
+    else
+      html << (mine.empty() ? "not drawn" : "no figure of its own");
+    html << "</td></tr>";
+  }
+  md << "\nEvery check, with its tolerance and why: [Verdicts](#verdicts). The figures: [Figures](#figures).\n\n";
+  html << "</table><p>Every check, with its tolerance and why: <a href='#verdicts'>Verdicts</a>. The figures: "
+          "<a href='#figures'>Figures</a>.</p>";
+}
+
 std::string machine_line(int threads) {
   char host[256] = {0};
   gethostname(host, sizeof host - 1);
@@ -560,6 +645,8 @@ ReportSummary write_report(const ReportInputs& in) {
          << "(overlap bound or non-finite state); their files are missing and the checks that need them are not run or use "
          << "fewer points. The run log names them.</p>";
   }
+  paper_summary(checks, figures, md, html, colour_pass, colour_fail, colour_none);
+
   // This run's wall time covers only what it ran (a reused case costs nothing); the case files keep
   // what each case cost when it ran, so a run finished over several sessions still shows its price.
   std::map<std::string, StoredCost> stored = stored_costs(in.results);
@@ -592,14 +679,9 @@ ReportSummary write_report(const ReportInputs& in) {
   html << "</table>";
 
   md << "\n## Verdicts\n\n| check | verdict | measured | reference | margin | source | why this tolerance |\n| --- | --- | --- | --- | --- | --- | --- |\n";
-  html << "<h2>Verdicts</h2><table><tr><th>check</th><th>verdict</th><th>measured</th><th>reference</th><th>margin</th><th>source</th><th>why this tolerance</th></tr>";
+  html << "<h2 id='verdicts'>Verdicts</h2><table><tr><th>check</th><th>verdict</th><th>measured</th><th>reference</th><th>margin</th><th>source</th><th>why this tolerance</th></tr>";
   for (const auto& c : checks) {
-    const std::string reference = c.compare == "relative" ? num(c.reference) + " +- " + num(100 * c.tolerance) + " %"
-                                  : c.compare == "absolute" ? num(c.reference) + " +- " + num(c.tolerance)
-                                  : c.compare == "below"    ? "< " + num(c.reference)
-                                  : c.compare == "above"    ? "> " + num(c.reference)
-                                  : c.compare == "card"     ? "Table II, " + num(100 * c.tolerance) + " %"
-                                                            : "rises then saturates";
+    const std::string reference = reference_text(c);
     const std::string measured = c.verdict == Verdict::not_run ? "" : num(c.measured);
     const std::string margin = c.verdict == Verdict::not_run ? "" : num(c.margin, 3);
     md << "| " << c.id << " | " << verdict_name(c.verdict) << " | " << measured << " | " << reference << " | " << margin << " | "
@@ -611,7 +693,7 @@ ReportSummary write_report(const ReportInputs& in) {
   html << "</table>";
 
   md << "\n## Table II: the cohesion model (Eq. cth), ours beside the paper's\n\n| material | <d> (mm) | s (paper) | z | phi | mu | c_th (Pa) (paper) | c_m paper (Pa) |\n| --- | --- | --- | --- | --- | --- | --- | --- |\n";
-  html << "<h2>Table II: the cohesion model (Eq. cth), ours beside the paper's</h2><table><tr><th>material</th><th>&lt;d&gt; (mm)</th><th>s (paper)</th><th>z</th><th>phi</th><th>mu</th><th>c_th (Pa) (paper)</th><th>c_m paper (Pa)</th></tr>";
+  html << "<h2 id='table-ii'>Table II: the cohesion model (Eq. cth), ours beside the paper's</h2><table><tr><th>material</th><th>&lt;d&gt; (mm)</th><th>s (paper)</th><th>z</th><th>phi</th><th>mu</th><th>c_th (Pa) (paper)</th><th>c_m paper (Pa)</th></tr>";
   for (const auto& r : table) {
     const double d = r.mean_used == "volume" ? r.d_mean_volume : r.d_mean_number;
     const bool s_ok = std::abs(r.s - r.paper_s) / r.paper_s < 0.01, c_ok = std::abs(r.c_th - r.paper_c_th) / r.paper_c_th < 0.015;
@@ -640,15 +722,15 @@ ReportSummary write_report(const ReportInputs& in) {
   for (const auto& [id, study] : studies) study_section(study, id, dir, figures, md, html, colour_pass, colour_fail);
 
   md << "\n## Figures\n\n";
-  html << "<h2>Figures</h2>";
+  html << "<h2 id='figures'>Figures</h2>";
   for (const auto& f : figures) {
     if (f.png.empty()) {  // a figure that could not be drawn says why
       md << "### " << f.paper << "\n\n" << f.caption << "\n\n";
-      html << "<h3>" << f.paper << "</h3><p>" << escape(f.caption) << "</p>";
+      html << "<h3 id='" << anchor_of(f.paper) << "'>" << f.paper << "</h3><p>" << escape(f.caption) << "</p>";
       continue;
     }
     md << "### " << f.paper << "\n\n![" << f.paper << "](" << f.png.filename().string() << ")\n\n" << f.caption << " Data:";
-    html << "<h3>" << f.paper << "</h3><img alt='" << f.paper << "' src='data:image/png;base64," << base64(read_binary(f.png)) << "'><p>"
+    html << "<h3 id='" << anchor_of(f.paper) << "'>" << f.paper << "</h3><img alt='" << f.paper << "' src='data:image/png;base64," << base64(read_binary(f.png)) << "'><p>"
          << escape(f.caption) << " Data:";
     for (const auto& d : f.data) {
       md << " [" << d.filename().string() << "](" << d.filename().string() << ")";

@@ -11,7 +11,7 @@ trap 'rm -rf "$out"' EXIT
 report="$out/results/report"
 [ -s "$report/report.md" ] || fail "no report.md"
 [ -s "$report/report.html" ] || fail "no report.html"
-links=$(grep -o '](\([^)]*\))' "$report/report.md" | sed 's/^](//; s/)$//' | sort -u)
+links=$(grep -o '](\([^)]*\))' "$report/report.md" | sed 's/^](//; s/)$//' | grep -v '^#' | sort -u)  # files; anchors are the browser's
 [ -n "$links" ] || fail "the report links nothing"
 for f in $links; do [ -s "$report/$f" ] || fail "the report links $f, which is missing"; done
 for figure in fig8 fig9 fig10a fig10b fig12 fig13a fig13b fig13c fig14a fig14b fig16 fig17; do
@@ -47,6 +47,11 @@ grep -Eq "^\| speed.chosen_within \| (pass|fail) \| [0-9.e+-]+ \|" "$report/repo
 grep -q "^| table2.c_th | pass" "$report/report.md" || fail "no Table II verdict"
 grep -q "data:image/png;base64," "$report/report.html" || fail "the HTML does not embed its figures"
 grep -q "checks: \*\*" "$report/report.md" || fail "no summary line"
+# The first screen: one row per figure and table of the paper, each with its checks' verdicts.
+[ "$(sed -n '/^## What reproduces/,/^## /p' "$report/report.md" | grep -c -E '^\| (Fig\. [0-9]+|Table II|text) \|')" -eq 11 ] ||
+  fail "the summary does not hold the paper's 11 figures and tables: $(sed -n '/^## What reproduces/,/^## /p' "$report/report.md")"
+grep -q "^| Fig. 8 | capillary force of one bridge | kappa 0.4 +- 3.2 %" "$report/report.md" || fail "the summary's Fig. 8 row lacks the paper's kappa"
+grep -q "href='#fig-8'><img alt='Fig. 8 (thumbnail)'" "$report/report.html" || fail "the summary has no thumbnail linking to Fig. 8"
 # The cost table: this run's wall time and what the case files record; a report-only run (nothing
 # run) still shows the recorded cost of every stored case.
 grep -Eq '^\| yield-loci \| [0-9]+ \| 0 \| [0-9.e+]+ \| [1-9][0-9]* \| [0-9]+ \|$' "$report/report.md" ||
