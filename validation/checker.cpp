@@ -408,7 +408,7 @@ std::vector<CheckResult> check_results(const std::filesystem::path& results, con
     c.why = entry.text("why");
     c.measure = entry.text("measure");
     c.compare = entry.choice("compare", {"relative", "absolute", "below", "above", "rises-then-saturates", "card"});
-    const bool needs_value = c.compare != "rises-then-saturates" && c.compare != "card";
+    const bool needs_value = c.compare != "card";  // rises-then-saturates: the largest last-decade / first-decade rise
     c.reference = needs_value ? entry.number("value") : entry.number_or("value", 0.0);
     const bool needs_tolerance = c.compare == "relative" || c.compare == "absolute" || c.compare == "card";
     c.tolerance = needs_tolerance ? entry.number("tolerance") : entry.number_or("tolerance", 0.0);
@@ -447,7 +447,6 @@ std::vector<CheckResult> check_results(const std::filesystem::path& results, con
       };
       const double first = z_at(w.front() * 10) - z.front(), last = z.back() - z_at(w.back() / 10);
       c.measured = first > 0 ? last / first : INFINITY;
-      c.reference = 1.0 / 3.0;
       c.margin = z.back() > z.front() ? c.reference - c.measured : -1.0;
       c.detail += ", last-decade rise / first-decade rise";
     }

@@ -23,6 +23,7 @@ references:
     source: Fig. 16
     measure: bond-attribution.z_curve
     compare: rises-then-saturates
+    value: 0.3333333333333333   # the last decade's rise over the first's, at most
     why: the paper's curve rises steeply and flattens; we ask the last decade's rise to be under a third of the first's
   - id: fig16.z_at_0.01
     quantity: z at w = 0.01 after attribution

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include "experiments/store/hdf5_file.hpp"
@@ -139,10 +140,28 @@ void render_fig11(const CaseStrength& c, const fs::path& dir, std::vector<Report
   }
 }
 
-double reference_of(const std::vector<CheckResult>& checks, const std::string& id, double fallback) {
+// The paper's value of a check, from references.yaml (no number of the paper is repeated here).
+std::optional<double> reference_of(const std::vector<CheckResult>& checks, const std::string& id) {
   for (const auto& c : checks)
     if (c.id == id) return c.reference;
-  return fallback;
+  return std::nullopt;
+}
+
+// A figure's annotation line at the paper's value of a check, labelled "paper: <what> = <value>";
+// none when references.yaml has no such check.
+std::vector<plots::ReferenceLine> paper_lines(const std::vector<CheckResult>& checks,
+                                          std::initializer_list<std::pair<const char*, const char*>> id_and_what,
+                                          const std::string& unit = "") {
+  std::vector<plots::ReferenceLine> lines;
+  for (const auto& [id, what] : id_and_what)
+    if (const auto value = reference_of(checks, id)) lines.push_back({*value, std::string("paper: ") + what + " = " + num(*value, 3) + unit});
+  return lines;
+}
+
+// "name = value" of the paper, for captions; "?" when references.yaml has no such check.
+std::string paper_value(const std::vector<CheckResult>& checks, const std::string& id, const std::string& unit = "") {
+  const auto value = reference_of(checks, id);
+  return value ? num(*value, 3) + unit : std::string("?");
 }
 
 // Series of one case file as CSV rows: shear distance over <d>, then the named columns.
@@ -197,9 +216,11 @@ std::vector<ReportFigure> draw_figures(const fs::path& results, const fs::path& 
     figures.push_back(rf);
   }
   // Fig. 9 and Fig. 17: tau against the shear distance.
+  const std::string fig9_caption = "tau against delta_l / <d> at 300 Pa, dry and wet (paper: common initial rise to about " +
+                                   paper_value(checks, "fig9.common_rise", " Pa") + ", steady state by <d>, no wet peak).";
   for (const auto& [name, paper, caption] :
-       {std::tuple{"stress-strain", "Fig. 9", "tau against delta_l / <d> at 300 Pa, dry and wet (paper: common initial rise to about 75 Pa, steady state by <d>, no wet peak)."},
-        std::tuple{"half-bonds", "Fig. 17", "tau against delta_l / <d>: dry, wet, and wet with half the bonds removed (method 2)."}}) {
+       {std::tuple{"stress-strain", "Fig. 9", fig9_caption},
+        std::tuple{"half-bonds", "Fig. 17", std::string("tau against delta_l / <d>: dry, wet, and wet with half the bonds removed (method 2).")}}) {
     const ExperimentAnalysis* a = analysis_of(name);
     if (!a || a->cases.empty()) continue;
     plots::Figure fig{dir / (name == std::string("stress-strain") ? "fig9" : "fig17"), std::string(paper) + ": shear stress against shear distance",
@@ -210,14 +231,15 @@ std::vector<ReportFigure> draw_figures(const fs::path& results, const fs::path& 
       fig.curves.push_back({csv, 1, 2, c.id, "lines"});
       rf.data.push_back(csv);
     }
-    if (name == std::string("stress-strain")) fig.references.push_back({75.0, "paper: end of the initial rise, ~75 Pa"});
+    if (name == std::string("stress-strain")) fig.references = paper_lines(checks, {{"fig9.common_rise", "end of the initial rise"}}, " Pa");
     plots::draw(fig);
     figures.push_back(rf);
   }
   // Fig. 10: yield loci and c(w).
   if (const ExperimentAnalysis* a = analysis_of("yield-loci"); a && !a->cohesion.empty()) {
     plots::Figure loci{dir / "fig10a", "Fig. 10(a): yield loci", "sigma (Pa)", "tau_m (Pa)", false, {}, {}};
-    ReportFigure ra{"Fig. 10(a)", "Steady shear strength against the normal stress at the walls, one line per water content (least squares).",
+    ReportFigure ra{"Fig. 10(a)", "Steady shear strength against the normal stress at the walls, one line per water content (least squares; "
+                                  "the paper's slope mu = " + paper_value(checks, "fig10.mu") + ").",
                     dir / "fig10a.png", {}};
     for (const auto& p : a->cohesion) {
       std::vector<std::vector<double>> rows;
@@ -239,9 +261,10 @@ std::vector<ReportFigure> draw_figures(const fs::path& results, const fs::path& 
     plots::write_csv(csv, "water_content,c_Pa,c_error_Pa", rows);
     plots::Figure cw{dir / "fig10b", "Fig. 10(b): Coulomb cohesion against water content", "w", "c (Pa)", true,
                      {{csv, 1, 2, "c(w), Mohr-Coulomb intercepts", "linespoints pointsize 1.5"}},
-                     {{reference_of(checks, "fig10.c_m", 120.0), "paper: c_m = 120 Pa"}}};
+                     paper_lines(checks, {{"fig10.c_m", "c_m"}}, " Pa")};
     plots::draw(cw);
-    figures.push_back({"Fig. 10(b)", "Coulomb cohesion c(w); the paper saturates at c_m = 120 Pa by w_m ~ 0.001.", dir / "fig10b.png", {csv}});
+    figures.push_back({"Fig. 10(b)", "Coulomb cohesion c(w); the paper saturates at c_m = " + paper_value(checks, "fig10.c_m", " Pa") +
+                                         " by w_m < " + paper_value(checks, "fig10.w_m") + " (check fig10.w_m).", dir / "fig10b.png", {csv}});
     // Fig. 13: the normal force distribution of the last snapshot, on three scales.
     if (const CaseStrength* c = pick("force-pdf")) {
       const SnapshotForces s = last_snapshot_forces(c->file);
@@ -273,7 +296,8 @@ std::vector<ReportFigure> draw_figures(const fs::path& results, const fs::path& 
                              {{log_csv, 1, 2, "P over log bins", "linespoints"}}, {}, true};
         plots::draw(loglog);
         figures.push_back({"Fig. 13", "Normal force distribution of the last snapshot of " + c->id + " (" + fits +
-                                          "; paper: alpha ~ 0.4, beta ~ 0.16, gamma ~ 0.15).", dir / "fig13a.png", {pdf_csv, log_csv}});
+                                          "; paper: alpha ~ " + paper_value(checks, "fig13.alpha") + ", beta ~ " + paper_value(checks, "fig13.beta") +
+                                          ", gamma ~ " + paper_value(checks, "fig13.gamma") + ").", dir / "fig13a.png", {pdf_csv, log_csv}});
         figures.push_back({"Fig. 13 (log-linear)", "The same distribution on a log-linear scale: the exponential tail for f_n > <f_n>.", dir / "fig13b.png", {pdf_csv}});
         figures.push_back({"Fig. 13 (log-log)", "The same distribution over log-spaced bins, positive forces: the power law below <f_n>.", dir / "fig13c.png", {log_csv}});
         // The exponents at every snapshot: "robust during shear".
@@ -293,7 +317,7 @@ std::vector<ReportFigure> draw_figures(const fs::path& results, const fs::path& 
                            "exponent", false,
                            {{exponents_csv, 1, 2, "alpha", "linespoints pointsize 1.5"}, {exponents_csv, 1, 4, "beta", "linespoints pointsize 1.5"},
                             {exponents_csv, 1, 6, "gamma", "linespoints pointsize 1.5"}},
-                           {{0.4, "paper: alpha ~ 0.4"}, {0.16, "paper: beta ~ 0.16"}, {0.15, "paper: gamma ~ 0.15"}}};
+                           paper_lines(checks, {{"fig13.alpha", "alpha"}, {"fig13.beta", "beta"}, {"fig13.gamma", "gamma"}})};
           plots::draw(ex);
           figures.push_back({"Fig. 13 (over the run)", "alpha, beta and gamma fitted at every stored snapshot of " + c->id +
                                                            "; the paper finds them robust during shear.", dir / "fig13d.png", {exponents_csv}});
@@ -355,7 +379,7 @@ std::vector<ReportFigure> draw_figures(const fs::path& results, const fs::path& 
       const fs::path z = case_series_csv(chosen->file, dir / "fig12.csv", {"z_contact_compressive", "z_contact_tensile", "z_gap"});
       plots::Figure fig{dir / "fig12", "Fig. 12: partial coordination numbers (" + chosen->id + ")", "delta_l / <d>", "bonds per grain", false,
                         {{z, 1, 2, "z c+ (contact, compressive)", "lines"}, {z, 1, 3, "z c- (contact, tensile)", "lines"}, {z, 1, 4, "z- (across a gap)", "lines"}},
-                        {{reference_of(checks, "fig12.z_gap", 1.0), "paper: z^- about 1"}}};
+                        paper_lines(checks, {{"fig12.z_gap", "z^-"}})};
       plots::draw(fig);
       figures.push_back({"Fig. 12", "z^{c+}, z^{c-}, z^- during shear (paper: z^- about 1, z^{c-} falls, z^{c+} about constant).", dir / "fig12.png", {z}});
     }
@@ -370,7 +394,7 @@ std::vector<ReportFigure> draw_figures(const fs::path& results, const fs::path& 
     plots::write_csv(csv, "water_content,z", rows);
     plots::Figure fig{dir / "fig16", "Fig. 16: initial wet coordination number", "w", "z", true,
                       {{csv, 1, 2, "z(w) after attribution", "linespoints pointsize 1.5"}},
-                      {{reference_of(checks, "fig16.z_at_0.01", 8.0), "paper: z = 8 at w = 0.01"}}};
+                      paper_lines(checks, {{"fig16.z_at_0.01", "z at w = 0.01"}})};
     plots::draw(fig);
     figures.push_back({"Fig. 16", "Wet coordination number after the attribution alone (paper: rises and saturates; 8 at w = 0.01).", dir / "fig16.png", {csv}});
   }
