@@ -51,7 +51,9 @@ void draw(const Figure& f) {
   bool first = true;
   for (const auto& c : f.curves) {
     body << (first ? "" : ", \\\n     ") << quoted(c.data.filename().string()) << " every ::1 using " << c.x_column << ":"
-         << c.y_column << " with " << c.style << " title " << quoted(c.title) << " noenhanced";
+         << c.y_column;
+    if (c.label_column > 0) body << ":(stringcolumn(" << c.label_column << "))";
+    body << " with " << c.style << " title " << quoted(c.title) << " noenhanced";
     first = false;
   }
   for (const auto& r : f.references) {

@@ -12,6 +12,7 @@ struct Curve {
   int x_column = 1, y_column = 2;  // 1-based
   std::string title;
   std::string style = "linespoints";  // gnuplot "with" clause: lines, points, linespoints
+  int label_column = 0;  // > 0: a text column drawn beside each point (style "labels ...")
 };
 
 struct ReferenceLine {  // a horizontal line for a value the paper states

@@ -549,7 +549,10 @@ void study_section(const std::optional<StudyAnalysis>& study, const std::string&
          "tau_change_percent,mu_change,error_percent,within_tolerance,pareto\n";
   std::map<std::size_t, std::vector<std::vector<double>>> per_knob;
   std::map<std::size_t, std::string> knob_names;
-  std::vector<std::vector<double>> front;
+  std::vector<std::vector<double>> front, chosen;
+  std::ostringstream labels;  // each point's knob value, drawn beside it
+  labels << "cost_s,error_percent,value\n";
+  double cheapest = INFINITY, dearest = 0;
   for (const auto& p : study->points) {
     csv << '"' << p.knob << "\",\"" << p.value << "\"," << p.scene << "," << p.reference << "," << p.chosen << "," << p.cost_seconds << ","
         << p.grains << "," << p.steps << "," << p.tau_dry << "," << p.tau_wet << "," << p.cohesion << "," << p.friction << ","
@@ -559,6 +562,11 @@ void study_section(const std::optional<StudyAnalysis>& study, const std::string&
     per_knob[p.knob_index].push_back({p.cost_seconds, 100 * p.error});
     knob_names[p.knob_index] = p.knob;
     if (p.pareto) front.push_back({p.cost_seconds, 100 * p.error});
+    if (p.chosen) chosen.push_back({p.cost_seconds, 100 * p.error});
+    std::string value = p.value;
+    std::replace(value.begin(), value.end(), ',', ' ');
+    labels << p.cost_seconds << "," << 100 * p.error << ",\"" << value << "\"\n";
+    cheapest = std::min(cheapest, p.cost_seconds), dearest = std::max(dearest, p.cost_seconds);
   }
   const fs::path all = dir / (stem + ".csv");
   plots::write_text(all, csv.str());
@@ -575,14 +583,27 @@ void study_section(const std::optional<StudyAnalysis>& study, const std::string&
   plots::write_csv(front_csv, "cost_s,error_percent", front);
   curves.push_back({front_csv, 1, 2, "Pareto front", "lines dashtype 2 linewidth 2 linecolor rgb 'black'"});
   data.push_back(front_csv);
+  const fs::path chosen_csv = dir / (stem + "_chosen.csv");
+  plots::write_csv(chosen_csv, "cost_s,error_percent", chosen);
+  curves.push_back({chosen_csv, 1, 2, "chosen for the quick profile", "points pointsize 3.5 pointtype 6 linewidth 2 linecolor rgb 'red'"});
+  data.push_back(chosen_csv);
+  const fs::path labels_csv = dir / (stem + "_labels.csv");
+  plots::write_text(labels_csv, labels.str());
+  curves.push_back({labels_csv, 1, 2, "", "labels offset char 1,0.7 left font ',9' textcolor rgb '#333333'", 3});
+  data.push_back(labels_csv);
   plots::Figure fig{dir / stem, experiment + ": each scene's change of c or tau_m from its knob's reference",
                     "cost of the dry and the wet shear (s, wall time)", "max(|change of c|, |change of tau_m|) (%)", true, curves,
                     {{100 * study->tolerances.cohesion, "tolerance of c (" + num(100 * study->tolerances.cohesion) + " %)"}}};
+  // The x range hugs the points (log scale: a factor of 1.5 each side), so they do not crowd one corner.
   fig.extra = "set yrange [0:*]\nset offsets 0, 0, graph 0.08, 0\nset key outside right";
+  if (dearest > 0 && std::isfinite(cheapest))
+    fig.extra += "\nset xrange [" + num(cheapest / 1.5) + ":" + num(dearest * 1.5) + "]";
+  fig.log_x = dearest > 10 * cheapest;  // within a decade a log axis would show no tic at all
   plots::draw(fig);
   figures.push_back({experiment == "speed-accuracy" ? std::string("Speed against accuracy") : "Study " + experiment,
                      "One point per scene of the " + experiment + " study (one knob changed from the base scene); "
-                     "the change is taken against the knob's reference (its most expensive value). c = tau_m(w = 0.01) - tau_m(dry) at "
+                     "the change is taken against the knob's reference (its most expensive value); each point is labelled with its value, "
+                     "the red circles are the values the quick profile uses. c = tau_m(w = 0.01) - tau_m(dry) at "
                      "300 Pa. The quick profile uses, for each knob, a value within the tolerances (table below the verdicts).",
                      dir / (stem + ".png"), data});
 
