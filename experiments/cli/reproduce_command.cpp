@@ -14,6 +14,7 @@
 #include "experiments/cli/commands.hpp"
 #include "experiments/cli/mpi_session.hpp"
 #include "experiments/orchestrator.hpp"
+#include "experiments/store/hdf5_file.hpp"
 #include "experiments/store/output_lock.hpp"
 #include "validation/report.hpp"
 
@@ -32,7 +33,23 @@ struct ReproduceOptions {
   double checkpoint_every = 60.0;
   bool mpi = false;
   bool report_only = false;
+  bool profile_given = false;
 };
+
+// The profile the results in `out` were run with (any stored result file records it), if any.
+std::optional<std::string> stored_profile(const std::filesystem::path& out) {
+  std::error_code ec;
+  for (auto it = std::filesystem::recursive_directory_iterator(out, ec); !ec && it != std::filesystem::recursive_directory_iterator();
+       it.increment(ec)) {
+    if (it->path().extension() != ".h5" || it->path().parent_path().filename() == "samples") continue;
+    try {
+      const store::File file = store::File::open(it->path());
+      if (file.has_attribute("profile")) return file.string_attribute("profile");
+    } catch (const store::Hdf5Error&) {  // a damaged file says nothing about the profile
+    }
+  }
+  return std::nullopt;
+}
 
 std::atomic<bool> stop_reproduce{false};
 extern "C" void request_reproduce_stop(int signal_number) {
@@ -57,6 +74,8 @@ int run_reproduce(const ReproduceOptions& o) {
   inputs.references = source / "validation" / "references.yaml";
   inputs.cards = source / "materials" / "cards";
   inputs.profile = o.profile;
+  if (o.report_only && !o.profile_given)  // the report names the profile the results were run with
+    if (const auto stored = stored_profile(o.out)) inputs.profile = *stored;
   inputs.threads = omp_get_max_threads();
   inputs.analyses = load_analysis_manifests(source / "experiments");
   const int jobs = o.jobs > 0 ? o.jobs : omp_get_max_threads();
@@ -125,14 +144,21 @@ void register_reproduce(CLI::App& app, std::function<int()>& run) {
   auto o = std::make_shared<ReproduceOptions>();
   CLI::App* cmd = app.add_subcommand("reproduce", "Run every manifest, then the analysis, the verdicts and the report");
   cmd->footer("Examples:\n  build/pendular reproduce --profile quick --out results\n  build/pendular reproduce --profile quick --out results --report-only");
-  cmd->add_option("--profile", o->profile, "quick, paper (the paper's 46 mm cell, hours), or test (a tiny cell, for the tests)")->check(CLI::IsMember({"quick", "paper", "test"}));
+  CLI::Option* profile =
+      cmd->add_option("--profile", o->profile,
+                      "quick, paper (the paper's 46 mm cell, hours), or test (a tiny cell, for the tests); with --report-only, "
+                      "by default the profile the stored results were run with")
+          ->check(CLI::IsMember({"quick", "paper", "test"}));
   cmd->add_option("--out", o->out, "Results directory");
   cmd->add_option("--jobs", o->jobs, "Cases run at once (default: one per core)")->check(CLI::Range(1, 256));
   cmd->add_option("--checkpoint-every", o->checkpoint_every, "Seconds of wall time between checkpoints of a running case")
       ->check(positive_number);
   cmd->add_flag("--mpi", o->mpi, "Spread each manifest's cases over MPI ranks (run under mpirun); rank 0 writes the report");
   cmd->add_flag("--report-only", o->report_only, "Run nothing: the analysis, the verdicts and the report of what --out holds");
-  cmd->callback([&run, o] { run = [o] { return run_reproduce(*o); }; });
+  cmd->callback([&run, o, profile] {
+    o->profile_given = profile->count() > 0;
+    run = [o] { return run_reproduce(*o); };
+  });
 }
 
 }  // namespace pendular::cli

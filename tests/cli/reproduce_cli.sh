@@ -59,6 +59,7 @@ grep -Eq '^\| yield-loci \| [0-9]+ \| 0 \| [0-9.e+]+ \| [1-9][0-9]* \| [0-9]+ \|
 "$program" reproduce --report-only --out "$out/results" 2>> "$out/log" || fail "reproduce --report-only exited $?"
 grep -Eq '^\| yield-loci \|  \|  \|  \| [1-9][0-9]* \| [0-9]+ \|$' "$report/report.md" ||
   fail "report-only lost the recorded cost: $(grep '^| yield-loci |' "$report/report.md")"
+grep -q "^Profile \*\*test\*\*" "$report/report.md" || fail "report-only without --profile did not name the stored results' profile"
 # What a reader sees: the HTML in a real browser, every image and link loaded, no console error; the
 # screenshot stays under build/ (beside the program) for a look.
 "$(dirname "$0")/browser_check.sh" "$report" "$(dirname "$program")/report-screenshot.png" || exit 1
