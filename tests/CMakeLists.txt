@@ -58,6 +58,7 @@ set_tests_properties(fuzz.loaders PROPERTIES TIMEOUT 900)
 add_test(NAME cli.faults COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/faults_cli.sh $<TARGET_FILE:pendular> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.hostile COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/hostile_cli.sh $<TARGET_FILE:pendular> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.readme COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/readme_cli.sh $<TARGET_FILE:pendular> ${PROJECT_SOURCE_DIR})
+add_test(NAME validation.ci COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/validation_ci.sh $<TARGET_FILE:pendular>)
 add_test(NAME cli.load COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/load_cli.sh $<TARGET_FILE:pendular> ${PROJECT_SOURCE_DIR})
 if(PENDULAR_MPI_FOUND)  # --mpi is built only with OpenMPI's development files
   add_test(NAME cli.mpi COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/mpi_cli.sh $<TARGET_FILE:pendular> ${PROJECT_SOURCE_DIR})

@@ -412,6 +412,10 @@ std::vector<CheckResult> check_results(const std::filesystem::path& results, con
     c.reference = needs_value ? entry.number("value") : entry.number_or("value", 0.0);
     const bool needs_tolerance = c.compare == "relative" || c.compare == "absolute" || c.compare == "card";
     c.tolerance = needs_tolerance ? entry.number("tolerance") : entry.number_or("tolerance", 0.0);
+    // Every check says whether the CI stage judges it, and why: a silent default would hide the choice.
+    const std::string in_ci = entry.choice("ci", {"true", "false"});
+    c.ci = in_ci == "true";
+    c.ci_why = entry.text("ci_why");
     entry.require(measures().count(c.measure) == 1, "measure", "unknown measurement '" + c.measure + "'");
     entry.finish();
     std::optional<Measurement> m;

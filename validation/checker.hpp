@@ -18,6 +18,8 @@ struct CheckResult {
   double measured = 0;
   double margin = 0;    // how far inside (> 0) or outside (< 0) the band, in the comparison's units
   std::string detail;   // what was measured from which file, or why it could not be
+  bool ci = false;      // judged by the CI validation stage (validate --ci on the test profile)
+  std::string ci_why;   // why it is, or is not
 };
 
 // `cards`: the material cards' directory (Table II rows); `analyses`: the analysis manifests (which

@@ -1,7 +1,10 @@
 # Reference values of the paper (docs/experiments.md) with their tolerances. Each names the measurement
 # that yields our value (validation/checker.cpp), how to compare, the source in the paper, and why
 # the tolerance is what it is. Table II's rows live in the material cards and are read from there
-# (compare: card); no reference number is repeated in code.
+# (compare: card); no reference number is repeated in code. `ci` says whether the CI validation stage
+# (`pendular validate --ci` on the test profile's tiny cell) judges the check, and `ci_why` why: the
+# stage holds the checks that judge the laws, the attribution, Table II and the methods, which a
+# tiny cell supports; a change that breaks one of them breaks CI.
 references:
   - id: fig8.kappa
     quantity: kappa = f_0 / sqrt(R1 R2), mean over the Fig. 8 volumes (N/m)
@@ -11,6 +14,8 @@ references:
     value: 0.4
     tolerance: 0.032
     why: the law itself gives -1.6 % to +3.2 % of 0.4 N/m over V* = 1e-1 .. 1e-4
+    ci: true
+    ci_why: "the capillary law alone, no cell: the test profile computes it exactly as the paper's scale does"
   - id: fig8.rupture_distance
     quantity: "largest |delta_max - V_b^(1/3)| / V_b^(1/3) over the Fig. 8 volumes (theta = 0)"
     source: Lian et al., as used by the paper
@@ -18,6 +23,8 @@ references:
     compare: below
     value: 1.0e-12
     why: the same formula, so only rounding separates them
+    ci: true
+    ci_why: "the capillary law alone, no cell"
   - id: fig16.z_rises_then_saturates
     quantity: wet coordination z(w) from the attribution, w = 1e-4 .. 0.05
     source: Fig. 16
@@ -25,6 +32,8 @@ references:
     compare: rises-then-saturates
     value: 0.3333333333333333   # the last decade's rise over the first's, at most
     why: the paper's curve rises steeply and flattens; we ask the last decade's rise to be under a third of the first's
+    ci: false
+    ci_why: "needs the sweep's fine steps in w; the test profile attributes four water contents in a 14 mm cell"
   - id: fig16.z_at_0.01
     quantity: z at w = 0.01 after attribution
     source: Sample preparation, Fig. 16 (Table II lists 9)
@@ -33,6 +42,8 @@ references:
     value: 8
     tolerance: 1.0
     why: the text gives 8 and Table II 9; a band of 1 covers both and the cell size
+    ci: true
+    ci_why: "the attribution's coordination at w = 0.01 is the law's and the packing's; the 14 mm cell's walls lower it by less than the band"
   - id: fig9.no_wet_peak
     quantity: wet (w = 0.01) tau peak over tau_m, 300 Pa
     source: Fig. 9 ("no stress peak in the wet case")
@@ -40,6 +51,8 @@ references:
     compare: below
     value: 1.35
     why: the steady state fluctuates by 10 to 15 % in cells of 10^3 to 10^4 grains; a peak means a clear excess over that
+    ci: false
+    ci_why: "a 2 mm shear of a 14 mm cell has no steady state to tell a peak from noise"
   - id: fig9.common_rise
     quantity: tau (dry) up to which the dry and wet (w = 0.01) curves rise together, 300 Pa (Pa)
     source: Fig. 9 ("an initial elastic rise common to dry and wet", up to about 75 Pa)
@@ -48,6 +61,8 @@ references:
     value: 75
     tolerance: 0.5
     why: the paper reads the point where two noisy curves part by eye from a figure; half the value either way
+    ci: false
+    ci_why: "a 14 mm cell's curves are too noisy to part at a point"
   - id: fig9.steady_onset
     quantity: shear distance where tau reaches its steady state, over <d> (later of dry and wet)
     source: Fig. 9 ("the steady state is reached at delta_l ~ <d>")
@@ -56,6 +71,8 @@ references:
     value: 1.0
     tolerance: 0.75
     why: the paper's "~ <d>" is an order of magnitude read from the figure; 0.25 to 1.75 <d> keeps it about one diameter
+    ci: false
+    ci_why: "a 2 mm shear of a 14 mm cell has no steady state"
   - id: fig17.initial_half
     quantity: early cohesion (tau above dry, 0.05-0.3 <d>) with half the bonds, over that with all of them
     source: Fig. 17 ("in the initial stages ... the cohesion is close to half")
@@ -64,6 +81,8 @@ references:
     value: 0.5
     tolerance: 0.25
     why: the early window holds few records of a rising, noisy curve; "close to half" is read from a figure
+    ci: false
+    ci_why: "the early-window cohesion of a few hundred grains is within their noise"
   - id: fig17.recovers
     quantity: steady-state share of the full cohesion less the early share, half the bonds removed
     source: Fig. 17 ("it increases as the wet coordination number grows")
@@ -71,6 +90,8 @@ references:
     compare: above
     value: 0
     why: the paper states a rise, not its size; any rise passes
+    ci: false
+    ci_why: "the early-window cohesion of a few hundred grains is within their noise"
   - id: table2.c_th_measured
     quantity: c_th by Eq. cth with the runs' measured z, mu, phi, over the runs' c_m
     source: "Table II (Simulations: c_th 118 Pa against c_m 120 Pa)"
@@ -79,6 +100,8 @@ references:
     value: 1.0
     tolerance: 0.25
     why: the paper's own model meets its measurements within 25 % (GB1 438 against 350 Pa); 2 % for its simulations
+    ci: false
+    ci_why: "c_m of a 14 mm cell is not the paper's cell's (walls, few grains)"
   - id: fig10.c_m
     quantity: saturated Coulomb cohesion c_m (Pa)
     source: Fig. 10, Table II
@@ -87,6 +110,8 @@ references:
     value: 120
     tolerance: 0.3
     why: Mohr-Coulomb intercepts from three stresses carry 10 to 20 Pa of standard error at these sizes
+    ci: false
+    ci_why: "Mohr-Coulomb fits of two stresses in a 14 mm cell are not the paper's cell's"
   - id: fig10.mu
     quantity: internal friction mu, mean over the water contents
     source: Table II (Simulations)
@@ -95,6 +120,8 @@ references:
     value: 0.48
     tolerance: 0.08
     why: the slopes scatter by about 0.05 between water contents; 0.08 is that and the wall stresses' bias
+    ci: false
+    ci_why: "Mohr-Coulomb fits of two stresses in a 14 mm cell are not the paper's cell's"
   - id: fig10.w_m
     quantity: saturation water content w_m (smallest w with c >= 0.9 c_m)
     source: Fig. 10 ("saturation at w_m ~ 0.001")
@@ -102,6 +129,8 @@ references:
     compare: below
     value: 0.0011
     why: the sweep's water contents are 2e-4, 5e-4, 1e-3, 1e-2, 2e-2; saturation by 1e-3 means w_m <= 1e-3
+    ci: false
+    ci_why: "the test profile sweeps two water contents"
   - id: fig12.gap_fraction
     quantity: largest steady fraction of bonds across a gap
     source: Capillary law section, Fig. 12 ("always below 15 %")
@@ -109,6 +138,8 @@ references:
     compare: below
     value: 0.15
     why: the paper's bound
+    ci: false
+    ci_why: "one snapshot of a few hundred bonds, and the paper's own numbers conflict here (docs/experiments.md)"
   - id: fig12.z_gap
     quantity: z^- in the steady state, mean over the cases
     source: Fig. 12 ("only about one bond per particle")
@@ -117,6 +148,8 @@ references:
     value: 1.0
     tolerance: 0.5
     why: "about one"
+    ci: false
+    ci_why: "one snapshot of a few hundred bonds"
   - id: fig13.alpha
     quantity: power-law exponent alpha of P(f_n) for 0.1 <f> < f_n < <f>
     source: Eq. force_pdf, Fig. 13
@@ -125,6 +158,8 @@ references:
     value: 0.4
     tolerance: 0.15
     why: the paper gives one digit ("~0.4"); a snapshot of a few thousand bonds fits it to +-0.05
+    ci: false
+    ci_why: "a force distribution of a few hundred bonds"
   - id: fig13.beta
     quantity: exponential decay beta of P(f_n) for f_n > <f>
     source: Eq. force_pdf, Fig. 13
@@ -133,6 +168,8 @@ references:
     value: 0.16
     tolerance: 0.15
     why: the paper gives one digit ("~0.16"); a snapshot of a few thousand bonds fits it to +-0.05
+    ci: false
+    ci_why: "a force distribution of a few hundred bonds"
   - id: fig13.gamma
     quantity: slope gamma of P(f_n) in f_n / <f> over the tensile range
     source: Eq. force_pdf, Fig. 13
@@ -141,6 +178,8 @@ references:
     value: 0.15
     tolerance: 0.15
     why: the paper gives one digit ("~0.15"); the tensile window holds the fewest forces
+    ci: false
+    ci_why: "a force distribution of a few hundred bonds"
   - id: fig13.robust
     quantity: largest range of alpha, beta or gamma over the snapshots from <d> on (force-pdf case)
     source: Fig. 13 ("robust during shear")
@@ -148,6 +187,8 @@ references:
     compare: below
     value: 0.15
     why: a spread wider than the band each exponent is judged in would make a one-snapshot verdict a matter of luck
+    ci: false
+    ci_why: "a force distribution of a few hundred bonds"
   - id: fig14.strong_axis
     quantity: angle of the strong bonds' principal direction to the horizontal, vertical plane along the shear (deg)
     source: Fig. 14(b) ("longest axis oriented at 45 deg to the horizontal")
@@ -156,6 +197,8 @@ references:
     value: 45
     tolerance: 15
     why: read off a polar diagram; 15 deg is a bin and a half of the paper's plot and the scatter of one snapshot
+    ci: false
+    ci_why: "polar diagrams of a few hundred bonds"
   - id: fig14.tensile_perpendicular
     quantity: angle between the tensile and the strong bonds' principal directions (deg)
     source: Fig. 14(b) ("perpendicular to that of strong compressive bonds")
@@ -164,6 +207,8 @@ references:
     value: 90
     tolerance: 20
     why: as above, for two axes
+    ci: false
+    ci_why: "polar diagrams of a few hundred bonds"
   - id: fig14.weak_isotropic
     quantity: anisotropy of weak bonds over that of strong bonds (vertical plane)
     source: Fig. 14(b) ("weak compressive bonds have a nearly isotropic distribution")
@@ -171,6 +216,8 @@ references:
     compare: below
     value: 0.5
     why: '"nearly isotropic" against "pronounced anisotropy": at most half as anisotropic'
+    ci: false
+    ci_why: "polar diagrams of a few hundred bonds"
   - id: fig14.shear_plane_isotropic
     quantity: anisotropy of all bonds in the shear plane over that in the vertical plane
     source: Fig. 14(a) ("nearly isotropic along the shear plane")
@@ -178,6 +225,8 @@ references:
     compare: below
     value: 0.5
     why: as above
+    ci: false
+    ci_why: "polar diagrams of a few hundred bonds"
   - id: text.methods_nearly_identical
     quantity: "|tau_m(method 1) - tau_m(method 2)| / tau_m(method 1)"
     source: Simulations, liquid redistribution ("nearly identical results")
@@ -185,6 +234,8 @@ references:
     compare: below
     value: 0.1
     why: the two runs' steady states fluctuate by 5 to 10 %; more than 10 % apart is not "nearly identical"
+    ci: true
+    ci_why: "both redistribution methods on one and the same sample: a difference is the method's, not the cell's"
   - id: table2.c_th
     quantity: c_th by Eq. cth from each card against Table II
     source: Table II
@@ -194,6 +245,8 @@ references:
     why: >-
       Eq. cth is linear in s, and the cards' s match Table II's two-digit values within 0.8 % (0.796 for
       0.79); Table II also rounds c_th to three digits (118 for the 118.5 that s = 0.79 gives): 1.5 %
+    ci: true
+    ci_why: "Eq. cth from the material cards alone, no simulation"
   - id: speed.chosen_within
     quantity: worst change of c or mu that a quick-profile knob value makes, over validation's tolerance for it
     source: workbench (issue 7, "the cheapest scene whose c and mu stay within the tolerances that validation/ holds")
@@ -204,3 +257,5 @@ references:
       1 is the tolerance itself (fig10.c_m's relative band for c, fig10.mu's absolute band for mu, read
       from this file): a chosen value moving c or mu by more would make the quick profile fail checks
       the paper scene passes
+    ci: false
+    ci_why: "judges the quick profile's savings; the test profile's study is one knob on a tiny cell"

@@ -24,6 +24,7 @@ struct ValidateOptions {
   std::string references = std::string(PENDULAR_SOURCE_DIR) + "/validation/references.yaml";
   std::string cards = std::string(PENDULAR_SOURCE_DIR) + "/materials/cards";
   std::vector<std::string> manifests;  // empty: the repository's experiments/*.yaml
+  bool ci = false;                     // only the checks references.yaml marks `ci: true`, each must pass
 };
 
 // "line N: stored '...', now '...'" for the first line where two texts differ.
@@ -104,6 +105,7 @@ int run_validate(const ValidateOptions& o) {
   std::size_t passed = 0, failed = 0, not_run = 0;
   fmt::print("| check | verdict | measured | reference | margin | source | detail |\n| --- | --- | --- | --- | --- | --- | --- |\n");
   for (const auto& c : checks) {
+    if (o.ci && !c.ci) continue;
     (c.verdict == Verdict::pass ? passed : c.verdict == Verdict::fail ? failed : not_run)++;
     const std::string reference =
         c.compare == "relative"   ? fmt::format("{:g} +- {:g} %", c.reference, 100 * c.tolerance)
@@ -118,15 +120,17 @@ int run_validate(const ValidateOptions& o) {
       fmt::print("| {} | {} | {:.4g} | {} | {:+.3g} | {} | {} |\n", c.id, verdict_name(c.verdict), c.measured, reference,
                  c.margin, c.source, c.detail);
   }
-  fmt::print("\nvalidate: {} passed, {} failed, {} not run\n", passed, failed, not_run);
-  return failed > 0 ? 1 : 0;
+  fmt::print("\nvalidate: {} passed, {} failed, {} not run{}\n", passed, failed, not_run,
+             o.ci ? " (the CI stage's checks: references.yaml, ci: true)" : "");
+  // In the CI stage a check that could not run fails too: its result is missing.
+  return failed > 0 || (o.ci && not_run > 0) ? 1 : 0;
 }
 }  // namespace
 
 void register_validate(CLI::App& app, std::function<int()>& run) {
   auto o = std::make_shared<ValidateOptions>();
   CLI::App* cmd = app.add_subcommand("validate", "Check a results directory against the paper's reference values");
-  cmd->footer("Example (exit 0 all pass, 1 a check fails, 2 stale or damaged result files):\n  build/pendular validate results");
+  cmd->footer("Examples (exit 0 all pass, 1 a check fails, 2 stale or damaged result files):\n  build/pendular validate results\n  build/pendular validate results --ci");
   cmd->add_option("results", o->results, "Results directory (as written by run)")->required()->check(CLI::ExistingDirectory);
   cmd->add_option("--references", o->references, "Reference values")->check(CLI::ExistingFile);
   cmd->add_option("--cards", o->cards, "Directory of material cards")->check(CLI::ExistingDirectory);
@@ -134,6 +138,9 @@ void register_validate(CLI::App& app, std::function<int()>& run) {
                   "Manifest the results must come from (repeatable; default: the repository's experiments/*.yaml); "
                   "case files of the same experiment made from other inputs are refused")
       ->check(CLI::ExistingFile);
+  cmd->add_flag("--ci", o->ci,
+                "Judge only the checks references.yaml marks for the CI stage (ci: true), which the test profile supports; "
+                "exit 1 if any fails or is not run");
   cmd->callback([&run, o] { run = [o] { return run_validate(*o); }; });
 }
 

@@ -25,8 +25,8 @@ std::filesystem::path crafted_results(const std::string& name, const std::vector
 std::filesystem::path references() {
   const auto path = std::filesystem::temp_directory_path() / "pendular-crafted-references.yaml";
   std::ofstream(path) << R"(references:
-  - {id: kappa, quantity: kappa, source: test, why: test, measure: capillary-law.kappa_mean, compare: relative, value: 0.4, tolerance: 0.03}
-  - {id: methods, quantity: methods, source: test, why: test, measure: method-compare.relative_difference, compare: below, value: 0.1}
+  - {id: kappa, quantity: kappa, source: test, why: test, measure: capillary-law.kappa_mean, compare: relative, value: 0.4, tolerance: 0.03, ci: true, ci_why: test}
+  - {id: methods, quantity: methods, source: test, why: test, measure: method-compare.relative_difference, compare: below, value: 0.1, ci: false, ci_why: test}
 )";
   return path;
 }
