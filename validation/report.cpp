@@ -256,15 +256,23 @@ std::vector<ReportFigure> draw_figures(const fs::path& results, const fs::path& 
     plots::draw(loci);
     figures.push_back(ra);
     std::vector<std::vector<double>> rows;
-    for (const auto& p : a->cohesion) rows.push_back({p.water_content, p.fit.intercept, p.fit.intercept_error});
+    for (const auto& p : a->cohesion)
+      rows.push_back({p.water_content, p.fit.intercept, p.fit.intercept_error, p.load_fit.intercept, p.load_fit.intercept_error,
+                      p.fit.slope, p.load_fit.slope});
     const fs::path csv = dir / "fig10b.csv";
-    plots::write_csv(csv, "water_content,c_Pa,c_error_Pa", rows);
+    plots::write_csv(csv, "water_content,c_Pa,c_error_Pa,c_load_only_Pa,c_load_only_error_Pa,mu,mu_load_only", rows);
     plots::Figure cw{dir / "fig10b", "Fig. 10(b): Coulomb cohesion against water content", "w", "c (Pa)", true,
-                     {{csv, 1, 2, "c(w), Mohr-Coulomb intercepts", "linespoints pointsize 1.5"}},
+                     {{csv, 1, 2, "c(w), sigma at the shear plane (N/S + weight above / S; the checks')", "linespoints pointsize 1.5"},
+                      {csv, 1, 4, "c(w), sigma = N/S (the load on top alone)", "linespoints pointsize 1.2 dashtype 3"}},
                      paper_lines(checks, {{"fig10.c_m", "c_m"}}, " Pa")};
     plots::draw(cw);
     figures.push_back({"Fig. 10(b)", "Coulomb cohesion c(w); the paper saturates at c_m = " + paper_value(checks, "fig10.c_m", " Pa") +
-                                         " by w_m < " + paper_value(checks, "fig10.w_m") + " (check fig10.w_m).", dir / "fig10b.png", {csv}});
+                                         " by w_m < " + paper_value(checks, "fig10.w_m") + " (check fig10.w_m). Two readings of sigma: "
+                                         "the experiments' N/S + rho g h (at the shear plane, which the checks use, since Table II "
+                                         "judges simulations and experiments by one model) and N/S alone (the paper's words for its "
+                                         "simulations, a constant load on top); they differ by about mu times the weight above the "
+                                         "plane over S. Both fits are in fig10b.csv and in `pendular analyze`.",
+                       dir / "fig10b.png", {csv}});
     // Fig. 13: the normal force distribution of the last snapshot, on three scales.
     if (const CaseStrength* c = pick("force-pdf")) {
       const SnapshotForces s = last_snapshot_forces(c->file);

@@ -126,20 +126,23 @@ std::vector<ExperimentAnalysis> analyze_results(const std::filesystem::path& res
     if (a.cases.empty() && a.skipped.empty()) continue;
     // Mohr-Coulomb per water content and method (all bonds kept), over two or more confining stresses.
     struct Points {
-      std::vector<double> sigma, tau, load;
+      std::vector<double> sigma, tau, load, top;  // top: each case's N / S
     };
     std::map<std::pair<double, int>, Points> groups;
     for (const auto& c : a.cases)
       if (c.bond_removal_fraction == 0.0) {
         Points& g = groups[{c.water_content, c.method}];
         g.sigma.push_back(c.sigma);
+        g.top.push_back(c.confining_stress);
         g.tau.push_back(c.tau.mean);
         if (std::find(g.load.begin(), g.load.end(), c.confining_stress) == g.load.end()) g.load.push_back(c.confining_stress);
       }
     std::vector<double> water, cohesion;
     for (const auto& [key, g] : groups) {
       if (g.load.size() < 2) continue;
-      a.cohesion.push_back({key.first, key.second, fit_line(g.sigma, g.tau)});
+      // docs/physics.md, "Mohr-Coulomb": sigma = N/S + the weight above the plane over S, as the paper
+      // defines it for its experiments; the fit against N/S alone is kept beside it.
+      a.cohesion.push_back({key.first, key.second, fit_line(g.sigma, g.tau), fit_line(g.top, g.tau)});
       water.push_back(key.first);
       cohesion.push_back(a.cohesion.back().fit.intercept);
     }

@@ -34,7 +34,8 @@ struct CaseStrength {
 struct CohesionPoint {
   double water_content = 0;
   int method = 1;
-  LineFit fit;  // slope mu, intercept c (Pa)
+  LineFit fit;       // slope mu, intercept c (Pa), against sigma at the shear plane: (N + W_above) / S
+  LineFit load_fit;  // the same against the load on top alone, N / S (the paper's words for its simulations)
 };
 
 struct ExperimentAnalysis {

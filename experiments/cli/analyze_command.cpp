@@ -21,7 +21,9 @@ int run_analyze(const std::string& results) {
   }
   std::string cases_csv = "experiment,case,confining_stress_Pa,sigma_Pa,water_content,method,bond_removal_fraction,"
                           "tau_m_Pa,tau_sd_Pa,tau_peak_Pa,z_contact_compressive,z_contact_tensile,z_gap,gap_bond_fraction\n";
-  std::string cohesion_csv = "experiment,water_content,method,mu,mu_error,c_Pa,c_error_Pa,points\n";
+  std::string cohesion_csv =
+      "experiment,water_content,method,mu,mu_error,c_Pa,c_error_Pa,points,mu_load_only,mu_load_only_error,c_load_only_Pa,"
+      "c_load_only_error_Pa\n";
   for (const auto& a : analyses) {
     fmt::print("## {}\n\n{} case file(s): {} reduced, {} skipped\n\n| case | sigma (Pa) | tau_m (Pa) | sd | peak | z c+ | z c- | z- | gap bonds |\n"
                "| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n", a.experiment,
@@ -37,12 +39,17 @@ int run_analyze(const std::string& results) {
     }
     for (const auto& problem : a.skipped) fmt::print("- skipped {}\n", problem);
     if (!a.cohesion.empty()) {
-      fmt::print("\n| w | method | mu | c (Pa) |\n| --- | --- | --- | --- |\n");
+      // sigma two ways (docs/physics.md, "Mohr-Coulomb"): at the shear plane, N/S + the weight above
+      // over S (what the checks use), and the load on top alone, N/S.
+      fmt::print("\n| w | method | mu | c (Pa) | mu, sigma = N/S | c (Pa), sigma = N/S |\n| --- | --- | --- | --- | --- | --- |\n");
       for (const auto& p : a.cohesion) {
-        fmt::print("| {:g} | {} | {:.3f} +- {:.3f} | {:.1f} +- {:.1f} |\n", p.water_content, p.method, p.fit.slope,
-                   p.fit.slope_error, p.fit.intercept, p.fit.intercept_error);
-        cohesion_csv += fmt::format("{},{:g},{},{:.6g},{:.6g},{:.6g},{:.6g},{}\n", a.experiment, p.water_content, p.method,
-                                    p.fit.slope, p.fit.slope_error, p.fit.intercept, p.fit.intercept_error, p.fit.points);
+        fmt::print("| {:g} | {} | {:.3f} +- {:.3f} | {:.1f} +- {:.1f} | {:.3f} +- {:.3f} | {:.1f} +- {:.1f} |\n", p.water_content,
+                   p.method, p.fit.slope, p.fit.slope_error, p.fit.intercept, p.fit.intercept_error, p.load_fit.slope,
+                   p.load_fit.slope_error, p.load_fit.intercept, p.load_fit.intercept_error);
+        cohesion_csv += fmt::format("{},{:g},{},{:.6g},{:.6g},{:.6g},{:.6g},{},{:.6g},{:.6g},{:.6g},{:.6g}\n", a.experiment,
+                                    p.water_content, p.method, p.fit.slope, p.fit.slope_error, p.fit.intercept,
+                                    p.fit.intercept_error, p.fit.points, p.load_fit.slope, p.load_fit.slope_error,
+                                    p.load_fit.intercept, p.load_fit.intercept_error);
       }
       fmt::print("\nc_m = {:.1f} Pa (largest c), w_m = {:g} (smallest w with c >= 0.9 c_m)\n", a.saturated_cohesion,
                  a.saturation_water_content);

@@ -45,6 +45,11 @@ done
 grep -Eq "^\| speed.chosen_within \| (pass|fail) \| [0-9.e+-]+ \|" "$report/report.md" ||
   fail "the study's check gave no verdict: $(grep '^| speed.chosen_within |' "$report/report.md")"
 grep -q "^| table2.c_th | pass" "$report/report.md" || fail "no Table II verdict"
+# sigma two ways: against N/S alone the intercept is higher by about mu times the weight above the
+# shear plane over S, so with mu > 0 every c_load_only exceeds its c.
+head -1 "$report/fig10b.csv" | grep -q "c_load_only_Pa" || fail "fig10b.csv has no fit against N/S alone"
+awk -F, 'NR > 1 {n++; if (!($6 > 0 && $4 > $2)) bad++} END {exit !(n >= 1 && bad == 0)}' "$report/fig10b.csv" ||
+  fail "a fit against N/S alone has no higher intercept than at the shear plane: $(cat "$report/fig10b.csv")"
 grep -q "data:image/png;base64," "$report/report.html" || fail "the HTML does not embed its figures"
 grep -q "checks: \*\*" "$report/report.md" || fail "no summary line"
 # The first screen: one row per figure and table of the paper, each with its checks' verdicts.
