@@ -192,8 +192,29 @@ const std::map<std::string, Measure>& measures() {
          return std::nullopt;
        }},
       {"stress-strain.common_rise",
-       // Fig. 9: dry and wet rise together at first. The tau (dry) up to which the two curves agree:
-       // the last record before they part by more than a quarter (or 10 Pa) for three records running.
+       // Fig. 9: dry and wet rise together at first. The tau (dry) up to which the two curves agree,
+       // parting judged against the steady wet-dry difference (the cohesion the wet case gains): the
+       // last record before |wet - dry| exceeds half of |tau_m wet - tau_m dry| for three records running.
+       [](Results& r) -> std::optional<Measurement> {
+         const ExperimentAnalysis* a = r.experiment("stress-strain");
+         if (!a) return std::nullopt;
+         const DryWet p = dry_and_wet(*a);
+         if (!p.dry || !p.wet || p.dry->distance.size() < 4) return std::nullopt;
+         const double steady_difference = std::abs(p.wet->tau.mean - p.dry->tau.mean);
+         if (!(steady_difference > 0)) return std::nullopt;
+         const auto& d = p.dry->distance;
+         std::size_t apart = 0, k = 1;
+         for (; k < d.size() && apart < 3; ++k) {
+           const double dry = p.dry->tau_series[k], wet = tau_at(*p.wet, d[k]);
+           apart = std::abs(wet - dry) > 0.5 * steady_difference ? apart + 1 : 0;
+         }
+         const std::size_t last_common = k >= apart + 1 ? k - apart - 1 : 0;
+         return Measurement{p.dry->tau_series[last_common], {}, {},
+                            "curves part at delta_l = " + format(d[last_common] * 1e3) + " mm (half the steady difference, " +
+                                format(steady_difference) + " Pa)"};
+       }},
+      {"stress-strain.common_rise_quarter",
+       // The previous reading: part when they differ by more than a quarter of tau (dry) or 10 Pa.
        [](Results& r) -> std::optional<Measurement> {
          const ExperimentAnalysis* a = r.experiment("stress-strain");
          if (!a) return std::nullopt;
@@ -210,8 +231,32 @@ const std::map<std::string, Measure>& measures() {
                             "curves part at delta_l = " + format(d[last_common] * 1e3) + " mm"};
        }},
       {"stress-strain.steady_onset",
-       // Fig. 9: the steady state is reached by delta_l ~ <d>: where the 5-record moving mean of tau
-       // first reaches 90 % of tau_m, over <d>, the later of the dry and the wet case.
+       // Fig. 9: "the steady state is reached at delta_l ~ <d>": reached means stays. The first
+       // distance from which the 5-record moving mean of tau stays within tau_m +- its standard
+       // deviation to the end of the run, over <d>, the later of the dry and the wet case.
+       [](Results& r) -> std::optional<Measurement> {
+         const ExperimentAnalysis* a = r.experiment("stress-strain");
+         if (!a || a->cases.empty()) return std::nullopt;
+         double latest = 0;
+         std::string detail;
+         for (const auto& c : a->cases) {
+           const auto& t = c.tau_series;
+           if (t.size() < 5) return std::nullopt;
+           const double low = c.tau.mean - c.tau.standard_deviation, high = c.tau.mean + c.tau.standard_deviation;
+           std::size_t first_inside = t.size();  // of the moving means' centres, scanning back from the end
+           for (std::size_t k = t.size() - 1; k >= 4; --k) {
+             const double mean = (t[k] + t[k - 1] + t[k - 2] + t[k - 3] + t[k - 4]) / 5;
+             if (mean < low || mean > high) break;
+             first_inside = k - 2;
+           }
+           const double onset = first_inside < t.size() ? c.distance[first_inside] : c.distance.back();
+           latest = std::max(latest, onset / c.mean_diameter);
+           detail += (detail.empty() ? "" : ", ") + c.id + " " + format(std::round(100 * onset / c.mean_diameter) / 100) + " <d>";
+         }
+         return Measurement{latest, {}, {}, detail + " (stays within tau_m +- sd)"};
+       }},
+      {"stress-strain.steady_onset_first_reach",
+       // The previous reading: where the 5-record moving mean of tau first reaches 90 % of tau_m.
        [](Results& r) -> std::optional<Measurement> {
          const ExperimentAnalysis* a = r.experiment("stress-strain");
          if (!a || a->cases.empty()) return std::nullopt;
@@ -394,6 +439,36 @@ const char* verdict_name(Verdict verdict) {
   return verdict == Verdict::pass ? "pass" : verdict == Verdict::fail ? "fail" : "not run";
 }
 
+// The verdict of one measurement against a check's reference and band.
+void judge(CheckResult& c, const Measurement& measurement) {
+  const Measurement* m = &measurement;
+  c.detail = m->detail;
+  c.measured = m->value;
+  if (c.compare == "relative") c.margin = c.tolerance - std::abs(m->value - c.reference) / std::abs(c.reference);
+  if (c.compare == "absolute") c.margin = c.tolerance - std::abs(m->value - c.reference);
+  if (c.compare == "below") c.margin = c.reference - m->value;
+  if (c.compare == "above") c.margin = m->value - c.reference;
+  if (c.compare == "card") c.margin = c.tolerance - m->value;
+  if (c.compare == "rises-then-saturates") {
+    // Rises overall, and the rise over the last decade of w is under the check's fraction of the first decade's.
+    const auto& w = m->x;
+    const auto& z = m->y;
+    auto z_at = [&](double target) {
+      for (std::size_t k = 1; k < w.size(); ++k)
+        if (w[k] >= target) {
+          const double t = (std::log(target) - std::log(w[k - 1])) / (std::log(w[k]) - std::log(w[k - 1]));
+          return z[k - 1] + t * (z[k] - z[k - 1]);
+        }
+      return z.back();
+    };
+    const double first = z_at(w.front() * 10) - z.front(), last = z.back() - z_at(w.back() / 10);
+    c.measured = first > 0 ? last / first : INFINITY;
+    c.margin = z.back() > z.front() ? c.reference - c.measured : -1.0;
+    c.detail += ", last-decade rise / first-decade rise";
+  }
+  c.verdict = c.margin >= 0 ? Verdict::pass : Verdict::fail;
+}
+
 std::vector<CheckResult> check_results(const std::filesystem::path& results, const std::filesystem::path& references,
                                        const std::filesystem::path& cards,
                                        const std::map<std::string, AnalysisSpec>& analyses) {
@@ -413,6 +488,14 @@ std::vector<CheckResult> check_results(const std::filesystem::path& results, con
     const bool needs_tolerance = c.compare == "relative" || c.compare == "absolute" || c.compare == "card";
     c.tolerance = needs_tolerance ? entry.number("tolerance") : entry.number_or("tolerance", 0.0);
     // Every check says whether the CI stage judges it, and why: a silent default would hide the choice.
+    std::optional<std::string> previous_measure;
+    if (auto previous = entry.optional_section("previous")) {
+      previous_measure = previous->text("measure");
+      c.previous_reading = previous->text("reading");
+      c.changed_because = previous->text("changed_because");
+      previous->require(measures().count(*previous_measure) == 1, "measure", "unknown measurement '" + *previous_measure + "'");
+      previous->finish();
+    }
     const std::string in_ci = entry.choice("ci", {"true", "false"});
     c.ci = in_ci == "true";
     c.ci_why = entry.text("ci_why");
@@ -430,31 +513,20 @@ std::vector<CheckResult> check_results(const std::filesystem::path& results, con
       out.push_back(c);
       continue;
     }
-    c.detail = m->detail;
-    c.measured = m->value;
-    if (c.compare == "relative") c.margin = c.tolerance - std::abs(m->value - c.reference) / std::abs(c.reference);
-    if (c.compare == "absolute") c.margin = c.tolerance - std::abs(m->value - c.reference);
-    if (c.compare == "below") c.margin = c.reference - m->value;
-    if (c.compare == "above") c.margin = m->value - c.reference;
-    if (c.compare == "card") c.margin = c.tolerance - m->value;
-    if (c.compare == "rises-then-saturates") {
-      // Rises overall, and the rise over the last decade of w is under a third of the first decade's.
-      const auto& w = m->x;
-      const auto& z = m->y;
-      auto z_at = [&](double target) {
-        for (std::size_t k = 1; k < w.size(); ++k)
-          if (w[k] >= target) {
-            const double t = (std::log(target) - std::log(w[k - 1])) / (std::log(w[k]) - std::log(w[k - 1]));
-            return z[k - 1] + t * (z[k] - z[k - 1]);
-          }
-        return z.back();
-      };
-      const double first = z_at(w.front() * 10) - z.front(), last = z.back() - z_at(w.back() / 10);
-      c.measured = first > 0 ? last / first : INFINITY;
-      c.margin = z.back() > z.front() ? c.reference - c.measured : -1.0;
-      c.detail += ", last-decade rise / first-decade rise";
+    judge(c, *m);
+    if (previous_measure) {  // the previous reading, judged with the same reference and band
+      std::optional<Measurement> before;
+      try {
+        before = measures().at(*previous_measure)(data);
+      } catch (const std::exception&) {
+      }
+      if (before) {
+        CheckResult old = c;
+        judge(old, *before);
+        c.previous_verdict = old.verdict;
+        c.previous_measured = old.measured;
+      }
     }
-    c.verdict = c.margin >= 0 ? Verdict::pass : Verdict::fail;
     out.push_back(c);
   }
   root.finish();

@@ -2,6 +2,7 @@
 // Turns a results directory into verdicts against the reference values of validation/references.yaml.
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,11 @@ struct CheckResult {
   double measured = 0;
   double margin = 0;    // how far inside (> 0) or outside (< 0) the band, in the comparison's units
   std::string detail;   // what was measured from which file, or why it could not be
+  // A check whose reading of the paper changed keeps the previous one for a release: what it was,
+  // why it changed, and what it gives on these results.
+  std::string previous_reading, changed_because;
+  std::optional<Verdict> previous_verdict;
+  double previous_measured = 0;
   bool ci = false;      // judged by the CI validation stage (validate --ci on the test profile)
   std::string ci_why;   // why it is, or is not
 };

@@ -57,6 +57,13 @@ references:
     quantity: tau (dry) up to which the dry and wet (w = 0.01) curves rise together, 300 Pa (Pa)
     source: Fig. 9 ("an initial elastic rise common to dry and wet", up to about 75 Pa)
     measure: stress-strain.common_rise
+    previous:
+      measure: stress-strain.common_rise_quarter
+      reading: the curves part where they differ by more than a quarter of tau (dry) or 10 Pa
+      changed_because: >-
+        the paper's "rise common to dry and wet" ends where the wet curve starts to carry its cohesion,
+        so the parting is judged against the steady wet-dry difference (half of it), not against tau
+        itself, which made the reading depend on the level of tau rather than on the cohesion
     compare: relative
     value: 75
     tolerance: 0.5
@@ -64,9 +71,16 @@ references:
     ci: false
     ci_why: "a 14 mm cell's curves are too noisy to part at a point"
   - id: fig9.steady_onset
-    quantity: shear distance where tau reaches its steady state, over <d> (later of dry and wet)
+    quantity: shear distance from which tau stays in its steady band (tau_m +- sd), over <d> (later of dry and wet)
     source: Fig. 9 ("the steady state is reached at delta_l ~ <d>")
     measure: stress-strain.steady_onset
+    previous:
+      measure: stress-strain.steady_onset_first_reach
+      reading: where the 5-record moving mean of tau first reaches 90 % of tau_m
+      changed_because: >-
+        "the steady state is reached at delta_l ~ <d>": a state is reached when tau stays in it, so the
+        onset is the first distance after which the moving mean stays within tau_m +- its fluctuation;
+        the first crossing of 90 % was a point on the rising side, before the steady state
     compare: absolute
     value: 1.0
     tolerance: 0.75

@@ -737,11 +737,17 @@ ReportSummary write_report(const ReportInputs& in) {
     const std::string reference = reference_text(c);
     const std::string measured = c.verdict == Verdict::not_run ? "" : num(c.measured);
     const std::string margin = c.verdict == Verdict::not_run ? "" : num(c.margin, 3);
+    // A changed reading shows the previous one's verdict beside the new, for one release.
+    std::string why = c.why;
+    if (!c.previous_reading.empty())
+      why += " Reading changed (previous: " + c.previous_reading + ", which gives " +
+             (c.previous_verdict ? std::string(verdict_name(*c.previous_verdict)) + " at " + num(c.previous_measured) : std::string("not run")) +
+             "): " + c.changed_because;
     md << "| " << c.id << " | " << verdict_name(c.verdict) << " | " << measured << " | " << reference << " | " << margin << " | "
-       << c.source << " | " << c.why << " |\n";
+       << c.source << " | " << why << " |\n";
     html << "<tr style='background:" << (c.verdict == Verdict::pass ? colour_pass : c.verdict == Verdict::fail ? colour_fail : colour_none)
          << "'><td>" << c.id << "</td><td>" << verdict_name(c.verdict) << "</td><td>" << measured << "</td><td>" << escape(reference)
-         << "</td><td>" << margin << "</td><td>" << escape(c.source) << "</td><td>" << escape(c.why) << "</td></tr>";
+         << "</td><td>" << margin << "</td><td>" << escape(c.source) << "</td><td>" << escape(why) << "</td></tr>";
   }
   html << "</table>";
 
