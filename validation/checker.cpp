@@ -436,7 +436,7 @@ const std::map<std::string, Measure>& measures() {
 }  // namespace
 
 const char* verdict_name(Verdict verdict) {
-  return verdict == Verdict::pass ? "pass" : verdict == Verdict::fail ? "fail" : "not run";
+  return verdict == Verdict::pass ? "pass" : verdict == Verdict::fail ? "fail" : verdict == Verdict::conflict ? "conflicts with the paper" : "not run";
 }
 
 // The verdict of one measurement against a check's reference and band.
@@ -496,6 +496,7 @@ std::vector<CheckResult> check_results(const std::filesystem::path& results, con
       previous->require(measures().count(*previous_measure) == 1, "measure", "unknown measurement '" + *previous_measure + "'");
       previous->finish();
     }
+    c.conflict = entry.text_or("conflict", "");
     const std::string in_ci = entry.choice("ci", {"true", "false"});
     c.ci = in_ci == "true";
     c.ci_why = entry.text("ci_why");
@@ -514,6 +515,10 @@ std::vector<CheckResult> check_results(const std::filesystem::path& results, con
       continue;
     }
     judge(c, *m);
+    if (!c.conflict.empty()) {  // judged, but the band is the paper contradicting itself: counted apart
+      c.band_verdict = c.verdict;
+      c.verdict = Verdict::conflict;
+    }
     if (previous_measure) {  // the previous reading, judged with the same reference and band
       std::optional<Measurement> before;
       try {

@@ -10,7 +10,9 @@
 
 namespace pendular {
 
-enum class Verdict { pass, fail, not_run };
+// conflict: the paper's own numbers contradict the reading the check judges (its arithmetic is in
+// references.yaml, `conflict`); counted apart from pass and fail, with what the band alone gives.
+enum class Verdict { pass, fail, not_run, conflict };
 
 struct CheckResult {
   std::string id, quantity, source, why, compare, measure;
@@ -24,6 +26,8 @@ struct CheckResult {
   std::string previous_reading, changed_because;
   std::optional<Verdict> previous_verdict;
   double previous_measured = 0;
+  std::string conflict;                 // the arithmetic by which the paper contradicts itself here
+  std::optional<Verdict> band_verdict;  // for a conflict: what the band alone gives
   bool ci = false;      // judged by the CI validation stage (validate --ci on the test profile)
   std::string ci_why;   // why it is, or is not
 };

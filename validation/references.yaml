@@ -152,6 +152,11 @@ references:
     compare: below
     value: 0.15
     why: the paper's bound
+    conflict: >-
+      the paper's own z = 8 at w = 0.01 (phi = 0.6) with under 15 % of the bonds across a gap needs more
+      than 0.85 x 8 = 6.8 contacts per grain, above the 6 of a frictionless isostatic packing, which
+      frictional grains do not reach (ours 5.1 to 5.6); the bound can hold only where z is lower, at the
+      smallest water contents
     ci: false
     ci_why: "one snapshot of a few hundred bonds, and the paper's own numbers conflict here (docs/experiments.md)"
   - id: fig12.z_gap
@@ -162,6 +167,10 @@ references:
     value: 1.0
     tolerance: 0.5
     why: "about one"
+    conflict: >-
+      with the paper's own z = 8 at w = 0.01, one gap bond per grain leaves 7 contacts per grain, above
+      the 6 of a frictionless isostatic packing, which frictional grains do not reach (ours 5.1 to 5.6):
+      z^- about 1 and z = 8 cannot both hold there; they can at the smallest water contents
     ci: false
     ci_why: "one snapshot of a few hundred bonds"
   - id: fig13.alpha

@@ -500,8 +500,11 @@ void paper_summary(const std::vector<CheckResult>& checks, const std::vector<Rep
       says += (says.empty() ? "" : "; ") + name + " " + reference_text(*c);
       ours += (ours.empty() ? "" : "; ") + name + " " + (c->verdict == Verdict::not_run ? std::string("not run") : num(c->measured, 3));
     }
+    std::size_t conflicting = 0;
+    for (const CheckResult* c : mine) conflicting += c->verdict == Verdict::conflict;
     const std::string verdict = mine.empty() ? "no check (the paper shows pictures)"
-                                             : std::to_string(passed) + " of " + std::to_string(mine.size()) + " pass";
+                                             : std::to_string(passed) + " of " + std::to_string(mine.size()) + " pass" +
+                                                   (conflicting ? ", " + std::to_string(conflicting) + " conflict with the paper's own numbers" : "");
     const char* colour = mine.empty() ? colour_none : failed > 0 ? colour_fail : passed == mine.size() ? colour_pass : colour_none;
     const ReportFigure* shown = nullptr;
     for (const auto& f : figures)
@@ -668,7 +671,11 @@ ReportSummary write_report(const ReportInputs& in) {
   std::sort(table.begin(), table.end(), [](auto& a, auto& b) { return a.material < b.material; });
 
   ReportSummary summary;
-  for (const auto& c : checks) (c.verdict == Verdict::pass ? summary.passed : c.verdict == Verdict::fail ? summary.failed : summary.not_run)++;
+  for (const auto& c : checks)
+    (c.verdict == Verdict::pass   ? summary.passed
+     : c.verdict == Verdict::fail ? summary.failed
+     : c.verdict == Verdict::conflict ? summary.conflicts
+                                      : summary.not_run)++;
   summary.figures = figures.size();
   for (const auto& [id, study] : studies) summary.figures += study && !study->points.empty() ? 1 : 0;
 
@@ -684,10 +691,12 @@ ReportSummary write_report(const ReportInputs& in) {
   html << "<h1>pendular: reproduction of Richefeu, El Youssoufi &amp; Radjai, PRE 73, 051304 (2006)</h1>";
   std::ostringstream head;
   head << "Profile **" << in.profile << "**; checks: **" << summary.passed << " passed, " << summary.failed << " failed, "
-       << summary.not_run << " not run**; machine: " << machine_line(in.threads) << ".";
+       << summary.not_run << " not run**, " << summary.conflicts << " where the paper's own numbers conflict; machine: "
+       << machine_line(in.threads) << ".";
   md << head.str() << "\n\n";
   html << "<p>Profile <b>" << in.profile << "</b>; checks: <b>" << summary.passed << " passed, " << summary.failed << " failed, "
-       << summary.not_run << " not run</b>; machine: " << machine_line(in.threads) << ".</p>";
+       << summary.not_run << " not run</b>, " << summary.conflicts << " where the paper's own numbers conflict; machine: "
+       << machine_line(in.threads) << ".</p>";
 
   std::size_t stopped = 0;
   for (const auto& t : in.timings) stopped += t.failed;
@@ -736,17 +745,21 @@ ReportSummary write_report(const ReportInputs& in) {
   for (const auto& c : checks) {
     const std::string reference = reference_text(c);
     const std::string measured = c.verdict == Verdict::not_run ? "" : num(c.measured);
+    const std::string verdict = c.verdict == Verdict::conflict && c.band_verdict
+                                    ? std::string("conflicts with the paper (the band alone: ") + verdict_name(*c.band_verdict) + ")"
+                                    : std::string(verdict_name(c.verdict));
     const std::string margin = c.verdict == Verdict::not_run ? "" : num(c.margin, 3);
     // A changed reading shows the previous one's verdict beside the new, for one release.
     std::string why = c.why;
+    if (!c.conflict.empty()) why += " The paper contradicts itself here: " + c.conflict + ".";
     if (!c.previous_reading.empty())
       why += " Reading changed (previous: " + c.previous_reading + ", which gives " +
              (c.previous_verdict ? std::string(verdict_name(*c.previous_verdict)) + " at " + num(c.previous_measured) : std::string("not run")) +
              "): " + c.changed_because;
-    md << "| " << c.id << " | " << verdict_name(c.verdict) << " | " << measured << " | " << reference << " | " << margin << " | "
-       << c.source << " | " << why << " |\n";
+    md << "| " << c.id << " | " << verdict << " | " << measured << " | " << reference << " | " << margin << " | " << c.source
+       << " | " << why << " |\n";
     html << "<tr style='background:" << (c.verdict == Verdict::pass ? colour_pass : c.verdict == Verdict::fail ? colour_fail : colour_none)
-         << "'><td>" << c.id << "</td><td>" << verdict_name(c.verdict) << "</td><td>" << measured << "</td><td>" << escape(reference)
+         << "'><td>" << c.id << "</td><td>" << escape(verdict) << "</td><td>" << measured << "</td><td>" << escape(reference)
          << "</td><td>" << margin << "</td><td>" << escape(c.source) << "</td><td>" << escape(why) << "</td></tr>";
   }
   html << "</table>";

@@ -102,11 +102,11 @@ int run_validate(const ValidateOptions& o) {
   }
   const auto checks = check_results(o.results, o.references, o.cards,
                                     load_analysis_manifests(std::filesystem::path(PENDULAR_SOURCE_DIR) / "experiments"));
-  std::size_t passed = 0, failed = 0, not_run = 0;
+  std::size_t passed = 0, failed = 0, not_run = 0, conflicts = 0;
   fmt::print("| check | verdict | measured | reference | margin | source | detail |\n| --- | --- | --- | --- | --- | --- | --- |\n");
   for (const auto& c : checks) {
     if (o.ci && !c.ci) continue;
-    (c.verdict == Verdict::pass ? passed : c.verdict == Verdict::fail ? failed : not_run)++;
+    (c.verdict == Verdict::pass ? passed : c.verdict == Verdict::fail ? failed : c.verdict == Verdict::conflict ? conflicts : not_run)++;
     const std::string reference =
         c.compare == "relative"   ? fmt::format("{:g} +- {:g} %", c.reference, 100 * c.tolerance)
         : c.compare == "absolute" ? fmt::format("{:g} +- {:g}", c.reference, c.tolerance)
@@ -120,7 +120,7 @@ int run_validate(const ValidateOptions& o) {
       fmt::print("| {} | {} | {:.4g} | {} | {:+.3g} | {} | {} |\n", c.id, verdict_name(c.verdict), c.measured, reference,
                  c.margin, c.source, c.detail);
   }
-  fmt::print("\nvalidate: {} passed, {} failed, {} not run{}\n", passed, failed, not_run,
+  fmt::print("\nvalidate: {} passed, {} failed, {} not run, {} conflict with the paper's own numbers{}\n", passed, failed, not_run, conflicts,
              o.ci ? " (the CI stage's checks: references.yaml, ci: true)" : "");
   // In the CI stage a check that could not run fails too: its result is missing.
   return failed > 0 || (o.ci && not_run > 0) ? 1 : 0;
