@@ -106,6 +106,40 @@ DryWet dry_and_wet(const ExperimentAnalysis& a) {
   return out;
 }
 
+// The tau (dry) up to which dry and wet rise together: the last record before |wet - dry| exceeds
+// `apart_beyond(tau dry)` for three records running (Fig. 9).
+template <class Threshold>
+std::optional<Measurement> common_rise(const DryWet& p, Threshold apart_beyond, const std::string& note) {
+  if (!p.dry || !p.wet || p.dry->distance.size() < 4) return std::nullopt;
+  const auto& d = p.dry->distance;
+  std::size_t apart = 0, k = 1;
+  for (; k < d.size() && apart < 3; ++k) {
+    const double dry = p.dry->tau_series[k], wet = tau_at(*p.wet, d[k]);
+    apart = std::abs(wet - dry) > apart_beyond(dry) ? apart + 1 : 0;
+  }
+  const std::size_t last_common = k >= apart + 1 ? k - apart - 1 : 0;
+  return Measurement{p.dry->tau_series[last_common], {}, {}, "curves part at delta_l = " + format(d[last_common] * 1e3) + " mm" + note};
+}
+
+// The mean of the five records ending at k.
+double moving_mean(const std::vector<double>& t, std::size_t k) { return (t[k] + t[k - 1] + t[k - 2] + t[k - 3] + t[k - 4]) / 5; }
+
+// The later, over <d>, of the stress-strain cases' onsets of the steady state (Fig. 9).
+template <class Onset>
+std::optional<Measurement> latest_onset(Results& r, const std::string& note, Onset onset_of) {
+  const ExperimentAnalysis* a = r.experiment("stress-strain");
+  if (!a || a->cases.empty()) return std::nullopt;
+  double latest = 0;
+  std::string detail;
+  for (const auto& c : a->cases) {
+    const std::optional<double> onset = onset_of(c);
+    if (!onset) return std::nullopt;
+    latest = std::max(latest, *onset / c.mean_diameter);
+    detail += (detail.empty() ? "" : ", ") + c.id + " " + format(std::round(100 * *onset / c.mean_diameter) / 100) + " <d>";
+  }
+  return Measurement{latest, {}, {}, detail + note};
+}
+
 // Fig. 17: the half-bonds sample's cohesion (tau above dry) as a share of the full one's, early on
 // (0.05 to 0.3 <d>, after the first elastic jump).
 double early_share(const DryWet& p) {
@@ -199,81 +233,44 @@ const std::map<std::string, Measure>& measures() {
          const ExperimentAnalysis* a = r.experiment("stress-strain");
          if (!a) return std::nullopt;
          const DryWet p = dry_and_wet(*a);
-         if (!p.dry || !p.wet || p.dry->distance.size() < 4) return std::nullopt;
+         if (!p.dry || !p.wet) return std::nullopt;
          const double steady_difference = std::abs(p.wet->tau.mean - p.dry->tau.mean);
          if (!(steady_difference > 0)) return std::nullopt;
-         const auto& d = p.dry->distance;
-         std::size_t apart = 0, k = 1;
-         for (; k < d.size() && apart < 3; ++k) {
-           const double dry = p.dry->tau_series[k], wet = tau_at(*p.wet, d[k]);
-           apart = std::abs(wet - dry) > 0.5 * steady_difference ? apart + 1 : 0;
-         }
-         const std::size_t last_common = k >= apart + 1 ? k - apart - 1 : 0;
-         return Measurement{p.dry->tau_series[last_common], {}, {},
-                            "curves part at delta_l = " + format(d[last_common] * 1e3) + " mm (half the steady difference, " +
-                                format(steady_difference) + " Pa)"};
+         return common_rise(p, [&](double) { return 0.5 * steady_difference; },
+                            " (half the steady difference, " + format(steady_difference) + " Pa)");
        }},
       {"stress-strain.common_rise_quarter",
        // The previous reading: part when they differ by more than a quarter of tau (dry) or 10 Pa.
        [](Results& r) -> std::optional<Measurement> {
          const ExperimentAnalysis* a = r.experiment("stress-strain");
          if (!a) return std::nullopt;
-         const DryWet p = dry_and_wet(*a);
-         if (!p.dry || !p.wet || p.dry->distance.size() < 4) return std::nullopt;
-         const auto& d = p.dry->distance;
-         std::size_t apart = 0, k = 1;
-         for (; k < d.size() && apart < 3; ++k) {
-           const double dry = p.dry->tau_series[k], wet = tau_at(*p.wet, d[k]);
-           apart = std::abs(wet - dry) > std::max(0.25 * std::abs(dry), 10.0) ? apart + 1 : 0;
-         }
-         const std::size_t last_common = k >= apart + 1 ? k - apart - 1 : 0;
-         return Measurement{p.dry->tau_series[last_common], {}, {},
-                            "curves part at delta_l = " + format(d[last_common] * 1e3) + " mm"};
+         return common_rise(dry_and_wet(*a), [](double dry) { return std::max(0.25 * std::abs(dry), 10.0); }, "");
        }},
       {"stress-strain.steady_onset",
        // Fig. 9: "the steady state is reached at delta_l ~ <d>": reached means stays. The first
        // distance from which the 5-record moving mean of tau stays within tau_m +- its standard
        // deviation to the end of the run, over <d>, the later of the dry and the wet case.
        [](Results& r) -> std::optional<Measurement> {
-         const ExperimentAnalysis* a = r.experiment("stress-strain");
-         if (!a || a->cases.empty()) return std::nullopt;
-         double latest = 0;
-         std::string detail;
-         for (const auto& c : a->cases) {
+         return latest_onset(r, " (stays within tau_m +- sd)", [](const CaseStrength& c) -> std::optional<double> {
            const auto& t = c.tau_series;
            if (t.size() < 5) return std::nullopt;
            const double low = c.tau.mean - c.tau.standard_deviation, high = c.tau.mean + c.tau.standard_deviation;
            std::size_t first_inside = t.size();  // of the moving means' centres, scanning back from the end
            for (std::size_t k = t.size() - 1; k >= 4; --k) {
-             const double mean = (t[k] + t[k - 1] + t[k - 2] + t[k - 3] + t[k - 4]) / 5;
-             if (mean < low || mean > high) break;
+             if (const double mean = moving_mean(t, k); mean < low || mean > high) break;
              first_inside = k - 2;
            }
-           const double onset = first_inside < t.size() ? c.distance[first_inside] : c.distance.back();
-           latest = std::max(latest, onset / c.mean_diameter);
-           detail += (detail.empty() ? "" : ", ") + c.id + " " + format(std::round(100 * onset / c.mean_diameter) / 100) + " <d>";
-         }
-         return Measurement{latest, {}, {}, detail + " (stays within tau_m +- sd)"};
+           return first_inside < t.size() ? c.distance[first_inside] : c.distance.back();
+         });
        }},
       {"stress-strain.steady_onset_first_reach",
        // The previous reading: where the 5-record moving mean of tau first reaches 90 % of tau_m.
        [](Results& r) -> std::optional<Measurement> {
-         const ExperimentAnalysis* a = r.experiment("stress-strain");
-         if (!a || a->cases.empty()) return std::nullopt;
-         double latest = 0;
-         std::string detail;
-         for (const auto& c : a->cases) {
-           const auto& t = c.tau_series;
-           double onset = c.distance.empty() ? 0 : c.distance.back();
-           for (std::size_t k = 4; k < t.size(); ++k)
-             if ((t[k] + t[k - 1] + t[k - 2] + t[k - 3] + t[k - 4]) / 5 >= 0.9 * c.tau.mean) {
-               onset = c.distance[k - 2];
-               break;
-             }
-           latest = std::max(latest, onset / c.mean_diameter);
-           detail += (detail.empty() ? "" : ", ") + c.id + " " + format(std::round(100 * onset / c.mean_diameter) / 100) + " <d>";
-         }
-         return Measurement{latest, {}, {}, detail};
+         return latest_onset(r, "", [](const CaseStrength& c) -> std::optional<double> {
+           for (std::size_t k = 4; k < c.tau_series.size(); ++k)
+             if (moving_mean(c.tau_series, k) >= 0.9 * c.tau.mean) return c.distance[k - 2];
+           return c.distance.empty() ? 0.0 : c.distance.back();
+         });
        }},
       {"half-bonds.initial_ratio",
        // Fig. 17: early on (0.05 to 0.3 <d>, after the first elastic jump) the half-bonds sample has about half the full one's cohesion,
