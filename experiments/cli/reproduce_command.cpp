@@ -16,6 +16,8 @@
 #include "experiments/orchestrator.hpp"
 #include "experiments/store/hdf5_file.hpp"
 #include "experiments/store/output_lock.hpp"
+#include "experiments/store/safe_files.hpp"
+#include "materials/config.hpp"
 #include "validation/report.hpp"
 
 #ifndef PENDULAR_SOURCE_DIR
@@ -71,8 +73,22 @@ int run_reproduce(const ReproduceOptions& o) {
   std::signal(SIGTERM, request_reproduce_stop);
   ReportInputs inputs;
   inputs.results = o.out;
+  // The reference values and the cards the report judges by, read once, now: copied into
+  // DIR/report/inputs/ (a record of what was used), so that editing them during a long run changes
+  // nothing of it, and a bad edit is refused before any work.
   inputs.references = source / "validation" / "references.yaml";
   inputs.cards = source / "materials" / "cards";
+  if (mpi.rank() == 0) {
+    const std::filesystem::path used = std::filesystem::path(o.out) / "report" / "inputs";
+    config::Section::load_string(config::read_input(inputs.references), inputs.references.string());  // refused now, not at the end
+    store::write_file_atomically(used / "references.yaml", config::read_input(inputs.references));
+    std::filesystem::remove_all(used / "cards");  // a card since removed from the repository must not linger
+    for (const auto& entry : std::filesystem::directory_iterator(inputs.cards))
+      if (entry.path().extension() == ".yaml")
+        store::write_file_atomically(used / "cards" / entry.path().filename(), config::read_input(entry.path()));
+    inputs.references = used / "references.yaml";
+    inputs.cards = used / "cards";
+  }
   inputs.profile = o.profile;
   if (o.report_only && !o.profile_given)  // the report names the profile the results were run with
     if (const auto stored = stored_profile(o.out)) inputs.profile = *stored;

@@ -52,6 +52,9 @@ awk -F, 'NR > 1 {n++; if (!($6 > 0 && $4 > $2)) bad++} END {exit !(n >= 1 && bad
   fail "a fit against N/S alone has no higher intercept than at the shear plane: $(cat "$report/fig10b.csv")"
 grep -q "data:image/png;base64," "$report/report.html" || fail "the HTML does not embed its figures"
 grep -q "checks: \*\*" "$report/report.md" || fail "no summary line"
+# The reference values and cards are read once, at the start, and kept as used.
+cmp -s "$report/inputs/references.yaml" "$(dirname "$0")/../../validation/references.yaml" || fail "report/inputs/references.yaml is not the references used"
+[ -s "$report/inputs/cards/simulation-mix.yaml" ] || fail "report/inputs/cards holds no simulation-mix card"
 # The first screen: one row per figure and table of the paper, each with its checks' verdicts.
 [ "$(sed -n '/^## What reproduces/,/^## /p' "$report/report.md" | grep -c -E '^\| (Fig\. [0-9]+|Table II|text) \|')" -eq 11 ] ||
   fail "the summary does not hold the paper's 11 figures and tables: $(sed -n '/^## What reproduces/,/^## /p' "$report/report.md")"
