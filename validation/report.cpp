@@ -253,6 +253,15 @@ std::vector<ReportFigure> draw_figures(const fs::path& results, const fs::path& 
       loci.curves.push_back({line, 1, 2, "fit: mu = " + num(p.fit.slope, 3) + ", c = " + num(p.fit.intercept, 3) + " Pa", "lines"});
       ra.data.push_back(csv);
     }
+    // The paper's slope, as the dry locus it implies (tau = mu sigma, no cohesion without liquid).
+    if (const auto mu = reference_of(checks, "fig10.mu")) {
+      double widest = 0;
+      for (const auto& c : a->cases) widest = std::max(widest, c.sigma);
+      const fs::path line = dir / "fig10a_paper_slope.csv";
+      plots::write_csv(line, "sigma_Pa,tau_Pa", {{0.0, 0.0}, {widest * 1.1, *mu * widest * 1.1}});
+      loci.curves.push_back({line, 1, 2, "paper: mu = " + num(*mu, 3) + " (a dry locus through 0)", "lines dashtype 2 linewidth 2 linecolor rgb 'black'"});
+      ra.data.push_back(line);
+    }
     plots::draw(loci);
     figures.push_back(ra);
     std::vector<std::vector<double>> rows;
