@@ -22,7 +22,9 @@ add_executable(engine_tests
 )
 target_link_libraries(engine_tests PRIVATE pendular_catch_main pendular_engine Catch2::Catch2 pendular_warnings)
 # Passive waiting: ctest runs tests side by side, and spinning OpenMP threads would starve each other.
-catch_discover_tests(engine_tests PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
+# Labels: unit (hand-derived values and invariants, a minute in all: ctest -L unit), lab (the tiny
+# cell end to end), cli (the program as a user drives it), fuzz (the loaders' fuzzer).
+catch_discover_tests(engine_tests PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE" LABELS unit)
 
 add_executable(lab_tests
   materials/test_cards.cpp
@@ -39,12 +41,13 @@ add_executable(lab_tests
 target_link_libraries(lab_tests PRIVATE pendular_catch_main pendular_experiments pendular_validation Catch2::Catch2
   pendular_warnings)
 target_compile_definitions(lab_tests PRIVATE PENDULAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-catch_discover_tests(lab_tests PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
+catch_discover_tests(lab_tests TEST_SPEC "[lab]" PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE" LABELS lab)
+catch_discover_tests(lab_tests TEST_SPEC "~[lab]" PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE" LABELS unit)
 
 add_executable(render_tests render/test_render.cpp)
 target_link_libraries(render_tests PRIVATE pendular_catch_main pendular_render pendular_experiments Catch2::Catch2 pendular_warnings)
 target_compile_definitions(render_tests PRIVATE PENDULAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-catch_discover_tests(render_tests PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE")
+catch_discover_tests(render_tests PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE" LABELS unit)
 
 # The command-line program, driven as a user would.
 add_test(NAME cli.capillary COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/capillary_cli.sh $<TARGET_FILE:pendular>)
@@ -54,7 +57,7 @@ add_test(NAME cli.render COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_cli.sh $
 add_test(NAME bad_input.catalogue COMMAND ${PROJECT_SOURCE_DIR}/tests/bad-input/run_catalogue.sh $<TARGET_FILE:pendular> ${PROJECT_SOURCE_DIR})
 # The loaders under libFuzzer for 60 s (built with clang in build/fuzz by the script itself).
 add_test(NAME fuzz.loaders COMMAND ${PROJECT_SOURCE_DIR}/tests/fuzz/run_fuzz.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} 60)
-set_tests_properties(fuzz.loaders PROPERTIES TIMEOUT 900)
+set_tests_properties(fuzz.loaders PROPERTIES TIMEOUT 900 LABELS fuzz)
 add_test(NAME cli.faults COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/faults_cli.sh $<TARGET_FILE:pendular> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.hostile COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/hostile_cli.sh $<TARGET_FILE:pendular> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.readme COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/readme_cli.sh $<TARGET_FILE:pendular> ${PROJECT_SOURCE_DIR})
@@ -69,3 +72,9 @@ add_test(NAME cli.reproduce COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/reproduce_cl
 add_executable(render_bench bench/render_bench.cpp)
 target_link_libraries(render_bench PRIVATE pendular_render fmt::fmt pendular_warnings)
 set_target_properties(render_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests/bench)
+set_tests_properties(cli.capillary cli.run cli.resume cli.render bad_input.catalogue cli.faults cli.hostile cli.readme cli.load
+                     cli.reproduce PROPERTIES LABELS cli)
+set_tests_properties(validation.ci PROPERTIES LABELS "cli;validation")
+if(PENDULAR_MPI_FOUND)
+  set_tests_properties(cli.mpi PROPERTIES LABELS cli)
+endif()
