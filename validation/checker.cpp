@@ -152,15 +152,12 @@ double early_share(const DryWet& p) {
 std::optional<Measurement> pdf_piece(Results& r, PieceFit ForcePdfFit::*piece) {
   const CaseStrength* c = r.analysed("force-pdf");
   if (!c) return std::nullopt;
-  const SnapshotForces s = last_snapshot_forces(c->file);
-  if (s.normal_force.size() < 100) return std::nullopt;
-  double mean = 0;
-  for (double f : s.normal_force) mean += f;
-  mean /= static_cast<double>(s.normal_force.size());
-  const PieceFit fit = fit_force_pdf(s.normal_force, mean).*piece;
+  const auto& fits = snapshot_pdf_fits(c->file);
+  if (fits.empty() || !fits.back().last) return std::nullopt;
+  const PieceFit fit = fits.back().fit.*piece;
   if (fit.bins < 3) return std::nullopt;
-  return Measurement{fit.value, {}, {}, c->id + " at " + format(s.shear_distance * 1e3) + " mm, " +
-                                            std::to_string(s.normal_force.size()) + " forces, +- " + format(fit.error)};
+  return Measurement{fit.value, {}, {}, c->id + " at " + format(fits.back().shear_distance * 1e3) + " mm, " +
+                                            std::to_string(fits.back().forces) + " forces, +- " + format(fit.error)};
 }
 
 // Fig. 14's fabric at the end of the run fabric.yaml names (w = 0.02); `pick` turns the four classes into one number.
@@ -364,12 +361,8 @@ const std::map<std::string, Measure>& measures() {
          const CaseStrength* c = r.analysed("force-pdf");
          if (!c) return std::nullopt;
          std::vector<ForcePdfFit> fits;
-         for (const auto& s : all_snapshot_forces(c->file)) {
-           if (s.normal_force.size() < 100 || s.shear_distance < 0.99 * c->mean_diameter) continue;
-           double mean = 0;
-           for (double f : s.normal_force) mean += f;
-           fits.push_back(fit_force_pdf(s.normal_force, mean / static_cast<double>(s.normal_force.size())));
-         }
+         for (const auto& s : snapshot_pdf_fits(c->file))
+           if (s.shear_distance >= 0.99 * c->mean_diameter) fits.push_back(s.fit);
          if (fits.size() < 2) return std::nullopt;
          double worst = 0;
          std::string detail;

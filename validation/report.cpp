@@ -299,7 +299,8 @@ std::vector<ReportFigure> draw_figures(const fs::path& results, const fs::path& 
         const fs::path pdf_csv = dir / "fig13.csv", log_csv = dir / "fig13_logbins.csv";
         plots::write_csv(pdf_csv, "f_over_mean,P", pdf_rows);
         plots::write_csv(log_csv, "f_over_mean,P", log_rows);
-        const ForcePdfFit fit = fit_force_pdf(s.normal_force, mean);
+        const auto& snapshot_fits = snapshot_pdf_fits(c->file);  // the fits the checks judge
+        const ForcePdfFit fit = snapshot_fits.back().fit;
         const std::string fits = "alpha = " + num(fit.alpha.value, 3) + ", beta = " + num(fit.beta.value, 3) + ", gamma = " + num(fit.gamma.value, 3);
         plots::Figure lin{dir / "fig13a", "Fig. 13(a): P(f_n / <f_n>), linear (" + c->id + ")", "f_n / <f_n>", "P", false,
                           {{pdf_csv, 1, 2, "P, " + std::to_string(s.normal_force.size()) + " forces", "linespoints"}}, {}};
@@ -319,13 +320,10 @@ std::vector<ReportFigure> draw_figures(const fs::path& results, const fs::path& 
         figures.push_back({"Fig. 13 (log-log)", "The same distribution over log-spaced bins, positive forces: the power law below <f_n>.", dir / "fig13c.png", {log_csv}});
         // The exponents at every snapshot: "robust during shear".
         std::vector<std::vector<double>> exponent_rows;
-        for (const auto& snap : all_snapshot_forces(c->file)) {
-          if (snap.normal_force.size() < 100) continue;
-          double m = 0;
-          for (double f : snap.normal_force) m += f;
-          const ForcePdfFit f = fit_force_pdf(snap.normal_force, m / static_cast<double>(snap.normal_force.size()));
+        for (const auto& snap : snapshot_fits) {
+          const ForcePdfFit& f = snap.fit;
           exponent_rows.push_back({snap.shear_distance / c->mean_diameter, f.alpha.value, f.alpha.error, f.beta.value, f.beta.error,
-                          f.gamma.value, f.gamma.error, static_cast<double>(snap.normal_force.size())});
+                                   f.gamma.value, f.gamma.error, static_cast<double>(snap.forces)});
         }
         if (exponent_rows.size() >= 2) {
           const fs::path exponents_csv = dir / "fig13_exponents.csv";

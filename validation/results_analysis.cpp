@@ -1,4 +1,7 @@
 #include "validation/results_analysis.hpp"
+
+#include <map>
+#include <mutex>
 #include "validation/cohesion_model.hpp"
 
 #include <algorithm>
@@ -81,6 +84,25 @@ std::vector<SnapshotForces> all_snapshot_forces(const std::filesystem::path& cas
   const store::Group snapshots = h5.open_group("snapshots");
   for (int n = 0; snapshots.has(fmt_index(n)); ++n) out.push_back(read_snapshot_forces(snapshots.open_group(fmt_index(n))));
   return out;
+}
+
+const std::vector<SnapshotPdfFit>& snapshot_pdf_fits(const std::filesystem::path& case_file) {
+  static std::mutex mutex;
+  static std::map<std::filesystem::path, std::vector<SnapshotPdfFit>> fitted;
+  std::lock_guard lock(mutex);
+  const auto found = fitted.find(case_file);
+  if (found != fitted.end()) return found->second;
+  std::vector<SnapshotPdfFit> fits;
+  const auto snapshots = all_snapshot_forces(case_file);
+  for (std::size_t n = 0; n < snapshots.size(); ++n) {
+    const SnapshotForces& s = snapshots[n];
+    if (s.normal_force.size() < 100) continue;  // too few forces for three fits
+    double mean = 0;
+    for (double f : s.normal_force) mean += f;
+    mean /= static_cast<double>(s.normal_force.size());
+    fits.push_back({s.shear_distance, s.normal_force.size(), n + 1 == snapshots.size(), fit_force_pdf(s.normal_force, mean)});
+  }
+  return fitted.emplace(case_file, std::move(fits)).first->second;
 }
 
 const CaseStrength* analysed_case(const std::vector<ExperimentAnalysis>& analyses, const AnalysisSpec& spec) {

@@ -9,6 +9,7 @@
 #include "experiments/manifest.hpp"
 #include "materials/card.hpp"
 #include "validation/fits.hpp"
+#include "validation/force_pdf.hpp"
 
 namespace pendular {
 
@@ -60,6 +61,17 @@ struct SnapshotForces {
 SnapshotForces last_snapshot_forces(const std::filesystem::path& case_file);
 // The same for every snapshot of the case, in order of shear distance.
 std::vector<SnapshotForces> all_snapshot_forces(const std::filesystem::path& case_file);
+
+// Eq. force_pdf fitted at one snapshot, relative to its own <f_n> (Fig. 13).
+struct SnapshotPdfFit {
+  double shear_distance = 0;  // m
+  std::size_t forces = 0;
+  bool last = false;          // the case's last snapshot
+  ForcePdfFit fit;
+};
+// Every snapshot with at least 100 forces, fitted once per case file and process: the checks and the
+// report read the same fits (one measurement, one place).
+const std::vector<SnapshotPdfFit>& snapshot_pdf_fits(const std::filesystem::path& case_file);
 
 // The case used for the force distribution (Fig. 13): w nearest 0.01 at the stress nearest 400 Pa; and
 // for the fabric (Fig. 14, "at the end of shearing for w = 0.02"): w nearest 0.02, same stress rule.
