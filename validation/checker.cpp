@@ -321,9 +321,35 @@ const std::map<std::string, Measure>& measures() {
          return Measurement{sum / static_cast<double>(a->cohesion.size()), {}, {}, std::to_string(a->cohesion.size()) + " lines"};
        }},
       {"yield-loci.w_m",
+       // Fig. 10: where c saturates, each c judged with its fit's standard error (fits.hpp).
        [](Results& r) -> std::optional<Measurement> {
          const ExperimentAnalysis* a = r.experiment("yield-loci");
          if (!a || a->cohesion.size() < 2) return std::nullopt;  // where c saturates needs c at two water contents
+         // The onset is resolved only if some smaller w has a c clearly (2 standard errors) below
+         // 0.9 c_m: otherwise the errors hide the rise, and "saturated from the first w" would be noise.
+         const CohesionPoint* top = &a->cohesion.front();
+         for (const auto& p : a->cohesion) top = p.fit.intercept > top->fit.intercept ? &p : top;
+         const auto error = [](const CohesionPoint& p) { return std::isfinite(p.fit.intercept_error) ? p.fit.intercept_error : 0.0; };
+         bool resolved = false;
+         std::string points;
+         for (const auto& p : a->cohesion) {
+           const double combined = std::hypot(error(p), 0.9 * error(*top));
+           resolved = resolved || (p.water_content < a->saturation_within_errors && p.fit.intercept + 2 * combined < 0.9 * top->fit.intercept);
+           points += (points.empty() ? "" : ", ") + format(p.water_content) + ": " + format(std::round(p.fit.intercept)) + " +- " +
+                     format(std::round(error(p)));
+         }
+         if (!resolved)
+           throw std::runtime_error("the rise of c(w) is within its standard errors at every w (" + points +
+                                    " Pa): where it saturates is not resolved");
+         return Measurement{a->saturation_within_errors, {}, {},
+                            "c_m = " + format(a->saturated_cohesion) + " Pa; c within 2 standard errors of 0.9 c_m from there (" +
+                                points + " Pa)"};
+       }},
+      {"yield-loci.w_m_point",
+       // The previous reading: the point values alone.
+       [](Results& r) -> std::optional<Measurement> {
+         const ExperimentAnalysis* a = r.experiment("yield-loci");
+         if (!a || a->cohesion.size() < 2) return std::nullopt;
          return Measurement{a->saturation_water_content, {}, {}, "c_m = " + format(a->saturated_cohesion) + " Pa"};
        }},
       {"yield-loci.gap_fraction_max",
@@ -498,17 +524,6 @@ std::vector<CheckResult> check_results(const std::filesystem::path& results, con
     } catch (const std::exception& e) {
       c.detail = std::string("could not measure: ") + e.what();
     }
-    if (!m) {
-      c.verdict = Verdict::not_run;
-      if (c.detail.empty()) c.detail = "no result for it under " + results.string();
-      out.push_back(c);
-      continue;
-    }
-    judge(c, *m);
-    if (!c.conflict.empty()) {  // judged, but the band is the paper contradicting itself: counted apart
-      c.band_verdict = c.verdict;
-      c.verdict = Verdict::conflict;
-    }
     if (previous_measure) {  // the previous reading, judged with the same reference and band
       std::optional<Measurement> before;
       try {
@@ -521,6 +536,17 @@ std::vector<CheckResult> check_results(const std::filesystem::path& results, con
         c.previous_verdict = old.verdict;
         c.previous_measured = old.measured;
       }
+    }
+    if (!m) {
+      c.verdict = Verdict::not_run;
+      if (c.detail.empty()) c.detail = "no result for it under " + results.string();
+      out.push_back(c);
+      continue;
+    }
+    judge(c, *m);
+    if (!c.conflict.empty()) {  // judged, but the band is the paper contradicting itself: counted apart
+      c.band_verdict = c.verdict;
+      c.verdict = Verdict::conflict;
     }
     out.push_back(c);
   }

@@ -64,4 +64,19 @@ double saturation_water_content(const std::vector<double>& water, const std::vec
   return w_m;
 }
 
+double saturation_water_content(const std::vector<double>& water, const std::vector<double>& cohesion,
+                                const std::vector<double>& errors, double fraction, double standard_errors) {
+  if (water.size() != cohesion.size() || water.size() != errors.size() || water.empty())
+    throw std::invalid_argument("saturation: bad series");
+  const auto largest = static_cast<std::size_t>(std::max_element(cohesion.begin(), cohesion.end()) - cohesion.begin());
+  const auto error = [&](std::size_t k) { return std::isfinite(errors[k]) ? errors[k] : 0.0; };
+  const double threshold = fraction * cohesion[largest];
+  double w_m = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < water.size(); ++k) {
+    const double combined = std::hypot(error(k), fraction * error(largest));
+    if (cohesion[k] + standard_errors * combined >= threshold) w_m = std::min(w_m, water[k]);
+  }
+  return w_m;
+}
+
 }  // namespace pendular

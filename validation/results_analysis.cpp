@@ -159,7 +159,7 @@ std::vector<ExperimentAnalysis> analyze_results(const std::filesystem::path& res
         g.tau.push_back(c.tau.mean);
         if (std::find(g.load.begin(), g.load.end(), c.confining_stress) == g.load.end()) g.load.push_back(c.confining_stress);
       }
-    std::vector<double> water, cohesion;
+    std::vector<double> water, cohesion, cohesion_error;
     for (const auto& [key, g] : groups) {
       if (g.load.size() < 2) continue;
       // docs/physics.md, "Mohr-Coulomb": sigma = N/S + the weight above the plane over S, as the paper
@@ -167,10 +167,12 @@ std::vector<ExperimentAnalysis> analyze_results(const std::filesystem::path& res
       a.cohesion.push_back({key.first, key.second, fit_line(g.sigma, g.tau), fit_line(g.top, g.tau)});
       water.push_back(key.first);
       cohesion.push_back(a.cohesion.back().fit.intercept);
+      cohesion_error.push_back(a.cohesion.back().fit.intercept_error);
     }
     if (!water.empty()) {
       a.saturated_cohesion = *std::max_element(cohesion.begin(), cohesion.end());
       a.saturation_water_content = saturation_water_content(water, cohesion);
+      a.saturation_within_errors = saturation_water_content(water, cohesion, cohesion_error);
     }
     out.push_back(std::move(a));
   }

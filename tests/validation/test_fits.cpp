@@ -41,4 +41,9 @@ TEST_CASE("steady state and saturation water content", "[validation][fits]") {
   CHECK(s.peak == 110.0);
   // c(w) = 20, 80, 115, 120, 118: c_m = 120, 90 % of it (108) is first reached at w = 0.001.
   CHECK(saturation_water_content({0.0002, 0.0005, 0.001, 0.01, 0.02}, {20, 80, 115, 120, 118}) == 0.001);
+  // With errors, by hand: c_m = 102.7 +- 4 at w = 0.01, threshold 0.9 c_m = 92.43; at w = 0.001,
+  // 81.4 + 2 sqrt(6.7^2 + (0.9 x 4)^2) = 81.4 + 15.2 = 96.6 reaches it, at 1e-4, 40 + 12.3 does not.
+  CHECK(saturation_water_content({1e-4, 1e-3, 1e-2}, {40, 81.4, 102.7}, {5, 6.7, 4}) == 1e-3);
+  CHECK(saturation_water_content({1e-4, 1e-3, 1e-2}, {40, 81.4, 102.7}) == 1e-2);  // point values: not yet at 1e-3
+  CHECK(saturation_water_content({1e-4, 1e-3, 1e-2}, {40, 81.4, 102.7}, {NAN, NAN, NAN}) == 1e-2);  // no error: the point reading
 }
