@@ -1,11 +1,11 @@
-# Fig. 10: yield loci tau_m(sigma) from 3 confining stresses x 5 water contents = 15 shear runs; the
+# Fig. 10: yield loci tau_m(sigma) from 3 confining stresses x 7 water contents = 21 shear runs; the
 # Mohr-Coulomb fit per water content gives c(w) and its saturation c_m. The paper states neither its
 # stresses nor its water contents: the stresses span the experiments' 200-800 Pa range, the water
-# contents bracket the paper's saturation at w_m ~ 0.001 and reach the w = 0.02 of Fig. 14.
+# contents bracket the paper's saturation at w_m ~ 0.001, include the w = 0.02 of Fig. 14 and reach the pendular range's end.
 # Figs. 12 (coordination) and 13 (force PDF) are analyses of these runs.
 experiment: yield-loci
 paper: "Fig. 10 (and Figs. 12, 13)"
-description: 15 shear runs, 3 confining stresses x 5 water contents
+description: 21 shear runs, 3 confining stresses x 7 water contents
 material: ../materials/cards/simulation-mix.yaml
 geometry:                      # the paper's cell
   diameter: 46 mm
@@ -32,7 +32,10 @@ record:
   snapshots: [1.65 mm, 2.5 mm, 3.3 mm, 4.1 mm, 5 mm]   # every one is fitted: Fig. 13 "robust during shear"
 sweep:
   confining_stress: [200 Pa, 400 Pa, 600 Pa]
-  water_content: [0.0002, 0.0005, 0.001, 0.01, 0.02]
+  # the paper does not list Fig. 10's: from the smallest the attribution resolves to the end of the
+  # pendular range (the loader keeps w < 0.05), with 0.005 between 1e-3 and 1e-2 so that where c
+  # saturates is bracketed on both sides of the paper's w_m ~ 0.001
+  water_content: [0.0002, 0.0005, 0.001, 0.005, 0.01, 0.02, 0.049]
 checks: [fig10.c_m, fig10.mu, fig10.w_m]
 profiles:
   paper: {}

@@ -342,7 +342,7 @@ const std::map<std::string, Measure>& measures() {
            throw std::runtime_error("the rise of c(w) is within its standard errors at every w (" + points +
                                     " Pa): where it saturates is not resolved");
          return Measurement{a->saturation_within_errors, {}, {},
-                            "c_m = " + format(a->saturated_cohesion) + " Pa; c within 2 standard errors of 0.9 c_m from there (" +
+                            "c_m = " + format(a->saturated_cohesion) + " Pa; every c within 2 standard errors of 0.9 c_m from there on (" +
                                 points + " Pa)"};
        }},
       {"yield-loci.w_m_point",

@@ -25,9 +25,10 @@ SteadyState steady_state(const std::vector<double>& distance, const std::vector<
 // w_m: the smallest water content whose cohesion reaches `fraction` of the largest (c_m).
 double saturation_water_content(const std::vector<double>& water, const std::vector<double>& cohesion,
                                 double fraction = 0.9);
-// The same judged with each cohesion's standard error: the smallest water content whose c is not
-// told apart from fraction x c_m, i.e. c + standard_errors x sqrt(sigma_c^2 + (fraction sigma_c_m)^2)
-// reaches fraction x c_m. A missing (NaN) error counts as zero.
+// The same judged with each cohesion's standard error: the smallest water content from which on c
+// is not told apart from fraction x c_m, i.e. c + standard_errors x sqrt(sigma_c^2 + (fraction
+// sigma_c_m)^2) reaches fraction x c_m there and at every larger w (saturation is a state c stays
+// in). A missing (NaN) error counts as zero.
 double saturation_water_content(const std::vector<double>& water, const std::vector<double>& cohesion,
                                 const std::vector<double>& errors, double fraction = 0.9, double standard_errors = 2.0);
 

@@ -137,7 +137,7 @@ references:
     ci: false
     ci_why: "Mohr-Coulomb fits of two stresses in a 14 mm cell are not the paper's cell's"
   - id: fig10.w_m
-    quantity: saturation water content w_m (smallest w whose c is within 2 standard errors of 0.9 c_m)
+    quantity: saturation water content w_m (smallest w from which every c is within 2 standard errors of 0.9 c_m)
     source: Fig. 10 ("saturation at w_m ~ 0.001")
     measure: yield-loci.w_m
     previous:
@@ -147,11 +147,12 @@ references:
         a Mohr-Coulomb intercept carries a standard error of 10 to 30 Pa at these sizes; judging its
         point value against 0.9 c_m decided saturation on noise (at the paper's scale c(0.001) =
         81.4 +- 6.7 Pa stood 1.6 standard errors below the threshold and failed), so a c within two
-        combined standard errors of 0.9 c_m counts as saturated, and where no smaller w has a c
-        clearly below the threshold the onset is not resolved and the check does not run
+        combined standard errors of 0.9 c_m counts as saturated, w_m being the smallest w from which
+        on every c does; where no smaller w has a c clearly below the threshold the onset is not
+        resolved and the check does not run
     compare: below
     value: 0.0011
-    why: the sweep's water contents are 2e-4, 5e-4, 1e-3, 1e-2, 2e-2; saturation by 1e-3 means w_m <= 1e-3
+    why: the sweep's water contents are 2e-4, 5e-4, 1e-3, 5e-3, 1e-2, 2e-2, 4.9e-2; saturation by 1e-3 means w_m <= 1e-3
     ci: false
     ci_why: "the test profile sweeps two water contents"
   - id: fig12.gap_fraction

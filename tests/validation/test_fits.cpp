@@ -46,4 +46,8 @@ TEST_CASE("steady state and saturation water content", "[validation][fits]") {
   CHECK(saturation_water_content({1e-4, 1e-3, 1e-2}, {40, 81.4, 102.7}, {5, 6.7, 4}) == 1e-3);
   CHECK(saturation_water_content({1e-4, 1e-3, 1e-2}, {40, 81.4, 102.7}) == 1e-2);  // point values: not yet at 1e-3
   CHECK(saturation_water_content({1e-4, 1e-3, 1e-2}, {40, 81.4, 102.7}, {NAN, NAN, NAN}) == 1e-2);  // no error: the point reading
+  // A dip clearly below the threshold (50 +- 1 against 0.9 x 110 = 99) at 1e-2: saturated only from 2e-2,
+  // where the point reading takes the first w to reach it (1e-3).
+  CHECK(saturation_water_content({1e-3, 1e-2, 2e-2}, {100, 50, 110}, {1, 1, 1}) == 2e-2);
+  CHECK(saturation_water_content({1e-3, 1e-2, 2e-2}, {100, 50, 110}) == 1e-3);
 }
