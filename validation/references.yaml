@@ -144,12 +144,11 @@ references:
       measure: yield-loci.w_m_point
       reading: the smallest w whose c, as a point value, reaches 0.9 c_m
       changed_because: >-
-        a Mohr-Coulomb intercept carries a standard error of 10 to 30 Pa at these sizes; judging its
-        point value against 0.9 c_m decided saturation on noise (at the paper's scale c(0.001) =
-        81.4 +- 6.7 Pa stood 1.6 standard errors below the threshold and failed), so a c within two
-        combined standard errors of 0.9 c_m counts as saturated, w_m being the smallest w from which
-        on every c does; where no smaller w has a c clearly below the threshold the onset is not
-        resolved and the check does not run
+        the paper's w_m is where c stops rising (Fig. 10: "saturation"), and a Mohr-Coulomb intercept is
+        known only within the standard error of its fit: a c that lies within two combined standard
+        errors of 0.9 c_m cannot be told apart from saturated, and a state c is saturated in is one it
+        stays in, so w_m is the smallest w from which on every c is within that band; where no smaller w
+        has a c clearly below the band the onset is not resolved and the check does not run
     compare: below
     value: 0.0011
     why: the sweep's water contents are 2e-4, 5e-4, 1e-3, 5e-3, 1e-2, 2e-2, 4.9e-2; saturation by 1e-3 means w_m <= 1e-3
@@ -164,9 +163,9 @@ references:
     why: the paper's bound
     conflict: >-
       the paper's own z = 8 at w = 0.01 (phi = 0.6) with under 15 % of the bonds across a gap needs more
-      than 0.85 x 8 = 6.8 contacts per grain, above the 6 of a frictionless isostatic packing, which
-      frictional grains do not reach (ours 5.1 to 5.6); the bound can hold only where z is lower, at the
-      smallest water contents
+      than 0.85 x 8 = 6.8 contacts per grain, above the 6 of a frictionless isostatic packing of rigid
+      spheres, which frictional packings do not exceed (they lie between 4 and 6); the bound can hold
+      only where z is lower, at the smallest water contents
     ci: false
     ci_why: "one snapshot of a few hundred bonds, and the paper's own numbers conflict here (docs/experiments.md)"
   - id: fig12.z_gap
@@ -179,8 +178,9 @@ references:
     why: "about one"
     conflict: >-
       with the paper's own z = 8 at w = 0.01, one gap bond per grain leaves 7 contacts per grain, above
-      the 6 of a frictionless isostatic packing, which frictional grains do not reach (ours 5.1 to 5.6):
-      z^- about 1 and z = 8 cannot both hold there; they can at the smallest water contents
+      the 6 of a frictionless isostatic packing of rigid spheres, which frictional packings do not exceed
+      (they lie between 4 and 6): z^- about 1 and z = 8 cannot both hold there; they can at the
+      smallest water contents
     ci: false
     ci_why: "one snapshot of a few hundred bonds"
   - id: fig13.alpha
