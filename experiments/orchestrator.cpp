@@ -147,9 +147,7 @@ PreparationProgress read_preparation_checkpoint(const store::Group& g, double de
   return p;
 }
 
-std::optional<PreparedSample> load_sample(const std::filesystem::path& path, const Manifest& m, double water_content) {
-  if (!std::filesystem::exists(path)) return std::nullopt;
-  store::File file = store::File::open(path);
+std::optional<PreparedSample> load_sample(const store::File& file, const Manifest& m, double water_content) {
   if (file.string_attribute("sample_identity") != sample_identity(m, water_content)) return std::nullopt;
   PreparedSample s;
   s.water_volume = file.double_attribute("water_volume_m3");
@@ -506,21 +504,21 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
   const int jobs = std::max(1, options.jobs);
   const int threads_per_job = std::max(1, omp_get_max_threads() / jobs);
   Board board;
-  // A stored file (sample, case, checkpoint) that does not open whole, or whose content digest no
-  // longer matches, is moved to NAME.rejected (kept for a look, replacing an older one) and its work
-  // is done again; the other cases go on. False when the file is not (or no longer) there.
-  const auto whole = [&](const std::filesystem::path& file) {
-    if (!std::filesystem::exists(file)) return false;
+  // A stored file (sample, case, checkpoint), opened once and its digest verified; one that does not
+  // open whole, or whose content digest no longer matches, is moved to NAME.rejected (kept for a
+  // look, replacing an older one) and its work is done again; the other cases go on. Nothing when the
+  // file is not (or no longer) there.
+  const auto whole = [&](const std::filesystem::path& file) -> std::optional<store::File> {
+    if (!std::filesystem::exists(file)) return std::nullopt;
     try {
-      store::File::open(file);
-      return true;
+      return store::File::open(file);
     } catch (const store::Hdf5Error& e) {
       const std::filesystem::path aside = file.string() + ".rejected";
       std::error_code ec;
       std::filesystem::rename(file, aside, ec);
       if (ec) throw store::Hdf5Error(std::string(e.what()) + "; it cannot be set aside: " + ec.message());
       board.line(fmt::format("{}; set aside as {}, its work is done again", e.what(), aside.string()));
-      return false;
+      return std::nullopt;
     }
   };
   std::mutex summary_mutex;
@@ -560,7 +558,11 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
     if (options.stop && options.stop->load()) return;
     if (!mine(k)) return;  // another rank prepares it
     const auto path = sample_file(manifest, waters[k], options.out);
-    if (auto cached = whole(path) ? load_sample(path, manifest, waters[k]) : std::nullopt) {
+    const auto reuse = [&]() -> std::optional<PreparedSample> {  // the stored file closes before any rewrite
+      const auto stored = whole(path);
+      return stored ? load_sample(*stored, manifest, waters[k]) : std::nullopt;
+    };
+    if (auto cached = reuse()) {
       samples[k] = std::move(cached);
       std::lock_guard lock(summary_mutex);
       ++summary.samples_reused;
@@ -576,8 +578,8 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
     const std::filesystem::path checkpoint_path = checkpoint_file(path);
     std::optional<PreparationProgress> resume_from;
     double earlier_wall = 0.0;  // the earlier segments' cost, each up to its last checkpoint
-    if (options.resume && whole(checkpoint_path)) {
-      const store::File file = store::File::open(checkpoint_path);
+    if (const auto checkpoint = options.resume ? whole(checkpoint_path) : std::nullopt) {
+      const store::File& file = *checkpoint;
       if (file.has_attribute("sample_identity") && file.string_attribute("sample_identity") == sample_identity(manifest, waters[k])) {
         resume_from = read_preparation_checkpoint(file, manifest.material.grain_density);
         if (file.has_attribute("wall_time_s")) earlier_wall = file.double_attribute("wall_time_s");
@@ -672,7 +674,7 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
       for (std::size_t c = 0; c < cases.size() && !needed; ++c) needed = mine(c) && cases[c].water_content == waters[k];
       if (!needed) continue;
       const auto path = sample_file(manifest, waters[k], options.out);
-      samples[k] = whole(path) ? load_sample(path, manifest, waters[k]) : std::nullopt;
+      if (const auto stored = whole(path)) samples[k] = load_sample(*stored, manifest, waters[k]);
       if (!samples[k] && !(options.stop && options.stop->load()))  // its preparation failed there: that rank's log says why
         sample_failures[k] = "the sample another rank was to prepare is missing (" + path.string() + "); see that rank's log";
     }
@@ -749,8 +751,7 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
     // resolved manifest shapes a case (case_inputs: not its wording, checks or sweep lists), the
     // material card's text, and for a finished case its own stress and water content. One made from
     // others is run again, never reused.
-    auto same_inputs = [&](const std::filesystem::path& file) {
-      const store::File h5 = store::File::open(file);
+    auto same_inputs = [&](const store::File& h5) {
       if (!h5.has_attribute("manifest_resolved") || case_inputs(h5.string_attribute("manifest_resolved")) != manifest.case_inputs_yaml ||
           !h5.has_attribute("material_card") || h5.string_attribute("material_card") != card_text)
         return false;
@@ -758,8 +759,8 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
         if (h5.has_attribute(key) && h5.double_attribute(key) != value) return false;
       return true;
     };
-    if (whole(target)) {
-      if (same_inputs(target)) {
+    if (const auto stored = whole(target)) {
+      if (same_inputs(*stored)) {
         std::lock_guard lock(summary_mutex);
         ++summary.reused;
         board.line(fmt::format("[{}/{}] {}: finished earlier, kept {}", k + 1, cases.size(), c.id, target.string()));
@@ -789,13 +790,15 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
     std::optional<ShearProgress> resume_from;
     // The case's cost over all its segments: each earlier one up to its last checkpoint (the work kept).
     double earlier_wall = 0.0;
-    if (options.resume && whole(checkpoint_path) && !same_inputs(checkpoint_path)) {
+    std::optional<store::File> checkpoint = options.resume ? whole(checkpoint_path) : std::nullopt;
+    if (checkpoint && !same_inputs(*checkpoint)) {
       board.line(fmt::format("[{}/{}] {}: the checkpoint {} was made from other inputs; starting the case afresh", k + 1,
                              cases.size(), c.id, checkpoint_path.string()));
+      checkpoint.reset();
       std::filesystem::remove(checkpoint_path);
     }
-    if (options.resume && std::filesystem::exists(checkpoint_path)) {
-      const store::File file = store::File::open(checkpoint_path);
+    if (checkpoint) {
+      const store::File& file = *checkpoint;
       ShearProgress progress;
       progress.simulation = store::read_state(file.open_group("state"), manifest.material.grain_density);
       const auto loop = file.read_doubles("loop");
@@ -816,6 +819,7 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
       board.line(fmt::format("[{}/{}] {}: resuming from {} ({} records so far)", k + 1, cases.size(), c.id,
                              checkpoint_path.string(), series.time.size()));
     }
+    checkpoint.reset();  // read: closed before the case writes its next checkpoint over it
     const auto t0 = Clock::now();
     auto last = t0;
     auto last_checkpoint = t0;

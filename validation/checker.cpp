@@ -325,23 +325,15 @@ const std::map<std::string, Measure>& measures() {
        [](Results& r) -> std::optional<Measurement> {
          const ExperimentAnalysis* a = r.experiment("yield-loci");
          if (!a || a->cohesion.size() < 2) return std::nullopt;  // where c saturates needs c at two water contents
-         // The onset is resolved only if some smaller w has a c clearly (2 standard errors) below
-         // 0.9 c_m: otherwise the errors hide the rise, and "saturated from the first w" would be noise.
-         const CohesionPoint* top = &a->cohesion.front();
-         for (const auto& p : a->cohesion) top = p.fit.intercept > top->fit.intercept ? &p : top;
-         const auto error = [](const CohesionPoint& p) { return std::isfinite(p.fit.intercept_error) ? p.fit.intercept_error : 0.0; };
-         bool resolved = false;
          std::string points;
-         for (const auto& p : a->cohesion) {
-           const double combined = std::hypot(error(p), 0.9 * error(*top));
-           resolved = resolved || (p.water_content < a->saturation_within_errors && p.fit.intercept + 2 * combined < 0.9 * top->fit.intercept);
+         for (const auto& p : a->cohesion)
            points += (points.empty() ? "" : ", ") + format(p.water_content) + ": " + format(std::round(p.fit.intercept)) + " +- " +
-                     format(std::round(error(p)));
-         }
-         if (!resolved)
+                     format(std::round(p.fit.intercept_error));
+         // Unresolved: no smaller w is clearly below, so "saturated from the first w" would be noise.
+         if (!a->saturation_within_errors.resolved)
            throw std::runtime_error("the rise of c(w) is within its standard errors at every w (" + points +
                                     " Pa): where it saturates is not resolved");
-         return Measurement{a->saturation_within_errors, {}, {},
+         return Measurement{a->saturation_within_errors.water_content, {}, {},
                             "c_m = " + format(a->saturated_cohesion) + " Pa; every c within 2 standard errors of 0.9 c_m from there on (" +
                                 points + " Pa)"};
        }},

@@ -64,24 +64,25 @@ double saturation_water_content(const std::vector<double>& water, const std::vec
   return w_m;
 }
 
-double saturation_water_content(const std::vector<double>& water, const std::vector<double>& cohesion,
-                                const std::vector<double>& errors, double fraction, double standard_errors) {
+SaturationEstimate saturation_within_errors(const std::vector<double>& water, const std::vector<double>& cohesion,
+                                            const std::vector<double>& errors, double fraction, double standard_errors) {
   if (water.size() != cohesion.size() || water.size() != errors.size() || water.empty())
     throw std::invalid_argument("saturation: bad series");
   const auto largest = static_cast<std::size_t>(std::max_element(cohesion.begin(), cohesion.end()) - cohesion.begin());
   const auto error = [&](std::size_t k) { return std::isfinite(errors[k]) ? errors[k] : 0.0; };
   const double threshold = fraction * cohesion[largest];
-  // Saturated from w on: c at w and at every larger w is not told apart from the threshold.
   std::vector<std::size_t> order(water.size());
   for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return water[a] > water[b]; });
-  double w_m = std::numeric_limits<double>::infinity();
-  for (const std::size_t k : order) {
-    const double combined = std::hypot(error(k), fraction * error(largest));
-    if (cohesion[k] + standard_errors * combined < threshold) break;
-    w_m = water[k];
+  SaturationEstimate out{std::numeric_limits<double>::infinity(), false};
+  for (const std::size_t k : order) {  // from the wettest down, while c stays within the band
+    if (cohesion[k] + standard_errors * std::hypot(error(k), fraction * error(largest)) < threshold) {
+      out.resolved = true;  // a smaller w clearly below: the rise is seen
+      break;
+    }
+    out.water_content = water[k];
   }
-  return w_m;
+  return out;
 }
 
 }  // namespace pendular

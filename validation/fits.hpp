@@ -28,8 +28,14 @@ double saturation_water_content(const std::vector<double>& water, const std::vec
 // The same judged with each cohesion's standard error: the smallest water content from which on c
 // is not told apart from fraction x c_m, i.e. c + standard_errors x sqrt(sigma_c^2 + (fraction
 // sigma_c_m)^2) reaches fraction x c_m there and at every larger w (saturation is a state c stays
-// in). A missing (NaN) error counts as zero.
-double saturation_water_content(const std::vector<double>& water, const std::vector<double>& cohesion,
-                                const std::vector<double>& errors, double fraction = 0.9, double standard_errors = 2.0);
+// in). Resolved when a smaller w has a c clearly below (the rise is seen, not hidden by the errors).
+// A missing (NaN) error counts as zero.
+struct SaturationEstimate {
+  double water_content = 0;
+  bool resolved = false;
+};
+SaturationEstimate saturation_within_errors(const std::vector<double>& water, const std::vector<double>& cohesion,
+                                            const std::vector<double>& errors, double fraction = 0.9,
+                                            double standard_errors = 2.0);
 
 }  // namespace pendular

@@ -2,6 +2,7 @@
 
 #include <map>
 #include <mutex>
+#include <tuple>
 #include "validation/cohesion_model.hpp"
 
 #include <algorithm>
@@ -87,10 +88,14 @@ std::vector<SnapshotForces> all_snapshot_forces(const std::filesystem::path& cas
 }
 
 const std::vector<SnapshotPdfFit>& snapshot_pdf_fits(const std::filesystem::path& case_file) {
+  // Keyed by the file as it is now (path, size, modification time): a file rewritten in the same
+  // process is fitted again, never answered from its former content.
+  using Key = std::tuple<std::filesystem::path, std::uintmax_t, std::filesystem::file_time_type>;
   static std::mutex mutex;
-  static std::map<std::filesystem::path, std::vector<SnapshotPdfFit>> fitted;
+  static std::map<Key, std::vector<SnapshotPdfFit>> fitted;
+  const Key key{case_file, std::filesystem::file_size(case_file), std::filesystem::last_write_time(case_file)};
   std::lock_guard lock(mutex);
-  const auto found = fitted.find(case_file);
+  const auto found = fitted.find(key);
   if (found != fitted.end()) return found->second;
   std::vector<SnapshotPdfFit> fits;
   const auto snapshots = all_snapshot_forces(case_file);
@@ -102,7 +107,7 @@ const std::vector<SnapshotPdfFit>& snapshot_pdf_fits(const std::filesystem::path
     mean /= static_cast<double>(s.normal_force.size());
     fits.push_back({s.shear_distance, s.normal_force.size(), n + 1 == snapshots.size(), fit_force_pdf(s.normal_force, mean)});
   }
-  return fitted.emplace(case_file, std::move(fits)).first->second;
+  return fitted.emplace(key, std::move(fits)).first->second;
 }
 
 const CaseStrength* analysed_case(const std::vector<ExperimentAnalysis>& analyses, const AnalysisSpec& spec) {
@@ -172,7 +177,7 @@ std::vector<ExperimentAnalysis> analyze_results(const std::filesystem::path& res
     if (!water.empty()) {
       a.saturated_cohesion = *std::max_element(cohesion.begin(), cohesion.end());
       a.saturation_water_content = saturation_water_content(water, cohesion);
-      a.saturation_within_errors = saturation_water_content(water, cohesion, cohesion_error);
+      a.saturation_within_errors = pendular::saturation_within_errors(water, cohesion, cohesion_error);
     }
     out.push_back(std::move(a));
   }

@@ -45,7 +45,7 @@ struct ExperimentAnalysis {
   std::vector<CohesionPoint> cohesion;  // when a water content has 2 or more confining stresses
   double saturated_cohesion = 0;        // c_m: the largest c
   double saturation_water_content = 0;  // w_m: smallest w with c >= 0.9 c_m, point values
-  double saturation_within_errors = 0;  // w_m: smallest w from which every c is within 2 standard errors of 0.9 c_m
+  SaturationEstimate saturation_within_errors;  // w_m from which every c is within 2 standard errors of 0.9 c_m
   std::vector<std::string> skipped;     // case files that could not be reduced, with the reason
 };
 

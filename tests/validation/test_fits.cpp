@@ -43,11 +43,17 @@ TEST_CASE("steady state and saturation water content", "[validation][fits]") {
   CHECK(saturation_water_content({0.0002, 0.0005, 0.001, 0.01, 0.02}, {20, 80, 115, 120, 118}) == 0.001);
   // With errors, by hand: c_m = 102.7 +- 4 at w = 0.01, threshold 0.9 c_m = 92.43; at w = 0.001,
   // 81.4 + 2 sqrt(6.7^2 + (0.9 x 4)^2) = 81.4 + 15.2 = 96.6 reaches it, at 1e-4, 40 + 12.3 does not.
-  CHECK(saturation_water_content({1e-4, 1e-3, 1e-2}, {40, 81.4, 102.7}, {5, 6.7, 4}) == 1e-3);
+  const SaturationEstimate rising = saturation_within_errors({1e-4, 1e-3, 1e-2}, {40, 81.4, 102.7}, {5, 6.7, 4});
+  CHECK(rising.water_content == 1e-3);
+  CHECK(rising.resolved);  // 1e-4 lies clearly below
   CHECK(saturation_water_content({1e-4, 1e-3, 1e-2}, {40, 81.4, 102.7}) == 1e-2);  // point values: not yet at 1e-3
-  CHECK(saturation_water_content({1e-4, 1e-3, 1e-2}, {40, 81.4, 102.7}, {NAN, NAN, NAN}) == 1e-2);  // no error: the point reading
+  CHECK(saturation_within_errors({1e-4, 1e-3, 1e-2}, {40, 81.4, 102.7}, {NAN, NAN, NAN}).water_content == 1e-2);  // no error: the point reading
   // A dip clearly below the threshold (50 +- 1 against 0.9 x 110 = 99) at 1e-2: saturated only from 2e-2,
   // where the point reading takes the first w to reach it (1e-3).
-  CHECK(saturation_water_content({1e-3, 1e-2, 2e-2}, {100, 50, 110}, {1, 1, 1}) == 2e-2);
+  CHECK(saturation_within_errors({1e-3, 1e-2, 2e-2}, {100, 50, 110}, {1, 1, 1}).water_content == 2e-2);
+  // Errors that hide the rise: 60 + 2 sqrt(30^2 + 27^2) = 140.7 reaches 90, nothing is clearly below.
+  const SaturationEstimate hidden = saturation_within_errors({1e-3, 1e-2}, {60, 100}, {30, 30});
+  CHECK(hidden.water_content == 1e-3);
+  CHECK_FALSE(hidden.resolved);
   CHECK(saturation_water_content({1e-3, 1e-2, 2e-2}, {100, 50, 110}) == 1e-3);
 }
