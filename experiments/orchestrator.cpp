@@ -16,9 +16,9 @@
 #include <thread>
 
 #include "engine/simulation.hpp"
-#include "experiments/store/hdf5_file.hpp"
-#include "experiments/store/safe_files.hpp"
-#include "experiments/store/state_io.hpp"
+#include "store/hdf5_file.hpp"
+#include "store/safe_files.hpp"
+#include "store/state_io.hpp"
 
 #ifndef PENDULAR_GIT_REVISION
 #define PENDULAR_GIT_REVISION "unknown"

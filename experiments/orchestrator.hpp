@@ -7,7 +7,7 @@
 #include <functional>
 #include <string>
 
-#include "experiments/manifest.hpp"
+#include "config/manifest.hpp"
 
 namespace pendular {
 

@@ -3,7 +3,7 @@
 #include <png.h>
 #include <unistd.h>
 
-#include "experiments/store/safe_files.hpp"
+#include "store/safe_files.hpp"
 
 #include <cerrno>
 #include <csetjmp>
@@ -90,7 +90,7 @@ void write_png(const std::filesystem::path& file, const Image& image) {
   std::string failure;
   {
     int descriptor = -1;
-    try {  // created new, never through a link (experiments/store/safe_files.hpp)
+    try {  // created new, never through a link (store/safe_files.hpp)
       if (!file.parent_path().empty()) store::refuse_linked_directories(file.parent_path());
       store::clear_temporary(temporary);
       descriptor = store::create_new_file(temporary);

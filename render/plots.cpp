@@ -7,7 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "experiments/store/safe_files.hpp"
+#include "store/safe_files.hpp"
 
 namespace pendular::plots {
 

@@ -39,14 +39,14 @@ add_executable(lab_tests
   validation/test_fabric.cpp
   validation/test_young_laplace.cpp
 )
-target_link_libraries(lab_tests PRIVATE pendular_catch_main pendular_experiments pendular_validation Catch2::Catch2
+target_link_libraries(lab_tests PRIVATE pendular_catch_main pendular_experiments pendular_report pendular_validation Catch2::Catch2
   pendular_warnings)
 target_compile_definitions(lab_tests PRIVATE PENDULAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 catch_discover_tests(lab_tests TEST_SPEC "[lab]" PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE" LABELS lab)
 catch_discover_tests(lab_tests TEST_SPEC "~[lab]" PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE" LABELS unit)
 
 add_executable(render_tests render/test_render.cpp)
-target_link_libraries(render_tests PRIVATE pendular_catch_main pendular_render pendular_experiments Catch2::Catch2 pendular_warnings)
+target_link_libraries(render_tests PRIVATE pendular_catch_main pendular_render pendular_experiments pendular_store Catch2::Catch2 pendular_warnings)
 target_compile_definitions(render_tests PRIVATE PENDULAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 catch_discover_tests(render_tests PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE" LABELS unit)
 
@@ -68,6 +68,9 @@ if(PENDULAR_MPI_FOUND)  # --mpi is built only with OpenMPI's development files
   add_test(NAME cli.mpi COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/mpi_cli.sh $<TARGET_FILE:pendular> ${PROJECT_SOURCE_DIR})
 endif()
 add_test(NAME cli.reproduce COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/reproduce_cli.sh $<TARGET_FILE:pendular>)
+# The house's dependencies run one way (scripts/check_layers.sh), and the check fails a planted back-edge.
+add_test(NAME house.layers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/layers_cli.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(house.layers PROPERTIES LABELS unit)
 
 # Benchmarks: built with the tests, run by hand (tests/bench/README.md); never pass/fail.
 add_executable(render_bench bench/render_bench.cpp)

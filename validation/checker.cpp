@@ -7,8 +7,8 @@
 #include <optional>
 #include <sstream>
 
-#include "experiments/store/hdf5_file.hpp"
-#include "materials/config.hpp"
+#include "store/hdf5_file.hpp"
+#include "config/config.hpp"
 #include "validation/cohesion_model.hpp"
 #include "validation/fabric.hpp"
 #include "validation/force_pdf.hpp"

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "experiments/manifest.hpp"
+#include "config/manifest.hpp"
 
 namespace pendular {
 

@@ -2,7 +2,7 @@
 // The paper's model of the saturated Coulomb cohesion (section "A microscopic analysis", Table II).
 #include <string>
 
-#include "materials/card.hpp"
+#include "config/card.hpp"
 
 namespace pendular {
 

@@ -8,7 +8,7 @@
 #include <tuple>
 
 #include "engine/capillary_law.hpp"
-#include "experiments/store/hdf5_file.hpp"
+#include "store/hdf5_file.hpp"
 #include "validation/cohesion_model.hpp"
 
 namespace pendular {

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "experiments/manifest.hpp"
-#include "materials/card.hpp"
+#include "config/manifest.hpp"
+#include "config/card.hpp"
 #include "validation/fits.hpp"
 #include "validation/force_pdf.hpp"
 

@@ -6,8 +6,8 @@
 #include <map>
 #include <stdexcept>
 
-#include "experiments/store/hdf5_file.hpp"
-#include "materials/config.hpp"
+#include "store/hdf5_file.hpp"
+#include "config/config.hpp"
 #include "validation/results_analysis.hpp"
 
 namespace pendular {

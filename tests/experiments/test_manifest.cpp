@@ -3,9 +3,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "experiments/manifest.hpp"
+#include "config/manifest.hpp"
 #include "experiments/orchestrator.hpp"
-#include "materials/config.hpp"
+#include "config/config.hpp"
 
 using namespace pendular;
 

@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <string>
 
-#include "experiments/store/hdf5_file.hpp"
+#include "store/hdf5_file.hpp"
 
 using namespace pendular;
 

@@ -4,8 +4,8 @@
 #include <functional>
 #include <map>
 
-#include "experiments/manifest.hpp"
-#include "materials/config.hpp"
+#include "config/manifest.hpp"
+#include "config/config.hpp"
 #include "validation/speed_accuracy.hpp"
 
 using namespace pendular;

@@ -5,7 +5,7 @@
 #include <optional>
 
 #include "experiments/orchestrator.hpp"
-#include "experiments/store/hdf5_file.hpp"
+#include "store/hdf5_file.hpp"
 
 using namespace pendular;
 

@@ -10,9 +10,9 @@
 #include <fstream>
 #include <string>
 
-#include "experiments/manifest.hpp"
-#include "materials/card.hpp"
-#include "materials/config.hpp"
+#include "config/manifest.hpp"
+#include "config/card.hpp"
+#include "config/config.hpp"
 
 namespace {
 std::filesystem::path input_file;

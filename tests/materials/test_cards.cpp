@@ -5,8 +5,8 @@
 
 #include <sys/stat.h>
 
-#include "materials/card.hpp"
-#include "materials/config.hpp"
+#include "config/card.hpp"
+#include "config/config.hpp"
 
 using namespace pendular;
 

@@ -4,7 +4,7 @@
 #include <iterator>
 
 #include "experiments/orchestrator.hpp"
-#include "experiments/store/snapshot_scene.hpp"
+#include "render/snapshot_scene.hpp"
 #include "render/image.hpp"
 #include "render/renders.hpp"
 

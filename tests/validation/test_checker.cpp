@@ -3,7 +3,7 @@
 #include <fstream>
 #include <set>
 
-#include "experiments/store/hdf5_file.hpp"
+#include "store/hdf5_file.hpp"
 #include "validation/checker.hpp"
 
 using namespace pendular;

@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <numbers>
 
-#include "validation/capillary_reference.hpp"
+#include "report/capillary_reference.hpp"
 #include "validation/young_laplace.hpp"
 
 using namespace pendular::young_laplace;

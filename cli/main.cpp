@@ -1,0 +1,45 @@
+// build/pendular: the workbench's command-line program.
+#include <fmt/core.h>
+
+#include <CLI/CLI.hpp>
+#include <exception>
+
+#include "engine/simulation.hpp"
+#include "config/config.hpp"
+#include "cli/commands.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"pendular: wet granular shear tests after Richefeu, El Youssoufi & Radjai, PRE 73, 051304 (2006)"};
+  app.require_subcommand(1);
+  // Every option shows its default in --help, read from the value it is bound to (never retyped).
+  app.option_defaults()->always_capture_default();
+  // One line per usage error, naming the option; --help still shows the full usage.
+  app.failure_message([](const CLI::App*, const CLI::Error& e) { return std::string("pendular: ") + e.what() + "\n"; });
+  std::function<int()> run;
+  pendular::cli::register_bench(app, run);
+  pendular::cli::register_capillary(app, run);
+  pendular::cli::register_run(app, run);
+  pendular::cli::register_theory(app, run);
+  pendular::cli::register_analyze(app, run);
+  pendular::cli::register_validate(app, run);
+  pendular::cli::register_reproduce(app, run);
+  pendular::cli::register_render(app, run);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  try {
+    return run ? run() : 0;
+  } catch (const pendular::config::ConfigError& e) {
+    fmt::print(stderr, "pendular: {}\n", e.what());
+    return 2;
+  } catch (const pendular::SimulationFault& fault) {
+    fmt::print(stderr, "pendular: the simulation stopped: {}\n", fault.what());
+    return 3;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "pendular: error: {}\n", e.what());
+    return 1;
+  }
+}

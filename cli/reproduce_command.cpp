@@ -1,0 +1,181 @@
+// `pendular reproduce`: every manifest, then the analysis, the verdicts and the report.
+#include <fmt/core.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <memory>
+#include <numeric>
+#include <optional>
+
+#include "cli/commands.hpp"
+#include "cli/mpi_session.hpp"
+#include "experiments/orchestrator.hpp"
+#include "store/hdf5_file.hpp"
+#include "store/output_lock.hpp"
+#include "store/safe_files.hpp"
+#include "config/config.hpp"
+#include "report/report.hpp"
+
+#ifndef PENDULAR_SOURCE_DIR
+#define PENDULAR_SOURCE_DIR "."
+#endif
+
+namespace pendular::cli {
+
+namespace {
+struct ReproduceOptions {
+  std::string profile = "quick";
+  std::string out = "results";
+  int jobs = 0;
+  bool resume = true;
+  double checkpoint_every = 60.0;
+  bool mpi = false;
+  bool report_only = false;
+  bool profile_given = false;
+};
+
+// The profile the results in `out` were run with (any stored result file records it), if any.
+std::optional<std::string> stored_profile(const std::filesystem::path& out) {
+  std::error_code ec;
+  for (auto it = std::filesystem::recursive_directory_iterator(out, ec); !ec && it != std::filesystem::recursive_directory_iterator();
+       it.increment(ec)) {
+    if (it->path().extension() != ".h5" || it->path().parent_path().filename() == "samples") continue;
+    try {
+      const store::File file = store::File::open(it->path());
+      if (file.has_attribute("profile")) return file.string_attribute("profile");
+    } catch (const store::Hdf5Error&) {  // a damaged file says nothing about the profile
+    }
+  }
+  return std::nullopt;
+}
+
+std::atomic<bool> stop_reproduce{false};
+extern "C" void request_reproduce_stop(int signal_number) {
+  stop_reproduce = true;
+  std::signal(signal_number, SIG_DFL);
+}
+
+int run_reproduce(const ReproduceOptions& o) {
+  const std::filesystem::path source(PENDULAR_SOURCE_DIR);
+  std::vector<std::filesystem::path> manifests;
+  for (const auto& entry : std::filesystem::directory_iterator(source / "experiments"))
+    if (entry.path().extension() == ".yaml") manifests.push_back(entry.path());
+  std::sort(manifests.begin(), manifests.end());
+  const MpiSession mpi(o.mpi);
+  std::optional<store::OutputLock> lock;  // rank 0 holds the directory for every rank
+  if (mpi.rank() == 0) lock.emplace(o.out, "reproduce --profile " + o.profile + " --out " + o.out);
+  mpi.barrier();
+  std::signal(SIGINT, request_reproduce_stop);
+  std::signal(SIGTERM, request_reproduce_stop);
+  ReportInputs inputs;
+  inputs.results = o.out;
+  // The reference values and the cards the report judges by, read once, now: copied into
+  // DIR/report/inputs/ (a record of what was used), so that editing them during a long run changes
+  // nothing of it, and a bad edit is refused before any work.
+  inputs.references = source / "validation" / "references.yaml";
+  inputs.cards = source / "materials" / "cards";
+  if (mpi.rank() == 0) {
+    const std::filesystem::path used = std::filesystem::path(o.out) / "report" / "inputs";
+    config::Section::load_string(config::read_input(inputs.references), inputs.references.string());  // refused now, not at the end
+    store::write_file_atomically(used / "references.yaml", config::read_input(inputs.references));
+    std::filesystem::remove_all(used / "cards");  // a card since removed from the repository must not linger
+    for (const auto& entry : std::filesystem::directory_iterator(inputs.cards))
+      if (entry.path().extension() == ".yaml")
+        store::write_file_atomically(used / "cards" / entry.path().filename(), config::read_input(entry.path()));
+    inputs.references = used / "references.yaml";
+    inputs.cards = used / "cards";
+  }
+  inputs.profile = o.profile;
+  if (o.report_only && !o.profile_given)  // the report names the profile the results were run with
+    if (const auto stored = stored_profile(o.out)) inputs.profile = *stored;
+  inputs.threads = omp_get_max_threads();
+  inputs.analyses = load_analysis_manifests(source / "experiments", inputs.profile);
+  const int jobs = o.jobs > 0 ? o.jobs : omp_get_max_threads();
+  const auto start = std::chrono::steady_clock::now();
+  std::size_t failed = 0;
+  // Every manifest loaded first (a bad one stops the run before any work), with the work it asks
+  // for: the whole run's ETA is the work left at the rate measured on the work done so far.
+  const auto case_count = [](const Manifest& m) {  // a study's scenes expand their own cases
+    std::size_t count = expand_cases(m).size();
+    if (m.kind == ManifestKind::speed_accuracy)
+      for (const StudySetting& setting : expand_study(m)) count += expand_cases(study_setting_manifest(m, setting)).size();
+    return count;
+  };
+  std::vector<Manifest> loaded;
+  std::vector<double> work;
+  std::size_t total_cases = 0, cases_done = 0;
+  for (std::size_t k = 0; k < manifests.size() && !o.report_only; ++k) {
+    loaded.push_back(load_manifest(manifests[k], o.profile));
+    work.push_back(estimated_work(loaded.back()));
+    total_cases += case_count(loaded.back());
+  }
+  const double total_work = std::accumulate(work.begin(), work.end(), 0.0);
+  double work_done = 0.0;
+  for (std::size_t k = 0; k < loaded.size(); ++k) {
+    const Manifest& manifest = loaded[k];
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    // The rate once some work has taken measurable time (reused results take none and count as done).
+    const std::string eta = work_done > 0.0 && elapsed > 1.0
+                                ? fmt::format("about {:.0f} s left", elapsed * (total_work - work_done) / work_done)
+                                : std::string("no ETA yet");
+    fmt::print(stderr, "reproduce [{}/{}]: {} ({}); whole run: {} of {} shear cases done (or reused), {:.0f} % of the work, {:.0f} s, {}\n",
+               k + 1, loaded.size(), manifest.experiment, manifest.paper, cases_done, total_cases,
+               total_work > 0 ? 100.0 * work_done / total_work : 100.0, elapsed, eta);
+    RunOptions options;
+    options.out = o.out;
+    options.jobs = jobs;
+    options.resume = o.resume;
+    options.checkpoint_interval = o.checkpoint_every;
+    options.stop = &stop_reproduce;
+    mpi.split(options);
+    const RunSummary s = mpi.combine(run_manifest(manifest, options));
+    inputs.timings.push_back({manifest.experiment, s.wall_seconds, s.cases, s.failed});
+    work_done += work[k];
+    cases_done += case_count(manifest);
+    failed += s.failed;
+    if (s.interrupted > 0 || stop_reproduce) {
+      fmt::print(stderr, "reproduce: interrupted; run the same command again to continue from the checkpoints\n");
+      return 4;
+    }
+  }
+  mpi.barrier();  // every rank's case files are in place
+  if (mpi.rank() != 0) return 0;
+  const ReportSummary report = write_report(inputs);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  fmt::print(stderr, "reproduce: {:.0f} s; checks {} passed, {} failed, {} not run, {} conflict with the paper; {} figures\n  report: {}\n          {}\n", wall,
+             report.passed, report.failed, report.not_run, report.conflicts, report.figures, report.markdown.string(),
+             report.html.string());
+  // A case stopped by the engine's fault checks is a result too: the report names it and the
+  // checks that needed it are "not run". The reproduction itself succeeded.
+  if (failed > 0)
+    fmt::print(stderr, "reproduce: {} case(s) stopped on a fault (lines marked FAILED above; listed in the report)\n", failed);
+  return 0;
+}
+}  // namespace
+
+void register_reproduce(CLI::App& app, std::function<int()>& run) {
+  auto o = std::make_shared<ReproduceOptions>();
+  CLI::App* cmd = app.add_subcommand("reproduce", "Run every manifest, then the analysis, the verdicts and the report");
+  cmd->footer("Examples:\n  build/pendular reproduce --profile quick --out results\n  build/pendular reproduce --profile quick --out results --report-only");
+  CLI::Option* profile =
+      cmd->add_option("--profile", o->profile,
+                      "quick, paper (the paper's 46 mm cell, hours), or test (a tiny cell, for the tests); with --report-only, "
+                      "by default the profile the stored results were run with")
+          ->check(CLI::IsMember({"quick", "paper", "test"}));
+  cmd->add_option("--out", o->out, "Results directory");
+  cmd->add_option("--jobs", o->jobs, "Cases run at once (default: one per core)")->check(CLI::Range(1, 256));
+  cmd->add_option("--checkpoint-every", o->checkpoint_every, "Seconds of wall time between checkpoints of a running case")
+      ->check(positive_number);
+  cmd->add_flag("--mpi", o->mpi, "Spread each manifest's cases over MPI ranks (run under mpirun); rank 0 writes the report");
+  cmd->add_flag("--report-only", o->report_only, "Run nothing: the analysis, the verdicts and the report of what --out holds");
+  cmd->callback([&run, o, profile] {
+    o->profile_given = profile->count() > 0;
+    run = [o] { return run_reproduce(*o); };
+  });
+}
+
+}  // namespace pendular::cli

@@ -1,0 +1,293 @@
+#include "store/hdf5_file.hpp"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace pendular::store {
+
+namespace {
+// Silences HDF5's own stack printout: errors are reported once, by us, with context.
+// (HDF5 keeps that setting per thread, so every entry point below repeats it for its thread.) And
+// no atexit clean-up: after a failed close (a full disk) HDF5's own exit handler retries the close
+// and crashes; every file is closed explicitly here instead.
+void quiet_errors() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+struct QuietErrors {
+  QuietErrors() {
+    H5dont_atexit();
+    quiet_errors();
+  }
+} const quiet;
+
+hid_t check(hid_t id, const std::string& what) {
+  if (id < 0) throw Hdf5Error("HDF5: " + what);
+  return id;
+}
+void check_status(herr_t status, const std::string& what) {
+  if (status < 0) throw Hdf5Error("HDF5: " + what);
+}
+
+struct Handle {  // closes any HDF5 object id
+  hid_t id;
+  herr_t (*close)(hid_t);
+  ~Handle() {
+    if (id >= 0) close(id);
+  }
+};
+}  // namespace
+
+Group::Group(Group&& other) noexcept : id_(other.id_), file_(std::move(other.file_)), path_(std::move(other.path_)) {
+  other.id_ = -1;
+}
+
+Group::~Group() {
+  if (id_ < 0) return;
+  if (H5Iget_type(id_) == H5I_FILE)
+    H5Fclose(id_);
+  else
+    H5Gclose(id_);
+}
+
+Group Group::create_group(const std::string& name) const {
+  const hid_t id = check(H5Gcreate2(id_, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                         "cannot create group " + path_ + "/" + name + " in " + file_);
+  return Group(id, file_, path_ + "/" + name);
+}
+
+Group Group::open_group(const std::string& name) const {
+  const hid_t id = check(H5Gopen2(id_, name.c_str(), H5P_DEFAULT), "no group " + path_ + "/" + name + " in " + file_);
+  return Group(id, file_, path_ + "/" + name);
+}
+
+bool Group::has(const std::string& name) const { return H5Lexists(id_, name.c_str(), H5P_DEFAULT) > 0; }
+bool Group::has_attribute(const std::string& name) const { return H5Aexists(id_, name.c_str()) > 0; }
+
+namespace {
+void write_string_attribute(hid_t owner, const std::string& file, const std::string& path, const std::string& name,
+                            const std::string& value) {
+  Handle type{check(H5Tcopy(H5T_C_S1), "string type"), H5Tclose};
+  check_status(H5Tset_size(type.id, std::max<std::size_t>(1, value.size())), "string size");
+  Handle space{check(H5Screate(H5S_SCALAR), "scalar space"), H5Sclose};
+  Handle attr{check(H5Acreate2(owner, name.c_str(), type.id, space.id, H5P_DEFAULT, H5P_DEFAULT),
+                    "cannot create attribute " + name + " on " + path + " in " + file),
+              H5Aclose};
+  const std::string padded = value.empty() ? std::string(1, '\0') : value;
+  check_status(H5Awrite(attr.id, type.id, padded.data()), "cannot write attribute " + name + " in " + file);
+}
+
+template <class T>
+void write_array(hid_t where, const std::string& file, const std::string& path, const std::string& name,
+                 const std::vector<T>& values, std::size_t columns, hid_t type) {
+  const hsize_t dims[2] = {columns ? values.size() / columns : 0, columns};
+  Handle space{check(H5Screate_simple(columns == 1 ? 1 : 2, dims, nullptr), "dataspace"), H5Sclose};
+  Handle set{check(H5Dcreate2(where, name.c_str(), type, space.id, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                   "cannot create dataset " + path + "/" + name + " in " + file),
+             H5Dclose};
+  if (!values.empty())
+    check_status(H5Dwrite(set.id, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()),
+                 "cannot write dataset " + path + "/" + name + " in " + file + " (disk full?)");
+}
+
+template <class T>
+std::vector<T> read_array(hid_t where, const std::string& file, const std::string& path, const std::string& name,
+                          hid_t type) {
+  Handle set{check(H5Dopen2(where, name.c_str(), H5P_DEFAULT), "no dataset " + path + "/" + name + " in " + file),
+             H5Dclose};
+  Handle space{check(H5Dget_space(set.id), "dataspace"), H5Sclose};
+  const hssize_t count = H5Sget_simple_extent_npoints(space.id);
+  std::vector<T> values(static_cast<std::size_t>(count));
+  if (count > 0)
+    check_status(H5Dread(set.id, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()),
+                 "cannot read dataset " + path + "/" + name + " in " + file);
+  return values;
+}
+}  // namespace
+
+void Group::write(const std::string& name, const std::vector<double>& values, std::size_t columns,
+                  const std::string& units) const {
+  write_array(id_, file_, path_, name, values, columns, H5T_NATIVE_DOUBLE);
+  if (units.empty()) return;
+  Handle set{check(H5Dopen2(id_, name.c_str(), H5P_DEFAULT), "cannot reopen " + path_ + "/" + name), H5Dclose};
+  write_string_attribute(set.id, file_, path_ + "/" + name, "units", units);
+}
+
+void Group::write(const std::string& name, const std::vector<std::int64_t>& values, std::size_t columns) const {
+  write_array(id_, file_, path_, name, values, columns, H5T_NATIVE_INT64);
+}
+
+std::vector<double> Group::read_doubles(const std::string& name) const {
+  return read_array<double>(id_, file_, path_, name, H5T_NATIVE_DOUBLE);
+}
+
+std::vector<std::int64_t> Group::read_integers(const std::string& name) const {
+  return read_array<std::int64_t>(id_, file_, path_, name, H5T_NATIVE_INT64);
+}
+
+void Group::attribute(const std::string& name, const std::string& value) const {
+  write_string_attribute(id_, file_, path_, name, value);
+}
+
+void Group::attribute(const std::string& name, double value) const {
+  Handle space{check(H5Screate(H5S_SCALAR), "scalar space"), H5Sclose};
+  Handle attr{check(H5Acreate2(id_, name.c_str(), H5T_NATIVE_DOUBLE, space.id, H5P_DEFAULT, H5P_DEFAULT),
+                    "cannot create attribute " + name + " on " + path_ + " in " + file_),
+              H5Aclose};
+  check_status(H5Awrite(attr.id, H5T_NATIVE_DOUBLE, &value), "cannot write attribute " + name + " in " + file_);
+}
+
+void Group::attribute(const std::string& name, std::int64_t value) const {
+  Handle space{check(H5Screate(H5S_SCALAR), "scalar space"), H5Sclose};
+  Handle attr{check(H5Acreate2(id_, name.c_str(), H5T_NATIVE_INT64, space.id, H5P_DEFAULT, H5P_DEFAULT),
+                    "cannot create attribute " + name + " on " + path_ + " in " + file_),
+              H5Aclose};
+  check_status(H5Awrite(attr.id, H5T_NATIVE_INT64, &value), "cannot write attribute " + name + " in " + file_);
+}
+
+std::string Group::string_attribute(const std::string& name) const {
+  Handle attr{check(H5Aopen(id_, name.c_str(), H5P_DEFAULT), "no attribute " + name + " on " + path_ + " in " + file_),
+              H5Aclose};
+  Handle type{check(H5Aget_type(attr.id), "attribute type"), H5Tclose};
+  const std::size_t size = H5Tget_size(type.id);
+  std::string value(size, '\0');
+  check_status(H5Aread(attr.id, type.id, value.data()), "cannot read attribute " + name + " in " + file_);
+  while (!value.empty() && value.back() == '\0') value.pop_back();
+  return value;
+}
+
+double Group::double_attribute(const std::string& name) const {
+  Handle attr{check(H5Aopen(id_, name.c_str(), H5P_DEFAULT), "no attribute " + name + " on " + path_ + " in " + file_),
+              H5Aclose};
+  double value = 0;
+  check_status(H5Aread(attr.id, H5T_NATIVE_DOUBLE, &value), "cannot read attribute " + name + " in " + file_);
+  return value;
+}
+
+namespace {
+constexpr const char* digest_attribute = "content_digest";
+
+// FNV-1a, 64 bits: an edit or a flipped bit changes it; not a defence against a forger, who could
+// recompute it (the files are the user's own).
+struct Digest {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  void add(const void* data, std::size_t size) {
+    const auto* bytes = static_cast<const unsigned char*>(data);
+    for (std::size_t k = 0; k < size; ++k) h = (h ^ bytes[k]) * 0x100000001b3ull;
+  }
+  void add(const std::string& text) {
+    const std::uint64_t size = text.size();
+    add(&size, sizeof size);
+    add(text.data(), text.size());
+  }
+};
+
+std::vector<std::string> names_in_order(hid_t group, bool attributes) {
+  std::vector<std::string> names;
+  hsize_t index = 0;
+  if (attributes) {
+    const auto collect = [](hid_t, const char* name, const H5A_info_t*, void* out) -> herr_t {
+      static_cast<std::vector<std::string>*>(out)->emplace_back(name);
+      return 0;
+    };
+    check_status(H5Aiterate2(group, H5_INDEX_NAME, H5_ITER_INC, &index, collect, &names), "cannot list attributes");
+  } else {
+    const auto collect = [](hid_t, const char* name, const H5L_info_t*, void* out) -> herr_t {
+      static_cast<std::vector<std::string>*>(out)->emplace_back(name);
+      return 0;
+    };
+    check_status(H5Literate(group, H5_INDEX_NAME, H5_ITER_INC, &index, collect, &names), "cannot list a group");
+  }
+  return names;
+}
+
+// The stored bytes of an attribute or dataset, read in its file type (no conversion).
+void add_attributes(Digest& digest, hid_t object, const std::string& path, bool skip_digest) {
+  for (const auto& name : names_in_order(object, true)) {
+    if (skip_digest && name == digest_attribute) continue;
+    Handle attr{check(H5Aopen(object, name.c_str(), H5P_DEFAULT), "cannot open attribute " + name), H5Aclose};
+    Handle type{check(H5Aget_type(attr.id), "attribute type"), H5Tclose};
+    Handle space{check(H5Aget_space(attr.id), "attribute space"), H5Sclose};
+    const auto count = static_cast<std::size_t>(H5Sget_simple_extent_npoints(space.id));
+    std::vector<unsigned char> bytes(count * H5Tget_size(type.id));
+    if (!bytes.empty()) check_status(H5Aread(attr.id, type.id, bytes.data()), "cannot read attribute " + name);
+    digest.add("attribute " + path + "@" + name);
+    digest.add(bytes.data(), bytes.size());
+  }
+}
+
+void add_group(Digest& digest, hid_t group, const std::string& path) {
+  add_attributes(digest, group, path, path == "/");
+  for (const auto& name : names_in_order(group, false)) {
+    const std::string child = (path == "/" ? "/" : path + "/") + name;
+    const hid_t object = check(H5Oopen(group, name.c_str(), H5P_DEFAULT), "cannot open " + child);
+    Handle owner{object, H5Oclose};
+    if (H5Iget_type(object) == H5I_GROUP) {
+      digest.add("group " + child);
+      add_group(digest, object, child);
+      continue;
+    }
+    if (H5Iget_type(object) != H5I_DATASET) continue;
+    Handle type{check(H5Dget_type(object), "dataset type"), H5Tclose};
+    Handle space{check(H5Dget_space(object), "dataspace"), H5Sclose};
+    const int rank = H5Sget_simple_extent_ndims(space.id);
+    std::vector<hsize_t> dims(static_cast<std::size_t>(std::max(rank, 0)));
+    if (rank > 0) H5Sget_simple_extent_dims(space.id, dims.data(), nullptr);
+    const auto count = static_cast<std::size_t>(H5Sget_simple_extent_npoints(space.id));
+    std::vector<unsigned char> bytes(count * H5Tget_size(type.id));
+    if (!bytes.empty()) check_status(H5Dread(object, type.id, H5S_ALL, H5S_ALL, H5P_DEFAULT, bytes.data()), "cannot read " + child);
+    digest.add("dataset " + child);
+    digest.add(dims.data(), dims.size() * sizeof(hsize_t));
+    digest.add(bytes.data(), bytes.size());
+    add_attributes(digest, object, child, false);
+  }
+}
+}  // namespace
+
+std::string content_digest(hid_t file) {
+  Digest digest;
+  add_group(digest, file, "/");
+  char text[32];
+  std::snprintf(text, sizeof text, "fnv1a64:%016llx", static_cast<unsigned long long>(digest.h));
+  return text;
+}
+
+File File::create(const std::filesystem::path& path) {
+  quiet_errors();
+  // Exclusive: a file (or a link) already there is an error, so nothing is written through a link.
+  const hid_t id = check(H5Fcreate(path.c_str(), H5F_ACC_EXCL, H5P_DEFAULT, H5P_DEFAULT),
+                         "cannot create " + path.string() + " (is the directory writable, and the name free?)");
+  return File(id, path.string(), "", true);
+}
+
+File File::open(const std::filesystem::path& path) {
+  quiet_errors();
+  const hid_t id = check(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), "cannot open " + path.string());
+  File file(id, path.string(), "", false);
+  if (!file.has_attribute(digest_attribute))
+    throw IntegrityError(path.string() + " has no content digest: not written whole by this version of pendular");
+  const std::string stored = file.string_attribute(digest_attribute);
+  std::string now;
+  try {
+    now = content_digest(id);
+  } catch (const Hdf5Error& e) {
+    throw IntegrityError(path.string() + " cannot be read through: " + e.what());
+  }
+  if (stored != now)
+    throw IntegrityError(path.string() + " has changed since pendular wrote it (content digest " + now + ", recorded " + stored + ")");
+  return file;
+}
+
+void File::flush() const {
+  check_status(H5Fflush(id_, H5F_SCOPE_GLOBAL), "cannot write " + file_ + " (disk full?)");
+}
+
+void File::close() {
+  if (id_ < 0) return;
+  if (writable_) {
+    writable_ = false;
+    attribute(digest_attribute, content_digest(id_));
+  }
+  const hid_t id = id_;
+  id_ = -1;  // a failed close is not retried by the destructor
+  check_status(H5Fclose(id), "cannot write " + file_ + " (disk full?)");
+}
+
+}  // namespace pendular::store

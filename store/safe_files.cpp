@@ -1,0 +1,76 @@
+#include "store/safe_files.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <string>
+#include <vector>
+
+namespace pendular::store {
+
+void refuse_linked_directories(const std::filesystem::path& directory) {
+  std::vector<std::filesystem::path> chain;
+  for (std::filesystem::path p = std::filesystem::absolute(directory).lexically_normal(); !p.empty(); p = p.parent_path()) {
+    std::error_code ec;
+    if (std::filesystem::exists(std::filesystem::symlink_status(p / ".pendular.lock", ec))) {
+      for (const auto& below : chain)  // the results directory itself may be a link: the user chose it
+        if (std::filesystem::is_symlink(std::filesystem::symlink_status(below, ec)))
+          throw UnsafePath(below.string() + " is a symbolic link inside the results directory " + p.string() +
+                           ": pendular writes nothing through links (remove it, or choose another --out)");
+      return;
+    }
+    chain.push_back(p);
+    if (p == p.root_path()) return;
+  }
+}
+
+void clear_temporary(const std::filesystem::path& temporary) {
+  std::error_code ec;
+  std::filesystem::remove(temporary, ec);  // removes a link itself, not its target
+  if (ec && ec != std::errc::no_such_file_or_directory)
+    throw UnsafePath("cannot remove the stale temporary " + temporary.string() + ": " + ec.message());
+}
+
+int create_new_file(const std::filesystem::path& file) {
+  const int descriptor = ::open(file.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
+  if (descriptor < 0) throw UnsafePath(file.string() + ": cannot open for writing: " + std::strerror(errno));
+  return descriptor;
+}
+
+void write_file_atomically(const std::filesystem::path& target, std::string_view bytes) {
+  std::error_code ec;
+  if (!target.parent_path().empty()) {
+    std::filesystem::create_directories(target.parent_path(), ec);
+    if (ec) throw UnsafePath("cannot create the directory " + target.parent_path().string() + ": " + ec.message());
+    refuse_linked_directories(target.parent_path());
+  }
+  const std::filesystem::path temporary = target.string() + ".partial";
+  clear_temporary(temporary);
+  const int descriptor = create_new_file(temporary);
+  std::size_t written = 0;
+  while (written < bytes.size()) {
+    const ssize_t n = ::write(descriptor, bytes.data() + written, bytes.size() - written);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const std::string why = std::strerror(errno);
+      ::close(descriptor);
+      std::filesystem::remove(temporary, ec);
+      throw UnsafePath("cannot write " + temporary.string() + ": " + why);
+    }
+    written += static_cast<std::size_t>(n);
+  }
+  if (::fsync(descriptor) != 0 || ::close(descriptor) != 0) {
+    const std::string why = std::strerror(errno);
+    std::filesystem::remove(temporary, ec);
+    throw UnsafePath("cannot write " + temporary.string() + ": " + why);
+  }
+  std::filesystem::rename(temporary, target, ec);
+  if (ec) {
+    std::filesystem::remove(temporary);
+    throw UnsafePath("cannot rename " + temporary.string() + " to " + target.string() + ": " + ec.message());
+  }
+}
+
+}  // namespace pendular::store
