@@ -19,19 +19,23 @@ int run_analyze(const std::string& results) {
     fmt::print(stderr, "analyze: no case files under {}\n", results);
     return 1;
   }
-  std::string cases_csv = "experiment,case,confining_stress_Pa,sigma_Pa,water_content,method,bond_removal_fraction,"
-                          "tau_m_Pa,tau_sd_Pa,tau_peak_Pa,z_contact_compressive,z_contact_tensile,z_gap,gap_bond_fraction\n";
+  std::string cases_csv =
+      "experiment,case,confining_stress_Pa,sigma_Pa,water_content,method,bond_removal_fraction,"
+      "tau_m_Pa,tau_sd_Pa,tau_peak_Pa,z_contact_compressive,z_contact_tensile,z_gap,gap_bond_fraction\n";
   std::string cohesion_csv =
-      "experiment,water_content,method,mu,mu_error,c_Pa,c_error_Pa,points,mu_load_only,mu_load_only_error,c_load_only_Pa,"
+      "experiment,water_content,method,mu,mu_error,c_Pa,c_error_Pa,points,mu_load_only,mu_load_only_error,c_load_only_"
+      "Pa,"
       "c_load_only_error_Pa\n";
   for (const auto& a : analyses) {
-    fmt::print("## {}\n\n{} case file(s): {} reduced, {} skipped\n\n| case | sigma (Pa) | tau_m (Pa) | sd | peak | z c+ | z c- | z- | gap bonds |\n"
-               "| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n", a.experiment,
-               a.cases.size() + a.skipped.size(), a.cases.size(), a.skipped.size());
+    fmt::print(
+        "## {}\n\n{} case file(s): {} reduced, {} skipped\n\n| case | sigma (Pa) | tau_m (Pa) | sd | peak | z c+ | z "
+        "c- | z- | gap bonds |\n"
+        "| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n",
+        a.experiment, a.cases.size() + a.skipped.size(), a.cases.size(), a.skipped.size());
     for (const auto& c : a.cases) {
       fmt::print("| {} | {:.1f} | {:.1f} | {:.1f} | {:.1f} | {:.2f} | {:.2f} | {:.2f} | {:.1f} % |\n", c.id, c.sigma,
-                 c.tau.mean, c.tau.standard_deviation, c.tau.peak, c.z_contact_compressive, c.z_contact_tensile, c.z_gap,
-                 100 * c.gap_fraction);
+                 c.tau.mean, c.tau.standard_deviation, c.tau.peak, c.z_contact_compressive, c.z_contact_tensile,
+                 c.z_gap, 100 * c.gap_fraction);
       cases_csv += fmt::format("{},{},{:g},{:.6g},{:g},{},{:g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g}\n",
                                a.experiment, c.id, c.confining_stress, c.sigma, c.water_content, c.method,
                                c.bond_removal_fraction, c.tau.mean, c.tau.standard_deviation, c.tau.peak,
@@ -41,15 +45,17 @@ int run_analyze(const std::string& results) {
     if (!a.cohesion.empty()) {
       // sigma two ways (docs/physics.md, "Mohr-Coulomb"): at the shear plane, N/S + the weight above
       // over S (what the checks use), and the load on top alone, N/S.
-      fmt::print("\n| w | method | mu | c (Pa) | mu, sigma = N/S | c (Pa), sigma = N/S |\n| --- | --- | --- | --- | --- | --- |\n");
+      fmt::print(
+          "\n| w | method | mu | c (Pa) | mu, sigma = N/S | c (Pa), sigma = N/S |\n| --- | --- | --- | --- | --- | --- "
+          "|\n");
       for (const auto& p : a.cohesion) {
-        fmt::print("| {:g} | {} | {:.3f} +- {:.3f} | {:.1f} +- {:.1f} | {:.3f} +- {:.3f} | {:.1f} +- {:.1f} |\n", p.water_content,
-                   p.method, p.fit.slope, p.fit.slope_error, p.fit.intercept, p.fit.intercept_error, p.load_fit.slope,
-                   p.load_fit.slope_error, p.load_fit.intercept, p.load_fit.intercept_error);
-        cohesion_csv += fmt::format("{},{:g},{},{:.6g},{:.6g},{:.6g},{:.6g},{},{:.6g},{:.6g},{:.6g},{:.6g}\n", a.experiment,
-                                    p.water_content, p.method, p.fit.slope, p.fit.slope_error, p.fit.intercept,
-                                    p.fit.intercept_error, p.fit.points, p.load_fit.slope, p.load_fit.slope_error,
-                                    p.load_fit.intercept, p.load_fit.intercept_error);
+        fmt::print("| {:g} | {} | {:.3f} +- {:.3f} | {:.1f} +- {:.1f} | {:.3f} +- {:.3f} | {:.1f} +- {:.1f} |\n",
+                   p.water_content, p.method, p.fit.slope, p.fit.slope_error, p.fit.intercept, p.fit.intercept_error,
+                   p.load_fit.slope, p.load_fit.slope_error, p.load_fit.intercept, p.load_fit.intercept_error);
+        cohesion_csv += fmt::format("{},{:g},{},{:.6g},{:.6g},{:.6g},{:.6g},{},{:.6g},{:.6g},{:.6g},{:.6g}\n",
+                                    a.experiment, p.water_content, p.method, p.fit.slope, p.fit.slope_error,
+                                    p.fit.intercept, p.fit.intercept_error, p.fit.points, p.load_fit.slope,
+                                    p.load_fit.slope_error, p.load_fit.intercept, p.load_fit.intercept_error);
       }
       fmt::print("\nc_m = {:.1f} Pa (largest c), w_m = {:g} (smallest w with c >= 0.9 c_m)\n", a.saturated_cohesion,
                  a.saturation_water_content);
@@ -67,7 +73,9 @@ void register_analyze(CLI::App& app, std::function<int()>& run) {
   auto results = std::make_shared<std::string>();
   CLI::App* cmd = app.add_subcommand("analyze", "Shear strengths tau_m and Mohr-Coulomb fits of a results directory");
   cmd->footer("Example (after a run or a reproduction into results/):\n  build/pendular analyze results");
-  cmd->add_option("results", *results, "Results directory (as written by run)")->required()->check(CLI::ExistingDirectory);
+  cmd->add_option("results", *results, "Results directory (as written by run)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
   cmd->callback([&run, results] { run = [results] { return run_analyze(*results); }; });
 }
 

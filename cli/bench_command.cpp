@@ -4,15 +4,15 @@
 
 #include <algorithm>
 #include <chrono>
-#include <fstream>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 
-#include "engine/observables.hpp"
-#include "engine/scenes/standard_bed.hpp"
 #include "cli/bed_cache.hpp"
 #include "cli/commands.hpp"
 #include "cli/progress.hpp"
+#include "engine/observables.hpp"
+#include "engine/scenes/standard_bed.hpp"
 
 namespace pendular::cli {
 
@@ -27,7 +27,7 @@ struct BenchOptions {
   double water_content = 0.01;
   std::uint64_t seed = 1;
   std::string cache_dir;
-  std::string export_bed;  // a LAMMPS data file of the settled bed, for the peer comparison
+  std::string export_bed;             // a LAMMPS data file of the settled bed, for the peer comparison
   std::string tangential = "spring";  // the timed phase's tangential law (the bed settles with the default)
 };
 
@@ -35,9 +35,10 @@ struct BenchOptions {
 void export_lammps_bed(const std::string& path, const Particles& p, const StandardBedSpec& spec) {
   double top = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i) top = std::max(top, p.position[i].z() + p.radius[i]);
-  std::string text = fmt::format("pendular standard bed: {} spheres settled in a {} m box\n\n{} atoms\n1 atom types\n\n"
-                                 "0 {} xlo xhi\n0 {} ylo yhi\n0 {} zlo zhi\n\nAtoms # sphere\n\n",
-                                 p.size(), spec.box_side, p.size(), spec.box_side, spec.box_side, 2.0 * top);
+  std::string text = fmt::format(
+      "pendular standard bed: {} spheres settled in a {} m box\n\n{} atoms\n1 atom types\n\n"
+      "0 {} xlo xhi\n0 {} ylo yhi\n0 {} zlo zhi\n\nAtoms # sphere\n\n",
+      p.size(), spec.box_side, p.size(), spec.box_side, spec.box_side, 2.0 * top);
   for (std::size_t i = 0; i < p.size(); ++i)
     text += fmt::format("{} 1 {:.17g} {:.17g} {:.17g} {:.17g} {:.17g}\n", i + 1, 2.0 * p.radius[i], spec.density,
                         p.position[i].x(), p.position[i].y(), p.position[i].z());
@@ -72,8 +73,9 @@ int run_bench(const BenchOptions& options) {
                cache_dir.string());
     ProgressLine progress;
     const SettleReport report = settle_standard_bed(scene, spec, [&](double t, double ratio) {
-      progress.update(fmt::format("  settling: {:.3f} s simulated, kinetic energy ratio {:.2e} (settled below {:.0e}), {:.0f} s",
-                                  t, ratio, spec.settle.kinetic_energy_ratio, progress.elapsed()));
+      progress.update(
+          fmt::format("  settling: {:.3f} s simulated, kinetic energy ratio {:.2e} (settled below {:.0e}), {:.0f} s", t,
+                      ratio, spec.settle.kinetic_energy_ratio, progress.elapsed()));
     });
     progress.finish();
     if (!report.settled) {
@@ -123,9 +125,11 @@ int run_bench(const BenchOptions& options) {
         t.forces / phases, t.integration / phases, rebuilds, spec.time_step, options.wet,
         options.wet ? options.water_content : 0.0, bond_counts(simulation).z(), options.tangential);
   } else {
-    fmt::print("pendular bench: {} grains (standard settled bed, {}, {} tangential law), {} steps at dt = {:g} s, {} thread(s)\n",
-               options.particles, options.wet ? fmt::format("wet, w = {:g}", options.water_content) : "dry",
-               options.tangential, options.steps, spec.time_step, threads);
+    fmt::print(
+        "pendular bench: {} grains (standard settled bed, {}, {} tangential law), {} steps at dt = {:g} s, {} "
+        "thread(s)\n",
+        options.particles, options.wet ? fmt::format("wet, w = {:g}", options.water_content) : "dry",
+        options.tangential, options.steps, spec.time_step, threads);
     if (options.wet)
       fmt::print("  liquid bonds per particle : {:.2f} at the start ({} bonds), {:.2f} at the end\n",
                  attribution.coordination, attribution.bonds, bond_counts(simulation).z());
@@ -146,12 +150,16 @@ int run_bench(const BenchOptions& options) {
 void register_bench(CLI::App& app, std::function<int()>& run) {
   auto options = std::make_shared<BenchOptions>();
   CLI::App* bench = app.add_subcommand("bench", "Throughput on the standard settled bed (particle-steps per second)");
-  bench->footer("Examples:\n  build/pendular bench --steps 2000 --threads 1\n  build/pendular bench --wet --tangential viscous --json");
-  bench->add_option("--particles", options->particles, "Number of grains of the settled bed")->check(CLI::Range(1ul, 10000000ul));
+  bench->footer(
+      "Examples:\n  build/pendular bench --steps 2000 --threads 1\n  build/pendular bench --wet --tangential viscous "
+      "--json");
+  bench->add_option("--particles", options->particles, "Number of grains of the settled bed")
+      ->check(CLI::Range(1ul, 10000000ul));
   bench->add_option("--steps", options->steps, "Timed steps (after a warm-up)")->check(CLI::Range(1ul, 100000000ul));
   bench->add_option("--threads", options->threads, "OpenMP threads (default: all cores)")->check(CLI::Range(1, 1024));
   bench->add_option("--seed", options->seed, "Seed of the bed's random placement");
-  bench->add_option("--cache-dir", options->cache_dir, "Where settled beds are kept (default: bench-cache beside the program)");
+  bench->add_option("--cache-dir", options->cache_dir,
+                    "Where settled beds are kept (default: bench-cache beside the program)");
   bench->add_flag("--json", options->json, "Print one JSON object");
   bench->add_option("--export-bed", options->export_bed, "Also write the settled bed as a LAMMPS data file");
   bench->add_flag("--wet", options->wet, "Attribute liquid bonds (method 1) before timing");

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "engine/capillary_law.hpp"
 #include "cli/commands.hpp"
+#include "engine/capillary_law.hpp"
 #include "validation/young_laplace.hpp"
 
 namespace pendular::cli {
@@ -45,11 +45,14 @@ std::vector<double> parse_range(const std::string& text) {
   }
   if (count < 1) throw CLI::ValidationError("--gaps", "count must be at least 1, got " + std::to_string(count));
   // The same bound as a capillary-law manifest's gaps.count: a table, not a memory test.
-  if (count > 100000) throw CLI::ValidationError("--gaps", "count must be at most 100000, got " + std::to_string(count));
-  if (!std::isfinite(start) || !std::isfinite(stop)) throw CLI::ValidationError("--gaps", "start and stop must be finite");
+  if (count > 100000)
+    throw CLI::ValidationError("--gaps", "count must be at most 100000, got " + std::to_string(count));
+  if (!std::isfinite(start) || !std::isfinite(stop))
+    throw CLI::ValidationError("--gaps", "start and stop must be finite");
   std::vector<double> gaps;
   for (long k = 0; k < count; ++k)
-    gaps.push_back(count == 1 ? start : start + (stop - start) * static_cast<double>(k) / static_cast<double>(count - 1));
+    gaps.push_back(count == 1 ? start
+                              : start + (stop - start) * static_cast<double>(k) / static_cast<double>(count - 1));
   return gaps;
 }
 
@@ -76,8 +79,10 @@ int run_capillary(const CapillaryOptions& options) {
                                : std::optional<young_laplace::Bridge>{};
     const double force = reference ? -reference->force : 0.0;
     const double law = bridge.force(gap);
-    const double difference = force != 0.0 ? law / force - 1 : (law == 0.0 ? 0.0 : std::numeric_limits<double>::infinity());
-    fmt::print("{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.6g}\n", gap, law, bridge.rupture_gap, force, reference_rupture, difference);
+    const double difference =
+        force != 0.0 ? law / force - 1 : (law == 0.0 ? 0.0 : std::numeric_limits<double>::infinity());
+    fmt::print("{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.6g}\n", gap, law, bridge.rupture_gap, force, reference_rupture,
+               difference);
   }
   return 0;
 }
@@ -85,24 +90,28 @@ int run_capillary(const CapillaryOptions& options) {
 
 void register_capillary(CLI::App& app, std::function<int()>& run) {
   auto options = std::make_shared<CapillaryOptions>();
-  CLI::App* cmd = app.add_subcommand("capillary", "Capillary force f_c(gap) of one liquid bridge (Eq. cohesion-law), CSV");
-  cmd->footer("Examples (two 1 mm grains, a 1e-11 m^3 bridge, five gaps from contact to 0.2 mm):\n  build/pendular capillary --r1 1e-3 --r2 1e-3 --volume 1e-11 --gaps 0:2e-4:5\n  build/pendular capillary --r1 1e-3 --r2 1e-3 --volume 1e-11 --gaps 0:2e-4:5 --model young-laplace");
+  CLI::App* cmd =
+      app.add_subcommand("capillary", "Capillary force f_c(gap) of one liquid bridge (Eq. cohesion-law), CSV");
+  cmd->footer(
+      "Examples (two 1 mm grains, a 1e-11 m^3 bridge, five gaps from contact to 0.2 mm):\n  build/pendular capillary "
+      "--r1 1e-3 --r2 1e-3 --volume 1e-11 --gaps 0:2e-4:5\n  build/pendular capillary --r1 1e-3 --r2 1e-3 --volume "
+      "1e-11 --gaps 0:2e-4:5 --model young-laplace");
   cmd->add_option("--r1", options->r1, "Radius of the first grain, m")->required()->check(positive_number);
   cmd->add_option("--r2", options->r2, "Radius of the second grain, m")->required()->check(positive_number);
   cmd->add_option("--volume", options->volume, "Bridge volume V_b, m^3")->required()->check(positive_number);
   cmd->add_option("--theta", options->theta, "Contact angle, rad")->check(CLI::Range(0.0, 1.5707963267948966));
   cmd->add_option("--gamma", options->gamma, "Surface tension, N/m (water)")->check(positive_number);
-  cmd->add_option("--model", options->model,
-                  "closed-form (Eq. cohesion-law), or young-laplace to print the numerical Young-Laplace bridge beside it "
-                  "(docs/capillary-reference.md; a second or so per gap)")
+  cmd->add_option(
+         "--model", options->model,
+         "closed-form (Eq. cohesion-law), or young-laplace to print the numerical Young-Laplace bridge beside it "
+         "(docs/capillary-reference.md; a second or so per gap)")
       ->check(CLI::IsMember({"closed-form", "young-laplace"}));
   auto* list = cmd->add_option("--gap", options->gaps, "Gap(s), m (negative = overlap)")->expected(1, -1);
   auto* range = cmd->add_option("--gaps", options->range, "Evenly spaced gaps <start>:<stop>:<count>, m");
   list->excludes(range);
   range->excludes(list);
   cmd->callback([&run, options, cmd] {
-    if (options->gaps.empty() && options->range.empty())
-      throw CLI::RequiredError("--gap or --gaps");
+    if (options->gaps.empty() && options->range.empty()) throw CLI::RequiredError("--gap or --gaps");
     if (!options->range.empty()) parse_range(options->range);  // report a bad range as a usage error
     for (const double gap : options->gaps)
       if (!std::isfinite(gap)) throw CLI::ValidationError("--gap", "every gap must be a finite number of metres");

@@ -30,7 +30,8 @@ inline const CLI::Validator positive_number(
 inline std::string shell_quoted(const std::string& word) {
   bool plain = !word.empty();
   for (const char c : word)
-    plain = plain && (std::isalnum(static_cast<unsigned char>(c)) || std::string_view("/._-+=:,@").find(c) != std::string_view::npos);
+    plain = plain && (std::isalnum(static_cast<unsigned char>(c)) ||
+                      std::string_view("/._-+=:,@").find(c) != std::string_view::npos);
   if (plain) return word;
   std::string out = "'";
   for (const char c : word) out += c == '\'' ? std::string("'\\''") : std::string(1, c);

@@ -4,9 +4,9 @@
 #include <CLI/CLI.hpp>
 #include <exception>
 
-#include "engine/simulation.hpp"
-#include "config/config.hpp"
 #include "cli/commands.hpp"
+#include "config/config.hpp"
+#include "engine/simulation.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"pendular: wet granular shear tests after Richefeu, El Youssoufi & Radjai, PRE 73, 051304 (2006)"};

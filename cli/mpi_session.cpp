@@ -27,7 +27,8 @@ MpiSession::MpiSession(bool wanted) {
   MPI_Comm_size(MPI_COMM_WORLD, &size_);
   active_ = true;
 #else
-  throw std::runtime_error("--mpi: this pendular was built without MPI (apt-get install libopenmpi-dev openmpi-bin, then rebuild)");
+  throw std::runtime_error(
+      "--mpi: this pendular was built without MPI (apt-get install libopenmpi-dev openmpi-bin, then rebuild)");
 #endif
 }
 
@@ -50,8 +51,14 @@ RunSummary MpiSession::combine(const RunSummary& mine) const {
   RunSummary all = mine;
 #ifdef PENDULAR_MPI
   if (!active_) return all;
-  long counts[8] = {long(mine.ran), long(mine.reused), long(mine.resumed), long(mine.samples_prepared),
-                    long(mine.samples_reused), long(mine.failed), long(mine.interrupted), long(mine.samples_failed)};
+  long counts[8] = {long(mine.ran),
+                    long(mine.reused),
+                    long(mine.resumed),
+                    long(mine.samples_prepared),
+                    long(mine.samples_reused),
+                    long(mine.failed),
+                    long(mine.interrupted),
+                    long(mine.samples_failed)};
   long sums[8] = {};
   MPI_Allreduce(counts, sums, 8, MPI_LONG, MPI_SUM, MPI_COMM_WORLD);
   double wall = 0;

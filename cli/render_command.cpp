@@ -6,10 +6,10 @@
 #include <numeric>
 
 #include "cli/commands.hpp"
-#include "render/snapshot_scene.hpp"
 #include "config/config.hpp"
 #include "render/image.hpp"
 #include "render/renders.hpp"
+#include "render/snapshot_scene.hpp"
 
 namespace pendular::cli {
 namespace {
@@ -46,8 +46,8 @@ const CLI::Validator size_format(
     [](std::string& input) -> std::string {
       int w = 0, h = 0;
       char x = 0, extra = 0;
-      if (std::sscanf(input.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X') || w < 200 || h < 200 ||
-          w > 8192 || h > 8192)
+      if (std::sscanf(input.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X') || w < 200 ||
+          h < 200 || w > 8192 || h > 8192)
         return "expected WxH with 200 <= W, H <= 8192, got '" + input + "'";
       return {};
     },
@@ -59,7 +59,8 @@ const CLI::Validator slab_format(
       if (colon == std::string::npos) return "expected Y0:THICKNESS, e.g. 0:3.3 (mm), got '" + input + "'";
       try {
         length_mm_default(input.substr(0, colon), "--slab");
-        if (!(length_mm_default(input.substr(colon + 1), "--slab") > 0)) return "the thickness must be positive, got '" + input + "'";
+        if (!(length_mm_default(input.substr(colon + 1), "--slab") > 0))
+          return "the thickness must be positive, got '" + input + "'";
       } catch (const CLI::ValidationError&) {
         return "expected a length such as 3.3 (mm) or '3.3 mm' on each side of ':', got '" + input + "'";
       }
@@ -71,26 +72,30 @@ render::ViewOptions view_options(const RenderOptions& o, const render::SnapshotS
   render::ViewOptions view;
   int w = 0, h = 0;
   char x = 0, extra = 0;
-  if (std::sscanf(o.size.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X') || w < 200 || h < 200 ||
-      w > 8192 || h > 8192)
+  if (std::sscanf(o.size.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X') || w < 200 ||
+      h < 200 || w > 8192 || h > 8192)
     throw CLI::ValidationError("--size", "expected WxH with 200 <= W, H <= 8192, got '" + o.size + "'");
   view.width = w;
   view.height = h;
   view.supersample = o.supersample;
   if (std::size_t(w) * std::size_t(o.supersample) > 16384 || std::size_t(h) * std::size_t(o.supersample) > 16384)
     throw CLI::ValidationError("--supersample", "size x supersample must stay within 16384 pixels a side");
-  view.camera = o.camera == "top" ? render::CameraKind::top : o.camera == "orbit" ? render::CameraKind::orbit : render::CameraKind::front;
+  view.camera = o.camera == "top"     ? render::CameraKind::top
+                : o.camera == "orbit" ? render::CameraKind::orbit
+                                      : render::CameraKind::front;
   view.azimuth_deg = o.azimuth;
   view.elevation_deg = o.elevation;
   if (!o.slab.empty()) {
     const auto colon = o.slab.find(':');
-    if (colon == std::string::npos) throw CLI::ValidationError("--slab", "expected Y0:THICKNESS, e.g. 0:3.3 (mm), got '" + o.slab + "'");
+    if (colon == std::string::npos)
+      throw CLI::ValidationError("--slab", "expected Y0:THICKNESS, e.g. 0:3.3 (mm), got '" + o.slab + "'");
     const double thickness = length_mm_default(o.slab.substr(colon + 1), "--slab");
     if (!(thickness > 0)) throw CLI::ValidationError("--slab", "the thickness must be positive, got '" + o.slab + "'");
     view.slab = render::Slab{length_mm_default(o.slab.substr(0, colon), "--slab"), thickness};
   } else if (o.what == "network" && view.camera == render::CameraKind::front && !scene.radius.empty()) {
     // Fig. 11's "thin vertical layer": two mean diameters around the cell's axis unless told otherwise.
-    const double mean_radius = std::accumulate(scene.radius.begin(), scene.radius.end(), 0.0) / double(scene.radius.size());
+    const double mean_radius =
+        std::accumulate(scene.radius.begin(), scene.radius.end(), 0.0) / double(scene.radius.size());
     view.slab = render::Slab{0.0, 4 * mean_radius};
   }
   if (!std::isnan(o.cutaway)) view.cutaway_y = o.cutaway * 1e-3;
@@ -131,7 +136,8 @@ std::vector<std::string> render_one(const RenderOptions& o, long index, const st
   }
   std::vector<std::pair<render::NetworkKind, std::string>> kinds;
   if (all_kinds)
-    kinds = {{render::NetworkKind::compressive, "-compressive"}, {render::NetworkKind::tensile, "-tensile"},
+    kinds = {{render::NetworkKind::compressive, "-compressive"},
+             {render::NetworkKind::tensile, "-tensile"},
              {render::NetworkKind::combined, "-combined"}};
   else
     kinds = {{o.network == "compressive" ? render::NetworkKind::compressive
@@ -159,12 +165,13 @@ int run_render(const RenderOptions& o) {
     if (count == 0) throw std::runtime_error(o.case_file + ": no snapshot stored");
     if (std::system("command -v ffmpeg > /dev/null 2>&1") == 0) {
       const std::string movie = (std::filesystem::path(o.sequence) / "sequence.mp4").string();
-      const std::string command = fmt::format("ffmpeg -loglevel error -y -framerate 2 -i '{}/frame-%03d.png' -pix_fmt yuv420p '{}'",
-                                              o.sequence, movie);
+      const std::string command = fmt::format(
+          "ffmpeg -loglevel error -y -framerate 2 -i '{}/frame-%03d.png' -pix_fmt yuv420p '{}'", o.sequence, movie);
       if (std::system(command.c_str()) != 0) throw std::runtime_error("ffmpeg could not encode " + movie);
       fmt::print("wrote {} ({} frames)\n", movie, count);
     } else {
-      fmt::print("{} frames in {}; no animation (ffmpeg is not installed; `apt-get install ffmpeg` adds one)\n", count, o.sequence);
+      fmt::print("{} frames in {}; no animation (ffmpeg is not installed; `apt-get install ffmpeg` adds one)\n", count,
+                 o.sequence);
     }
     return 0;
   }
@@ -179,17 +186,26 @@ int run_render(const RenderOptions& o) {
 
 void register_render(CLI::App& app, std::function<int()>& run) {
   auto o = std::make_shared<RenderOptions>();
-  CLI::App* cmd = app.add_subcommand("render", "Off-screen image of a stored snapshot: its force network (Fig. 11) or its grains");
-  cmd->footer("Example (the tensile network of the last snapshot of a yield-loci case):\n  build/pendular render results/yield-loci/sigma-300Pa_w-0.01.h5 --network tensile --out tensile.png");
-  cmd->add_option("case_file", o->case_file, "a case file (DIR/<experiment>/<case>.h5) holding snapshots")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--what", o->what, "network (bonds, width ~ |f_n|) or grains (lit spheres)")->check(CLI::IsMember({"network", "grains"}));
-  cmd->add_option("--network", o->network, "which network: compressive, tensile, combined, or all three as -compressive/-tensile/-combined.png")
+  CLI::App* cmd =
+      app.add_subcommand("render", "Off-screen image of a stored snapshot: its force network (Fig. 11) or its grains");
+  cmd->footer(
+      "Example (the tensile network of the last snapshot of a yield-loci case):\n  build/pendular render "
+      "results/yield-loci/sigma-300Pa_w-0.01.h5 --network tensile --out tensile.png");
+  cmd->add_option("case_file", o->case_file, "a case file (DIR/<experiment>/<case>.h5) holding snapshots")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--what", o->what, "network (bonds, width ~ |f_n|) or grains (lit spheres)")
+      ->check(CLI::IsMember({"network", "grains"}));
+  cmd->add_option("--network", o->network,
+                  "which network: compressive, tensile, combined, or all three as -compressive/-tensile/-combined.png")
       ->check(CLI::IsMember({"compressive", "tensile", "combined", "all"}));
-  cmd->add_option("--colour", o->colour, "grain colouring: size, displacement (since the first snapshot) or wet (bonds per grain)")
+  cmd->add_option("--colour", o->colour,
+                  "grain colouring: size, displacement (since the first snapshot) or wet (bonds per grain)")
       ->check(CLI::IsMember({"size", "displacement", "wet"}));
   cmd->add_option("--snapshot", o->snapshot, "snapshot index; negative counts from the end (-1: the last)");
   cmd->add_option("--slab", o->slab,
-                  "keep a slab Y0:THICKNESS along y (mm unless a unit is given; network default: 0:2<d>, the paper's thin layer)")
+                  "keep a slab Y0:THICKNESS along y (mm unless a unit is given; network default: 0:2<d>, the paper's "
+                  "thin layer)")
       ->check(slab_format);
   cmd->add_option("--cutaway", o->cutaway, "keep only y >= this (mm): the front half cut away");
   cmd->add_option("--camera", o->camera, "front (looking along +y, orthographic), top, or orbit (perspective)")
@@ -197,10 +213,13 @@ void register_render(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--azimuth", o->azimuth, "orbit camera azimuth around the cell axis, degrees");
   cmd->add_option("--elevation", o->elevation, "orbit camera elevation, degrees")->check(CLI::Range(-89.0, 89.0));
   cmd->add_option("--size", o->size, "image size WxH in pixels")->check(size_format);
-  cmd->add_option("--supersample", o->supersample, "draw at N times the size and filter down (anti-aliasing)")->check(CLI::Range(1, 4));
-  cmd->add_option("--weak-fraction", o->weak_fraction, "leave out bonds with |f_n| below this fraction of the mean of their kind")
+  cmd->add_option("--supersample", o->supersample, "draw at N times the size and filter down (anti-aliasing)")
+      ->check(CLI::Range(1, 4));
+  cmd->add_option("--weak-fraction", o->weak_fraction,
+                  "leave out bonds with |f_n| below this fraction of the mean of their kind")
       ->check(CLI::Range(0.0, 100.0));
-  cmd->add_option("--out", o->out, "output PNG (with --network all, -compressive/-tensile/-combined are added before .png)");
+  cmd->add_option("--out", o->out,
+                  "output PNG (with --network all, -compressive/-tensile/-combined are added before .png)");
   cmd->add_option("--sequence", o->sequence, "render every snapshot to DIR/frame-NNN.png instead");
   cmd->callback([o, &run] { run = [o] { return run_render(*o); }; });
 }

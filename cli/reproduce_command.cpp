@@ -13,12 +13,12 @@
 
 #include "cli/commands.hpp"
 #include "cli/mpi_session.hpp"
+#include "config/config.hpp"
 #include "experiments/orchestrator.hpp"
+#include "report/report.hpp"
 #include "store/hdf5_file.hpp"
 #include "store/output_lock.hpp"
 #include "store/safe_files.hpp"
-#include "config/config.hpp"
-#include "report/report.hpp"
 
 #ifndef PENDULAR_SOURCE_DIR
 #define PENDULAR_SOURCE_DIR "."
@@ -41,8 +41,8 @@ struct ReproduceOptions {
 // The profile the results in `out` were run with (any stored result file records it), if any.
 std::optional<std::string> stored_profile(const std::filesystem::path& out) {
   std::error_code ec;
-  for (auto it = std::filesystem::recursive_directory_iterator(out, ec); !ec && it != std::filesystem::recursive_directory_iterator();
-       it.increment(ec)) {
+  for (auto it = std::filesystem::recursive_directory_iterator(out, ec);
+       !ec && it != std::filesystem::recursive_directory_iterator(); it.increment(ec)) {
     if (it->path().extension() != ".h5" || it->path().parent_path().filename() == "samples") continue;
     try {
       const store::File file = store::File::open(it->path());
@@ -80,7 +80,8 @@ int run_reproduce(const ReproduceOptions& o) {
   inputs.cards = source / "materials" / "cards";
   if (mpi.rank() == 0) {
     const std::filesystem::path used = std::filesystem::path(o.out) / "report" / "inputs";
-    config::Section::load_string(config::read_input(inputs.references), inputs.references.string());  // refused now, not at the end
+    config::Section::load_string(config::read_input(inputs.references),
+                                 inputs.references.string());  // refused now, not at the end
     store::write_file_atomically(used / "references.yaml", config::read_input(inputs.references));
     std::filesystem::remove_all(used / "cards");  // a card since removed from the repository must not linger
     for (const auto& entry : std::filesystem::directory_iterator(inputs.cards))
@@ -102,7 +103,8 @@ int run_reproduce(const ReproduceOptions& o) {
   const auto case_count = [](const Manifest& m) {  // a study's scenes expand their own cases
     std::size_t count = expand_cases(m).size();
     if (m.kind == ManifestKind::speed_accuracy)
-      for (const StudySetting& setting : expand_study(m)) count += expand_cases(study_setting_manifest(m, setting)).size();
+      for (const StudySetting& setting : expand_study(m))
+        count += expand_cases(study_setting_manifest(m, setting)).size();
     return count;
   };
   std::vector<Manifest> loaded;
@@ -122,7 +124,9 @@ int run_reproduce(const ReproduceOptions& o) {
     const std::string eta = work_done > 0.0 && elapsed > 1.0
                                 ? fmt::format("about {:.0f} s left", elapsed * (total_work - work_done) / work_done)
                                 : std::string("no ETA yet");
-    fmt::print(stderr, "reproduce [{}/{}]: {} ({}); whole run: {} of {} shear cases done (or reused), {:.0f} % of the work, {:.0f} s, {}\n",
+    fmt::print(stderr,
+               "reproduce [{}/{}]: {} ({}); whole run: {} of {} shear cases done (or reused), {:.0f} % of the work, "
+               "{:.0f} s, {}\n",
                k + 1, loaded.size(), manifest.experiment, manifest.paper, cases_done, total_cases,
                total_work > 0 ? 100.0 * work_done / total_work : 100.0, elapsed, eta);
     RunOptions options;
@@ -146,13 +150,16 @@ int run_reproduce(const ReproduceOptions& o) {
   if (mpi.rank() != 0) return 0;
   const ReportSummary report = write_report(inputs);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  fmt::print(stderr, "reproduce: {:.0f} s; checks {} passed, {} failed, {} not run, {} conflict with the paper; {} figures\n  report: {}\n          {}\n", wall,
-             report.passed, report.failed, report.not_run, report.conflicts, report.figures, report.markdown.string(),
-             report.html.string());
+  fmt::print(stderr,
+             "reproduce: {:.0f} s; checks {} passed, {} failed, {} not run, {} conflict with the paper; {} figures\n  "
+             "report: {}\n          {}\n",
+             wall, report.passed, report.failed, report.not_run, report.conflicts, report.figures,
+             report.markdown.string(), report.html.string());
   // A case stopped by the engine's fault checks is a result too: the report names it and the
   // checks that needed it are "not run". The reproduction itself succeeded.
   if (failed > 0)
-    fmt::print(stderr, "reproduce: {} case(s) stopped on a fault (lines marked FAILED above; listed in the report)\n", failed);
+    fmt::print(stderr, "reproduce: {} case(s) stopped on a fault (lines marked FAILED above; listed in the report)\n",
+               failed);
   return 0;
 }
 }  // namespace
@@ -160,18 +167,24 @@ int run_reproduce(const ReproduceOptions& o) {
 void register_reproduce(CLI::App& app, std::function<int()>& run) {
   auto o = std::make_shared<ReproduceOptions>();
   CLI::App* cmd = app.add_subcommand("reproduce", "Run every manifest, then the analysis, the verdicts and the report");
-  cmd->footer("Examples:\n  build/pendular reproduce --profile quick --out results\n  build/pendular reproduce --profile quick --out results --report-only");
+  cmd->footer(
+      "Examples:\n  build/pendular reproduce --profile quick --out results\n  build/pendular reproduce --profile quick "
+      "--out results --report-only");
   CLI::Option* profile =
-      cmd->add_option("--profile", o->profile,
-                      "quick, paper (the paper's 46 mm cell, hours), or test (a tiny cell, for the tests); with --report-only, "
-                      "by default the profile the stored results were run with")
+      cmd->add_option(
+             "--profile", o->profile,
+             "quick, paper (the paper's 46 mm cell, hours), or test (a tiny cell, for the tests); with --report-only, "
+             "by default the profile the stored results were run with")
           ->check(CLI::IsMember({"quick", "paper", "test"}));
   cmd->add_option("--out", o->out, "Results directory");
   cmd->add_option("--jobs", o->jobs, "Cases run at once (default: one per core)")->check(CLI::Range(1, 256));
-  cmd->add_option("--checkpoint-every", o->checkpoint_every, "Seconds of wall time between checkpoints of a running case")
+  cmd->add_option("--checkpoint-every", o->checkpoint_every,
+                  "Seconds of wall time between checkpoints of a running case")
       ->check(positive_number);
-  cmd->add_flag("--mpi", o->mpi, "Spread each manifest's cases over MPI ranks (run under mpirun); rank 0 writes the report");
-  cmd->add_flag("--report-only", o->report_only, "Run nothing: the analysis, the verdicts and the report of what --out holds");
+  cmd->add_flag("--mpi", o->mpi,
+                "Spread each manifest's cases over MPI ranks (run under mpirun); rank 0 writes the report");
+  cmd->add_flag("--report-only", o->report_only,
+                "Run nothing: the analysis, the verdicts and the report of what --out holds");
   cmd->callback([&run, o, profile] {
     o->profile_given = profile->count() > 0;
     run = [o] { return run_reproduce(*o); };

@@ -35,7 +35,8 @@ std::vector<std::string> default_cards() {
 
 int run_theory(const TheoryOptions& o) {
   std::vector<CohesionModelRow> rows;
-  for (const auto& card : o.cards.empty() ? default_cards() : o.cards) rows.push_back(cohesion_model_row(load_material_card(card)));
+  for (const auto& card : o.cards.empty() ? default_cards() : o.cards)
+    rows.push_back(cohesion_model_row(load_material_card(card)));
   if (o.format == "csv") {
     fmt::print("material,d_mean_number_mm,d_mean_volume_mm,s,z,phi,mu,kappa_N_per_m,c_th_Pa,paper_s,paper_c_th_Pa\n");
     for (const auto& r : rows)
@@ -45,42 +46,47 @@ int run_theory(const TheoryOptions& o) {
     fmt::print("[");
     for (std::size_t k = 0; k < rows.size(); ++k) {
       const auto& r = rows[k];
-      fmt::print("{}{{\"material\": \"{}\", \"d_mean_number_mm\": {:.6g}, \"d_mean_volume_mm\": {:.6g}, \"s\": {:.6g}, "
-                 "\"z\": {:g}, \"phi\": {:g}, \"mu\": {:g}, \"kappa_N_per_m\": {:.6g}, \"mean_used\": \"{}\", "
-                 "\"c_th_Pa\": {:.6g}, \"c_th_number_mean_Pa\": {:.6g}, \"c_th_volume_mean_Pa\": {:.6g}, "
-                 "\"paper_s\": {:g}, \"paper_c_th_Pa\": {:g}, \"paper_c_m_Pa\": {:g}}}",
-                 k ? ", " : "", r.material, r.d_mean_number * 1e3, r.d_mean_volume * 1e3, r.s, r.z, r.phi, r.mu,
-                 r.kappa, r.mean_used, r.c_th, r.c_th_number, r.c_th_volume, r.paper_s, r.paper_c_th, r.paper_c_m);
+      fmt::print(
+          "{}{{\"material\": \"{}\", \"d_mean_number_mm\": {:.6g}, \"d_mean_volume_mm\": {:.6g}, \"s\": {:.6g}, "
+          "\"z\": {:g}, \"phi\": {:g}, \"mu\": {:g}, \"kappa_N_per_m\": {:.6g}, \"mean_used\": \"{}\", "
+          "\"c_th_Pa\": {:.6g}, \"c_th_number_mean_Pa\": {:.6g}, \"c_th_volume_mean_Pa\": {:.6g}, "
+          "\"paper_s\": {:g}, \"paper_c_th_Pa\": {:g}, \"paper_c_m_Pa\": {:g}}}",
+          k ? ", " : "", r.material, r.d_mean_number * 1e3, r.d_mean_volume * 1e3, r.s, r.z, r.phi, r.mu, r.kappa,
+          r.mean_used, r.c_th, r.c_th_number, r.c_th_volume, r.paper_s, r.paper_c_th, r.paper_c_m);
     }
     fmt::print("]\n");
   } else {
-    fmt::print("| material | <d> number (mm) | <d> volume (mm) | s | z | phi | mu | kappa (N/m) | c_th (Pa) | "
-               "paper s | paper c_th (Pa) | paper c_m (Pa) |\n");
+    fmt::print(
+        "| material | <d> number (mm) | <d> volume (mm) | s | z | phi | mu | kappa (N/m) | c_th (Pa) | "
+        "paper s | paper c_th (Pa) | paper c_m (Pa) |\n");
     fmt::print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
     for (const auto& r : rows)
-      fmt::print("| {} | {:.3f} | {:.3f} | {:.3f} | {:g} | {:g} | {:g} | {:.3f} | {:.1f} ({} mean; other {:.1f}) | "
-                 "{:g} | {:g} | {:g} |\n",
-                 r.material, r.d_mean_number * 1e3, r.d_mean_volume * 1e3, r.s, r.z, r.phi, r.mu, r.kappa, r.c_th,
-                 r.mean_used, r.mean_used == "volume" ? r.c_th_number : r.c_th_volume, r.paper_s, r.paper_c_th,
-                 r.paper_c_m);
-    fmt::print("\nc_th = (3 / 4 pi) mu s kappa phi z / <d> (Eq. cth) with z, phi, mu as Table II lists them; kappa from\n"
-               "Eq. cohesion-law at V* = 1e-2; s over the number distribution; <d> the mean matching Table II's.\n");
+      fmt::print(
+          "| {} | {:.3f} | {:.3f} | {:.3f} | {:g} | {:g} | {:g} | {:.3f} | {:.1f} ({} mean; other {:.1f}) | "
+          "{:g} | {:g} | {:g} |\n",
+          r.material, r.d_mean_number * 1e3, r.d_mean_volume * 1e3, r.s, r.z, r.phi, r.mu, r.kappa, r.c_th, r.mean_used,
+          r.mean_used == "volume" ? r.c_th_number : r.c_th_volume, r.paper_s, r.paper_c_th, r.paper_c_m);
+    fmt::print(
+        "\nc_th = (3 / 4 pi) mu s kappa phi z / <d> (Eq. cth) with z, phi, mu as Table II lists them; kappa from\n"
+        "Eq. cohesion-law at V* = 1e-2; s over the number distribution; <d> the mean matching Table II's.\n");
   }
   if (!o.results.empty()) {
     std::optional<MeasuredCohesion> m;
     for (const auto& a : analyze_results(o.results))
       if (a.experiment == "yield-loci") m = measured_cohesion(a);
     if (!m) {
-      fmt::print(stderr, "theory: {} holds no yield-loci runs with a Mohr-Coulomb line at a saturated water content\n", o.results);
+      fmt::print(stderr, "theory: {} holds no yield-loci runs with a Mohr-Coulomb line at a saturated water content\n",
+                 o.results);
       return 1;
     }
     if (o.format == "csv")
       fmt::print("simulation (measured in {}),,{:.4f},{:.4f},{:.3f},{:.4f},{:.4f},{:.4f},{:.1f},,\n", o.results,
                  m->mean_diameter * 1e3, m->s, m->z, m->phi, m->mu, m->kappa, m->c_th);
     else
-      fmt::print("\nMeasured in {} ({} saturated yield-loci cases): z = {:.3f}, phi = {:.4f}, mu = {:.4f}, s = {:.3f}, "
-                 "kappa = {:.4f} N/m, <d> = {:.3f} mm (volume mean) -> c_th = {:.1f} Pa, against the runs' c_m = {:.1f} Pa\n",
-                 o.results, m->cases, m->z, m->phi, m->mu, m->s, m->kappa, m->mean_diameter * 1e3, m->c_th, m->c_m);
+      fmt::print(
+          "\nMeasured in {} ({} saturated yield-loci cases): z = {:.3f}, phi = {:.4f}, mu = {:.4f}, s = {:.3f}, "
+          "kappa = {:.4f} N/m, <d> = {:.3f} mm (volume mean) -> c_th = {:.1f} Pa, against the runs' c_m = {:.1f} Pa\n",
+          o.results, m->cases, m->z, m->phi, m->mu, m->s, m->kappa, m->mean_diameter * 1e3, m->c_th, m->c_m);
   }
   return 0;
 }
@@ -88,7 +94,8 @@ int run_theory(const TheoryOptions& o) {
 
 void register_theory(CLI::App& app, std::function<int()>& run) {
   auto o = std::make_shared<TheoryOptions>();
-  CLI::App* cmd = app.add_subcommand("theory", "Table II: s and c_th (Eq. cth) for every material card, beside the paper's");
+  CLI::App* cmd =
+      app.add_subcommand("theory", "Table II: s and c_th (Eq. cth) for every material card, beside the paper's");
   cmd->footer("Examples:\n  build/pendular theory\n  build/pendular theory materials/cards/gb1.yaml --format csv");
   cmd->add_option("cards", o->cards, "Material cards (default: materials/cards/*.yaml)")->check(CLI::ExistingFile);
   cmd->add_option("--format", o->format, "md, csv or json")->check(CLI::IsMember({"md", "csv", "json"}));

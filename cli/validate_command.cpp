@@ -77,14 +77,15 @@ std::vector<std::string> input_mismatches(const std::filesystem::path& results, 
       // A shear case is judged on what shapes it (case_inputs: a manifest that differs only in
       // wording, checks or sweep lists ran the same case); any other result on the whole manifest.
       const bool shear_case = h5.has_attribute("case");
-      const std::string stored = shear_case ? case_inputs(h5.string_attribute("manifest_resolved"))
-                                            : h5.string_attribute("manifest_resolved");
+      const std::string stored =
+          shear_case ? case_inputs(h5.string_attribute("manifest_resolved")) : h5.string_attribute("manifest_resolved");
       const std::string& now = shear_case ? m.case_inputs_yaml : m.resolved_yaml;
       if (stored != now)
-        out.push_back(fmt::format("{} was made from other inputs than {} (profile {}): {}", entry.path().string(), it->second,
-                                  profile, first_difference(stored, now)));
+        out.push_back(fmt::format("{} was made from other inputs than {} (profile {}): {}", entry.path().string(),
+                                  it->second, profile, first_difference(stored, now)));
       else if (h5.has_attribute("material_card") && h5.string_attribute("material_card") != m.material.text)
-        out.push_back(fmt::format("{} was made with another material card than {}: {}", entry.path().string(), m.material.file,
+        out.push_back(fmt::format("{} was made with another material card than {}: {}", entry.path().string(),
+                                  m.material.file,
                                   first_difference(h5.string_attribute("material_card"), m.material.text)));
     }
   }
@@ -96,32 +97,40 @@ int run_validate(const ValidateOptions& o) {
   const auto mismatches = input_mismatches(o.results, o.manifests);
   if (!mismatches.empty()) {
     for (const auto& m : mismatches) fmt::print(stderr, "pendular: validate: {}\n", m);
-    fmt::print(stderr, "pendular: validate: refused: {} result file(s) do not come from the manifests given; rerun them or "
-                       "pass the manifests they were made from (--manifest)\n", mismatches.size());
+    fmt::print(stderr,
+               "pendular: validate: refused: {} result file(s) do not come from the manifests given; rerun them or "
+               "pass the manifests they were made from (--manifest)\n",
+               mismatches.size());
     return 2;
   }
-  const auto checks = check_results(o.results, o.references, o.cards,
-                                    load_analysis_manifests(std::filesystem::path(PENDULAR_SOURCE_DIR) / "experiments"));
+  const auto checks =
+      check_results(o.results, o.references, o.cards,
+                    load_analysis_manifests(std::filesystem::path(PENDULAR_SOURCE_DIR) / "experiments"));
   std::size_t passed = 0, failed = 0, not_run = 0, conflicts = 0;
-  fmt::print("| check | verdict | measured | reference | margin | source | detail |\n| --- | --- | --- | --- | --- | --- | --- |\n");
+  fmt::print(
+      "| check | verdict | measured | reference | margin | source | detail |\n| --- | --- | --- | --- | --- | --- | "
+      "--- |\n");
   for (const auto& c : checks) {
     if (o.ci && !c.ci) continue;
-    (c.verdict == Verdict::pass ? passed : c.verdict == Verdict::fail ? failed : c.verdict == Verdict::conflict ? conflicts : not_run)++;
-    const std::string reference =
-        c.compare == "relative"   ? fmt::format("{:g} +- {:g} %", c.reference, 100 * c.tolerance)
-        : c.compare == "absolute" ? fmt::format("{:g} +- {:g}", c.reference, c.tolerance)
-        : c.compare == "below"    ? fmt::format("< {:g}", c.reference)
-        : c.compare == "above"    ? fmt::format("> {:g}", c.reference)
-        : c.compare == "card"     ? fmt::format("cards, {:g} %", 100 * c.tolerance)
-                                  : fmt::format("rise ratio < {:.3g}", c.reference);
+    (c.verdict == Verdict::pass       ? passed
+     : c.verdict == Verdict::fail     ? failed
+     : c.verdict == Verdict::conflict ? conflicts
+                                      : not_run)++;
+    const std::string reference = c.compare == "relative"
+                                      ? fmt::format("{:g} +- {:g} %", c.reference, 100 * c.tolerance)
+                                  : c.compare == "absolute" ? fmt::format("{:g} +- {:g}", c.reference, c.tolerance)
+                                  : c.compare == "below"    ? fmt::format("< {:g}", c.reference)
+                                  : c.compare == "above"    ? fmt::format("> {:g}", c.reference)
+                                  : c.compare == "card"     ? fmt::format("cards, {:g} %", 100 * c.tolerance)
+                                                            : fmt::format("rise ratio < {:.3g}", c.reference);
     if (c.verdict == Verdict::not_run)
       fmt::print("| {} | not run | | {} | | {} | {} |\n", c.id, reference, c.source, c.detail);
     else
-      fmt::print("| {} | {} | {:.4g} | {} | {:+.3g} | {} | {} |\n", c.id, verdict_name(c.verdict), c.measured, reference,
-                 c.margin, c.source, c.detail);
+      fmt::print("| {} | {} | {:.4g} | {} | {:+.3g} | {} | {} |\n", c.id, verdict_name(c.verdict), c.measured,
+                 reference, c.margin, c.source, c.detail);
   }
-  fmt::print("\nvalidate: {} passed, {} failed, {} not run, {} conflict with the paper's own numbers{}\n", passed, failed, not_run, conflicts,
-             o.ci ? " (the CI stage's checks: references.yaml, ci: true)" : "");
+  fmt::print("\nvalidate: {} passed, {} failed, {} not run, {} conflict with the paper's own numbers{}\n", passed,
+             failed, not_run, conflicts, o.ci ? " (the CI stage's checks: references.yaml, ci: true)" : "");
   // In the CI stage a check that could not run fails too: its result is missing.
   return failed > 0 || (o.ci && not_run > 0) ? 1 : 0;
 }
@@ -130,17 +139,22 @@ int run_validate(const ValidateOptions& o) {
 void register_validate(CLI::App& app, std::function<int()>& run) {
   auto o = std::make_shared<ValidateOptions>();
   CLI::App* cmd = app.add_subcommand("validate", "Check a results directory against the paper's reference values");
-  cmd->footer("Examples (exit 0 all pass, 1 a check fails, 2 stale or damaged result files):\n  build/pendular validate results\n  build/pendular validate results --ci");
-  cmd->add_option("results", o->results, "Results directory (as written by run)")->required()->check(CLI::ExistingDirectory);
+  cmd->footer(
+      "Examples (exit 0 all pass, 1 a check fails, 2 stale or damaged result files):\n  build/pendular validate "
+      "results\n  build/pendular validate results --ci");
+  cmd->add_option("results", o->results, "Results directory (as written by run)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
   cmd->add_option("--references", o->references, "Reference values")->check(CLI::ExistingFile);
   cmd->add_option("--cards", o->cards, "Directory of material cards")->check(CLI::ExistingDirectory);
   cmd->add_option("--manifest", o->manifests,
                   "Manifest the results must come from (repeatable; default: the repository's experiments/*.yaml); "
                   "case files of the same experiment made from other inputs are refused")
       ->check(CLI::ExistingFile);
-  cmd->add_flag("--ci", o->ci,
-                "Judge only the checks references.yaml marks for the CI stage (ci: true), which the test profile supports; "
-                "exit 1 if any fails or is not run");
+  cmd->add_flag(
+      "--ci", o->ci,
+      "Judge only the checks references.yaml marks for the CI stage (ci: true), which the test profile supports; "
+      "exit 1 if any fails or is not run");
   cmd->callback([&run, o] { run = [o] { return run_validate(*o); }; });
 }
 

@@ -12,13 +12,13 @@ namespace pendular {
 // The paper's numbers for a material (Table II and the experiments' figures), with their source.
 struct PaperReference {
   std::string source;
-  std::optional<double> mean_diameter;      // <d> as Table II lists it, m
-  std::optional<double> polydispersity;     // s
-  std::optional<double> coordination;       // z
-  std::optional<double> solid_fraction;     // phi
-  std::optional<double> friction;           // mu (internal)
-  std::optional<double> friction_angle;     // rad
-  std::optional<double> saturated_cohesion; // c_m, Pa
+  std::optional<double> mean_diameter;             // <d> as Table II lists it, m
+  std::optional<double> polydispersity;            // s
+  std::optional<double> coordination;              // z
+  std::optional<double> solid_fraction;            // phi
+  std::optional<double> friction;                  // mu (internal)
+  std::optional<double> friction_angle;            // rad
+  std::optional<double> saturated_cohesion;        // c_m, Pa
   std::optional<double> saturation_water_content;  // w_m
   std::optional<double> theoretical_cohesion;      // c_th, Pa
 };
@@ -31,8 +31,8 @@ struct MaterialCard {
   SizeDistribution sizes;
   bool reconstructed_sizes = false;  // the gradation is ours, built to reproduce the paper's moments
   std::string sizes_note;
-  double grain_density = 0;          // kg/m^3
-  double grain_friction = 0;         // mu between grains during shear
+  double grain_density = 0;   // kg/m^3
+  double grain_friction = 0;  // mu between grains during shear
   LiquidProperties liquid;
   PaperReference paper;
 };

@@ -121,11 +121,15 @@ double parse_quantity(const std::string& raw, Quantity quantity) {
   try {
     value = std::stod(text, &used);
   } catch (const std::out_of_range&) {  // overflow, or a subnormal std::stod will not round to zero
-    throw std::invalid_argument("a number a double cannot hold (its magnitude must lie between 2.2e-308 and 1.8e308, or "
-                                "be 0), got '" + raw + "'");
+    throw std::invalid_argument(
+        "a number a double cannot hold (its magnitude must lie between 2.2e-308 and 1.8e308, or "
+        "be 0), got '" +
+        raw + "'");
   } catch (const std::exception&) {
-    throw std::invalid_argument("expected a number" + std::string(quantity == Quantity::dimensionless ? "" : " with a unit (" + units_of(quantity) + ")") +
-                                ", got '" + raw + "'");
+    throw std::invalid_argument(
+        "expected a number" +
+        std::string(quantity == Quantity::dimensionless ? "" : " with a unit (" + units_of(quantity) + ")") +
+        ", got '" + raw + "'");
   }
   // std::stod accepts "nan" and "inf": a physical value never is.
   if (!std::isfinite(value)) throw std::invalid_argument("expected a finite number, got '" + raw + "'");
@@ -161,7 +165,8 @@ std::string read_input(const std::filesystem::path& file) {
   }
   if (std::filesystem::is_directory(status)) throw ConfigError(file.string(), 0, "", "is a directory, not a YAML file");
   if (!std::filesystem::is_regular_file(status))
-    throw ConfigError(file.string(), 0, "", "not a regular file (a device, a FIFO or a socket): cards and manifests are files");
+    throw ConfigError(file.string(), 0, "",
+                      "not a regular file (a device, a FIFO or a socket): cards and manifests are files");
   std::string text;
   try {
     std::ifstream in(file, std::ios::binary);
@@ -174,9 +179,10 @@ std::string read_input(const std::filesystem::path& file) {
     throw ConfigError(file.string(), 0, "", std::string("cannot read the file: ") + e.what());
   }
   if (text.size() > largest_input)
-    throw ConfigError(file.string(), 0, "", "more than " + std::to_string(largest_input) +
-                                                " bytes: every result file records its card and manifest as text, which HDF5 keeps "
-                                                "under 64 KiB (the largest shipped file is under 5 KB)");
+    throw ConfigError(file.string(), 0, "",
+                      "more than " + std::to_string(largest_input) +
+                          " bytes: every result file records its card and manifest as text, which HDF5 keeps "
+                          "under 64 KiB (the largest shipped file is under 5 KB)");
   return text;
 }
 
@@ -239,10 +245,12 @@ class ShapeCheck : public YAML::EventHandler {
     count(mark, found->second);
     child_done(mark, nullptr);
   }
-  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor, YAML::EmitterStyle::value) override {
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                       YAML::EmitterStyle::value) override {
     open(mark, anchor, false);
   }
-  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor, YAML::EmitterStyle::value) override {
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                  YAML::EmitterStyle::value) override {
     open(mark, anchor, true);
   }
   void OnSequenceEnd() override { close(); }
@@ -274,7 +282,8 @@ class ShapeCheck : public YAML::EventHandler {
   }
   void open(const YAML::Mark& mark, YAML::anchor_t anchor, bool mapping) {
     if (stack_.size() >= deepest_nesting)
-      fail(mark, "nested more than " + std::to_string(deepest_nesting) + " levels deep: no card or manifest is near this depth");
+      fail(mark, "nested more than " + std::to_string(deepest_nesting) +
+                     " levels deep: no card or manifest is near this depth");
     count(mark, 1);
     stack_.push_back(Frame{mapping, anchor, nodes_ - 1, mark, true, {}});
   }
@@ -292,8 +301,8 @@ class ShapeCheck : public YAML::EventHandler {
     if (parent.at_key && scalar) {
       const auto [where, inserted] = parent.keys.emplace(*scalar, mark.line + 1);
       if (!inserted)
-        fail(mark, "the key '" + *scalar + "' appears twice in one mapping (first on line " + std::to_string(where->second) +
-                       "): only one would be read");
+        fail(mark, "the key '" + *scalar + "' appears twice in one mapping (first on line " +
+                       std::to_string(where->second) + "): only one would be read");
     }
     parent.at_key = !parent.at_key;
   }
@@ -308,8 +317,9 @@ class ShapeCheck : public YAML::EventHandler {
 
 Section Section::load_string(const std::string& text, const std::string& name) {
   if (const auto at = first_unprintable(text))
-    throw ConfigError(name, static_cast<int>(at->first), "",
-                      "column " + std::to_string(at->second) + ": not UTF-8 text (an invalid byte or a control character)");
+    throw ConfigError(
+        name, static_cast<int>(at->first), "",
+        "column " + std::to_string(at->second) + ": not UTF-8 text (an invalid byte or a control character)");
   YAML::Node root;
   try {
     std::istringstream stream(text);
@@ -403,7 +413,8 @@ std::vector<std::string> Section::strings(const std::string& key) {
   if (!value.IsSequence()) fail(key, "expected a list");
   std::vector<std::string> out;
   for (const auto& item : value) {
-    if (!item.IsScalar()) throw ConfigError(file_, item.Mark().line + 1, full(key), "expected plain values in the list");
+    if (!item.IsScalar())
+      throw ConfigError(file_, item.Mark().line + 1, full(key), "expected plain values in the list");
     out.push_back(item.Scalar());
   }
   return out;
@@ -422,7 +433,8 @@ std::string Section::choice(const std::string& key, const std::vector<std::strin
   fail(key, "expected one of " + list + ", got '" + value + "'");
 }
 
-std::string Section::choice_or(const std::string& key, const std::vector<std::string>& allowed, const std::string& fallback) {
+std::string Section::choice_or(const std::string& key, const std::vector<std::string>& allowed,
+                               const std::string& fallback) {
   return has(key) ? choice(key, allowed) : (read_.insert(key), fallback);
 }
 
@@ -481,8 +493,9 @@ void Section::finish() const {
     // YAML allows a list or a mapping as a key ("? [a, b]: c"); no card or manifest has one (a
     // fuzzer finding: tests/fuzz/crashes/complex-key.yaml).
     if (!entry.first.IsScalar())
-      throw ConfigError(file_, line_of_entry(entry), path_.empty() ? "(top level)" : path_,
-                        std::string("keys must be plain names, got a ") + (entry.first.IsMap() ? "mapping" : "list") + " as a key");
+      throw ConfigError(
+          file_, line_of_entry(entry), path_.empty() ? "(top level)" : path_,
+          std::string("keys must be plain names, got a ") + (entry.first.IsMap() ? "mapping" : "list") + " as a key");
     const std::string key = entry.first.Scalar();
     if (!read_.count(key)) throw ConfigError(file_, line_of_entry(entry), full(key), "unknown key");
   }

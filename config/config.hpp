@@ -14,7 +14,18 @@
 namespace pendular::config {
 
 // What a value measures; selects the units it may be written in.
-enum class Quantity { dimensionless, length, stress, density, surface_tension, angle, time, velocity, stiffness, volume };
+enum class Quantity {
+  dimensionless,
+  length,
+  stress,
+  density,
+  surface_tension,
+  angle,
+  time,
+  velocity,
+  stiffness,
+  volume
+};
 
 class ConfigError : public std::runtime_error {
  public:
@@ -69,7 +80,7 @@ class Section {
   Section section(const std::string& key);
   std::optional<Section> optional_section(const std::string& key);
   std::vector<Section> sections(const std::string& key);  // a list of mappings
-  void finish() const;  // unknown keys are errors
+  void finish() const;                                    // unknown keys are errors
 
   [[noreturn]] void fail(const std::string& key, const std::string& message) const;
   const std::string& file() const { return file_; }

@@ -7,8 +7,8 @@
 #include <numbers>
 #include <sstream>
 
-#include "engine/contact/model.hpp"
 #include "config/config.hpp"
+#include "engine/contact/model.hpp"
 
 namespace pendular {
 
@@ -64,7 +64,8 @@ void refuse_colliding_values(const Section& sweep, const std::string& key, const
     for (std::size_t b = a + 1; b < values.size(); ++b)
       if (id_number(values[a]) == id_number(values[b]))
         sweep.fail(key, "the values '" + as_written(a) + "' and '" + as_written(b) + "' " +
-                            (values[a] == values[b] ? "are equal" : "both print as " + id_number(values[a]) + " in a case id") +
+                            (values[a] == values[b] ? "are equal"
+                                                    : "both print as " + id_number(values[a]) + " in a case id") +
                             ": they would run as one case, in one file; give each value once");
 }
 
@@ -100,10 +101,13 @@ std::string scene_yaml(const Manifest& study, const std::vector<std::pair<std::s
   // choice wins over what another knob carries along (the stiffness knob's time steps at its base value).
   for (const auto& [knob, value] : knob_values)
     for (const auto& [key, values] : study.study.knobs[knob].with) set_key(root, split_key(key), values[value]);
-  for (const auto& [knob, value] : knob_values) set_key(root, split_key(study.study.knobs[knob].key), study.study.knobs[knob].values[value]);
+  for (const auto& [knob, value] : knob_values)
+    set_key(root, split_key(study.study.knobs[knob].key), study.study.knobs[knob].values[value]);
   return YAML::Dump(root);
 }
-std::string scene_yaml(const Manifest& study, std::size_t knob, std::size_t value) { return scene_yaml(study, {{knob, value}}); }
+std::string scene_yaml(const Manifest& study, std::size_t knob, std::size_t value) {
+  return scene_yaml(study, {{knob, value}});
+}
 
 // Each knob with a chosen value, at that value.
 std::vector<std::pair<std::size_t, std::size_t>> chosen_values(const Manifest& study) {
@@ -111,7 +115,8 @@ std::vector<std::pair<std::size_t, std::size_t>> chosen_values(const Manifest& s
   for (std::size_t k = 0; k < study.study.knobs.size(); ++k) {
     const StudyKnob& knob = study.study.knobs[k];
     const auto it = std::find(knob.values.begin(), knob.values.end(), knob.chosen);
-    if (!knob.chosen.empty() && it != knob.values.end()) out.emplace_back(k, static_cast<std::size_t>(it - knob.values.begin()));
+    if (!knob.chosen.empty() && it != knob.values.end())
+      out.emplace_back(k, static_cast<std::size_t>(it - knob.values.begin()));
   }
   return out;
 }
@@ -119,8 +124,10 @@ std::vector<std::pair<std::size_t, std::size_t>> chosen_values(const Manifest& s
 std::string slug_of(const std::string& key, const std::string& value) {
   std::string slug = split_key(key).back() + "-";
   for (const char c : value)
-    if (std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '_') slug += c;
-    else if (c == '/') slug += '_';
+    if (std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '_')
+      slug += c;
+    else if (c == '/')
+      slug += '_';
   return slug;
 }
 
@@ -176,7 +183,8 @@ Manifest load_manifest(const std::filesystem::path& file, const std::string& pro
 namespace {
 
 // A manifest with its profile merged in: every section read and checked.
-Manifest load_resolved(YAML::Node root, const std::filesystem::path& file, const std::string& profile, const MaterialCard* known) {
+Manifest load_resolved(YAML::Node root, const std::filesystem::path& file, const std::string& profile,
+                       const MaterialCard* known) {
   Manifest m;
   m.file = file.string();
   m.profile = profile;
@@ -190,15 +198,16 @@ Manifest load_resolved(YAML::Node root, const std::filesystem::path& file, const
   bool plain = !m.experiment.empty() && m.experiment.size() <= 100 && m.experiment.front() != '.';
   for (const char c : m.experiment)
     plain = plain && (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.');
-  s.require(plain, "experiment",
-            "must be a plain name of at most 100 letters, digits, '-', '_' or '.' (not starting with '.'): it names the "
-            "experiment's directory under the results directory");
+  s.require(
+      plain, "experiment",
+      "must be a plain name of at most 100 letters, digits, '-', '_' or '.' (not starting with '.'): it names the "
+      "experiment's directory under the results directory");
   s.require(m.experiment != "samples" && m.experiment != "report", "experiment",
             "'" + m.experiment + "' is a directory the results store keeps for itself (samples/, report/)");
   m.paper = s.text("paper");
   m.description = s.text_or("description", "");
-  const std::string kind =
-      s.choice_or("kind", {"shear", "capillary-law", "bond-attribution", "analysis", "stability", "speed-accuracy"}, "shear");
+  const std::string kind = s.choice_or(
+      "kind", {"shear", "capillary-law", "bond-attribution", "analysis", "stability", "speed-accuracy"}, "shear");
   m.kind = kind == "shear"              ? ManifestKind::shear
            : kind == "capillary-law"    ? ManifestKind::capillary_law
            : kind == "bond-attribution" ? ManifestKind::bond_attribution
@@ -207,7 +216,8 @@ Manifest load_resolved(YAML::Node root, const std::filesystem::path& file, const
                                         : ManifestKind::speed_accuracy;
   const std::filesystem::path card = file.parent_path() / s.text("material");
   if (!std::filesystem::exists(card)) s.fail("material", "no material card at " + card.string());
-  if (std::filesystem::is_directory(card)) s.fail("material", "expected a material card file, got the directory " + card.string());
+  if (std::filesystem::is_directory(card))
+    s.fail("material", "expected a material card file, got the directory " + card.string());
   // Read once: a study's scenes run with the card its load read, even if the file changes meanwhile.
   m.material = known && known->file == card.string() ? *known : load_material_card(card);
   if (s.has("checks")) m.checks = s.strings("checks");
@@ -229,15 +239,20 @@ Manifest load_resolved(YAML::Node root, const std::filesystem::path& file, const
     a.require(m.analysis.weak_fraction >= 0.0, "weak_fraction", "must not be negative");
     if (auto y = a.optional_section("young_laplace")) {
       // Each value a solve of seconds: a grid is bounded so that a typo cannot ask for days.
-      const auto grid = [&](const char* key, std::vector<double>& out, Quantity quantity, double lo, double hi, const char* range) {
+      const auto grid = [&](const char* key, std::vector<double>& out, Quantity quantity, double lo, double hi,
+                            const char* range) {
         out = y->numbers(key, quantity);
         y->require(!out.empty() && out.size() <= 12, key, "expected 1 to 12 values");
         for (const double v : out) y->require(v >= lo && v <= hi, key, std::string("every value must lie in ") + range);
       };
-      grid("radius_ratios", m.analysis.radius_ratios, Quantity::dimensionless, 1.0, 10.0, "[1, 10] (R2 / R1, R2 the larger)");
-      grid("volumes", m.analysis.volumes, Quantity::dimensionless, 1e-6, 0.2, "[1e-6, 0.2] (V / R2^3: a pendular bridge)");
-      grid("contact_angles", m.analysis.contact_angles, Quantity::angle, 0.0, 50.0 * 3.14159265358979323846 / 180, "[0, 50 deg]");
-      grid("gap_fractions", m.analysis.gap_fractions, Quantity::dimensionless, 0.0, 0.99, "[0, 0.99] (of the rupture distance)");
+      grid("radius_ratios", m.analysis.radius_ratios, Quantity::dimensionless, 1.0, 10.0,
+           "[1, 10] (R2 / R1, R2 the larger)");
+      grid("volumes", m.analysis.volumes, Quantity::dimensionless, 1e-6, 0.2,
+           "[1e-6, 0.2] (V / R2^3: a pendular bridge)");
+      grid("contact_angles", m.analysis.contact_angles, Quantity::angle, 0.0, 50.0 * 3.14159265358979323846 / 180,
+           "[0, 50 deg]");
+      grid("gap_fractions", m.analysis.gap_fractions, Quantity::dimensionless, 0.0, 0.99,
+           "[0, 0.99] (of the rupture distance)");
       y->finish();
     }
     a.finish();
@@ -277,11 +292,14 @@ Manifest load_resolved(YAML::Node root, const std::filesystem::path& file, const
   prep.geometry.lower_height = geometry.number("lower_height", Quantity::length);
   prep.geometry.upper_sample_height = geometry.number("upper_sample_height", Quantity::length);
   prep.geometry.upper_ring_height = geometry.number("upper_ring_height", Quantity::length);
-  const double largest = m.material.sizes.classes.empty() ? 0.0
-      : std::max_element(m.material.sizes.classes.begin(), m.material.sizes.classes.end(),
-                         [](auto a, auto b) { return a.diameter < b.diameter; })->diameter;
-  geometry.require(prep.geometry.diameter > 4.0 * largest, "diameter", "must exceed four of the largest grains (" +
-                   format_number(largest) + " m)");
+  const double largest =
+      m.material.sizes.classes.empty()
+          ? 0.0
+          : std::max_element(m.material.sizes.classes.begin(), m.material.sizes.classes.end(), [](auto a, auto b) {
+              return a.diameter < b.diameter;
+            })->diameter;
+  geometry.require(prep.geometry.diameter > 4.0 * largest, "diameter",
+                   "must exceed four of the largest grains (" + format_number(largest) + " m)");
   geometry.require(prep.geometry.lower_height > 0.0, "lower_height", "must be positive");
   geometry.require(prep.geometry.upper_sample_height > 0.0, "upper_sample_height", "must be positive");
   geometry.require(prep.geometry.upper_ring_height > prep.geometry.upper_sample_height, "upper_ring_height",
@@ -294,7 +312,8 @@ Manifest load_resolved(YAML::Node root, const std::filesystem::path& file, const
   const auto named = tangential_law_named(tangential);
   std::string choices;
   for (const auto& entry : tangential_laws) choices += (choices.empty() ? "" : ", ") + std::string(entry.keyword);
-  contact.require(named.has_value(), "tangential", "unknown tangential law '" + tangential + "' (one of: " + choices + ")");
+  contact.require(named.has_value(), "tangential",
+                  "unknown tangential law '" + tangential + "' (one of: " + choices + ")");
   law.tangential = *named;
   for (const auto& field : contact_parameter_fields) {  // every parameter from its one description
     if (field.source == ParameterSource::card) continue;
@@ -306,8 +325,9 @@ Manifest load_resolved(YAML::Node root, const std::filesystem::path& file, const
     const bool above = field.lower_open ? value > field.lower : value >= field.lower;
     const std::string lower = format_number(field.lower);
     const std::string range =
-        std::isinf(field.upper) ? (field.lower_open ? (field.lower == 0.0 ? "be positive" : "exceed " + lower) : "be >= " + lower)
-                                : "lie in " + std::string(field.lower_open ? "(" : "[") + lower + ", " + format_number(field.upper) + "]";
+        std::isinf(field.upper)
+            ? (field.lower_open ? (field.lower == 0.0 ? "be positive" : "exceed " + lower) : "be >= " + lower)
+            : "lie in " + std::string(field.lower_open ? "(" : "[") + lower + ", " + format_number(field.upper) + "]";
     contact.require(above && value <= field.upper, key, "must " + range);
   }
   prep.material.wall_friction = contact.number("wall_friction");
@@ -345,13 +365,15 @@ Manifest load_resolved(YAML::Node root, const std::filesystem::path& file, const
     const double estimated = estimated_grains(m);
     if (!(estimated <= most_grains))
       (prep.grains > 0 ? preparation : geometry)
-          .fail(prep.grains > 0 ? "grains" : "diameter", "the sample would hold about " + format_number(estimated) + " grains, more than the limit " +
-                                                              format_number(most_grains) + " (the paper's cell holds about 17,000)");
+          .fail(prep.grains > 0 ? "grains" : "diameter",
+                "the sample would hold about " + format_number(estimated) + " grains, more than the limit " +
+                    format_number(most_grains) + " (the paper's cell holds about 17,000)");
     const double steps = (prep.deposition.max_time + prep.max_consolidation_time) / prep.time_step;
     if (!(steps <= most_steps))
-      preparation.fail("time_step", "the preparation may take up to " + format_number(steps) +
-                                        " steps ((deposition's 2 s + max_consolidation_time) / time_step), more than the limit " +
-                                        format_number(most_steps));
+      preparation.fail("time_step",
+                       "the preparation may take up to " + format_number(steps) +
+                           " steps ((deposition's 2 s + max_consolidation_time) / time_step), more than the limit " +
+                           format_number(most_steps));
   }
   preparation.finish();
 
@@ -376,7 +398,8 @@ Manifest load_resolved(YAML::Node root, const std::filesystem::path& file, const
   // Beyond the guide only when forced: experiments/stability.yaml maps what larger steps do (its
   // runs stay stable to 2x the guide for this mix and fail neither method up to 3x; tau drifts past).
   const bool forced = shear.flag_or("force_time_step", false);
-  shear.require(m.shear.time_step > 0.0 && (m.shear.time_step <= guide || (forced && m.shear.time_step <= 10 * guide)), "time_step",
+  shear.require(m.shear.time_step > 0.0 && (m.shear.time_step <= guide || (forced && m.shear.time_step <= 10 * guide)),
+                "time_step",
                 "must be positive and at most the stability guide " + format_number(guide) +
                     " s (shear.force_time_step: true allows up to 10x; see the stability map)");
   m.shear.method = shear.choice("redistribution", {"1", "2"}) == "1" ? Redistribution::global : Redistribution::local;
@@ -389,18 +412,20 @@ Manifest load_resolved(YAML::Node root, const std::filesystem::path& file, const
   shear.require(m.shear.max_relax_time >= m.shear.relax_time, "max_relax_time", "must be at least relax_time");
   const double shear_steps = (m.shear.distance / m.shear.velocity + m.shear.max_relax_time) / m.shear.time_step;
   if (!(shear_steps <= most_steps))
-    shear.fail(m.shear.time_step < 1e-3 * guide                              ? "time_step"
+    shear.fail(m.shear.time_step < 1e-3 * guide                               ? "time_step"
                : m.shear.distance / m.shear.velocity > m.shear.max_relax_time ? "distance"
                                                                               : "max_relax_time",
                "the shear may take up to " + format_number(shear_steps) +
-                   " steps ((distance / velocity + max_relax_time) / time_step), more than the limit " + format_number(most_steps));
+                   " steps ((distance / velocity + max_relax_time) / time_step), more than the limit " +
+                   format_number(most_steps));
   m.shear.seed = prep.seed;
   shear.finish();
   if (m.kind == ManifestKind::stability) {
     Section st = s.section("stability");
     m.stability.time_step_factors = st.numbers("time_step_factors");
     st.require(m.stability.time_step_factors.size() >= 2, "time_step_factors", "expected at least two factors");
-    for (double f : m.stability.time_step_factors) st.require(f > 0.0 && f <= 10.0, "time_step_factors", "every factor must lie in (0, 10]");
+    for (double f : m.stability.time_step_factors)
+      st.require(f > 0.0 && f <= 10.0, "time_step_factors", "every factor must lie in (0, 10]");
     std::sort(m.stability.time_step_factors.begin(), m.stability.time_step_factors.end());
     m.stability.tau_bound = st.number_or("tau_bound", 0.2);
     st.require(m.stability.tau_bound > 0.0, "tau_bound", "must be positive");
@@ -443,8 +468,9 @@ Manifest load_resolved(YAML::Node root, const std::filesystem::path& file, const
         with->finish();
       }
       knob.chosen = k.text_or("chosen", "");
-      k.require(knob.chosen.empty() || std::find(knob.values.begin(), knob.values.end(), knob.chosen) != knob.values.end(),
-                "chosen", "must be one of the knob's values");
+      k.require(
+          knob.chosen.empty() || std::find(knob.values.begin(), knob.values.end(), knob.chosen) != knob.values.end(),
+          "chosen", "must be one of the knob's values");
       k.finish();
       m.study.knobs.push_back(std::move(knob));
     }
@@ -469,7 +495,8 @@ Manifest load_resolved(YAML::Node root, const std::filesystem::path& file, const
   record.require(m.shear.record_interval > 0.0, "interval", "must be positive");
   const double records = m.shear.distance / m.shear.record_interval;
   record.require(records <= most_records, "interval",
-                 "gives " + format_number(records) + " records over the shear distance, more than the limit " + format_number(most_records));
+                 "gives " + format_number(records) + " records over the shear distance, more than the limit " +
+                     format_number(most_records));
   if (record.has("snapshots")) m.shear.snapshot_distances = record.numbers("snapshots", Quantity::length);
   record.require(m.shear.snapshot_distances.size() <= most_snapshots, "snapshots",
                  "at most " + std::to_string(most_snapshots) + " snapshots");
@@ -546,7 +573,8 @@ std::vector<StudySetting> expand_study(const Manifest& study) {
         s = &settings[static_cast<std::size_t>(same - yaml.begin())];
       } else {
         yaml.push_back(scene);
-        s = &settings.emplace_back(StudySetting{slug_of(study.study.knobs[k].key, study.study.knobs[k].values[v]), {}, {}});
+        s = &settings.emplace_back(
+            StudySetting{slug_of(study.study.knobs[k].key, study.study.knobs[k].values[v]), {}, {}});
       }
       s->knobs.push_back(k);
       s->values.push_back(v);
@@ -554,23 +582,26 @@ std::vector<StudySetting> expand_study(const Manifest& study) {
   const std::string chosen = scene_yaml(study, chosen_values(study));
   if (chosen != yaml.front()) {
     const auto same = std::find(yaml.begin(), yaml.end(), chosen);
-    if (same != yaml.end()) settings[static_cast<std::size_t>(same - yaml.begin())].combined = true;
-    else settings.push_back(StudySetting{"chosen", {}, {}, true});
+    if (same != yaml.end())
+      settings[static_cast<std::size_t>(same - yaml.begin())].combined = true;
+    else
+      settings.push_back(StudySetting{"chosen", {}, {}, true});
   }
   return settings;
 }
 
 Manifest study_setting_manifest(const Manifest& study, const StudySetting& setting) {
   const std::string yaml = !setting.knobs.empty() ? scene_yaml(study, setting.knobs.front(), setting.values.front())
-                           : setting.combined   ? scene_yaml(study, chosen_values(study))
-                                                : study.study_base_yaml;
+                           : setting.combined     ? scene_yaml(study, chosen_values(study))
+                                                  : study.study_base_yaml;
   Section scene = Section::load_string(yaml, study.file);
   Manifest m = load_resolved(scene.node(), study.file, study.profile, &study.material);
   m.experiment = study.experiment + "/" + setting.slug;
   return m;
 }
 
-std::map<std::string, AnalysisSpec> load_analysis_manifests(const std::filesystem::path& directory, const std::string& profile) {
+std::map<std::string, AnalysisSpec> load_analysis_manifests(const std::filesystem::path& directory,
+                                                            const std::string& profile) {
   std::map<std::string, AnalysisSpec> out;
   if (!std::filesystem::is_directory(directory)) return out;
   std::vector<std::filesystem::path> files;
@@ -585,7 +616,9 @@ std::map<std::string, AnalysisSpec> load_analysis_manifests(const std::filesyste
 }
 
 double estimated_work(const Manifest& m) {
-  const auto shear_steps = [](const ShearSpec& spec) { return (spec.distance / spec.velocity + spec.max_relax_time) / spec.time_step; };
+  const auto shear_steps = [](const ShearSpec& spec) {
+    return (spec.distance / spec.velocity + spec.max_relax_time) / spec.time_step;
+  };
   const double preparation_steps = 0.2 / m.preparation.time_step;
   switch (m.kind) {
     case ManifestKind::capillary_law:

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "engine/scenes/shear_cell.hpp"
 #include "config/card.hpp"
+#include "engine/scenes/shear_cell.hpp"
 
 namespace pendular {
 
@@ -27,11 +27,11 @@ struct StabilitySpec {
 // it runs nothing of its own but says which stored runs of another experiment the report and the
 // checks read, and how.
 struct AnalysisSpec {
-  std::string of;                  // the experiment whose runs are analysed, e.g. "yield-loci"
-  double water_content = NAN;      // the run used: nearest water content (on a log scale) ...
-  double confining_stress = NAN;   // ... then nearest confining stress, Pa; NaN: every run
-  double slab_diameters = 2;       // force-network: thickness of the vertical layer, in mean diameters
-  double weak_fraction = 1;        // force-network: bonds below this fraction of the mean force left out
+  std::string of;                 // the experiment whose runs are analysed, e.g. "yield-loci"
+  double water_content = NAN;     // the run used: nearest water content (on a log scale) ...
+  double confining_stress = NAN;  // ... then nearest confining stress, Pa; NaN: every run
+  double slab_diameters = 2;      // force-network: thickness of the vertical layer, in mean diameters
+  double weak_fraction = 1;       // force-network: bonds below this fraction of the mean force left out
   // capillary-reference: the grid of the closed form's error map against the Young-Laplace bridge
   // (docs/capillary-reference.md); empty unless the manifest has a `young_laplace` section.
   std::vector<double> radius_ratios, volumes, contact_angles, gap_fractions;  // R2/R1, V/R2^3, rad, of rupture
@@ -41,13 +41,13 @@ struct AnalysisSpec {
 // each of its values. A knob is any manifest key ("shear.time_step"); its first value is the
 // reference (the most expensive, taken as the most accurate) that the others are compared with.
 struct StudyKnob {
-  std::string name;                // e.g. "time step"
-  std::string key;                 // dotted manifest key, e.g. "shear.time_step"
+  std::string name;                 // e.g. "time step"
+  std::string key;                  // dotted manifest key, e.g. "shear.time_step"
   std::vector<std::string> values;  // as written, with their units
   // Keys set together with the knob, one value per knob value (e.g. the time steps that keep their
   // fraction of the guide as the stiffness changes).
   std::vector<std::pair<std::string, std::vector<std::string>>> with;
-  std::string chosen;              // the value the quick profile uses; empty when the knob is not chosen
+  std::string chosen;  // the value the quick profile uses; empty when the knob is not chosen
 };
 
 struct StudySpec {
@@ -56,8 +56,8 @@ struct StudySpec {
 
 // One scene of the study: a shear manifest of its own, stored under speed-accuracy/<slug>/.
 struct StudySetting {
-  std::string slug;                // directory name, "base" for the unchanged scene
-  std::vector<std::size_t> knobs;  // (knob, value) pairs this scene stands for: knob index ...
+  std::string slug;                 // directory name, "base" for the unchanged scene
+  std::vector<std::size_t> knobs;   // (knob, value) pairs this scene stands for: knob index ...
   std::vector<std::size_t> values;  // ... and value index
   // Every knob at its chosen value together (what the quick profile runs), compared with the base;
   // present when some chosen value differs from the base's. Its own knobs/values list is empty.
@@ -75,25 +75,25 @@ struct Manifest {
   std::string file;
   ManifestKind kind = ManifestKind::shear;
   CapillaryCurves capillary;  // capillary_law only
-  std::string experiment;    // id, e.g. "stress-strain"
-  std::string paper;         // figure or table reproduced
+  std::string experiment;     // id, e.g. "stress-strain"
+  std::string paper;          // figure or table reproduced
   std::string description;
-  std::string profile;       // "quick" or "paper"
+  std::string profile;  // "quick" or "paper"
   MaterialCard material;
-  PreparationSpec preparation;  // water_content and consolidation set per case
-  ShearSpec shear;              // confining_stress set per case
+  PreparationSpec preparation;             // water_content and consolidation set per case
+  ShearSpec shear;                         // confining_stress set per case
   std::vector<double> confining_stresses;  // Pa
   std::vector<double> water_contents;
-  std::vector<Redistribution> methods;           // default: the shear section's
-  std::vector<double> bond_removal_fractions;    // default: the shear section's
-  std::vector<std::string> checks;         // references into validation/
-  std::string resolved_yaml;               // the manifest after the profile's overrides
-  std::string case_inputs_yaml;            // what shapes its cases (see case_inputs)
-  AnalysisSpec analysis;                   // analysis only
-  StabilitySpec stability;                 // stability only
-  StudySpec study;                         // speed_accuracy only
-  std::string study_base_yaml;             // speed_accuracy only: the resolved base scene, without `study`
-  double time_step_guide = 0;              // s, docs/physics.md's guide for the card's smallest pair
+  std::vector<Redistribution> methods;         // default: the shear section's
+  std::vector<double> bond_removal_fractions;  // default: the shear section's
+  std::vector<std::string> checks;             // references into validation/
+  std::string resolved_yaml;                   // the manifest after the profile's overrides
+  std::string case_inputs_yaml;                // what shapes its cases (see case_inputs)
+  AnalysisSpec analysis;                       // analysis only
+  StabilitySpec stability;                     // stability only
+  StudySpec study;                             // speed_accuracy only
+  std::string study_base_yaml;                 // speed_accuracy only: the resolved base scene, without `study`
+  double time_step_guide = 0;                  // s, docs/physics.md's guide for the card's smallest pair
 };
 
 struct ShearCase {
@@ -117,7 +117,7 @@ Manifest load_manifest(const std::filesystem::path& file, const std::string& pro
 // The analysis manifests (kind: analysis) of a directory, by experiment id.
 // With the profile's overrides (the capillary reference's grid differs per profile).
 std::map<std::string, AnalysisSpec> load_analysis_manifests(const std::filesystem::path& directory,
-                                                             const std::string& profile = "paper");
+                                                            const std::string& profile = "paper");
 
 std::vector<ShearCase> expand_cases(const Manifest& manifest);
 

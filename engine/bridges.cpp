@@ -81,12 +81,14 @@ AttributionReport attribute_bonds(Particles& particles, const NeighborList& list
     members.push_back(p);
   }
   if (members.empty())
-    throw std::runtime_error("liquid attribution: no grain pair lies within reach of a bond (grains are too far apart "
-                             "for this water volume)");
+    throw std::runtime_error(
+        "liquid attribution: no grain pair lies within reach of a bond (grains are too far apart "
+        "for this water volume)");
   const double lambda = bridges.water_volume / prefix_weight;
   // Pairs the list does not hold are farther than reach + skin; none of them may qualify at this lambda.
   const double list_range = list.settings().reach + list.settings().skin;
-  report.required_reach = shape * std::cbrt(lambda * largest_diameter * largest_diameter * (largest_diameter + list_range));
+  report.required_reach =
+      shape * std::cbrt(lambda * largest_diameter * largest_diameter * (largest_diameter + list_range));
   // Volumes: lambda w_p for all but the last member, which takes the remainder, so the sum is V_w.
   CompensatedSum assigned;
   for (std::size_t k = 0; k < members.size(); ++k) {
@@ -98,7 +100,8 @@ AttributionReport attribute_bonds(Particles& particles, const NeighborList& list
   report.bonds = members.size();
   report.lambda = lambda;
   report.largest_rupture_gap = bridges.largest_rupture_gap();
-  report.coordination = particles.size() ? 2.0 * static_cast<double>(members.size()) / static_cast<double>(particles.size()) : 0.0;
+  report.coordination =
+      particles.size() ? 2.0 * static_cast<double>(members.size()) / static_cast<double>(particles.size()) : 0.0;
   return report;
 }
 

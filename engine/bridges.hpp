@@ -57,9 +57,9 @@ struct CapillaryColumns {
 struct LiquidBridges {
   LiquidProperties liquid;
   Redistribution method = Redistribution::global;
-  double water_volume = 0;                // V_w, m^3, constant over a run
-  std::vector<double> volume;             // per neighbor pair; 0 = no bond
-  CapillaryColumns bridges;               // per neighbor pair, meaningful where volume > 0
+  double water_volume = 0;     // V_w, m^3, constant over a run
+  std::vector<double> volume;  // per neighbor pair; 0 = no bond
+  CapillaryColumns bridges;    // per neighbor pair, meaningful where volume > 0
   // Method 2: whether the pair touched at the last force evaluation, so that only a contact made
   // since then counts as new ("used only if a new contact is formed"): a contact whose bond was
   // removed (Fig. 17) or broke stays dry until the grains part and meet again. Not checkpointed:

@@ -51,11 +51,11 @@ inline double capillary_attraction(double scaled_exp_b, double scaled_c, double 
 // The law's coefficients for one bridge, precomputed when the bridge's volume is set, so that the
 // force costs one exponential per step and nothing while grains touch.
 struct CapillaryBridge {
-  double contact_force = 0;   // f_c for delta_n <= 0 (constant in contact), N, <= 0
-  double scaled_exp_b = 0;    // -pi gamma_s sqrt(R1 R2) exp(B), N
-  double scaled_c = 0;        // -pi gamma_s sqrt(R1 R2) C, N
-  double decay = 0;           // A / R2, 1/m (A < 0)
-  double rupture_gap = 0;     // delta_max, m
+  double contact_force = 0;  // f_c for delta_n <= 0 (constant in contact), N, <= 0
+  double scaled_exp_b = 0;   // -pi gamma_s sqrt(R1 R2) exp(B), N
+  double scaled_c = 0;       // -pi gamma_s sqrt(R1 R2) C, N
+  double decay = 0;          // A / R2, 1/m (A < 0)
+  double rupture_gap = 0;    // delta_max, m
 
   // f_c(delta_n); zero beyond rupture.
   double force(double gap) const {

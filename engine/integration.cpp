@@ -30,7 +30,8 @@ void kick_grains(const GrainColumns& g, double half_dt, bool parallel) {
 
 namespace {
 template <bool Tracked>
-DriftOutcome drift(const GrainColumns& g, double dt, const double* reference, const MinimumImage& image, bool parallel) {
+DriftOutcome drift(const GrainColumns& g, double dt, const double* reference, const MinimumImage& image,
+                   bool parallel) {
   double* x = g.position->data();
   double* v = g.velocity->data();
   double* w = g.spin->data();
@@ -73,7 +74,8 @@ DriftOutcome drift(const GrainColumns& g, double dt, const double* reference, co
 DriftOutcome kick_and_drift_grains(const GrainColumns& g, double dt, const Vec3* reference, const PeriodicFrame& frame,
                                    bool parallel) {
   const MinimumImage image(frame);
-  return reference ? drift<true>(g, dt, reference->data(), image, parallel) : drift<false>(g, dt, nullptr, image, parallel);
+  return reference ? drift<true>(g, dt, reference->data(), image, parallel)
+                   : drift<false>(g, dt, nullptr, image, parallel);
 }
 
 }  // namespace pendular

@@ -81,8 +81,9 @@ void NeighborList::build(Particles& particles, const NeighborSettings& settings)
   cell_start_.assign(cell_total + 1, 0);
   for (std::size_t i = 0; i < n; ++i) {
     const auto& x = particles.position[i];
-    const std::size_t c = (static_cast<std::size_t>(cell_coordinate(x, 2)) * cells[1] + cell_coordinate(x, 1)) *
-                              cells[0] + cell_coordinate(x, 0);
+    const std::size_t c =
+        (static_cast<std::size_t>(cell_coordinate(x, 2)) * cells[1] + cell_coordinate(x, 1)) * cells[0] +
+        cell_coordinate(x, 0);
     cell_of_[i] = static_cast<Index>(c);
     ++cell_start_[c + 1];
   }
@@ -148,7 +149,8 @@ void NeighborList::build(Particles& particles, const NeighborSettings& settings)
   for (std::size_t i = 0; i < n; ++i) first[i + 1] += first[i];
   // Static schedule: thread t handled a contiguous block, so concatenating in thread order is index order.
   partner.clear();
-  for (int t = 0; t < threads; ++t) partner.insert(partner.end(), thread_partners_[t].begin(), thread_partners_[t].end());
+  for (int t = 0; t < threads; ++t)
+    partner.insert(partner.end(), thread_partners_[t].begin(), thread_partners_[t].end());
   owner.resize(partner.size());
   for (std::size_t i = 0; i < n; ++i)
     for (Index p = first[i]; p < first[i + 1]; ++p) owner[p] = static_cast<Index>(i);

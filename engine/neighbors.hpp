@@ -15,10 +15,10 @@
 namespace pendular {
 
 struct NeighborSettings {
-  double skin = 0;   // m
-  double reach = 0;  // m, largest interaction distance beyond contact
+  double skin = 0;                                // m
+  double reach = 0;                               // m, largest interaction distance beyond contact
   std::array<bool, 2> periodic = {false, false};  // x, y
-  Box periodic_box;  // bounds of the periodic directions
+  Box periodic_box;                               // bounds of the periodic directions
   std::size_t min_parallel_grains = 1000;
 };
 

@@ -11,8 +11,8 @@ void for_each_touching_pair(const Simulation& simulation, Visit&& visit) {
   for (std::size_t i = 0; i < particles.size(); ++i)
     for (Index p = list.first[i]; p < list.first[i + 1]; ++p) {
       const Index j = list.partner[p];
-      const double gap = list.frame().wrap(particles.position[j] - particles.position[i]).norm() -
-                         particles.radius[i] - particles.radius[j];
+      const double gap = list.frame().wrap(particles.position[j] - particles.position[i]).norm() - particles.radius[i] -
+                         particles.radius[j];
       if (gap < 0.0) visit(static_cast<Index>(i), j, -gap);
     }
 }
@@ -33,7 +33,8 @@ EnergyBudget energy_budget(const Simulation& simulation) {
     e.elastic += 0.5 * k * overlap * overlap;
   });
   for (const auto& wall : simulation.walls())
-    if (wall.drive == WallDrive::force_controlled) e.walls += 0.5 * wall.mass * wall.normal_velocity * wall.normal_velocity;
+    if (wall.drive == WallDrive::force_controlled)
+      e.walls += 0.5 * wall.mass * wall.normal_velocity * wall.normal_velocity;
   for (const auto& wall : simulation.walls())
     for (std::size_t i = 0; i < particles.size(); ++i) {
       const double overlap = particles.radius[i] - wall_proximity(wall, particles.position[i]).distance;
@@ -59,8 +60,8 @@ BondCounts bond_counts(const Simulation& simulation) {
   for (std::size_t p = 0; p < list.pair_count(); ++p) {
     if (!(bonds->volume[p] > 0.0)) continue;
     const Index i = list.owner[p], j = list.partner[p];
-    const double gap = list.frame().wrap(particles.position[j] - particles.position[i]).norm() -
-                       particles.radius[i] - particles.radius[j];
+    const double gap = list.frame().wrap(particles.position[j] - particles.position[i]).norm() - particles.radius[i] -
+                       particles.radius[j];
     if (gap > 0.0)
       ++counts.gap_bonds;
     else if (normal_force[p] > 0.0)

@@ -123,8 +123,8 @@ struct ContactKernel {
         uniform_inverse_k_t(inverse_tangential_stiffness[0]) {}
 
   [[gnu::always_inline]] inline double operator()(std::size_t p, double& stretched) const {
-    const Separation s = separation<Periodic>(x, r, owner[p], partner[p], image.length_x, image.inverse_x, image.length_y,
-                                    image.inverse_y);
+    const Separation s = separation<Periodic>(x, r, owner[p], partner[p], image.length_x, image.inverse_x,
+                                              image.length_y, image.inverse_y);
     // Signed 32-bit offsets (below max_listed_grains): GCC then gathers all 20 values of a pair; with
     // 64-bit ones it loaded six of them lane by lane through the stack (with 256-bit vectors: 521
     // against 384 instructions per 8 pairs).
@@ -138,11 +138,23 @@ struct ContactKernel {
     const double wny = rj * (w[j + 2] * nx - w[j] * nz) + ri * (w[i + 2] * nx - w[i] * nz);
     const double wnz = rj * (w[j] * ny - w[j + 1] * nx) + ri * (w[i] * ny - w[i + 1] * nx);
     const Index l = UniformLaw ? 0 : law[p];
-    ContactInput in{nx, ny, nz, gap, v[j] - v[i] - wnx, v[j + 1] - v[i + 1] - wny, v[j + 2] - v[i + 2] - wnz,
-                    UniformLaw ? uniform_stiffness : stiffness[l], damping[p], UniformLaw ? uniform_friction : friction[l],
+    ContactInput in{nx,
+                    ny,
+                    nz,
+                    gap,
+                    v[j] - v[i] - wnx,
+                    v[j + 1] - v[i + 1] - wny,
+                    v[j + 2] - v[i + 2] - wnz,
+                    UniformLaw ? uniform_stiffness : stiffness[l],
+                    damping[p],
+                    UniformLaw ? uniform_friction : friction[l],
                     UniformLaw ? uniform_k_t : tangential_stiffness[l],
-                    UniformLaw ? uniform_inverse_k_t : inverse_tangential_stiffness[l], tangential_damping[p], advance,
-                    0.0, 0.0, 0.0};
+                    UniformLaw ? uniform_inverse_k_t : inverse_tangential_stiffness[l],
+                    tangential_damping[p],
+                    advance,
+                    0.0,
+                    0.0,
+                    0.0};
     if constexpr (Tangential::has_history) in.hx = history.x_in[p], in.hy = history.y_in[p], in.hz = history.z_in[p];
     const ContactResponse c = Model::respond(in);
     double force_x = c.fx, force_y = c.fy, force_z = c.fz, total_normal = c.normal_force;
@@ -217,7 +229,8 @@ PairOutcome evaluate_pair_contacts(const PairKernelInput& in, PairColumns& out, 
 }
 
 PairOutcome evaluate_pair_contacts(const PairKernelInput& in, PairColumns& out, std::size_t begin, std::size_t end) {
-  return with_kernel_flags(in, [&]<class M, bool U, bool P>() { return contacts_in_range<M, U, P>(in, out, begin, end); });
+  return with_kernel_flags(in,
+                           [&]<class M, bool U, bool P>() { return contacts_in_range<M, U, P>(in, out, begin, end); });
 }
 
 namespace {
@@ -341,8 +354,8 @@ void evaluate_pair_gaps(const PairKernelInput& in, std::vector<double>& gaps) {
   const MinimumImage image(in.frame);
   gaps.resize(in.pairs);
   for (std::size_t p = 0; p < in.pairs; ++p)
-    gaps[p] = separation<true>(in.position->data(), in.radius, in.owner[p], in.partner[p], image.length_x, image.inverse_x,
-                         image.length_y, image.inverse_y)
+    gaps[p] = separation<true>(in.position->data(), in.radius, in.owner[p], in.partner[p], image.length_x,
+                               image.inverse_x, image.length_y, image.inverse_y)
                   .gap;
 }
 

@@ -1,9 +1,9 @@
 #pragma once
 // The grain-grain contact model (engine/contact/model.hpp) evaluated over every listed pair in one loop
 // that the compiler vectorizes (docs/physics.md, "Contact law"): pairs in SIMD lanes, branches as masks, the
-// results in columns, one per component. Compiled with -ffp-contract=off: the vector body and its scalar remainder then give
-// the same bits for every pair, so results do not depend on where a thread's share of pairs starts.
-// In wet runs the same loop adds the bonds' capillary force (Eq. cohesion-law) to each pair.
+// results in columns, one per component. Compiled with -ffp-contract=off: the vector body and its scalar remainder then
+// give the same bits for every pair, so results do not depend on where a thread's share of pairs starts. In wet runs
+// the same loop adds the bonds' capillary force (Eq. cohesion-law) to each pair.
 #include <cstddef>
 #include <vector>
 
@@ -15,10 +15,10 @@ namespace pendular {
 
 // What each listed pair exerted at the last evaluation, one column per component.
 struct PairColumns {
-  std::vector<double> force_x, force_y, force_z;     // on the owner; the partner gets the opposite, N
-  std::vector<double> axis_x, axis_y, axis_z;        // n x f_t: torque = radius x this, on both grains
-  std::vector<double> normal_force;                  // f_n, positive in compression, N
-  std::vector<double> gap;                           // delta_n, m (negative = overlap)
+  std::vector<double> force_x, force_y, force_z;  // on the owner; the partner gets the opposite, N
+  std::vector<double> axis_x, axis_y, axis_z;     // n x f_t: torque = radius x this, on both grains
+  std::vector<double> normal_force;               // f_n, positive in compression, N
+  std::vector<double> gap;                        // delta_n, m (negative = overlap)
 
   void resize(std::size_t pairs);
   Vec3 force(std::size_t p) const { return {force_x[p], force_y[p], force_z[p]}; }
@@ -69,9 +69,9 @@ struct PairKernelInput {
   const double* radius = nullptr;
   const Index* owner = nullptr;
   const Index* partner = nullptr;
-  const double* damping = nullptr;    // gamma_n of each pair
+  const double* damping = nullptr;             // gamma_n of each pair
   const double* tangential_damping = nullptr;  // gamma_t of each pair
-  const Index* law = nullptr;         // index into the law columns, per pair
+  const Index* law = nullptr;                  // index into the law columns, per pair
   const PairLawColumns* laws = nullptr;
   TangentialLaw tangential = TangentialLaw::spring;  // one for every pair
   // Spring law: the history before (read) and after (written) this evaluation, and the time it
@@ -80,7 +80,7 @@ struct PairKernelInput {
   TangentialHistory* history_after = nullptr;
   double advance = 0.0;
   PeriodicFrame frame;
-  double overlap_bound = 0.05;        // fraction of the smaller radius
+  double overlap_bound = 0.05;            // fraction of the smaller radius
   const CapillaryInput* bonds = nullptr;  // wet runs: the bonds by pair; null: dry
   std::size_t pairs = 0;
 };
@@ -92,9 +92,9 @@ struct PairOutcome {
 };
 
 // Fills `out` (sized to the pairs) with the force of every pair: the contact model (zero where the pair
-// does not touch; the spring law writes each pair's history to history_after) plus, with `in.bonds`, Eq. cohesion-law's attraction along the normal for every
-// bonded pair within its rupture distance, in contact or across a gap. Threads share the pairs when
-// `parallel`; each pair's result is the same either way.
+// does not touch; the spring law writes each pair's history to history_after) plus, with `in.bonds`, Eq. cohesion-law's
+// attraction along the normal for every bonded pair within its rupture distance, in contact or across a gap. Threads
+// share the pairs when `parallel`; each pair's result is the same either way.
 PairOutcome evaluate_pair_contacts(const PairKernelInput& in, PairColumns& out, bool parallel);
 
 // The same for the pairs [begin, end) only, on the calling thread (same bits pair by pair): one
@@ -103,8 +103,8 @@ PairOutcome evaluate_pair_contacts(const PairKernelInput& in, PairColumns& out, 
 
 // What the per-grain sums read besides the pair columns.
 struct GrainSumInput {
-  const Index* first = nullptr;           // the neighbor list's rows (pairs owned by each grain)
-  const Index* owner = nullptr;           // of each pair
+  const Index* first = nullptr;  // the neighbor list's rows (pairs owned by each grain)
+  const Index* owner = nullptr;  // of each pair
   const Index* partner = nullptr;
   const Index* incoming_first = nullptr;  // and, per grain, the pairs where it is the partner
   const Index* incoming_pair = nullptr;

@@ -91,7 +91,8 @@ void sort_spatially(Particles& particles, double cell_size) {
   for (const auto& x : particles.position) lo = lo.cwiseMin(x);
   std::vector<std::array<long, 3>> key(n);
   for (std::size_t i = 0; i < n; ++i)
-    for (int a = 0; a < 3; ++a) key[i][a] = static_cast<long>(std::floor((particles.position[i][a] - lo[a]) / cell_size));
+    for (int a = 0; a < 3; ++a)
+      key[i][a] = static_cast<long>(std::floor((particles.position[i][a] - lo[a]) / cell_size));
   std::vector<Index> order(n);
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](Index a, Index b) {

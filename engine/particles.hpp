@@ -15,7 +15,7 @@ struct Particles {
   std::vector<Vec3> torque;
   std::vector<double> radius;
   std::vector<double> mass;
-  std::vector<double> inertia;  // moment of inertia of a solid sphere, 2/5 m R^2
+  std::vector<double> inertia;                        // moment of inertia of a solid sphere, 2/5 m R^2
   std::vector<double> inverse_mass, inverse_inertia;  // kept with them: the kicks multiply, not divide
   std::vector<int> material;
   std::vector<double> free_liquid;  // m^3 of liquid carried by the grain outside any bond

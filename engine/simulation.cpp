@@ -1,10 +1,10 @@
 #include "engine/simulation.hpp"
 
+#include <omp.h>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
-#include <omp.h>
 
 #include <sstream>
 
@@ -15,9 +15,7 @@ namespace pendular {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 }  // namespace
 
@@ -43,9 +41,9 @@ Simulation::Simulation(Particles particles, InteractionTable interactions, std::
     wall.law = ContactLaw::from(wall.law_parameters);
     if (wall.drive == WallDrive::force_controlled && (wall.shape != WallShapeKind::plane || !(wall.mass > 0.0)))
       throw std::invalid_argument("simulation: only a plane with a positive mass can be force-controlled");
-    if (wall.seam_partner >= 0 && (wall.shape != WallShapeKind::cylinder ||
-                                   wall.seam_partner >= static_cast<int>(walls_.size()) ||
-                                   walls_[wall.seam_partner].shape != WallShapeKind::cylinder))
+    if (wall.seam_partner >= 0 &&
+        (wall.shape != WallShapeKind::cylinder || wall.seam_partner >= static_cast<int>(walls_.size()) ||
+         walls_[wall.seam_partner].shape != WallShapeKind::cylinder))
       throw std::invalid_argument("simulation: a seam joins two cylinders");
   }
   sync_seams();
@@ -53,7 +51,10 @@ Simulation::Simulation(Particles particles, InteractionTable interactions, std::
 }
 
 Simulation::Simulation(const SimulationState& state, InteractionTable interactions)
-    : particles_(state.particles), interactions_(std::move(interactions)), walls_(state.walls), settings_(state.settings) {
+    : particles_(state.particles),
+      interactions_(std::move(interactions)),
+      walls_(state.walls),
+      settings_(state.settings) {
   for (const auto& p : interactions_.parameters) laws_.push_back(ContactLaw::from(p));
   sync_law_columns();
   for (auto& wall : walls_) wall.law = ContactLaw::from(wall.law_parameters);
@@ -198,10 +199,11 @@ void Simulation::rebuild_neighbors() {
     for (const KeptBond& bond : kept) {
       const std::size_t p = neighbors_.find(bond.i, bond.j);
       if (p == NeighborList::npos)
-        throw SimulationFault(steps_, {bond.i, bond.j},
-                              "step " + std::to_string(steps_) + ": the liquid bond between grains " +
-                                  std::to_string(bond.i) + " and " + std::to_string(bond.j) +
-                                  " fell out of the neighbor list at a rebuild (reach shorter than its rupture distance)");
+        throw SimulationFault(
+            steps_, {bond.i, bond.j},
+            "step " + std::to_string(steps_) + ": the liquid bond between grains " + std::to_string(bond.i) + " and " +
+                std::to_string(bond.j) +
+                " fell out of the neighbor list at a rebuild (reach shorter than its rupture distance)");
       liquid_->volume[p] = bond.volume;
       liquid_->bridges.set(p, bond.bridge);
     }
@@ -226,7 +228,8 @@ std::vector<PairHistoryRecord> Simulation::pair_history_records() const {
   std::vector<PairHistoryRecord> out;
   const TangentialHistory& h = pair_history_;
   for (std::size_t p = 0; p < h.size(); ++p)
-    if (h.x[p] != 0.0 || h.y[p] != 0.0 || h.z[p] != 0.0) out.push_back({neighbors_.owner[p], neighbors_.partner[p], h.at(p)});
+    if (h.x[p] != 0.0 || h.y[p] != 0.0 || h.z[p] != 0.0)
+      out.push_back({neighbors_.owner[p], neighbors_.partner[p], h.at(p)});
   return out;
 }
 
@@ -241,7 +244,8 @@ std::vector<WallHistoryRecord> Simulation::wall_history_records() const {
   return out;
 }
 
-void Simulation::restore_histories(const std::vector<PairHistoryRecord>& pairs, const std::vector<WallHistoryRecord>& walls) {
+void Simulation::restore_histories(const std::vector<PairHistoryRecord>& pairs,
+                                   const std::vector<WallHistoryRecord>& walls) {
   // A touching pair is within the list's cutoff and a touching grain within a wall's skin, so every
   // contact that still touches finds its slot; one that does not has separated, and its history ends.
   const bool spring = tangential_law() == TangentialLaw::spring;
@@ -273,8 +277,10 @@ void Simulation::attribute_with_enough_reach() {
     last_attribution_.passes = pass;
     if (last_attribution_.required_reach <= settings_.reach + settings_.skin) return;
     if (pass == 6)
-      throw std::runtime_error("liquid attribution did not settle: the neighbor list still misses candidate pairs "
-                               "after 6 widenings (reach " + std::to_string(settings_.reach) + " m)");
+      throw std::runtime_error(
+          "liquid attribution did not settle: the neighbor list still misses candidate pairs "
+          "after 6 widenings (reach " +
+          std::to_string(settings_.reach) + " m)");
     settings_.reach = 1.25 * last_attribution_.required_reach;
     const std::vector<PairHistoryRecord> pair_history = pair_history_records();
     NeighborSettings ns{settings_.skin, settings_.reach, settings_.periodic, settings_.periodic_box,
@@ -450,7 +456,8 @@ void Simulation::accumulate_pair_forces() {
   if constexpr (Wet) {
     const LiquidBridges& liquid = *liquid_;
     const CapillaryColumns& law = liquid.bridges;
-    bonds = {liquid.volume.data(), law.scaled_exp_b.data(), law.scaled_c.data(), law.decay.data(), law.rupture_gap.data()};
+    bonds = {liquid.volume.data(), law.scaled_exp_b.data(), law.scaled_c.data(), law.decay.data(),
+             law.rupture_gap.data()};
     kernel_input.bonds = &bonds;
     start_bond_events(parallel ? omp_get_max_threads() : 1);
   }
@@ -461,7 +468,8 @@ void Simulation::accumulate_pair_forces() {
       {
         // Static blocks, one a thread: in thread order the event lists are in pair order.
         const std::size_t pairs = neighbors_.pair_count(), threads = static_cast<std::size_t>(omp_get_num_threads());
-        const std::size_t thread = static_cast<std::size_t>(omp_get_thread_num()), share = (pairs + threads - 1) / threads;
+        const std::size_t thread = static_cast<std::size_t>(omp_get_thread_num()),
+                          share = (pairs + threads - 1) / threads;
         record_bond_events(std::min(pairs, thread * share), std::min(pairs, (thread + 1) * share), thread,
                            outcome.stretched > 0);
       }
@@ -653,8 +661,8 @@ void Simulation::kick_walls(double half_dt) {
   // Force-controlled walls: Newtonian along their normal under the applied load and the grains' push.
   for (auto& wall : walls_) {
     if (wall.drive != WallDrive::force_controlled) continue;
-    const double push = wall.applied_load + wall.force_from_grains.dot(wall.plane.normal) -
-                        wall.load_damping * wall.normal_velocity;
+    const double push =
+        wall.applied_load + wall.force_from_grains.dot(wall.plane.normal) - wall.load_damping * wall.normal_velocity;
     wall.normal_velocity += half_dt * push / wall.mass;
     if (wall.free_across) {  // Newtonian across the normal too, under the grains' pull alone
       const Vec3 n = wall.plane.normal;
@@ -668,7 +676,6 @@ void Simulation::sync_seams() {
   for (auto& wall : walls_)
     if (wall.seam_partner >= 0) wall.seam_shape = walls_[wall.seam_partner].cylinder;
 }
-
 
 void Simulation::check_finite() const {
   const std::size_t n = particles_.size();
@@ -696,8 +703,9 @@ void Simulation::check_finite() const {
 double Simulation::kick_and_drift(double dt) {
   const auto& reference = neighbors_.reference_positions();
   const bool tracked = reference.size() == particles_.size();
-  const DriftOutcome outcome = kick_and_drift_grains(grain_columns(), dt, tracked ? reference.data() : nullptr,
-                                                     neighbors_.frame(), particles_.size() >= settings_.min_parallel_grains);
+  const DriftOutcome outcome =
+      kick_and_drift_grains(grain_columns(), dt, tracked ? reference.data() : nullptr, neighbors_.frame(),
+                            particles_.size() >= settings_.min_parallel_grains);
   kick_walls(0.5 * dt);
   for (auto& wall : walls_)
     if (wall.drive != WallDrive::fixed) wall.translate(dt * wall.current_velocity());
@@ -715,17 +723,21 @@ void Simulation::check_liquid() const {
   for (std::size_t i = 0; i < particles_.size() && culprits.empty(); ++i)
     if (particles_.free_liquid[i] < 0) {
       culprits = {static_cast<Index>(i)};
-      where = "; grain " + std::to_string(i) + " holds " + std::to_string(particles_.free_liquid[i]) + " m^3 of free liquid";
+      where = "; grain " + std::to_string(i) + " holds " + std::to_string(particles_.free_liquid[i]) +
+              " m^3 of free liquid";
     }
   for (std::size_t p = 0; p < liquid_->volume.size() && culprits.empty(); ++p)
     if (liquid_->volume[p] < 0) {
       culprits = {neighbors_.owner[p], neighbors_.partner[p]};
-      where = "; the bond of grains " + std::to_string(culprits[0]) + " and " + std::to_string(culprits[1]) + " holds a negative volume";
+      where = "; the bond of grains " + std::to_string(culprits[0]) + " and " + std::to_string(culprits[1]) +
+              " holds a negative volume";
     }
-  throw SimulationFault(steps_, culprits,
-                        "step " + std::to_string(steps_) + ": liquid not conserved: bonds + free liquid differ from the water volume by " +
-                            std::to_string(error) + " (relative)" + where +
-                            "; likely cause: liquid edited between steps, or a redistribution bug (please report it with the case file)");
+  throw SimulationFault(
+      steps_, culprits,
+      "step " + std::to_string(steps_) +
+          ": liquid not conserved: bonds + free liquid differ from the water volume by " + std::to_string(error) +
+          " (relative)" + where +
+          "; likely cause: liquid edited between steps, or a redistribution bug (please report it with the case file)");
 }
 
 void Simulation::step() {
@@ -736,7 +748,8 @@ void Simulation::step() {
 
   start = Clock::now();
   double wall_motion = 0.0;
-  for (const auto& wall : walls_) wall_motion = std::max(wall_motion, (wall.displacement - wall.displacement_at_build).norm());
+  for (const auto& wall : walls_)
+    wall_motion = std::max(wall_motion, (wall.displacement - wall.displacement_at_build).norm());
   if (force_rebuild_ || neighbors_.needs_rebuild(std::max(moved, wall_motion))) rebuild_neighbors();
   times_.neighbors += seconds_since(start);
 

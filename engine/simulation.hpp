@@ -9,7 +9,6 @@
 
 #include "engine/bridges.hpp"
 #include "engine/contact/model.hpp"
-#include "engine/contact/model.hpp"
 #include "engine/integration.hpp"
 #include "engine/neighbors.hpp"
 #include "engine/pair_kernel.hpp"
@@ -66,7 +65,7 @@ class SimulationFault : public std::runtime_error {
 // The spring law's tangential history of one contact (docs/physics.md, "Tangential force"), by the
 // bodies it joins, so that it outlives neighbor-list rebuilds and goes into checkpoints.
 struct PairHistoryRecord {
-  Index i = 0, j = 0;  // grains, i < j
+  Index i = 0, j = 0;           // grains, i < j
   Vec3 history = Vec3::Zero();  // m
 };
 struct WallHistoryRecord {
@@ -201,17 +200,17 @@ class Simulation {
   std::vector<std::vector<Index>> wall_candidates_;
   std::vector<Vec3> wall_contribution_force_, wall_contribution_torque_;
   PairLawColumns law_columns_;
-  PairColumns pair_;  // what each listed pair exerted at the last evaluation
+  PairColumns pair_;                   // what each listed pair exerted at the last evaluation
   std::vector<double> grain_records_;  // one thread: each grain's pair sums, built as the pairs stream by (scratch)
-  std::vector<double> pair_damping_;  // gamma_n of each listed pair, fixed between builds
+  std::vector<double> pair_damping_;   // gamma_n of each listed pair, fixed between builds
   std::vector<double> pair_tangential_damping_;  // gamma_t of each listed pair, fixed between builds
-  double damping_time_step_ = 0;      // the time step gamma_t was computed for (viscous law: eta m_t / dt)
+  double damping_time_step_ = 0;                 // the time step gamma_t was computed for (viscous law: eta m_t / dt)
   // Spring law: the histories as of the last step (by pair; by wall and candidate) and the ones the
   // evaluation in progress writes; a step's evaluation makes them the current ones.
   TangentialHistory pair_history_, pair_history_next_;
   std::vector<TangentialHistory> wall_history_, wall_history_next_;
   double advance_ = 0;
-  std::vector<Index> pair_law_;       // each listed pair's law, fixed between builds
+  std::vector<Index> pair_law_;  // each listed pair's law, fixed between builds
   std::optional<LiquidBridges> liquid_;
   AttributionReport last_attribution_;
   std::vector<std::vector<Index>> thread_broken_, thread_touching_;  // per thread, in pair order

@@ -63,12 +63,23 @@ struct PlaneWallKernel {
     const bool touching = gap < 0.0;
     const double gamma_n = damping_scale * std::sqrt(m);  // m_eff = m_i against a wall
     // The wall is the second body: its velocity minus the grain's surface point, v_i + r (w_i x n).
-    ContactInput in{nx, ny, nz, gap,
+    ContactInput in{nx,
+                    ny,
+                    nz,
+                    gap,
                     vwx - (v[i] + r * (w[i + 1] * nz - w[i + 2] * ny)),
                     vwy - (v[i + 1] + r * (w[i + 2] * nx - w[i] * nz)),
                     vwz - (v[i + 2] + r * (w[i] * ny - w[i + 1] * nx)),
-                    k_n, gamma_n, mu, k_t, inverse_k_t, law.tangential_damping(m, gamma_n, time_step), advance,
-                    0.0, 0.0, 0.0};
+                    k_n,
+                    gamma_n,
+                    mu,
+                    k_t,
+                    inverse_k_t,
+                    law.tangential_damping(m, gamma_n, time_step),
+                    advance,
+                    0.0,
+                    0.0,
+                    0.0};
     if constexpr (Tangential::has_history) in.hx = history.x_in[c], in.hy = history.y_in[c], in.hz = history.z_in[c];
     const ContactResponse f = Model::respond(in);
     if constexpr (Tangential::has_history) history.x_out[c] = f.hx, history.y_out[c] = f.hy, history.z_out[c] = f.hz;

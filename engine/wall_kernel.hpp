@@ -28,7 +28,7 @@ struct PlaneWallInput {
   Vec3 wall_velocity = Vec3::Zero();  // m/s
   Vec3 reference = Vec3::Zero();      // the point the wall's torque is taken about
   ContactLaw law;
-  double time_step = 0;               // s (the viscous law's gamma_t)
+  double time_step = 0;  // s (the viscous law's gamma_t)
   // Spring law: each candidate's history before and after, and the time it advances by (PairKernelInput).
   const TangentialHistory* history_before = nullptr;
   TangentialHistory* history_after = nullptr;

@@ -53,9 +53,9 @@ struct Wall {
 
   // Measured, reset every step: what the grains exert on the wall.
   Vec3 force_from_grains = Vec3::Zero();
-  Vec3 torque_from_grains = Vec3::Zero();  // about reference_point()
-  double normal_velocity = 0;              // controlled component, force-controlled walls
-  Vec3 displacement = Vec3::Zero();        // total since the start
+  Vec3 torque_from_grains = Vec3::Zero();     // about reference_point()
+  double normal_velocity = 0;                 // controlled component, force-controlled walls
+  Vec3 displacement = Vec3::Zero();           // total since the start
   Vec3 displacement_at_build = Vec3::Zero();  // at the last neighbor-list build
 
   static Wall make_plane(const Vec3& point, const Vec3& normal, const ContactLawParameters& law);

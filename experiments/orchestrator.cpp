@@ -4,13 +4,13 @@
 #include <omp.h>
 
 #include <atomic>
-#include <exception>
 #include <chrono>
-#include <numeric>
 #include <cmath>
+#include <exception>
 #include <fstream>
 #include <future>
 #include <mutex>
+#include <numeric>
 #include <optional>
 #include <sstream>
 #include <thread>
@@ -50,7 +50,8 @@ std::string sample_identity(const Manifest& m, double water_content) {
      << water_content << "|" << p.consolidation_stress << "|" << p.target_solid_fraction << "|" << p.time_step << "|"
      << p.grains << "|" << p.max_consolidation_time << "|" << p.lid_mass << "|" << p.material.wall_friction << "|"
      << p.skin_fraction;
-  for_each_contact_value(p.material.grain_law, [&](std::string_view key, double value) { id << "|" << key << "=" << value; });
+  for_each_contact_value(p.material.grain_law,
+                         [&](std::string_view key, double value) { id << "|" << key << "=" << value; });
   return id.str();
 }
 
@@ -69,7 +70,8 @@ void write_provenance(const store::Group& root, const Manifest& m, int threads) 
   // The contact law as run, from its one description (engine/contact/parameters.hpp).
   const ContactLawParameters& law = m.preparation.material.grain_law;
   root.attribute("tangential_law", std::string(keyword_of(law.tangential)));
-  for (const auto& field : contact_parameter_fields) root.attribute("contact_" + std::string(field.key), law.*field.member);
+  for (const auto& field : contact_parameter_fields)
+    root.attribute("contact_" + std::string(field.key), law.*field.member);
 }
 
 // Written under a temporary name and renamed when complete: a file with the final name is whole.
@@ -91,7 +93,8 @@ void write_atomically(const std::filesystem::path& target, Write&& write) {
     throw;
   }
   std::filesystem::rename(temporary, target, ec);
-  if (ec) throw store::Hdf5Error("cannot rename " + temporary.string() + " to " + target.string() + ": " + ec.message());
+  if (ec)
+    throw store::Hdf5Error("cannot rename " + temporary.string() + " to " + target.string() + ": " + ec.message());
 }
 
 // wall_seconds: every segment's; earlier_seconds: those before a resume (0 for one segment).
@@ -126,15 +129,18 @@ void save_sample(const std::filesystem::path& path, const Manifest& m, double wa
 void write_preparation_checkpoint(const store::Group& g, const PreparationProgress& p) {
   store::write_state(g.create_group("state"), p.simulation);
   const AttributionReport& a = p.attribution;
-  g.write("preparation", std::vector<double>{double(p.phase), p.deposition_time, double(a.bonds), double(a.candidate_pairs),
-                                             double(a.passes), a.lambda, a.largest_rupture_gap, a.required_reach, a.coordination});
+  g.write("preparation",
+          std::vector<double>{double(p.phase), p.deposition_time, double(a.bonds), double(a.candidate_pairs),
+                              double(a.passes), a.lambda, a.largest_rupture_gap, a.required_reach, a.coordination});
 }
 
 PreparationProgress read_preparation_checkpoint(const store::Group& g, double density) {
   PreparationProgress p;
   p.simulation = store::read_state(g.open_group("state"), density);
   const auto v = g.read_doubles("preparation");
-  if (v.size() != 9) throw store::Hdf5Error("a preparation checkpoint needs 9 values in 'preparation', found " + std::to_string(v.size()));
+  if (v.size() != 9)
+    throw store::Hdf5Error("a preparation checkpoint needs 9 values in 'preparation', found " +
+                           std::to_string(v.size()));
   p.phase = static_cast<int>(v[0]);
   p.deposition_time = v[1];
   p.attribution.bonds = static_cast<std::size_t>(v[2]);
@@ -158,7 +164,8 @@ std::optional<PreparedSample> load_sample(const store::File& file, const Manifes
   const auto radius = file.read_doubles("radius");
   const auto free = file.read_doubles("free_liquid");
   for (std::size_t i = 0; i < radius.size(); ++i) {
-    s.particles.add(Vec3(position[3 * i], position[3 * i + 1], position[3 * i + 2]), radius[i], m.material.grain_density);
+    s.particles.add(Vec3(position[3 * i], position[3 * i + 1], position[3 * i + 2]), radius[i],
+                    m.material.grain_density);
     s.particles.free_liquid[i] = free[i];
   }
   s.bonds = store::read_bonds(file);
@@ -261,10 +268,10 @@ void write_snapshots(const store::Group& parent, const std::vector<Snapshot>& sn
 }
 
 void write_summary(const store::Group& g, const ShearSummary& s) {
-  g.write("summary", std::vector<double>{static_cast<double>(s.records), static_cast<double>(s.steps), s.inertial_number,
-                                         static_cast<double>(s.bonds_removed), s.rest_sigma, s.rest_plane_stress,
-                                         s.rest_lid_stress, s.relaxation_time, s.came_to_rest ? 1.0 : 0.0,
-                                         s.rest_ring_stress});
+  g.write("summary",
+          std::vector<double>{static_cast<double>(s.records), static_cast<double>(s.steps), s.inertial_number,
+                              static_cast<double>(s.bonds_removed), s.rest_sigma, s.rest_plane_stress,
+                              s.rest_lid_stress, s.relaxation_time, s.came_to_rest ? 1.0 : 0.0, s.rest_ring_stress});
 }
 
 ShearSummary read_summary(const store::Group& g) {
@@ -289,9 +296,12 @@ std::filesystem::path sample_file(const Manifest& manifest, double water_content
   return out / "samples" / fmt::format("sample-{:016x}.h5", fnv1a(sample_identity(manifest, water_content)));
 }
 
-std::filesystem::path checkpoint_file(const std::filesystem::path& case_path) { return case_path.string() + ".checkpoint"; }
+std::filesystem::path checkpoint_file(const std::filesystem::path& case_path) {
+  return case_path.string() + ".checkpoint";
+}
 
-std::filesystem::path case_file(const Manifest& manifest, const ShearCase& shear_case, const std::filesystem::path& out) {
+std::filesystem::path case_file(const Manifest& manifest, const ShearCase& shear_case,
+                                const std::filesystem::path& out) {
   return out / manifest.experiment / (shear_case.id + ".h5");
 }
 
@@ -303,7 +313,8 @@ RunSummary run_capillary_law(const Manifest& m, const RunOptions& options) {
   const CapillaryCurves& c = m.capillary;
   std::vector<double> gaps, forces, ruptures, f0, kappa;
   for (std::size_t k = 0; k < c.gap_count; ++k)
-    gaps.push_back(c.gap_from + (c.gap_to - c.gap_from) * static_cast<double>(k) / static_cast<double>(c.gap_count - 1));
+    gaps.push_back(c.gap_from +
+                   (c.gap_to - c.gap_from) * static_cast<double>(k) / static_cast<double>(c.gap_count - 1));
   for (const double volume : c.volumes) {
     const CapillaryBridge bridge = make_capillary_bridge(c.radius_1, c.radius_2, volume, m.material.liquid);
     for (const double gap : gaps) forces.push_back(bridge.force(gap));
@@ -365,7 +376,8 @@ RunSummary run_stability(const Manifest& m, const PreparedSample& sample, const 
         tau_avg = std::accumulate(tau.begin() + long(from), tau.end(), 0.0) / double(tau.size() - from);
         energy_avg = std::accumulate(energy.begin() + long(from), energy.end(), 0.0) / double(energy.size() - from);
         if (k == 0) reference_tau = tau_avg, reference_energy = energy_avg;
-        if (std::abs(tau_avg - reference_tau) > st.tau_bound * std::abs(reference_tau)) cls = 1, why = "tau off the reference";
+        if (std::abs(tau_avg - reference_tau) > st.tau_bound * std::abs(reference_tau))
+          cls = 1, why = "tau off the reference";
         if (energy_avg > st.energy_bound * reference_energy) cls = 1, why = "kinetic energy above the reference";
       } catch (const SimulationFault& fault) {
         cls = 2;
@@ -424,8 +436,10 @@ static RunSummary run_study(const Manifest& m, const RunOptions& options) {
     }
     const StudySetting& setting = settings[k];
     const std::string what = setting.slug == "base" ? "the base scene"
-        : setting.knobs.empty() ? "every knob at its chosen value (the quick profile's scene)"
-        : m.study.knobs[setting.knobs.front()].key + " = " + m.study.knobs[setting.knobs.front()].values[setting.values.front()];
+                             : setting.knobs.empty()
+                                 ? "every knob at its chosen value (the quick profile's scene)"
+                                 : m.study.knobs[setting.knobs.front()].key + " = " +
+                                       m.study.knobs[setting.knobs.front()].values[setting.values.front()];
     if (options.rank == 0)
       fmt::print(stderr, "{}: scene {}/{} ({}): {}\n", m.experiment, k + 1, settings.size(), setting.slug, what);
     const RunSummary s = run_manifest(study_setting_manifest(m, setting), options);
@@ -489,8 +503,11 @@ static RunSummary run_study(const Manifest& m, const RunOptions& options) {
 RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
   if (options.ranks > 1 && !options.barrier) throw std::invalid_argument("run_manifest: several ranks need a barrier");
   if (manifest.kind == ManifestKind::speed_accuracy) return run_study(manifest, options);
-  const auto mine = [&](std::size_t index) { return static_cast<int>(index % static_cast<std::size_t>(options.ranks)) == options.rank; };
-  if (manifest.kind == ManifestKind::capillary_law) return mine(0) ? run_capillary_law(manifest, options) : RunSummary{};
+  const auto mine = [&](std::size_t index) {
+    return static_cast<int>(index % static_cast<std::size_t>(options.ranks)) == options.rank;
+  };
+  if (manifest.kind == ManifestKind::capillary_law)
+    return mine(0) ? run_capillary_law(manifest, options) : RunSummary{};
   if (manifest.kind == ManifestKind::analysis) {  // nothing to run: the report reads the runs it names
     if (mine(0))
       fmt::print(stderr, "{}: an analysis of {}'s runs ({}), drawn and checked by the report\n", manifest.experiment,
@@ -580,14 +597,15 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
     double earlier_wall = 0.0;  // the earlier segments' cost, each up to its last checkpoint
     if (const auto checkpoint = options.resume ? whole(checkpoint_path) : std::nullopt) {
       const store::File& file = *checkpoint;
-      if (file.has_attribute("sample_identity") && file.string_attribute("sample_identity") == sample_identity(manifest, waters[k])) {
+      if (file.has_attribute("sample_identity") &&
+          file.string_attribute("sample_identity") == sample_identity(manifest, waters[k])) {
         resume_from = read_preparation_checkpoint(file, manifest.material.grain_density);
         if (file.has_attribute("wall_time_s")) earlier_wall = file.double_attribute("wall_time_s");
         board.line(fmt::format("sample w = {:g}: resuming the {} from {}", waters[k],
                                resume_from->phase == 1 ? "deposition" : "consolidation", checkpoint_path.string()));
       } else {
-        board.line(fmt::format("sample w = {:g}: the checkpoint {} was made for another sample; preparing afresh", waters[k],
-                               checkpoint_path.string()));
+        board.line(fmt::format("sample w = {:g}: the checkpoint {} was made for another sample; preparing afresh",
+                               waters[k], checkpoint_path.string()));
       }
     }
     PreparationHooks hooks;
@@ -675,8 +693,10 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
       if (!needed) continue;
       const auto path = sample_file(manifest, waters[k], options.out);
       if (const auto stored = whole(path)) samples[k] = load_sample(*stored, manifest, waters[k]);
-      if (!samples[k] && !(options.stop && options.stop->load()))  // its preparation failed there: that rank's log says why
-        sample_failures[k] = "the sample another rank was to prepare is missing (" + path.string() + "); see that rank's log";
+      if (!samples[k] &&
+          !(options.stop && options.stop->load()))  // its preparation failed there: that rank's log says why
+        sample_failures[k] =
+            "the sample another rank was to prepare is missing (" + path.string() + "); see that rank's log";
     }
   }
   if (options.stop && options.stop->load()) {
@@ -735,7 +755,8 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
       file.write("largest_rupture_gap", rupture, 1, "m");
       file.write("passes", passes, 1, "1");
     });
-    board.line(fmt::format("{}: {} water contents -> {}", manifest.experiment, manifest.water_contents.size(), target.string()));
+    board.line(fmt::format("{}: {} water contents -> {}", manifest.experiment, manifest.water_contents.size(),
+                           target.string()));
     summary.cases = summary.ran = 1;
     summary.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
     return summary;
@@ -752,10 +773,12 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
     // material card's text, and for a finished case its own stress and water content. One made from
     // others is run again, never reused.
     auto same_inputs = [&](const store::File& h5) {
-      if (!h5.has_attribute("manifest_resolved") || case_inputs(h5.string_attribute("manifest_resolved")) != manifest.case_inputs_yaml ||
+      if (!h5.has_attribute("manifest_resolved") ||
+          case_inputs(h5.string_attribute("manifest_resolved")) != manifest.case_inputs_yaml ||
           !h5.has_attribute("material_card") || h5.string_attribute("material_card") != card_text)
         return false;
-      for (const auto& [key, value] : {std::pair{"confining_stress_Pa", c.confining_stress}, std::pair{"water_content", c.water_content}})
+      for (const auto& [key, value] :
+           {std::pair{"confining_stress_Pa", c.confining_stress}, std::pair{"water_content", c.water_content}})
         if (h5.has_attribute(key) && h5.double_attribute(key) != value) return false;
       return true;
     };
@@ -766,13 +789,15 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
         board.line(fmt::format("[{}/{}] {}: finished earlier, kept {}", k + 1, cases.size(), c.id, target.string()));
         return;
       }
-      board.line(fmt::format("[{}/{}] {}: {} was made from other inputs (manifest or card changed since); running it again",
-                             k + 1, cases.size(), c.id, target.string()));
+      board.line(
+          fmt::format("[{}/{}] {}: {} was made from other inputs (manifest or card changed since); running it again",
+                      k + 1, cases.size(), c.id, target.string()));
     }
-    const std::size_t w = static_cast<std::size_t>(
-        std::find(waters.begin(), waters.end(), c.water_content) - waters.begin());
+    const std::size_t w =
+        static_cast<std::size_t>(std::find(waters.begin(), waters.end(), c.water_content) - waters.begin());
     if (!samples[w]) {  // its sample could not be prepared (on this rank or another)
-      const std::string why = sample_failures[w].empty() ? "its sample is missing" : "its sample could not be prepared: " + sample_failures[w];
+      const std::string why = sample_failures[w].empty() ? "its sample is missing"
+                                                         : "its sample could not be prepared: " + sample_failures[w];
       board.line(fmt::format("[{}/{}] {}: FAILED: {}", k + 1, cases.size(), c.id, why));
       std::lock_guard lock(summary_mutex);
       ++summary.failed;
@@ -792,8 +817,8 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
     double earlier_wall = 0.0;
     std::optional<store::File> checkpoint = options.resume ? whole(checkpoint_path) : std::nullopt;
     if (checkpoint && !same_inputs(*checkpoint)) {
-      board.line(fmt::format("[{}/{}] {}: the checkpoint {} was made from other inputs; starting the case afresh", k + 1,
-                             cases.size(), c.id, checkpoint_path.string()));
+      board.line(fmt::format("[{}/{}] {}: the checkpoint {} was made from other inputs; starting the case afresh",
+                             k + 1, cases.size(), c.id, checkpoint_path.string()));
       checkpoint.reset();
       std::filesystem::remove(checkpoint_path);
     }
@@ -811,9 +836,11 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
       series.read(file.open_group("series"));
       // The lid-load check's window is the series' last records (the checkpoint holds every record so far).
       const std::size_t window = std::min(series.lid_stress.size(), spec.lid_check_records);
-      progress.recent_lid_stress.assign(series.lid_stress.end() - static_cast<std::ptrdiff_t>(window), series.lid_stress.end());
+      progress.recent_lid_stress.assign(series.lid_stress.end() - static_cast<std::ptrdiff_t>(window),
+                                        series.lid_stress.end());
       const store::Group stored = file.open_group("snapshots");
-      for (std::size_t n = 0; stored.has(fmt::format("{:03d}", n)); ++n) snapshots.emplace_back().read(stored.open_group(fmt::format("{:03d}", n)));
+      for (std::size_t n = 0; stored.has(fmt::format("{:03d}", n)); ++n)
+        snapshots.emplace_back().read(stored.open_group(fmt::format("{:03d}", n)));
       resume_from = std::move(progress);
       if (file.has_attribute("wall_time_s")) earlier_wall = file.double_attribute("wall_time_s");
       board.line(fmt::format("[{}/{}] {}: resuming from {} ({} records so far)", k + 1, cases.size(), c.id,
@@ -834,9 +861,10 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
         write_provenance(file, manifest, threads_per_job);
         file.attribute("wall_time_s", earlier_wall + std::chrono::duration<double>(Clock::now() - t0).count());
         store::write_state(file.create_group("state"), progress.simulation);
-        file.write("loop", std::vector<double>{progress.next_record, static_cast<double>(progress.next_snapshot),
-                                               progress.ring_start.x(), progress.ring_start.y(), progress.ring_start.z(),
-                                               progress.start_time, static_cast<double>(progress.first_step)});
+        file.write("loop",
+                   std::vector<double>{progress.next_record, static_cast<double>(progress.next_snapshot),
+                                       progress.ring_start.x(), progress.ring_start.y(), progress.ring_start.z(),
+                                       progress.start_time, static_cast<double>(progress.first_step)});
         write_summary(file, progress.summary);
         series.write(file.create_group("series"));
         write_snapshots(file, snapshots);
@@ -890,7 +918,8 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
         file.attribute("water_content", c.water_content);
         file.attribute("shear_velocity_m_per_s", spec.velocity);
         file.attribute("shear_time_step_s", spec.time_step);
-        file.attribute("redistribution_method", static_cast<std::int64_t>(spec.method == Redistribution::global ? 1 : 2));
+        file.attribute("redistribution_method",
+                       static_cast<std::int64_t>(spec.method == Redistribution::global ? 1 : 2));
         file.attribute("inertial_number", result.inertial_number);
         file.attribute("bonds_removed", static_cast<std::int64_t>(result.bonds_removed));
         file.attribute("bond_removal_fraction", spec.bond_removal_fraction);
@@ -925,11 +954,12 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
       const std::size_t finished = summary.ran + summary.reused + summary.failed + summary.interrupted;
       const std::size_t left = cases.size() - std::min(cases.size(), finished);
       const double parallel = double(std::max<std::size_t>(1, std::min<std::size_t>(left, std::size_t(options.jobs))));
-      board.line(fmt::format("[{}/{}] {}: done in {:.0f} s ({} steps, I = {:.2g}) -> {}; {}: {} of {} cases done{}", k + 1,
-                             cases.size(), c.id, wall, result.steps, result.inertial_number, target.string(),
-                             manifest.experiment, finished, cases.size(),
-                             left > 0 ? fmt::format(", about {:.0f} s left", case_seconds / double(summary.ran) * double(left) / parallel)
-                                      : std::string()));
+      board.line(fmt::format(
+          "[{}/{}] {}: done in {:.0f} s ({} steps, I = {:.2g}) -> {}; {}: {} of {} cases done{}", k + 1, cases.size(),
+          c.id, wall, result.steps, result.inertial_number, target.string(), manifest.experiment, finished,
+          cases.size(),
+          left > 0 ? fmt::format(", about {:.0f} s left", case_seconds / double(summary.ran) * double(left) / parallel)
+                   : std::string()));
     } catch (const ShearInterrupted& stop) {
       board.line(fmt::format("[{}/{}] {}: {}; checkpoint {}", k + 1, cases.size(), c.id, stop.what(),
                              checkpoint_path.string()));

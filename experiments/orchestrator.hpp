@@ -15,8 +15,8 @@ struct RunOptions {
   std::filesystem::path out = "results";
   int jobs = 1;
   bool prepare_only = false;
-  bool resume = false;                // continue cases from their checkpoints
-  double checkpoint_interval = 60.0;  // s of wall time between checkpoints of a running case
+  bool resume = false;                      // continue cases from their checkpoints
+  double checkpoint_interval = 60.0;        // s of wall time between checkpoints of a running case
   const std::atomic<bool>* stop = nullptr;  // set by SIGINT/SIGTERM: checkpoint and stop
   // Cases split over processes (MPI ranks): this process prepares the samples and runs the cases
   // whose index modulo `ranks` is `rank`; `barrier` (needed when ranks > 1) waits for all of them
@@ -37,7 +37,8 @@ struct RunSummary {
 RunSummary run_manifest(const Manifest& manifest, const RunOptions& options);
 
 // Where a case's results live, and where the sample for a water content lives.
-std::filesystem::path case_file(const Manifest& manifest, const ShearCase& shear_case, const std::filesystem::path& out);
+std::filesystem::path case_file(const Manifest& manifest, const ShearCase& shear_case,
+                                const std::filesystem::path& out);
 std::filesystem::path sample_file(const Manifest& manifest, double water_content, const std::filesystem::path& out);
 std::filesystem::path checkpoint_file(const std::filesystem::path& case_path);
 

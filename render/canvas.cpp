@@ -1,9 +1,9 @@
 #include "render/canvas.hpp"
 
 #define GL_GLEXT_PROTOTYPES 1
-#include <GL/osmesa.h>
 #include <GL/gl.h>
 #include <GL/glext.h>
+#include <GL/osmesa.h>
 
 #include <string>
 
@@ -96,7 +96,8 @@ GLuint link(const char* vertex, const char* fragment, const std::vector<const ch
   const GLuint program = glCreateProgram();
   glAttachShader(program, compile(GL_VERTEX_SHADER, vertex));
   glAttachShader(program, compile(GL_FRAGMENT_SHADER, fragment));
-  for (std::size_t a = 0; a < attributes.size(); ++a) glBindAttribLocation(program, static_cast<GLuint>(a), attributes[a]);
+  for (std::size_t a = 0; a < attributes.size(); ++a)
+    glBindAttribLocation(program, static_cast<GLuint>(a), attributes[a]);
   glLinkProgram(program);
   GLint ok = 0;
   glGetProgramiv(program, GL_LINK_STATUS, &ok);
@@ -200,9 +201,12 @@ Image Canvas::read() const {
   // OSMesa's buffer holds the bottom row first.
   for (int y = 0; y < height_; ++y)
     for (int x = 0; x < width_; ++x) {
-      const std::size_t from = 4 * (static_cast<std::size_t>(height_ - 1 - y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(x));
-      const std::size_t to = 3 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(x));
-      for (int c = 0; c < 3; ++c) image.rgb[to + static_cast<std::size_t>(c)] = buffer_[from + static_cast<std::size_t>(c)];
+      const std::size_t from = 4 * (static_cast<std::size_t>(height_ - 1 - y) * static_cast<std::size_t>(width_) +
+                                    static_cast<std::size_t>(x));
+      const std::size_t to =
+          3 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(x));
+      for (int c = 0; c < 3; ++c)
+        image.rgb[to + static_cast<std::size_t>(c)] = buffer_[from + static_cast<std::size_t>(c)];
     }
   return image;
 }
@@ -218,7 +222,8 @@ Image downsample(const Image& image, int factor) {
         for (int dy = 0; dy < factor; ++dy)
           for (int dx = 0; dx < factor; ++dx)
             sum += image.rgb[3 * (static_cast<std::size_t>(y * factor + dy) * static_cast<std::size_t>(image.width) +
-                                  static_cast<std::size_t>(x * factor + dx)) + static_cast<std::size_t>(c)];
+                                  static_cast<std::size_t>(x * factor + dx)) +
+                             static_cast<std::size_t>(c)];
         out.rgb[3 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(out.width) + static_cast<std::size_t>(x)) +
                 static_cast<std::size_t>(c)] = static_cast<std::uint8_t>((sum + n / 2) / n);
       }

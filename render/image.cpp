@@ -55,7 +55,8 @@ const char* write_guarded(std::FILE* out, const Image& image, PngErrors& errors)
   return nullptr;
 }
 
-const char* read_header_guarded(png_structp png, png_infop info, std::FILE* in, PngErrors& errors, int& width, int& height) {
+const char* read_header_guarded(png_structp png, png_infop info, std::FILE* in, PngErrors& errors, int& width,
+                                int& height) {
   if (setjmp(errors.jump)) return errors.message;
   png_init_io(png, in);
   png_read_info(png, info);
@@ -75,7 +76,8 @@ const char* read_header_guarded(png_structp png, png_infop info, std::FILE* in, 
 const char* read_rows_guarded(png_structp png, png_infop info, PngErrors& errors, Image& image) {
   if (setjmp(errors.jump)) return errors.message;
   for (int y = 0; y < image.height; ++y)
-    png_read_row(png, image.rgb.data() + 3 * static_cast<std::size_t>(y) * static_cast<std::size_t>(image.width), nullptr);
+    png_read_row(png, image.rgb.data() + 3 * static_cast<std::size_t>(y) * static_cast<std::size_t>(image.width),
+                 nullptr);
   png_read_end(png, info);
   return nullptr;
 }
@@ -103,9 +105,12 @@ void write_png(const std::filesystem::path& file, const Image& image) {
       throw ImageError(temporary.string() + ": cannot open for writing: " + std::strerror(errno));
     }
     PngErrors errors;
-    if (const char* message = write_guarded(out.get(), image, errors)) failure = message;
-    else if (std::fflush(out.get()) != 0 || std::ferror(out.get())) failure = std::string("write failed: ") + std::strerror(errno);
-    if (std::fclose(out.release()) != 0 && failure.empty()) failure = std::string("close failed: ") + std::strerror(errno);
+    if (const char* message = write_guarded(out.get(), image, errors))
+      failure = message;
+    else if (std::fflush(out.get()) != 0 || std::ferror(out.get()))
+      failure = std::string("write failed: ") + std::strerror(errno);
+    if (std::fclose(out.release()) != 0 && failure.empty())
+      failure = std::string("close failed: ") + std::strerror(errno);
   }
   if (!failure.empty()) {
     std::error_code ignored;
@@ -135,7 +140,8 @@ Image read_png(const std::filesystem::path& file) {
   if (const char* message = read_header_guarded(png, info, in.get(), errors, width, height))
     throw ImageError(file.string() + ": " + message);
   Image image(width, height);
-  if (const char* message = read_rows_guarded(png, info, errors, image)) throw ImageError(file.string() + ": " + message);
+  if (const char* message = read_rows_guarded(png, info, errors, image))
+    throw ImageError(file.string() + ": " + message);
   return image;
 }
 

@@ -1,7 +1,7 @@
 #include "render/plots.hpp"
 
-#include <cstdlib>
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -28,7 +28,8 @@ void write_text(const std::filesystem::path& path, const std::string& text) {
   }
 }
 
-void write_csv(const std::filesystem::path& path, const std::string& header, const std::vector<std::vector<double>>& rows) {
+void write_csv(const std::filesystem::path& path, const std::string& header,
+               const std::vector<std::vector<double>>& rows) {
   std::ostringstream out;
   out.precision(10);
   out << header << "\n";
@@ -42,38 +43,45 @@ void write_csv(const std::filesystem::path& path, const std::string& header, con
 void draw(const Figure& f) {
   std::ostringstream body;
   body << "set datafile separator ','\nset key top left box opaque\nset grid\n";
-  body << "set title " << quoted(f.title) << " noenhanced\nset xlabel " << quoted(f.x_label) << "\nset ylabel " << quoted(f.y_label) << "\n";
+  body << "set title " << quoted(f.title) << " noenhanced\nset xlabel " << quoted(f.x_label) << "\nset ylabel "
+       << quoted(f.y_label) << "\n";
   if (f.log_x) body << "set logscale x\nset format x '10^{%L}'\n";
   if (f.log_y) body << "set logscale y\nset format y '10^{%L}'\n";
   if (!f.extra.empty()) body << f.extra << "\n";
-  if (f.polar) body << "set polar\nset angles degrees\nset size square\nset grid polar 30\nunset border\nset xtics axis\nset ytics axis\n";
+  if (f.polar)
+    body << "set polar\nset angles degrees\nset size square\nset grid polar 30\nunset border\nset xtics axis\nset "
+            "ytics axis\n";
   body << "plot ";
   bool first = true;
   for (const auto& c : f.curves) {
-    body << (first ? "" : ", \\\n     ") << quoted(c.data.filename().string()) << " every ::1 using " << c.x_column << ":"
-         << c.y_column;
+    body << (first ? "" : ", \\\n     ") << quoted(c.data.filename().string()) << " every ::1 using " << c.x_column
+         << ":" << c.y_column;
     if (c.label_column > 0) body << ":(stringcolumn(" << c.label_column << "))";
     body << " with " << c.style << " title " << quoted(c.title) << " noenhanced";
     first = false;
   }
   for (const auto& r : f.references) {
-    body << (first ? "" : ", \\\n     ") << r.y << " with lines dashtype 2 linewidth 2 title " << quoted(r.title) << " noenhanced";
+    body << (first ? "" : ", \\\n     ") << r.y << " with lines dashtype 2 linewidth 2 title " << quoted(r.title)
+         << " noenhanced";
     first = false;
   }
   body << "\n";
   const std::string name = f.output.filename().string();
   std::ostringstream script;
   script << "# " << f.title << ": run `gnuplot " << name << ".gp` in this folder to redraw.\n";
-  script << "set terminal pngcairo size 900,600 enhanced font 'DejaVu Sans,11'\nset output " << quoted(name + ".png") << "\n"
+  script << "set terminal pngcairo size 900,600 enhanced font 'DejaVu Sans,11'\nset output " << quoted(name + ".png")
+         << "\n"
          << body.str();
-  script << "set terminal svg size 900,600 enhanced font 'DejaVu Sans,11'\nset output " << quoted(name + ".svg") << "\nreplot\n";
+  script << "set terminal svg size 900,600 enhanced font 'DejaVu Sans,11'\nset output " << quoted(name + ".svg")
+         << "\nreplot\n";
   write_text(f.output.string() + ".gp", script.str());
   // gnuplot runs in the figure's folder so the script and its CSVs refer to each other by name.
   const std::string command = "cd " + quoted(f.output.parent_path().string()) + " && gnuplot " + quoted(name + ".gp") +
                               " > " + quoted(name + ".gnuplot.log") + " 2>&1";
   const int status = std::system(command.c_str());
   if (status != 0)
-    throw std::runtime_error("gnuplot failed on " + f.output.string() + ".gp (see " + name + ".gnuplot.log); is gnuplot-nox installed?");
+    throw std::runtime_error("gnuplot failed on " + f.output.string() + ".gp (see " + name +
+                             ".gnuplot.log); is gnuplot-nox installed?");
   std::filesystem::remove(f.output.parent_path() / (name + ".gnuplot.log"));
 }
 

@@ -8,11 +8,11 @@
 namespace pendular::plots {
 
 struct Curve {
-  std::filesystem::path data;  // CSV with a header line
+  std::filesystem::path data;      // CSV with a header line
   int x_column = 1, y_column = 2;  // 1-based
   std::string title;
   std::string style = "linespoints";  // gnuplot "with" clause: lines, points, linespoints
-  int label_column = 0;  // > 0: a text column drawn beside each point (style "labels ...")
+  int label_column = 0;               // > 0: a text column drawn beside each point (style "labels ...")
 };
 
 struct ReferenceLine {  // a horizontal line for a value the paper states
@@ -27,7 +27,7 @@ struct Figure {
   std::vector<Curve> curves;
   std::vector<ReferenceLine> references;
   bool log_y = false;
-  bool polar = false;  // x column: angle in degrees, y column: radius
+  bool polar = false;      // x column: angle in degrees, y column: radius
   std::string extra = {};  // further gnuplot settings, e.g. "set yrange [0.5:2.5]"
 };
 
@@ -38,6 +38,7 @@ void draw(const Figure& figure);
 void write_text(const std::filesystem::path& path, const std::string& text);
 
 // Writes a CSV (header + rows) atomically.
-void write_csv(const std::filesystem::path& path, const std::string& header, const std::vector<std::vector<double>>& rows);
+void write_csv(const std::filesystem::path& path, const std::string& header,
+               const std::vector<std::vector<double>>& rows);
 
 }  // namespace pendular::plots

@@ -7,9 +7,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <numbers>
 #include <numeric>
-#include <cstring>
 
 #include "render/canvas.hpp"
 
@@ -49,7 +49,8 @@ struct Camera {
   bool pixel(const Vec3d& p, Vec2& out) const {
     const Eigen::Vector4f clip = projection * view * Eigen::Vector4f(float(p.x()), float(p.y()), float(p.z()), 1.0f);
     if (clip.w() <= 0) return false;
-    out = {0.5f * (clip.x() / clip.w() + 1.0f) * float(canvas_width), 0.5f * (1.0f - clip.y() / clip.w()) * float(canvas_height)};
+    out = {0.5f * (clip.x() / clip.w() + 1.0f) * float(canvas_width),
+           0.5f * (1.0f - clip.y() / clip.w()) * float(canvas_height)};
     return true;
   }
 };
@@ -90,7 +91,8 @@ Mat4 perspective(double fovy, double aspect, double n, double f) {
   return m;
 }
 
-Camera fit_camera(const ViewOptions& options, const Box& box, const Region& region, int canvas_width, int canvas_height) {
+Camera fit_camera(const ViewOptions& options, const Box& box, const Region& region, int canvas_width,
+                  int canvas_height) {
   Camera cam;
   cam.canvas_width = canvas_width;
   cam.canvas_height = canvas_height;
@@ -98,13 +100,16 @@ Camera fit_camera(const ViewOptions& options, const Box& box, const Region& regi
   const double extent = std::max((box.hi - box.lo).norm(), 1e-9);
   Vec3d up = Vec3d::UnitZ();
   switch (options.camera) {
-    case CameraKind::front: cam.forward = Vec3d::UnitY(); break;  // looking along +y: x right, z up
+    case CameraKind::front:
+      cam.forward = Vec3d::UnitY();
+      break;  // looking along +y: x right, z up
     case CameraKind::top:
       cam.forward = -Vec3d::UnitZ();
       up = Vec3d::UnitY();
       break;
     case CameraKind::orbit: {
-      const double az = options.azimuth_deg * std::numbers::pi / 180, el = options.elevation_deg * std::numbers::pi / 180;
+      const double az = options.azimuth_deg * std::numbers::pi / 180,
+                   el = options.elevation_deg * std::numbers::pi / 180;
       cam.forward = -Vec3d(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
       cam.perspective = true;
       break;
@@ -115,14 +120,18 @@ Camera fit_camera(const ViewOptions& options, const Box& box, const Region& regi
     cam.view = look_at(center - 2 * extent * cam.forward, center, up);
     Eigen::Vector3f lo = Eigen::Vector3f::Constant(1e30f), hi = Eigen::Vector3f::Constant(-1e30f);
     for (int k = 0; k < 8; ++k) {
-      const Vec3d corner((k & 1) ? box.hi.x() : box.lo.x(), (k & 2) ? box.hi.y() : box.lo.y(), (k & 4) ? box.hi.z() : box.lo.z());
-      const Eigen::Vector3f v = (cam.view * Eigen::Vector4f(float(corner.x()), float(corner.y()), float(corner.z()), 1)).head<3>();
+      const Vec3d corner((k & 1) ? box.hi.x() : box.lo.x(), (k & 2) ? box.hi.y() : box.lo.y(),
+                         (k & 4) ? box.hi.z() : box.lo.z());
+      const Eigen::Vector3f v =
+          (cam.view * Eigen::Vector4f(float(corner.x()), float(corner.y()), float(corner.z()), 1)).head<3>();
       lo = lo.cwiseMin(v);
       hi = hi.cwiseMax(v);
     }
     double hx = 0.52 * std::max(double(hi.x() - lo.x()), 1e-9), hy = 0.52 * std::max(double(hi.y() - lo.y()), 1e-9);
-    if (hx / hy < aspect) hx = hy * aspect;
-    else hy = hx / aspect;
+    if (hx / hy < aspect)
+      hx = hy * aspect;
+    else
+      hy = hx / aspect;
     const double cx = 0.5 * (lo.x() + hi.x()), cy = 0.5 * (lo.y() + hi.y());
     cam.projection = orthographic(cx - hx, cx + hx, cy - hy, cy + hy, -hi.z() - 0.1 * extent, -lo.z() + 0.1 * extent);
     cam.metres_per_pixel = 2 * hx / region.width;
@@ -130,7 +139,8 @@ Camera fit_camera(const ViewOptions& options, const Box& box, const Region& regi
     const double radius = 0.5 * extent, fovy = 30.0 * std::numbers::pi / 180;
     const double distance = 0.9 * radius / std::sin(0.5 * std::min(fovy, fovy * aspect));
     cam.view = look_at(center - distance * cam.forward, center, up);
-    cam.projection = perspective(fovy, aspect, std::max(distance - 1.5 * radius, 0.02 * distance), distance + 1.5 * radius);
+    cam.projection =
+        perspective(fovy, aspect, std::max(distance - 1.5 * radius, 0.02 * distance), distance + 1.5 * radius);
     cam.metres_per_pixel = 2 * distance * std::tan(0.5 * fovy) / region.height;
   }
   // Map the full clip square onto the region: x' = sx x + tx w in clip space.
@@ -167,7 +177,8 @@ class Overlay {
   }
   void dashed(const Vec2& a, const Vec2& b, float width, float dash, const Rgb& colour) {
     const float length = (b - a).norm();
-    for (float s = 0; s < length; s += 2 * dash) segment(a + (b - a) * (s / length), a + (b - a) * (std::min(s + dash, length) / length), width, colour);
+    for (float s = 0; s < length; s += 2 * dash)
+      segment(a + (b - a) * (s / length), a + (b - a) * (std::min(s + dash, length) / length), width, colour);
   }
   // stb_easy_font: a public-domain 7-pixel vector font drawn as quads, scaled here.
   float text(float x, float y, const std::string& line, const Rgb& colour, float scale = 1) {
@@ -224,11 +235,14 @@ Box scene_box(const SnapshotScene& scene, const ViewOptions& view) {
   return box;
 }
 
-void world_segment(Overlay& o, const Camera& cam, const Vec3d& a, const Vec3d& b, float width, const Rgb& colour, float dash = 0) {
+void world_segment(Overlay& o, const Camera& cam, const Vec3d& a, const Vec3d& b, float width, const Rgb& colour,
+                   float dash = 0) {
   Vec2 pa, pb;
   if (!cam.pixel(a, pa) || !cam.pixel(b, pb)) return;
-  if (dash > 0) o.dashed(pa, pb, width, dash, colour);
-  else o.segment(pa, pb, width, colour);
+  if (dash > 0)
+    o.dashed(pa, pb, width, dash, colour);
+  else
+    o.segment(pa, pb, width, colour);
 }
 
 // The split cylinder, the lid, the shear plane and the shear direction.
@@ -253,14 +267,15 @@ void draw_cell(Overlay& o, const Camera& cam, const CellOutline& c, float unit) 
     for (const double a : {phi, phi + std::numbers::pi}) {
       const double x = c.radius * std::cos(a), y = c.radius * std::sin(a);
       world_segment(o, cam, {x, y, 0}, {x, y, c.lower_height}, 1.5f * unit, outline_grey);
-      world_segment(o, cam, {x + c.ring_offset, y, c.lower_height}, {x + c.ring_offset, y, upper_top}, 1.5f * unit, outline_grey);
+      world_segment(o, cam, {x + c.ring_offset, y, c.lower_height}, {x + c.ring_offset, y, upper_top}, 1.5f * unit,
+                    outline_grey);
     }
   }
   if (c.lid_height > 0) circle(c.ring_offset, c.lid_height, 3.0f * unit, ink);
   // The shear plane's trace in the vertical plane y = 0, dashed, and the ring's direction of motion.
   const double overhang = 0.15 * c.radius;
-  world_segment(o, cam, {-c.radius - overhang, 0, c.lower_height}, {c.radius + c.ring_offset + overhang, 0, c.lower_height},
-                1.5f * unit, ink, 6 * unit);
+  world_segment(o, cam, {-c.radius - overhang, 0, c.lower_height},
+                {c.radius + c.ring_offset + overhang, 0, c.lower_height}, 1.5f * unit, ink, 6 * unit);
   Vec2 label;
   if (cam.pixel({c.radius + c.ring_offset + overhang, 0, c.lower_height}, label))
     o.text(label.x() + 4 * unit, label.y() - 4 * unit, "shear plane", ink, 0.85f);
@@ -289,11 +304,13 @@ std::string metres(double value) { return fmt::format("{:.3g} mm", value * 1e3);
 std::string header(const std::string& title, const SnapshotScene& scene) {
   std::string h = title;
   if (!scene.label.empty()) h += "  |  " + scene.label;
-  return h + fmt::format("  |  shear distance {:.2f} mm  |  w = {:.4g}", scene.shear_distance * 1e3, scene.water_content);
+  return h +
+         fmt::format("  |  shear distance {:.2f} mm  |  w = {:.4g}", scene.shear_distance * 1e3, scene.water_content);
 }
 
 std::string selection(const ViewOptions& view) {
-  if (view.slab) return fmt::format("slab y = {:.2f} mm +- {:.2f} mm", view.slab->center * 1e3, 0.5e3 * view.slab->thickness);
+  if (view.slab)
+    return fmt::format("slab y = {:.2f} mm +- {:.2f} mm", view.slab->center * 1e3, 0.5e3 * view.slab->thickness);
   if (view.cutaway_y) return fmt::format("cut away y < {:.2f} mm", *view.cutaway_y * 1e3);
   return "whole sample";
 }
@@ -306,7 +323,8 @@ struct Layout {
   float legend_top;
   static constexpr float text_scale = 1.5f, line_step = 12.0f * text_scale + 4.0f;  // output pixels
   float dy() const { return line_step * unit; }
-  Layout(const ViewOptions& view, int lines) : supersample(std::max(view.supersample, 1)), unit(float(supersample)), legend_lines(lines) {
+  Layout(const ViewOptions& view, int lines)
+      : supersample(std::max(view.supersample, 1)), unit(float(supersample)), legend_lines(lines) {
     const int w = view.width * supersample, h = view.height * supersample;
     const int legend = int(unit * (line_step * float(lines) + 16.0f));
     if (view.width < 200 || view.height < 200) throw ImageError("render: the image must be at least 200 x 200 pixels");
@@ -335,7 +353,9 @@ void draw_scale_bar(Overlay& o, const Camera& cam, const Layout& layout, const V
   o.text(x0 - o.text_width(label) - 10 * layout.unit, y, label, ink);
 }
 
-const char* footer = "pendular render: OSMesa off-screen OpenGL, text in stb_easy_font; frame: x = shear direction, z up (the paper's y)";
+const char* footer =
+    "pendular render: OSMesa off-screen OpenGL, text in stb_easy_font; frame: x = shear direction, z up (the paper's "
+    "y)";
 
 // Output-image pixel of a world point, for callers that annotate or test an image.
 std::function<Eigen::Vector2d(const Eigen::Vector3d&)> projector(const Camera& cam, int supersample) {
@@ -356,10 +376,13 @@ using Clock = std::chrono::steady_clock;
 
 }  // namespace
 
-Image render_network(const SnapshotScene& scene, const NetworkOptions& network, const ViewOptions& view, RenderStats* stats) {
+Image render_network(const SnapshotScene& scene, const NetworkOptions& network, const ViewOptions& view,
+                     RenderStats* stats) {
   const auto t0 = Clock::now();
-  if (scene.normal_force.size() != scene.pairs.size()) throw ImageError("render: pairs and normal forces differ in number");
-  if (!(network.weak_fraction >= 0) || !(network.max_width_px > 0)) throw ImageError("render: weak fraction must be >= 0 and width > 0");
+  if (scene.normal_force.size() != scene.pairs.size())
+    throw ImageError("render: pairs and normal forces differ in number");
+  if (!(network.weak_fraction >= 0) || !(network.max_width_px > 0))
+    throw ImageError("render: weak fraction must be >= 0 and width > 0");
   const Layout layout(view, 5);
   Canvas canvas(view.width * layout.supersample, view.height * layout.supersample);
   canvas.clear(rgb(colours::background));
@@ -369,8 +392,10 @@ Image render_network(const SnapshotScene& scene, const NetworkOptions& network, 
   double sum_c = 0, sum_t = 0;
   std::size_t n_c = 0, n_t = 0;
   for (const double f : scene.normal_force) {
-    if (f > 0) sum_c += f, ++n_c;
-    else if (f < 0) sum_t -= f, ++n_t;
+    if (f > 0)
+      sum_c += f, ++n_c;
+    else if (f < 0)
+      sum_t -= f, ++n_t;
   }
   const double threshold_c = n_c ? network.weak_fraction * sum_c / double(n_c) : 0;
   const double threshold_t = n_t ? network.weak_fraction * sum_t / double(n_t) : 0;
@@ -380,7 +405,8 @@ Image render_network(const SnapshotScene& scene, const NetworkOptions& network, 
   for (std::size_t q = 0; q < scene.pairs.size(); ++q) {
     const double f = scene.normal_force[q];
     if (f == 0 || (f > 0 && !want_c) || (f < 0 && !want_t)) continue;
-    const Vec3d mid = 0.5 * (scene.position[std::size_t(scene.pairs[q][0])] + scene.position[std::size_t(scene.pairs[q][1])]);
+    const Vec3d mid =
+        0.5 * (scene.position[std::size_t(scene.pairs[q][0])] + scene.position[std::size_t(scene.pairs[q][1])]);
     if (view.slab && !view.slab->contains(mid.y())) continue;
     if (view.cutaway_y && mid.y() < *view.cutaway_y) continue;
     if (std::abs(f) < (f > 0 ? threshold_c : threshold_t)) {
@@ -402,7 +428,8 @@ Image render_network(const SnapshotScene& scene, const NetworkOptions& network, 
   for (const std::size_t q : drawn) {
     const double f = scene.normal_force[q];
     const float width = std::max(layout.unit, max_width * float(std::abs(f) / f_max));
-    world_segment(o, cam, scene.position[std::size_t(scene.pairs[q][0])], scene.position[std::size_t(scene.pairs[q][1])], width,
+    world_segment(o, cam, scene.position[std::size_t(scene.pairs[q][0])],
+                  scene.position[std::size_t(scene.pairs[q][1])], width,
                   f > 0 ? rgb(colours::compressive) : rgb(colours::tensile));
   }
 
@@ -427,7 +454,8 @@ Image render_network(const SnapshotScene& scene, const NetworkOptions& network, 
   kx += o.text(kx, y, "line width ~ |f_n|:", ink) + 12 * layout.unit;
   const float middle = y + 0.3f * o.line_height();
   for (const double share : {1.0, 0.5}) {
-    o.rect(kx, middle - 0.5f * max_width * float(share), kx + 40 * layout.unit, middle + 0.5f * max_width * float(share), ink);
+    o.rect(kx, middle - 0.5f * max_width * float(share), kx + 40 * layout.unit,
+           middle + 0.5f * max_width * float(share), ink);
     kx += 46 * layout.unit;
     kx += o.text(kx, y, fmt::format("{:.3g} N", share * f_max), ink) + 18 * layout.unit;
   }
@@ -460,8 +488,11 @@ namespace {
 
 // Viridis, sampled at five stops (a perceptually uniform map that stays readable in grey).
 Rgb viridis(double t) {
-  static const Rgb stops[5] = {{0.267f, 0.005f, 0.329f}, {0.229f, 0.322f, 0.546f}, {0.128f, 0.567f, 0.551f},
-                               {0.369f, 0.789f, 0.383f}, {0.993f, 0.906f, 0.144f}};
+  static const Rgb stops[5] = {{0.267f, 0.005f, 0.329f},
+                               {0.229f, 0.322f, 0.546f},
+                               {0.128f, 0.567f, 0.551f},
+                               {0.369f, 0.789f, 0.383f},
+                               {0.993f, 0.906f, 0.144f}};
   t = std::clamp(t, 0.0, 1.0) * 4;
   const int k = std::min(int(t), 3);
   const float a = float(t - k);
@@ -469,12 +500,14 @@ Rgb viridis(double t) {
 }
 
 // Okabe-Ito colours for discrete classes (distinguishable with colour-vision deficiencies).
-const Rgb class_colours[8] = {{0.90f, 0.62f, 0.00f}, {0.34f, 0.71f, 0.91f}, {0.00f, 0.62f, 0.45f}, {0.94f, 0.89f, 0.26f},
-                              {0.00f, 0.45f, 0.70f}, {0.84f, 0.37f, 0.00f}, {0.80f, 0.47f, 0.65f}, {0.60f, 0.60f, 0.60f}};
+const Rgb class_colours[8] = {{0.90f, 0.62f, 0.00f}, {0.34f, 0.71f, 0.91f}, {0.00f, 0.62f, 0.45f},
+                              {0.94f, 0.89f, 0.26f}, {0.00f, 0.45f, 0.70f}, {0.84f, 0.37f, 0.00f},
+                              {0.80f, 0.47f, 0.65f}, {0.60f, 0.60f, 0.60f}};
 
 }  // namespace
 
-Image render_grains(const SnapshotScene& scene, const GrainOptions& grains, const ViewOptions& view, RenderStats* stats) {
+Image render_grains(const SnapshotScene& scene, const GrainOptions& grains, const ViewOptions& view,
+                    RenderStats* stats) {
   const auto t0 = Clock::now();
   const std::size_t n = scene.position.size();
   if (scene.radius.size() != n) throw ImageError("render: positions and radii differ in number");
@@ -490,8 +523,9 @@ Image render_grains(const SnapshotScene& scene, const GrainOptions& grains, cons
       title = "Grains coloured by size";
       std::vector<double> classes(scene.radius);
       std::sort(classes.begin(), classes.end());
-      classes.erase(std::unique(classes.begin(), classes.end(), [](double a, double b) { return std::abs(a - b) <= 1e-9 * b; }),
-                    classes.end());
+      classes.erase(
+          std::unique(classes.begin(), classes.end(), [](double a, double b) { return std::abs(a - b) <= 1e-9 * b; }),
+          classes.end());
       binned = classes.size() > 8;
       if (binned) {  // a continuous law: six bins of equal count
         std::vector<double> sorted(scene.radius);
@@ -510,7 +544,8 @@ Image render_grains(const SnapshotScene& scene, const GrainOptions& grains, cons
     }
     case GrainColouring::displacement: {
       title = "Grains coloured by displacement since the first snapshot";
-      if (scene.displacement.size() != n) throw ImageError("render: this snapshot carries no displacement (colour by size or wet coordination)");
+      if (scene.displacement.size() != n)
+        throw ImageError("render: this snapshot carries no displacement (colour by size or wet coordination)");
       hi = 0;
       for (const auto& d : scene.displacement) hi = std::max(hi, d.norm());
       hi = std::max(hi, 1e-12);
@@ -567,7 +602,8 @@ Image render_grains(const SnapshotScene& scene, const GrainOptions& grains, cons
     const int steps = 64;
     const float bar = 220 * layout.unit;
     for (int k = 0; k < steps; ++k)
-      o.rect(kx + bar * float(k) / steps, y, kx + bar * float(k + 1) / steps + 0.5f, y + 8 * layout.unit, viridis((k + 0.5) / steps));
+      o.rect(kx + bar * float(k) / steps, y, kx + bar * float(k + 1) / steps + 0.5f, y + 8 * layout.unit,
+             viridis((k + 0.5) / steps));
     kx += bar + 8 * layout.unit;
     o.text(kx, y, unit.empty() ? fmt::format("{:g}", hi) : fmt::format("{:.3g} mm", hi * 1e3), ink);
   }

@@ -31,7 +31,7 @@ struct SnapshotScene {
   std::optional<CellOutline> cell;
   double shear_distance = 0;  // m
   double water_content = 0;
-  std::string label;          // e.g. the case id
+  std::string label;  // e.g. the case id
 };
 
 enum class CameraKind { front, top, orbit };
@@ -47,8 +47,8 @@ struct ViewOptions {
   int supersample = 2;             // drawn at this many times the size, then box-filtered (OSMesa has no MSAA)
   CameraKind camera = CameraKind::front;
   double azimuth_deg = -60, elevation_deg = 25;  // orbit camera, around the cell axis
-  std::optional<Slab> slab;                       // keep grains (centers) and bonds (midpoints) in it
-  std::optional<double> cutaway_y;                // keep grains with y >= this (the front half removed)
+  std::optional<Slab> slab;                      // keep grains (centers) and bonds (midpoints) in it
+  std::optional<double> cutaway_y;               // keep grains with y >= this (the front half removed)
 };
 
 enum class NetworkKind { compressive, tensile, combined };
@@ -72,7 +72,7 @@ struct RenderStats {
   std::size_t grains_drawn = 0, bonds_drawn = 0, bonds_left_out = 0;
   double threshold_compressive = 0, threshold_tensile = 0;  // N
   double seconds = 0;
-  double metres_per_pixel = 0;  // of the output image, at the focus
+  double metres_per_pixel = 0;                                      // of the output image, at the focus
   std::function<Eigen::Vector2d(const Eigen::Vector3d&)> to_pixel;  // world point -> output pixel (x right, y down)
 };
 

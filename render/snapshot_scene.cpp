@@ -45,8 +45,8 @@ render::SnapshotScene load_snapshot_scene(const std::filesystem::path& case_file
     throw std::runtime_error(case_file.string() + ": no snapshot stored (the manifest's record.snapshots lists none)");
   const long chosen = index < 0 ? long(count) + index : index;
   if (chosen < 0 || chosen >= long(count))
-    throw std::runtime_error(fmt::format("{}: snapshot {} asked for, the file holds {} (000 to {:03d})", case_file.string(),
-                                         index, count, count - 1));
+    throw std::runtime_error(fmt::format("{}: snapshot {} asked for, the file holds {} (000 to {:03d})",
+                                         case_file.string(), index, count, count - 1));
   const File h5 = store::File::open(case_file);
   const Group snapshots = h5.open_group("snapshots");
   const Group snap = snapshots.open_group(snapshot_name(std::size_t(chosen)));
@@ -78,7 +78,8 @@ render::SnapshotScene load_snapshot_scene(const std::filesystem::path& case_file
     cell.ring_offset = scene.shear_distance;  // the ring moved by the shear distance
     if (h5.has("series")) {
       const Group series = h5.open_group("series");
-      cell.lid_height = interpolate(series.read_doubles("shear_distance"), series.read_doubles("lid_height"), scene.shear_distance);
+      cell.lid_height =
+          interpolate(series.read_doubles("shear_distance"), series.read_doubles("lid_height"), scene.shear_distance);
     }
     scene.cell = cell;
   }

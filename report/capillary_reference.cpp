@@ -4,8 +4,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <sstream>
 
@@ -30,8 +30,10 @@ std::string read_text(const fs::path& file) {
 }
 
 // The stored map, when its key is this grid's and every row reads back; otherwise nothing.
-std::optional<std::vector<young_laplace::ErrorMapPoint>> stored_map(const fs::path& csv, const fs::path& key_file, const std::string& key) {
-  if (!fs::is_regular_file(csv) || !fs::is_regular_file(key_file) || read_text(key_file) != key + "\n") return std::nullopt;
+std::optional<std::vector<young_laplace::ErrorMapPoint>> stored_map(const fs::path& csv, const fs::path& key_file,
+                                                                    const std::string& key) {
+  if (!fs::is_regular_file(csv) || !fs::is_regular_file(key_file) || read_text(key_file) != key + "\n")
+    return std::nullopt;
   std::istringstream lines(read_text(csv));
   std::string line;
   if (!std::getline(lines, line) || line != map_header) return std::nullopt;
@@ -44,7 +46,8 @@ std::optional<std::vector<young_laplace::ErrorMapPoint>> stored_map(const fs::pa
     if (values.size() < 10) return std::nullopt;
     young_laplace::ErrorMapPoint p;
     try {
-      p.radius_ratio = std::stod(values[0]), p.volume = std::stod(values[1]), p.contact_angle = std::stod(values[2]) * degree;
+      p.radius_ratio = std::stod(values[0]), p.volume = std::stod(values[1]),
+      p.contact_angle = std::stod(values[2]) * degree;
       p.gap_fraction = std::stod(values[3]), p.gap = std::stod(values[4]), p.force_reference = std::stod(values[5]);
       p.force_closed_form = std::stod(values[6]), p.relative_error = std::stod(values[7]);
       p.rupture_reference = std::stod(values[8]), p.rupture_closed_form = std::stod(values[9]);
@@ -86,9 +89,9 @@ CapillaryMap capillary_error_map(const AnalysisSpec& spec, const fs::path& dir, 
     map.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     text = std::string(map_header) + "\n";
     for (const auto& p : map.points)
-      text += fmt::format("{:.6g},{:.6g},{:.6g},{:.6g},{:.9g},{:.9g},{:.9g},{:.6g},{:.9g},{:.9g},{}\n", p.radius_ratio, p.volume,
-                          p.contact_angle / degree, p.gap_fraction, p.gap, p.force_reference, p.force_closed_form, p.relative_error,
-                          p.rupture_reference, p.rupture_closed_form, p.note);
+      text += fmt::format("{:.6g},{:.6g},{:.6g},{:.6g},{:.9g},{:.9g},{:.9g},{:.6g},{:.9g},{:.9g},{}\n", p.radius_ratio,
+                          p.volume, p.contact_angle / degree, p.gap_fraction, p.gap, p.force_reference,
+                          p.force_closed_form, p.relative_error, p.rupture_reference, p.rupture_closed_form, p.note);
     fs::create_directories(kept.parent_path());
     fs::remove(kept.string() + ".key");  // the key last: a map without its key is computed again, never trusted
     plots::write_text(kept.string() + ".csv", text);
@@ -115,7 +118,8 @@ VisitedBonds visited_bonds(const ExperimentAnalysis& experiment) {
       ratios.push_back(r2 / r1);
       volumes.push_back(bonds->volume[p] / (r2 * r2 * r2));
       // The case's own liquid: its rupture distances are the law's at its contact angle.
-      if (bonds->gap[p] > 0) gaps.push_back(bonds->gap[p] / rupture_distance(bonds->volume[p], bonds->card.liquid.contact_angle));
+      if (bonds->gap[p] > 0)
+        gaps.push_back(bonds->gap[p] / rupture_distance(bonds->volume[p], bonds->card.liquid.contact_angle));
     }
   }
   out.bonds = ratios.size();

@@ -13,8 +13,8 @@ namespace pendular {
 
 struct CapillaryMap {
   std::vector<young_laplace::ErrorMapPoint> points;
-  bool reused = false;   // read back from the stored map of the same grid
-  double seconds = 0;    // wall time of the computation (0 when reused)
+  bool reused = false;  // read back from the stored map of the same grid
+  double seconds = 0;   // wall time of the computation (0 when reused)
 };
 // Computes the map, or reads it back from `dir`/capillary-maps/ when that grid was computed there
 // before; writes it as `dir`/capillary_error_map.csv (with its grid in capillary_error_map.key).

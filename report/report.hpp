@@ -28,7 +28,8 @@ struct ReportInputs {
 };
 
 struct ReportSummary {
-  std::size_t passed = 0, failed = 0, not_run = 0, conflicts = 0, figures = 0;  // conflicts: with the paper's own numbers
+  std::size_t passed = 0, failed = 0, not_run = 0, conflicts = 0,
+              figures = 0;  // conflicts: with the paper's own numbers
   std::filesystem::path markdown, html;
 };
 

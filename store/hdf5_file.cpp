@@ -232,7 +232,8 @@ void add_group(Digest& digest, hid_t group, const std::string& path) {
     if (rank > 0) H5Sget_simple_extent_dims(space.id, dims.data(), nullptr);
     const auto count = static_cast<std::size_t>(H5Sget_simple_extent_npoints(space.id));
     std::vector<unsigned char> bytes(count * H5Tget_size(type.id));
-    if (!bytes.empty()) check_status(H5Dread(object, type.id, H5S_ALL, H5S_ALL, H5P_DEFAULT, bytes.data()), "cannot read " + child);
+    if (!bytes.empty())
+      check_status(H5Dread(object, type.id, H5S_ALL, H5S_ALL, H5P_DEFAULT, bytes.data()), "cannot read " + child);
     digest.add("dataset " + child);
     digest.add(dims.data(), dims.size() * sizeof(hsize_t));
     digest.add(bytes.data(), bytes.size());
@@ -271,13 +272,12 @@ File File::open(const std::filesystem::path& path) {
     throw IntegrityError(path.string() + " cannot be read through: " + e.what());
   }
   if (stored != now)
-    throw IntegrityError(path.string() + " has changed since pendular wrote it (content digest " + now + ", recorded " + stored + ")");
+    throw IntegrityError(path.string() + " has changed since pendular wrote it (content digest " + now + ", recorded " +
+                         stored + ")");
   return file;
 }
 
-void File::flush() const {
-  check_status(H5Fflush(id_, H5F_SCOPE_GLOBAL), "cannot write " + file_ + " (disk full?)");
-}
+void File::flush() const { check_status(H5Fflush(id_, H5F_SCOPE_GLOBAL), "cannot write " + file_ + " (disk full?)"); }
 
 void File::close() {
   if (id_ < 0) return;

@@ -69,7 +69,8 @@ class File : public Group {
   File(File&&) = default;
 
  private:
-  File(hid_t id, std::string file, std::string path, bool writable) : Group(id, std::move(file), std::move(path)), writable_(writable) {}
+  File(hid_t id, std::string file, std::string path, bool writable)
+      : Group(id, std::move(file), std::move(path)), writable_(writable) {}
   bool writable_ = false;
 };
 

@@ -16,7 +16,8 @@ OutputLock::OutputLock(const std::filesystem::path& directory, const std::string
   // experiment would be a directory at /).
   const std::filesystem::path resolved = std::filesystem::weakly_canonical(directory, ec);
   if (!ec && resolved == resolved.root_path())
-    throw OutputError("--out " + directory.string() + " is the root of the filesystem; give a directory of its own for the results");
+    throw OutputError("--out " + directory.string() +
+                      " is the root of the filesystem; give a directory of its own for the results");
   std::filesystem::create_directories(directory, ec);
   if (ec == std::errc::too_many_symbolic_link_levels)
     throw OutputError("--out " + directory.string() + " is a loop of symbolic links, not a directory");
@@ -26,7 +27,8 @@ OutputLock::OutputLock(const std::filesystem::path& directory, const std::string
   if (descriptor_ < 0 && errno == ELOOP)
     throw OutputError(file.string() + " is a symbolic link: pendular writes nothing through links (remove it)");
   if (descriptor_ < 0)
-    throw OutputError("cannot write in the output directory " + directory.string() + " (" + file.string() + ": " + std::strerror(errno) + ")");
+    throw OutputError("cannot write in the output directory " + directory.string() + " (" + file.string() + ": " +
+                      std::strerror(errno) + ")");
   if (::flock(descriptor_, LOCK_EX | LOCK_NB) != 0) {
     const int error = errno;
     char holder[512] = "";
@@ -44,7 +46,8 @@ OutputLock::OutputLock(const std::filesystem::path& directory, const std::string
   // Who holds it, for the message a second process prints.
   const std::string me = "pid " + std::to_string(::getpid()) + ": " + command + "\n";
   if (::ftruncate(descriptor_, 0) != 0 || ::pwrite(descriptor_, me.data(), me.size(), 0) != ssize_t(me.size()))
-    throw OutputError("cannot write in the output directory " + directory.string() + " (" + file.string() + ": " + std::strerror(errno) + ")");
+    throw OutputError("cannot write in the output directory " + directory.string() + " (" + file.string() + ": " +
+                      std::strerror(errno) + ")");
 }
 
 OutputLock::~OutputLock() {

@@ -12,7 +12,8 @@ namespace pendular::store {
 
 void refuse_linked_directories(const std::filesystem::path& directory) {
   std::vector<std::filesystem::path> chain;
-  for (std::filesystem::path p = std::filesystem::absolute(directory).lexically_normal(); !p.empty(); p = p.parent_path()) {
+  for (std::filesystem::path p = std::filesystem::absolute(directory).lexically_normal(); !p.empty();
+       p = p.parent_path()) {
     std::error_code ec;
     if (std::filesystem::exists(std::filesystem::symlink_status(p / ".pendular.lock", ec))) {
       for (const auto& below : chain)  // the results directory itself may be a link: the user chose it

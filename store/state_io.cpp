@@ -103,8 +103,14 @@ void write_state(const Group& g, const SimulationState& s) {
   g.attribute("walls", static_cast<std::int64_t>(s.walls.size()));
   g.write("wall_state", walls);
   const SimulationSettings& t = s.settings;
-  std::vector<double> settings{t.time_step, t.gravity.x(), t.gravity.y(), t.gravity.z(), t.skin, t.reach,
-                               static_cast<double>(t.periodic[0]), static_cast<double>(t.periodic[1])};
+  std::vector<double> settings{t.time_step,
+                               t.gravity.x(),
+                               t.gravity.y(),
+                               t.gravity.z(),
+                               t.skin,
+                               t.reach,
+                               static_cast<double>(t.periodic[0]),
+                               static_cast<double>(t.periodic[1])};
   put(settings, t.periodic_box.lower);
   put(settings, t.periodic_box.upper);
   settings.insert(settings.end(), {t.overlap_bound, t.background_damping, static_cast<double>(t.min_parallel_grains),
@@ -115,7 +121,7 @@ void write_state(const Group& g, const SimulationState& s) {
   g.attribute("force_rebuild", static_cast<std::int64_t>(s.force_rebuild));
   g.attribute("wet", static_cast<std::int64_t>(s.wet));
   g.write("liquid", std::vector<double>{s.liquid.surface_tension, s.liquid.contact_angle, s.liquid.density,
-                                         s.method == Redistribution::global ? 1.0 : 2.0, s.water_volume});
+                                        s.method == Redistribution::global ? 1.0 : 2.0, s.water_volume});
   write_bonds(g, s.bonds);
   std::vector<std::int64_t> pair_bodies, wall_bodies;
   std::vector<double> pair_history, wall_history;
@@ -154,10 +160,12 @@ std::vector<BondRecord> read_bonds(const Group& g) {
 }
 
 SimulationState read_state(const Group& g, double density) {
-  const std::int64_t layout = g.has_attribute("state_layout") ? static_cast<std::int64_t>(g.double_attribute("state_layout")) : 1;
+  const std::int64_t layout =
+      g.has_attribute("state_layout") ? static_cast<std::int64_t>(g.double_attribute("state_layout")) : 1;
   if (layout != state_layout)
     throw std::runtime_error("checkpoint: state layout " + std::to_string(layout) + ", this pendular reads layout " +
-                             std::to_string(state_layout) + " (written by another version: delete the checkpoint to rerun the case)");
+                             std::to_string(state_layout) +
+                             " (written by another version: delete the checkpoint to rerun the case)");
   SimulationState s;
   const auto position = unflatten(g.read_doubles("position"));
   const auto radius = g.read_doubles("radius");
@@ -201,13 +209,13 @@ SimulationState read_state(const Group& g, double density) {
   const auto pair_bodies = g.read_integers("pair_history_grains");
   const auto pair_history = unflatten(g.read_doubles("pair_history"));
   for (std::size_t k = 0; k < pair_history.size(); ++k)
-    s.pair_history.push_back({static_cast<Index>(pair_bodies.at(2 * k)), static_cast<Index>(pair_bodies.at(2 * k + 1)),
-                              pair_history[k]});
+    s.pair_history.push_back(
+        {static_cast<Index>(pair_bodies.at(2 * k)), static_cast<Index>(pair_bodies.at(2 * k + 1)), pair_history[k]});
   const auto wall_bodies = g.read_integers("wall_history_bodies");
   const auto wall_history = unflatten(g.read_doubles("wall_history"));
   for (std::size_t k = 0; k < wall_history.size(); ++k)
-    s.wall_history.push_back({static_cast<Index>(wall_bodies.at(2 * k)), static_cast<Index>(wall_bodies.at(2 * k + 1)),
-                              wall_history[k]});
+    s.wall_history.push_back(
+        {static_cast<Index>(wall_bodies.at(2 * k)), static_cast<Index>(wall_bodies.at(2 * k + 1)), wall_history[k]});
   return s;
 }
 

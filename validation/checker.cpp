@@ -7,8 +7,8 @@
 #include <optional>
 #include <sstream>
 
-#include "store/hdf5_file.hpp"
 #include "config/config.hpp"
+#include "store/hdf5_file.hpp"
 #include "validation/cohesion_model.hpp"
 #include "validation/fabric.hpp"
 #include "validation/force_pdf.hpp"
@@ -34,7 +34,8 @@ class Results {
   // The run an analysis manifest names; throws (a "not run" with the reason) when there is no manifest.
   const CaseStrength* analysed(const std::string& manifest) {
     const auto it = specs_.find(manifest);
-    if (it == specs_.end()) throw std::runtime_error("no analysis manifest '" + manifest + "' (experiments/" + manifest + ".yaml)");
+    if (it == specs_.end())
+      throw std::runtime_error("no analysis manifest '" + manifest + "' (experiments/" + manifest + ".yaml)");
     experiment(it->second.of);  // analyses the results on first use
     return analysed_case(analyses_, it->second);
   }
@@ -106,9 +107,12 @@ struct DryWet {
 DryWet dry_and_wet(const ExperimentAnalysis& a) {
   DryWet out;
   for (const auto& c : a.cases) {
-    if (c.water_content == 0.0) out.dry = &c;
-    else if (c.bond_removal_fraction == 0.0) out.wet = &c;
-    else out.half = &c;
+    if (c.water_content == 0.0)
+      out.dry = &c;
+    else if (c.bond_removal_fraction == 0.0)
+      out.wet = &c;
+    else
+      out.half = &c;
   }
   return out;
 }
@@ -125,11 +129,16 @@ std::optional<Measurement> common_rise(const DryWet& p, Threshold apart_beyond, 
     apart = std::abs(wet - dry) > apart_beyond(dry) ? apart + 1 : 0;
   }
   const std::size_t last_common = k >= apart + 1 ? k - apart - 1 : 0;
-  return Measurement{p.dry->tau_series[last_common], {}, {}, "curves part at delta_l = " + format(d[last_common] * 1e3) + " mm" + note};
+  return Measurement{p.dry->tau_series[last_common],
+                     {},
+                     {},
+                     "curves part at delta_l = " + format(d[last_common] * 1e3) + " mm" + note};
 }
 
 // The mean of the five records ending at k.
-double moving_mean(const std::vector<double>& t, std::size_t k) { return (t[k] + t[k - 1] + t[k - 2] + t[k - 3] + t[k - 4]) / 5; }
+double moving_mean(const std::vector<double>& t, std::size_t k) {
+  return (t[k] + t[k - 1] + t[k - 2] + t[k - 3] + t[k - 4]) / 5;
+}
 
 // The later, over <d>, of the stress-strain cases' onsets of the steady state (Fig. 9).
 template <class Onset>
@@ -142,7 +151,8 @@ std::optional<Measurement> latest_onset(Results& r, const std::string& note, Ons
     const std::optional<double> onset = onset_of(c);
     if (!onset) return std::nullopt;
     latest = std::max(latest, *onset / c.mean_diameter);
-    detail += (detail.empty() ? "" : ", ") + c.id + " " + format(std::round(100 * *onset / c.mean_diameter) / 100) + " <d>";
+    detail +=
+        (detail.empty() ? "" : ", ") + c.id + " " + format(std::round(100 * *onset / c.mean_diameter) / 100) + " <d>";
   }
   return Measurement{latest, {}, {}, detail + note};
 }
@@ -162,8 +172,11 @@ std::optional<Measurement> pdf_piece_of(const CaseStrength* c, PieceFit ForcePdf
   if (fits.empty() || !fits.back().last) return std::nullopt;
   const PieceFit fit = fits.back().fit.*piece;
   if (fit.bins < 3) return std::nullopt;
-  return Measurement{fit.value, {}, {}, which + " at " + format(fits.back().shear_distance * 1e3) + " mm, " +
-                                            std::to_string(fits.back().forces) + " forces, +- " + format(fit.error)};
+  return Measurement{fit.value,
+                     {},
+                     {},
+                     which + " at " + format(fits.back().shear_distance * 1e3) + " mm, " +
+                         std::to_string(fits.back().forces) + " forces, +- " + format(fit.error)};
 }
 
 // ... of the run force-pdf.yaml names (the previous reading).
@@ -176,7 +189,8 @@ std::optional<Measurement> pdf_piece(Results& r, PieceFit ForcePdfFit::*piece) {
 // tensile extent f_0 / <f_n> is nearest the one the paper's own exponents imply.
 std::optional<Measurement> pdf_piece_at_paper_extent(Results& r, PieceFit ForcePdfFit::*piece) {
   const CaseStrength* like = r.analysed("force-pdf");
-  const auto alpha = r.reference_value("fig13.alpha"), beta = r.reference_value("fig13.beta"), gamma = r.reference_value("fig13.gamma");
+  const auto alpha = r.reference_value("fig13.alpha"), beta = r.reference_value("fig13.beta"),
+             gamma = r.reference_value("fig13.gamma");
   if (!like || !alpha || !beta || !gamma) return std::nullopt;
   const double extent = implied_tensile_extent(*alpha, *beta, *gamma);
   const ExperimentAnalysis* runs = r.experiment("yield-loci");
@@ -184,11 +198,14 @@ std::optional<Measurement> pdf_piece_at_paper_extent(Results& r, PieceFit ForceP
   const CaseStrength* c = case_at_tensile_extent(*runs, *like, extent);
   if (!c) return std::nullopt;
   const auto scale = tensile_scale(c->file);  // found by its scale, so it has one
-  return pdf_piece_of(c, piece, c->id + " (f_0/<f_n> " + format(scale->mean_threshold / scale->mean_force) + ", the paper's " + format(extent) + ")");
+  return pdf_piece_of(c, piece,
+                      c->id + " (f_0/<f_n> " + format(scale->mean_threshold / scale->mean_force) + ", the paper's " +
+                          format(extent) + ")");
 }
 
 // Fig. 14's fabric at the end of the run fabric.yaml names (w = 0.02); `pick` turns the four classes into one number.
-std::optional<Measurement> fabric_measure(Results& r, const std::function<double(const std::vector<FabricClass>&)>& pick) {
+std::optional<Measurement> fabric_measure(Results& r,
+                                          const std::function<double(const std::vector<FabricClass>&)>& pick) {
   const CaseStrength* c = r.analysed("fabric");
   if (!c) return std::nullopt;
   const SnapshotForces s = last_snapshot_forces(c->file);
@@ -211,7 +228,10 @@ const std::map<std::string, Measure>& measures() {
          const auto kappa = f->read_doubles("kappa");
          double sum = 0;
          for (double k : kappa) sum += k;
-         return Measurement{sum / static_cast<double>(kappa.size()), {}, {}, "capillary-law/curves.h5, " + std::to_string(kappa.size()) + " volumes"};
+         return Measurement{sum / static_cast<double>(kappa.size()),
+                            {},
+                            {},
+                            "capillary-law/curves.h5, " + std::to_string(kappa.size()) + " volumes"};
        }},
       {"capillary-law.rupture_error",
        [](Results& r) -> std::optional<Measurement> {
@@ -227,7 +247,8 @@ const std::map<std::string, Measure>& measures() {
        [](Results& r) -> std::optional<Measurement> {
          auto f = r.file("bond-attribution/attribution.h5");
          if (!f) return std::nullopt;
-         return Measurement{0, f->read_doubles("water_content"), f->read_doubles("coordination"), "bond-attribution/attribution.h5"};
+         return Measurement{0, f->read_doubles("water_content"), f->read_doubles("coordination"),
+                            "bond-attribution/attribution.h5"};
        }},
       {"bond-attribution.z_rise_beyond_0.01",
        // Fig. 16's saturation as the paper's own numbers allow it: z's relative rise from w = 0.01 to
@@ -242,7 +263,9 @@ const std::map<std::string, Measure>& measures() {
            if (w[k - 1] <= 0.01 && w[k] >= 0.01) {
              const double t = (std::log(0.01) - std::log(w[k - 1])) / (std::log(w[k]) - std::log(w[k - 1]));
              const double at = z[k - 1] + t * (z[k] - z[k - 1]);
-             return Measurement{z.back() / at - 1, {}, {},
+             return Measurement{z.back() / at - 1,
+                                {},
+                                {},
                                 "z(0.01) = " + format(at) + ", z(" + format(w.back()) + ") = " + format(z.back())};
            }
          return std::nullopt;
@@ -278,15 +301,17 @@ const std::map<std::string, Measure>& measures() {
          if (!p.dry || !p.wet) return std::nullopt;
          const double steady_difference = std::abs(p.wet->tau.mean - p.dry->tau.mean);
          if (!(steady_difference > 0)) return std::nullopt;
-         return common_rise(p, [&](double) { return 0.5 * steady_difference; },
-                            " (half the steady difference, " + format(steady_difference) + " Pa)");
+         return common_rise(
+             p, [&](double) { return 0.5 * steady_difference; },
+             " (half the steady difference, " + format(steady_difference) + " Pa)");
        }},
       {"stress-strain.common_rise_quarter",
        // The previous reading: part when they differ by more than a quarter of tau (dry) or 10 Pa.
        [](Results& r) -> std::optional<Measurement> {
          const ExperimentAnalysis* a = r.experiment("stress-strain");
          if (!a) return std::nullopt;
-         return common_rise(dry_and_wet(*a), [](double dry) { return std::max(0.25 * std::abs(dry), 10.0); }, "");
+         return common_rise(
+             dry_and_wet(*a), [](double dry) { return std::max(0.25 * std::abs(dry), 10.0); }, "");
        }},
       {"stress-strain.steady_onset",
        // Fig. 9: "the steady state is reached at delta_l ~ <d>": reached means stays. The first
@@ -315,17 +340,21 @@ const std::map<std::string, Measure>& measures() {
          });
        }},
       {"half-bonds.initial_ratio",
-       // Fig. 17: early on (0.05 to 0.3 <d>, after the first elastic jump) the half-bonds sample has about half the full one's cohesion,
-       // cohesion read as tau above the dry case at the same load.
+       // Fig. 17: early on (0.05 to 0.3 <d>, after the first elastic jump) the half-bonds sample has about half the
+       // full one's cohesion, cohesion read as tau above the dry case at the same load.
        [](Results& r) -> std::optional<Measurement> {
          const ExperimentAnalysis* a = r.experiment("half-bonds");
          if (!a) return std::nullopt;
          const DryWet p = dry_and_wet(*a);
          if (!p.dry || !p.wet || !p.half) return std::nullopt;
          const double from = 0.05 * p.dry->mean_diameter, to = 0.3 * p.dry->mean_diameter;
-         const double dry = tau_mean(*p.dry, from, to), full = tau_mean(*p.wet, from, to), half = tau_mean(*p.half, from, to);
-         return Measurement{early_share(p), {}, {},
-                            "tau over 0.05-0.3 <d>: dry " + format(dry) + ", half " + format(half) + ", full " + format(full) + " Pa"};
+         const double dry = tau_mean(*p.dry, from, to), full = tau_mean(*p.wet, from, to),
+                      half = tau_mean(*p.half, from, to);
+         return Measurement{
+             early_share(p),
+             {},
+             {},
+             "tau over 0.05-0.3 <d>: dry " + format(dry) + ", half " + format(half) + ", full " + format(full) + " Pa"};
        }},
       {"half-bonds.cohesion_recovers",
        // Fig. 17: that share grows with deformation (as the wet coordination grows): steady-state share
@@ -337,7 +366,10 @@ const std::map<std::string, Measure>& measures() {
          if (!p.dry || !p.wet || !p.half) return std::nullopt;
          const double initial = early_share(p);
          const double steady = (p.half->tau.mean - p.dry->tau.mean) / (p.wet->tau.mean - p.dry->tau.mean);
-         return Measurement{steady - initial, {}, {}, "share of the full cohesion: " + format(initial) + " early, " + format(steady) + " steady"};
+         return Measurement{steady - initial,
+                            {},
+                            {},
+                            "share of the full cohesion: " + format(initial) + " early, " + format(steady) + " steady"};
        }},
       {"yield-loci.c_th_measured_over_c_m",
        // Table II for the simulations, with our runs' own z, mu, phi in Eq. cth, against our c_m.
@@ -346,10 +378,13 @@ const std::map<std::string, Measure>& measures() {
          if (!a) return std::nullopt;
          const auto m = measured_cohesion(*a);
          if (!m || m->c_m <= 0) return std::nullopt;
-         return Measurement{m->c_th / m->c_m, {}, {},
-                            "c_th " + format(std::round(m->c_th)) + " Pa (z " + format(std::round(100 * m->z) / 100) + ", mu " +
-                                format(std::round(1000 * m->mu) / 1000) + ", phi " + format(std::round(1000 * m->phi) / 1000) +
-                                ") against c_m " + format(std::round(m->c_m)) + " Pa"};
+         return Measurement{m->c_th / m->c_m,
+                            {},
+                            {},
+                            "c_th " + format(std::round(m->c_th)) + " Pa (z " + format(std::round(100 * m->z) / 100) +
+                                ", mu " + format(std::round(1000 * m->mu) / 1000) + ", phi " +
+                                format(std::round(1000 * m->phi) / 1000) + ") against c_m " +
+                                format(std::round(m->c_m)) + " Pa"};
        }},
       {"yield-loci.c_m",
        [](Results& r) -> std::optional<Measurement> {
@@ -363,7 +398,8 @@ const std::map<std::string, Measure>& measures() {
          if (!a || a->cohesion.empty()) return std::nullopt;
          double sum = 0;
          for (const auto& p : a->cohesion) sum += p.fit.slope;
-         return Measurement{sum / static_cast<double>(a->cohesion.size()), {}, {}, std::to_string(a->cohesion.size()) + " lines"};
+         return Measurement{
+             sum / static_cast<double>(a->cohesion.size()), {}, {}, std::to_string(a->cohesion.size()) + " lines"};
        }},
       {"yield-loci.w_m",
        // Fig. 10: where c saturates, each c judged with its fit's standard error (fits.hpp).
@@ -372,15 +408,17 @@ const std::map<std::string, Measure>& measures() {
          if (!a || a->cohesion.size() < 2) return std::nullopt;  // where c saturates needs c at two water contents
          std::string points;
          for (const auto& p : a->cohesion)
-           points += (points.empty() ? "" : ", ") + format(p.water_content) + ": " + format(std::round(p.fit.intercept)) + " +- " +
-                     format(std::round(p.fit.intercept_error));
+           points += (points.empty() ? "" : ", ") + format(p.water_content) + ": " +
+                     format(std::round(p.fit.intercept)) + " +- " + format(std::round(p.fit.intercept_error));
          // Unresolved: no smaller w is clearly below, so "saturated from the first w" would be noise.
          if (!a->saturation_within_errors.resolved)
            throw std::runtime_error("the rise of c(w) is within its standard errors at every w (" + points +
                                     " Pa): where it saturates is not resolved");
-         return Measurement{a->saturation_within_errors.water_content, {}, {},
-                            "c_m = " + format(a->saturated_cohesion) + " Pa; every c within 2 standard errors of 0.9 c_m from there on (" +
-                                points + " Pa)"};
+         return Measurement{a->saturation_within_errors.water_content,
+                            {},
+                            {},
+                            "c_m = " + format(a->saturated_cohesion) +
+                                " Pa; every c within 2 standard errors of 0.9 c_m from there on (" + points + " Pa)"};
        }},
       {"yield-loci.w_m_point",
        // The previous reading: the point values alone.
@@ -405,7 +443,8 @@ const std::map<std::string, Measure>& measures() {
          if (!a) return std::nullopt;
          double sum = 0;
          for (const auto& c : a->cases) sum += c.z_gap;
-         return Measurement{sum / static_cast<double>(a->cases.size()), {}, {}, std::to_string(a->cases.size()) + " cases"};
+         return Measurement{
+             sum / static_cast<double>(a->cases.size()), {}, {}, std::to_string(a->cases.size()) + " cases"};
        }},
       {"method-compare.relative_difference",
        [](Results& r) -> std::optional<Measurement> {
@@ -414,7 +453,9 @@ const std::map<std::string, Measure>& measures() {
          const CaseStrength *one = nullptr, *two = nullptr;
          for (const auto& c : a->cases) (c.method == 1 ? one : two) = &c;
          if (!one || !two) return std::nullopt;
-         return Measurement{std::abs(one->tau.mean - two->tau.mean) / one->tau.mean, {}, {},
+         return Measurement{std::abs(one->tau.mean - two->tau.mean) / one->tau.mean,
+                            {},
+                            {},
                             "tau_m " + format(one->tau.mean) + " and " + format(two->tau.mean) + " Pa"};
        }},
       {"force-pdf.exponent_spread",
@@ -429,30 +470,40 @@ const std::map<std::string, Measure>& measures() {
          if (fits.size() < 2) return std::nullopt;
          double worst = 0;
          std::string detail;
-         for (const auto& [name, piece] : {std::pair{"alpha", &ForcePdfFit::alpha}, std::pair{"beta", &ForcePdfFit::beta},
-                                           std::pair{"gamma", &ForcePdfFit::gamma}}) {
+         for (const auto& [name, piece] :
+              {std::pair{"alpha", &ForcePdfFit::alpha}, std::pair{"beta", &ForcePdfFit::beta},
+               std::pair{"gamma", &ForcePdfFit::gamma}}) {
            double lo = INFINITY, hi = -INFINITY;
            for (const auto& f : fits) lo = std::min(lo, (f.*piece).value), hi = std::max(hi, (f.*piece).value);
            worst = std::max(worst, hi - lo);
-           detail += (detail.empty() ? "" : ", ") + std::string(name) + " " + format(std::round(1000 * lo) / 1000) + ".." +
-                     format(std::round(1000 * hi) / 1000);
+           detail += (detail.empty() ? "" : ", ") + std::string(name) + " " + format(std::round(1000 * lo) / 1000) +
+                     ".." + format(std::round(1000 * hi) / 1000);
          }
          return Measurement{worst, {}, {}, c->id + ", " + std::to_string(fits.size()) + " snapshots: " + detail};
        }},
       {"yield-loci.pdf_alpha", [](Results& r) { return pdf_piece(r, &ForcePdfFit::alpha); }},
       {"yield-loci.pdf_beta", [](Results& r) { return pdf_piece(r, &ForcePdfFit::beta); }},
       {"yield-loci.pdf_gamma", [](Results& r) { return pdf_piece(r, &ForcePdfFit::gamma); }},
-      {"yield-loci.pdf_alpha_at_paper_extent", [](Results& r) { return pdf_piece_at_paper_extent(r, &ForcePdfFit::alpha); }},
-      {"yield-loci.pdf_beta_at_paper_extent", [](Results& r) { return pdf_piece_at_paper_extent(r, &ForcePdfFit::beta); }},
-      {"yield-loci.pdf_gamma_at_paper_extent", [](Results& r) { return pdf_piece_at_paper_extent(r, &ForcePdfFit::gamma); }},
+      {"yield-loci.pdf_alpha_at_paper_extent",
+       [](Results& r) { return pdf_piece_at_paper_extent(r, &ForcePdfFit::alpha); }},
+      {"yield-loci.pdf_beta_at_paper_extent",
+       [](Results& r) { return pdf_piece_at_paper_extent(r, &ForcePdfFit::beta); }},
+      {"yield-loci.pdf_gamma_at_paper_extent",
+       [](Results& r) { return pdf_piece_at_paper_extent(r, &ForcePdfFit::gamma); }},
       {"yield-loci.fabric_strong_axis",
        [](Results& r) { return fabric_measure(r, [](const auto& k) { return folded(k[1].vertical_angle); }); }},
       {"yield-loci.fabric_tensile_to_strong",
-       [](Results& r) { return fabric_measure(r, [](const auto& k) { return folded(k[3].vertical_angle - k[1].vertical_angle); }); }},
+       [](Results& r) {
+         return fabric_measure(r, [](const auto& k) { return folded(k[3].vertical_angle - k[1].vertical_angle); });
+       }},
       {"yield-loci.fabric_weak_over_strong",
-       [](Results& r) { return fabric_measure(r, [](const auto& k) { return k[2].vertical_anisotropy / k[1].vertical_anisotropy; }); }},
+       [](Results& r) {
+         return fabric_measure(r, [](const auto& k) { return k[2].vertical_anisotropy / k[1].vertical_anisotropy; });
+       }},
       {"yield-loci.fabric_shear_plane_over_vertical",
-       [](Results& r) { return fabric_measure(r, [](const auto& k) { return k[0].horizontal_anisotropy / k[0].vertical_anisotropy; }); }},
+       [](Results& r) {
+         return fabric_measure(r, [](const auto& k) { return k[0].horizontal_anisotropy / k[0].vertical_anisotropy; });
+       }},
       {"speed-accuracy.chosen_over_tolerance",
        // The quick profile's value of each knob moves c and mu by how much of validation's tolerances:
        // the worst of |change of c| / tol_c and |change of mu| / tol_mu over the chosen values.
@@ -465,8 +516,10 @@ const std::map<std::string, Measure>& measures() {
            if (!p.chosen || p.reference) continue;
            const double ratio = std::max(std::abs(p.cohesion_change) / study->tolerances.cohesion,
                                          std::abs(p.friction_change) / study->tolerances.friction);
-           if (ratio > worst) worst = ratio, detail = p.knob + " = " + p.value + ": c " + format(std::round(1000 * p.cohesion_change) / 10) +
-                                                      " %, mu " + format(std::round(1000 * p.friction_change) / 1000);
+           if (ratio > worst)
+             worst = ratio, detail = p.knob + " = " + p.value + ": c " +
+                                     format(std::round(1000 * p.cohesion_change) / 10) + " %, mu " +
+                                     format(std::round(1000 * p.friction_change) / 1000);
          }
          if (worst < 0) return Measurement{0, {}, {}, "every chosen value is its knob's reference"};
          return Measurement{worst, {}, {}, "worst: " + detail};
@@ -492,7 +545,10 @@ const std::map<std::string, Measure>& measures() {
 }  // namespace
 
 const char* verdict_name(Verdict verdict) {
-  return verdict == Verdict::pass ? "pass" : verdict == Verdict::fail ? "fail" : verdict == Verdict::conflict ? "conflicts with the paper" : "not run";
+  return verdict == Verdict::pass       ? "pass"
+         : verdict == Verdict::fail     ? "fail"
+         : verdict == Verdict::conflict ? "conflicts with the paper"
+                                        : "not run";
 }
 
 // The verdict of one measurement against a check's reference and band.
@@ -557,11 +613,13 @@ std::vector<CheckResult> check_results(const std::filesystem::path& results, con
       previous_measure = previous->text("measure");
       // A previous reading that was judged another way says how (else: the same reference and band).
       if (previous->has("compare"))
-        previous_compare = previous->choice("compare", {"relative", "absolute", "below", "above", "rises-then-saturates"});
+        previous_compare =
+            previous->choice("compare", {"relative", "absolute", "below", "above", "rises-then-saturates"});
       if (previous->has("value")) previous_value = previous->number("value");
       c.previous_reading = previous->text("reading");
       c.changed_because = previous->text("changed_because");
-      previous->require(measures().count(*previous_measure) == 1, "measure", "unknown measurement '" + *previous_measure + "'");
+      previous->require(measures().count(*previous_measure) == 1, "measure",
+                        "unknown measurement '" + *previous_measure + "'");
       previous->finish();
     }
     c.conflict = entry.text_or("conflict", "");

@@ -19,8 +19,8 @@ struct CheckResult {
   double reference = 0, tolerance = 0;
   Verdict verdict = Verdict::not_run;
   double measured = 0;
-  double margin = 0;    // how far inside (> 0) or outside (< 0) the band, in the comparison's units
-  std::string detail;   // what was measured from which file, or why it could not be
+  double margin = 0;   // how far inside (> 0) or outside (< 0) the band, in the comparison's units
+  std::string detail;  // what was measured from which file, or why it could not be
   // A check whose reading of the paper changed keeps the previous one for a release: what it was,
   // why it changed, and what it gives on these results.
   std::string previous_reading, changed_because;
@@ -28,8 +28,8 @@ struct CheckResult {
   double previous_measured = 0;
   std::string conflict;                 // the arithmetic by which the paper contradicts itself here
   std::optional<Verdict> band_verdict;  // for a conflict: what the band alone gives
-  bool ci = false;      // judged by the CI validation stage (validate --ci on the test profile)
-  std::string ci_why;   // why it is, or is not
+  bool ci = false;                      // judged by the CI validation stage (validate --ci on the test profile)
+  std::string ci_why;                   // why it is, or is not
 };
 
 // `cards`: the material cards' directory (Table II rows); `analyses`: the analysis manifests (which

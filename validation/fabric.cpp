@@ -44,8 +44,8 @@ std::vector<FabricClass> bond_fabric(const std::vector<double>& branches, const 
     const double n[3] = {x / length, y / length, z / length};
     const double f = forces[b];
     for (auto& c : classes) {
-      const bool member = c.name == "all" || (c.name == "strong" && f > mean) || (c.name == "weak" && f > 0.0 && f <= mean) ||
-                          (c.name == "tensile" && f < 0.0);
+      const bool member = c.name == "all" || (c.name == "strong" && f > mean) ||
+                          (c.name == "weak" && f > 0.0 && f <= mean) || (c.name == "tensile" && f < 0.0);
       if (!member) continue;
       ++c.bonds;
       c.tensor[0] += n[0] * n[0];

@@ -51,11 +51,13 @@ SteadyState steady_state(const std::vector<double>& distance, const std::vector<
   if (out.samples == 0) throw std::invalid_argument("steady_state: no record beyond the start of the steady state");
   const double n = static_cast<double>(out.samples);
   out.mean = sum / n;
-  out.standard_deviation = out.samples > 1 ? std::sqrt(std::max(0.0, (sum_sq - n * out.mean * out.mean) / (n - 1))) : 0.0;
+  out.standard_deviation =
+      out.samples > 1 ? std::sqrt(std::max(0.0, (sum_sq - n * out.mean * out.mean) / (n - 1))) : 0.0;
   return out;
 }
 
-double saturation_water_content(const std::vector<double>& water, const std::vector<double>& cohesion, double fraction) {
+double saturation_water_content(const std::vector<double>& water, const std::vector<double>& cohesion,
+                                double fraction) {
   if (water.size() != cohesion.size() || water.empty()) throw std::invalid_argument("saturation: bad series");
   const double c_m = *std::max_element(cohesion.begin(), cohesion.end());
   double w_m = std::numeric_limits<double>::infinity();
@@ -65,7 +67,8 @@ double saturation_water_content(const std::vector<double>& water, const std::vec
 }
 
 SaturationEstimate saturation_within_errors(const std::vector<double>& water, const std::vector<double>& cohesion,
-                                            const std::vector<double>& errors, double fraction, double standard_errors) {
+                                            const std::vector<double>& errors, double fraction,
+                                            double standard_errors) {
   if (water.size() != cohesion.size() || water.size() != errors.size() || water.empty())
     throw std::invalid_argument("saturation: bad series");
   const auto largest = static_cast<std::size_t>(std::max_element(cohesion.begin(), cohesion.end()) - cohesion.begin());

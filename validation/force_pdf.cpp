@@ -8,7 +8,8 @@
 
 namespace pendular {
 
-Histogram force_histogram(const std::vector<double>& forces, double mean, double lo, double hi, int bins, bool log_bins) {
+Histogram force_histogram(const std::vector<double>& forces, double mean, double lo, double hi, int bins,
+                          bool log_bins) {
   if (!(hi > lo) || bins < 1 || (log_bins && !(lo > 0.0))) throw std::invalid_argument("force_histogram: bad window");
   std::vector<double> edges(bins + 1);
   for (int k = 0; k <= bins; ++k)
@@ -64,7 +65,8 @@ ForcePdfFit fit_force_pdf(const std::vector<double>& forces, double mean) {
   fit.alpha = fit_piece(force_histogram(forces, mean, 0.1, 1.0, 10, true), 0.1, 1.0, true, true, -1.0);
   // Tensile forces, -f_0 < f < 0: P = gamma f/<f> + const.
   if (most_tensile < 0.0)
-    fit.gamma = fit_piece(force_histogram(forces, mean, most_tensile, 0.0, 10, false), most_tensile, 0.0, false, false, 1.0);
+    fit.gamma =
+        fit_piece(force_histogram(forces, mean, most_tensile, 0.0, 10, false), most_tensile, 0.0, false, false, 1.0);
   return fit;
 }
 

@@ -11,10 +11,11 @@ struct Histogram {
 };
 
 // `forces` positive in compression; bins over [lo, hi] of f / mean, log-spaced when `log_bins`.
-Histogram force_histogram(const std::vector<double>& forces, double mean, double lo, double hi, int bins, bool log_bins);
+Histogram force_histogram(const std::vector<double>& forces, double mean, double lo, double hi, int bins,
+                          bool log_bins);
 
 struct PieceFit {
-  double value = 0, error = 0;  // the exponent (alpha, beta) or slope (gamma), with its standard error
+  double value = 0, error = 0;          // the exponent (alpha, beta) or slope (gamma), with its standard error
   double window_lo = 0, window_hi = 0;  // of f / <f>
   std::size_t bins = 0;                 // bins used (each with at least 5 forces)
 };

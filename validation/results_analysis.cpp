@@ -82,7 +82,8 @@ std::vector<SnapshotForces> all_snapshot_forces(const std::filesystem::path& cas
   std::vector<SnapshotForces> out;
   if (!h5.has("snapshots")) return out;
   const store::Group snapshots = h5.open_group("snapshots");
-  for (int n = 0; snapshots.has(fmt_index(n)); ++n) out.push_back(read_snapshot_forces(snapshots.open_group(fmt_index(n))));
+  for (int n = 0; snapshots.has(fmt_index(n)); ++n)
+    out.push_back(read_snapshot_forces(snapshots.open_group(fmt_index(n))));
   return out;
 }
 
@@ -94,9 +95,13 @@ std::optional<SnapshotBonds> last_snapshot_bonds(const std::filesystem::path& ca
   while (snapshots.has(fmt_index(last + 1))) ++last;
   if (last < 0) return std::nullopt;
   const store::Group snap = snapshots.open_group(fmt_index(last));
-  return SnapshotBonds{snap.read_doubles("radius"), snap.read_doubles("pair_bond_volume"), snap.read_doubles("pair_gap"),
-                       snap.read_doubles("pair_normal_force"), snap.read_integers("pairs"),
-                       load_material_card_text(h5.string_attribute("material_card"), case_file.string() + " (its material card)")};
+  return SnapshotBonds{
+      snap.read_doubles("radius"),
+      snap.read_doubles("pair_bond_volume"),
+      snap.read_doubles("pair_gap"),
+      snap.read_doubles("pair_normal_force"),
+      snap.read_integers("pairs"),
+      load_material_card_text(h5.string_attribute("material_card"), case_file.string() + " (its material card)")};
 }
 
 std::optional<TensileScale> tensile_scale(const std::filesystem::path& case_file) {
@@ -132,7 +137,8 @@ std::optional<TensileScale> tensile_scale(const std::filesystem::path& case_file
 std::vector<const CaseStrength*> cases_like(const ExperimentAnalysis& runs, const CaseStrength& like) {
   std::vector<const CaseStrength*> out;
   for (const auto& c : runs.cases)
-    if (c.water_content == like.water_content && c.method == like.method && c.bond_removal_fraction == like.bond_removal_fraction)
+    if (c.water_content == like.water_content && c.method == like.method &&
+        c.bond_removal_fraction == like.bond_removal_fraction)
       out.push_back(&c);
   return out;
 }
@@ -167,7 +173,8 @@ const std::vector<SnapshotPdfFit>& snapshot_pdf_fits(const std::filesystem::path
     double mean = 0;
     for (double f : s.normal_force) mean += f;
     mean /= static_cast<double>(s.normal_force.size());
-    fits.push_back({s.shear_distance, s.normal_force.size(), n + 1 == snapshots.size(), fit_force_pdf(s.normal_force, mean)});
+    fits.push_back(
+        {s.shear_distance, s.normal_force.size(), n + 1 == snapshots.size(), fit_force_pdf(s.normal_force, mean)});
   }
   return fitted.emplace(key, std::move(fits)).first->second;
 }
@@ -175,7 +182,8 @@ const std::vector<SnapshotPdfFit>& snapshot_pdf_fits(const std::filesystem::path
 const CaseStrength* analysed_case(const std::vector<ExperimentAnalysis>& analyses, const AnalysisSpec& spec) {
   for (const auto& a : analyses)
     if (a.experiment == spec.of && !a.cases.empty())
-      return std::isnan(spec.water_content) ? &a.cases.front() : force_pdf_case(a, spec.water_content, spec.confining_stress);
+      return std::isnan(spec.water_content) ? &a.cases.front()
+                                            : force_pdf_case(a, spec.water_content, spec.confining_stress);
   return nullptr;
 }
 
@@ -224,7 +232,8 @@ std::vector<ExperimentAnalysis> analyze_results(const std::filesystem::path& res
         g.sigma.push_back(c.sigma);
         g.top.push_back(c.confining_stress);
         g.tau.push_back(c.tau.mean);
-        if (std::find(g.load.begin(), g.load.end(), c.confining_stress) == g.load.end()) g.load.push_back(c.confining_stress);
+        if (std::find(g.load.begin(), g.load.end(), c.confining_stress) == g.load.end())
+          g.load.push_back(c.confining_stress);
       }
     std::vector<double> water, cohesion, cohesion_error;
     for (const auto& [key, g] : groups) {
@@ -252,7 +261,8 @@ std::optional<MeasuredCohesion> measured_cohesion(const ExperimentAnalysis& a, c
   for (const auto& p : a.cohesion) m.mu += p.fit.slope;
   m.mu /= static_cast<double>(a.cohesion.size());
   for (const auto& c : a.cases) {
-    if (c.bond_removal_fraction != 0.0 || c.water_content <= 0.0 || c.water_content < a.saturation_water_content) continue;
+    if (c.bond_removal_fraction != 0.0 || c.water_content <= 0.0 || c.water_content < a.saturation_water_content)
+      continue;
     m.z += c.z_gap + c.z_contact_tensile + c.z_contact_compressive;
     m.phi += c.solid_fraction;
     ++m.cases;
@@ -271,8 +281,8 @@ std::optional<MeasuredCohesion> measured_cohesion(const ExperimentAnalysis& a, c
 std::optional<MeasuredCohesion> measured_cohesion(const ExperimentAnalysis& a) {
   if (a.cases.empty()) return std::nullopt;
   const store::File h5 = store::File::open(a.cases.front().file);
-  const MaterialCard card =
-      load_material_card_text(h5.string_attribute("material_card"), a.cases.front().file.string() + " (its material card)");
+  const MaterialCard card = load_material_card_text(h5.string_attribute("material_card"),
+                                                    a.cases.front().file.string() + " (its material card)");
   return measured_cohesion(a, card);
 }
 

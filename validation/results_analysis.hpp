@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "config/manifest.hpp"
 #include "config/card.hpp"
+#include "config/manifest.hpp"
 #include "validation/fits.hpp"
 #include "validation/force_pdf.hpp"
 
@@ -22,12 +22,12 @@ struct CaseStrength {
   double water_content = 0;
   int method = 1;
   double bond_removal_fraction = 0;
-  double mean_diameter = 0;     // m, start of the steady state
-  std::string tangential_law;   // the contact law's tangential part (docs/physics.md, "Tangential force")
-  SteadyState tau;              // tau_m = tau.mean
+  double mean_diameter = 0;    // m, start of the steady state
+  std::string tangential_law;  // the contact law's tangential part (docs/physics.md, "Tangential force")
+  SteadyState tau;             // tau_m = tau.mean
   double z_gap = 0, z_contact_tensile = 0, z_contact_compressive = 0, gap_fraction = 0;  // steady means
-  double solid_fraction = 0;                  // of the prepared sample the case sheared
-  std::vector<double> distance, tau_series;   // m and Pa, every record (Figs. 9 and 17)
+  double solid_fraction = 0;                 // of the prepared sample the case sheared
+  std::vector<double> distance, tau_series;  // m and Pa, every record (Figs. 9 and 17)
   // What the case cost (the speed/accuracy study's abscissa).
   double wall_time = 0;  // s
   double grains = 0, steps = 0, threads = 1;
@@ -43,11 +43,11 @@ struct CohesionPoint {
 struct ExperimentAnalysis {
   std::string experiment;
   std::vector<CaseStrength> cases;
-  std::vector<CohesionPoint> cohesion;  // when a water content has 2 or more confining stresses
-  double saturated_cohesion = 0;        // c_m: the largest c
-  double saturation_water_content = 0;  // w_m: smallest w with c >= 0.9 c_m, point values
+  std::vector<CohesionPoint> cohesion;          // when a water content has 2 or more confining stresses
+  double saturated_cohesion = 0;                // c_m: the largest c
+  double saturation_water_content = 0;          // w_m: smallest w with c >= 0.9 c_m, point values
   SaturationEstimate saturation_within_errors;  // w_m from which every c is within 2 standard errors of 0.9 c_m
-  std::vector<std::string> skipped;     // case files that could not be reduced, with the reason
+  std::vector<std::string> skipped;             // case files that could not be reduced, with the reason
 };
 
 // One case file reduced (throws when the run is shorter than <d> and has no steady state).
@@ -94,7 +94,7 @@ std::vector<const CaseStrength*> cases_like(const ExperimentAnalysis& runs, cons
 struct SnapshotPdfFit {
   double shear_distance = 0;  // m
   std::size_t forces = 0;
-  bool last = false;          // the case's last snapshot
+  bool last = false;  // the case's last snapshot
   ForcePdfFit fit;
 };
 // Every snapshot with at least 100 forces, fitted once per case file and process: the checks and the

@@ -6,8 +6,8 @@
 #include <map>
 #include <stdexcept>
 
-#include "store/hdf5_file.hpp"
 #include "config/config.hpp"
+#include "store/hdf5_file.hpp"
 #include "validation/results_analysis.hpp"
 
 namespace pendular {
@@ -31,7 +31,8 @@ std::vector<bool> pareto_front(const std::vector<double>& cost, const std::vecto
   std::vector<bool> front(cost.size(), true);
   for (std::size_t i = 0; i < cost.size(); ++i)
     for (std::size_t j = 0; j < cost.size() && front[i]; ++j)
-      if (j != i && cost[j] <= cost[i] && error[j] <= error[i] && (cost[j] < cost[i] || error[j] < error[i])) front[i] = false;
+      if (j != i && cost[j] <= cost[i] && error[j] <= error[i] && (cost[j] < cost[i] || error[j] < error[i]))
+        front[i] = false;
   return front;
 }
 
@@ -58,7 +59,8 @@ std::optional<StudyAnalysis> analyze_study(const std::filesystem::path& dir, con
       if (!std::filesystem::is_directory(dir / slug))
         throw std::runtime_error("no case file: both cases stopped on a fault (the run log says why) or have not run");
       for (const auto& e : std::filesystem::directory_iterator(dir / slug))
-        if (e.path().extension() == ".h5" && e.path().filename().string().rfind("sigma-", 0) == 0) cases.push_back(read_case(e.path()));
+        if (e.path().extension() == ".h5" && e.path().filename().string().rfind("sigma-", 0) == 0)
+          cases.push_back(read_case(e.path()));
       const CaseStrength* wet = nullptr;
       for (const auto& c : cases) (c.water_content == 0.0 ? dry : wet) = &c;
       if (!dry || !wet)

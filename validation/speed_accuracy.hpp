@@ -40,7 +40,8 @@ struct StudyAnalysis {
 };
 
 // Null when the study has not run (no study.h5 under `study_directory`).
-std::optional<StudyAnalysis> analyze_study(const std::filesystem::path& study_directory, const StudyTolerances& tolerances);
+std::optional<StudyAnalysis> analyze_study(const std::filesystem::path& study_directory,
+                                           const StudyTolerances& tolerances);
 
 // For each point, whether no other is at most as costly and at most as wrong, and better in one.
 std::vector<bool> pareto_front(const std::vector<double>& cost, const std::vector<double>& error);

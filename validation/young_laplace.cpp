@@ -95,8 +95,10 @@ Shot shoot(const Scaled& g, double b1, double p, int steps_per_chord, bool keep_
     double lo = 0, hi = span, a = hi - golden_ratio * hi, b = golden_ratio * hi;
     double fa = distance(step(from, p, a)), fb = distance(step(from, p, b));
     for (int k = 0; k < 50; ++k) {
-      if (fa < fb) hi = b, b = a, fb = fa, a = hi - golden_ratio * (hi - lo), fa = distance(step(from, p, a));
-      else lo = a, a = b, fa = fb, b = lo + golden_ratio * (hi - lo), fb = distance(step(from, p, b));
+      if (fa < fb)
+        hi = b, b = a, fb = fa, a = hi - golden_ratio * (hi - lo), fa = distance(step(from, p, a));
+      else
+        lo = a, a = b, fa = fb, b = lo + golden_ratio * (hi - lo), fb = distance(step(from, p, b));
     }
     return fa < fb ? std::pair{a, fa} : std::pair{b, fb};
   };
@@ -189,7 +191,7 @@ struct Window {
   double lo = 0, hit = 0, hi = 0;  // misses at lo and hi, a hit at `hit`
 };
 
-double pressure_estimate(const Scaled& g, double b1) {  // the circle (toroidal) meniscus's
+double pressure_estimate(const Scaled& g, double b1) {                     // the circle (toroidal) meniscus's
   const double b2 = std::asin(std::min(1.0, g.r1 * std::sin(b1) / g.r2));  // necks of about equal radius
   const double length = g.r1 * (1 - std::cos(b1)) + g.gap + g.r2 * (1 - std::cos(b2));
   const double rho_1 = length / std::max(1e-12, std::cos(b1 + g.theta) + std::cos(b2 + g.theta));
@@ -210,8 +212,10 @@ std::optional<Window> find_window(const Scaled& g, double b1, int steps, double 
     w.hit = guess;
   } else {
     for (int k = 0; k < 80 && fa > 0 && fb > 0; ++k) {
-      if (fa < fb) hi = b, b = a, fb = fa, a = hi - golden_ratio * (hi - lo), fa = approach(a);
-      else lo = a, a = b, fa = fb, b = lo + golden_ratio * (hi - lo), fb = approach(b);
+      if (fa < fb)
+        hi = b, b = a, fb = fa, a = hi - golden_ratio * (hi - lo), fa = approach(a);
+      else
+        lo = a, a = b, fa = fb, b = lo + golden_ratio * (hi - lo), fb = approach(b);
       if (hi - lo < 1e-13 * (std::abs(hi) + 1)) break;
     }
     if (fa > 0 && fb > 0) return std::nullopt;
@@ -263,8 +267,10 @@ Branches branch_pressures(const Scaled& g, double b1, int steps, double guess) {
   double lo = end_a, hi = end_b;
   double a = hi - golden_ratio * (hi - lo), b = lo + golden_ratio * (hi - lo), fa = angle(a), fb = angle(b);
   for (int k = 0; k < 100 && std::max(fa, fb) <= 0 && std::abs(hi - lo) > 1e-12 * (std::abs(hi) + 1); ++k) {
-    if (fa > fb) hi = b, b = a, fb = fa, a = hi - golden_ratio * (hi - lo), fa = angle(a);
-    else lo = a, a = b, fa = fb, b = lo + golden_ratio * (hi - lo), fb = angle(b);
+    if (fa > fb)
+      hi = b, b = a, fb = fa, a = hi - golden_ratio * (hi - lo), fa = angle(a);
+    else
+      lo = a, a = b, fa = fb, b = lo + golden_ratio * (hi - lo), fb = angle(b);
   }
   if (std::max(fa, fb) <= 0) return out;  // meets sphere 2 at less than theta everywhere
   const double peak = fa > fb ? a : b, at_peak = std::max(fa, fb);
@@ -321,8 +327,8 @@ constexpr int scan_points = 12;
 struct Family {
   const Scaled& g;
   int steps;
-  double closing = nan;                  // smallest filling angle of branch a's scanned run
-  double fold = nan;                     // filling angle of the smallest volume
+  double closing = nan;  // smallest filling angle of branch a's scanned run
+  double fold = nan;     // filling angle of the smallest volume
   Branch fold_branch = Branch::a;
   double smallest = nan;                 // the smallest volume
   double low_a = nan;                    // where the stable part of branch a ends (the fold or `closing`)
@@ -340,15 +346,18 @@ struct Family {
     };
     double a = hi - golden_ratio * (hi - lo), b = lo + golden_ratio * (hi - lo), fa = v(a), fb = v(b);
     for (int k = 0; k < 30; ++k) {  // the volume is flat at its minimum: 30 steps leave it to ~1e-12
-      if (fa < fb) hi = b, b = a, fb = fa, a = hi - golden_ratio * (hi - lo), fa = v(a);
-      else lo = a, a = b, fa = fb, b = lo + golden_ratio * (hi - lo), fb = v(b);
+      if (fa < fb)
+        hi = b, b = a, fb = fa, a = hi - golden_ratio * (hi - lo), fa = v(a);
+      else
+        lo = a, a = b, fa = fb, b = lo + golden_ratio * (hi - lo), fb = v(b);
     }
     return fa < fb ? std::pair{a, fa} : std::pair{b, fb};
   }
 
   Family(const Scaled& gap, int steps_per_chord) : g(gap), steps(steps_per_chord) {
     for (int k = 0; k < scan_points; ++k) {
-      angles.push_back(smallest_filling_angle * std::pow(largest_filling_angle / smallest_filling_angle, double(k) / (scan_points - 1)));
+      angles.push_back(smallest_filling_angle *
+                       std::pow(largest_filling_angle / smallest_filling_angle, double(k) / (scan_points - 1)));
       volume_a.push_back(volume(angles.back(), Branch::a));
     }
     int top = scan_points - 1;  // the largest angle with a meniscus (at large theta not a hemisphere's)
@@ -410,7 +419,7 @@ struct Family {
           lo = angles[k];
         }
       if (!std::isfinite(hi)) return std::nullopt;  // more than a pendular bridge holds
-      const auto excess = [&](double b1) {  // smooth in the filling angle: false position converges fast
+      const auto excess = [&](double b1) {          // smooth in the filling angle: false position converges fast
         const double v = volume(b1, Branch::a);
         return std::isfinite(v) ? std::log(v / target) : -1.0;
       };

@@ -22,20 +22,21 @@ struct Accuracy {
 
 // One solved meniscus. Forces are attractive when positive (the engine's f_c is its negative).
 struct Bridge {
-  double volume = 0;                 // m^3
-  double force = 0;                  // N, at the first contact line: 2 pi gamma y cos(phi) - pi y^2 dP
-  double force_second_contact = 0;   // N, the same at the second contact line (equal if the profile is right)
-  double largest_force_drift = 0;    // max over the profile of |F(s) - F(0)| / F(0): the first integral
-  double pressure = 0;               // Pa, liquid minus outside (negative: concave meniscus)
-  double filling_angle_1 = 0;        // rad, from the line of centres to the contact line
-  double filling_angle_2 = 0;        // rad
-  double neck_radius = 0;            // m, smallest distance of the meniscus from the axis
+  double volume = 0;                         // m^3
+  double force = 0;                          // N, at the first contact line: 2 pi gamma y cos(phi) - pi y^2 dP
+  double force_second_contact = 0;           // N, the same at the second contact line (equal if the profile is right)
+  double largest_force_drift = 0;            // max over the profile of |F(s) - F(0)| / F(0): the first integral
+  double pressure = 0;                       // Pa, liquid minus outside (negative: concave meniscus)
+  double filling_angle_1 = 0;                // rad, from the line of centres to the contact line
+  double filling_angle_2 = 0;                // rad
+  double neck_radius = 0;                    // m, smallest distance of the meniscus from the axis
   std::vector<double> profile_x, profile_y;  // m, the meridian from contact line 1 to 2 (x from mid-gap)
 };
 
 // The bridge of a given volume at the sphere pair's gap, or nothing when no stable pendular bridge of
 // that volume exists there (beyond rupture). Surface tension in N/m scales the force and pressure.
-std::optional<Bridge> solve(const Spheres& spheres, double volume, double surface_tension, const Accuracy& accuracy = {});
+std::optional<Bridge> solve(const Spheres& spheres, double volume, double surface_tension,
+                            const Accuracy& accuracy = {});
 
 // The bridge with the given filling angle on sphere 1 at the pair's gap (the shooting problem's
 // inner solve: the pressure that meets sphere 2 at the contact angle), or nothing if none does.
@@ -56,20 +57,20 @@ double derjaguin_contact_force(double radius_1, double radius_2, double contact_
 
 // The closed form's error over a grid (the report's "How good is the capillary law").
 struct ErrorMapGrid {
-  std::vector<double> radius_ratios;     // R2 / R1 >= 1
-  std::vector<double> volumes;           // V* = V / R2^3
-  std::vector<double> contact_angles;    // rad
-  std::vector<double> gap_fractions;     // gap / (Young-Laplace rupture gap), in [0, 1)
+  std::vector<double> radius_ratios;   // R2 / R1 >= 1
+  std::vector<double> volumes;         // V* = V / R2^3
+  std::vector<double> contact_angles;  // rad
+  std::vector<double> gap_fractions;   // gap / (Young-Laplace rupture gap), in [0, 1)
 };
 struct ErrorMapPoint {
   double radius_ratio = 0, volume = 0, contact_angle = 0, gap_fraction = 0;
-  double gap = 0;                      // gap / R2
-  double force_reference = 0;          // F / (pi gamma sqrt(R1 R2)), Young-Laplace; NaN where unsolved
-  double force_closed_form = 0;        // the same for Eq. cohesion-law (0 beyond its rupture)
-  double relative_error = 0;           // closed / reference - 1; NaN where unsolved
-  double rupture_reference = 0;        // gap / R2 at rupture, Young-Laplace
-  double rupture_closed_form = 0;      // gap / R2 at rupture, Lian et al. (the law's)
-  std::string note;                    // why a point has no reference, if so
+  double gap = 0;                  // gap / R2
+  double force_reference = 0;      // F / (pi gamma sqrt(R1 R2)), Young-Laplace; NaN where unsolved
+  double force_closed_form = 0;    // the same for Eq. cohesion-law (0 beyond its rupture)
+  double relative_error = 0;       // closed / reference - 1; NaN where unsolved
+  double rupture_reference = 0;    // gap / R2 at rupture, Young-Laplace
+  double rupture_closed_form = 0;  // gap / R2 at rupture, Lian et al. (the law's)
+  std::string note;                // why a point has no reference, if so
 };
 // `threads` solves run at once; the result is the same for any count.
 std::vector<ErrorMapPoint> error_map(const ErrorMapGrid& grid, int threads, const Accuracy& accuracy = {});

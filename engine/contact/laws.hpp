@@ -31,13 +31,13 @@ struct LinearSpringDashpot {
 // --- Tangential part ---------------------------------------------------------------------------
 
 struct TangentialInput {
-  double nx, ny, nz;  // unit normal, first to second
-  double sx, sy, sz;  // sliding velocity in the tangent plane, m/s
-  double threshold;   // mu f_e, N
-  double gamma_t;     // N s/m
-  double k_t;         // N/m (spring law)
-  double inverse_k_t; // 1 / k_t
-  double advance;     // s the history moves on: the time step in a step, 0 in a re-evaluation
+  double nx, ny, nz;   // unit normal, first to second
+  double sx, sy, sz;   // sliding velocity in the tangent plane, m/s
+  double threshold;    // mu f_e, N
+  double gamma_t;      // N s/m
+  double k_t;          // N/m (spring law)
+  double inverse_k_t;  // 1 / k_t
+  double advance;      // s the history moves on: the time step in a step, 0 in a re-evaluation
   bool touching;
 };
 

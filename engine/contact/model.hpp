@@ -106,9 +106,8 @@ inline PairForce evaluate_contact(const ContactLaw& law, double effective_mass, 
                         history.x(),
                         history.y(),
                         history.z()};
-  const ContactResponse r = with_tangential_law(law.tangential, [&]<class Tangential>() {
-    return GranularModel<Tangential>::respond(in);
-  });
+  const ContactResponse r =
+      with_tangential_law(law.tangential, [&]<class Tangential>() { return GranularModel<Tangential>::respond(in); });
   PairForce out;
   const Vec3 t(r.tx, r.ty, r.tz);
   out.force_on_first = Vec3(r.fx, r.fy, r.fz) - adhesive_force * normal;

@@ -67,8 +67,8 @@ struct ContactParameterField {
   std::string_view key;
   std::string_view unit;  // "N/m" or "" (dimensionless)
   double ContactLawParameters::*member;
-  double lower, upper;    // admissible range, upper included
-  bool lower_open;        // the lower bound itself is refused
+  double lower, upper;  // admissible range, upper included
+  bool lower_open;      // the lower bound itself is refused
   ParameterSource source;
   std::string_view meaning;
 };
@@ -87,7 +87,8 @@ inline constexpr std::array<ContactParameterField, 6> contact_parameter_fields{{
     {"tangential_damping_ratio", "", &ContactLawParameters::tangential_damping_ratio, 0.0, unbounded, false,
      ParameterSource::manifest_optional, "gamma_t / gamma_n, spring law"},
     {"viscous_fraction", "", &ContactLawParameters::viscous_fraction, 0.0, 2.0, true,
-     ParameterSource::manifest_optional, "eta: gamma_t = eta (2/7) m_eff / dt, viscous law (an isolated pair is stable below 2)"},
+     ParameterSource::manifest_optional,
+     "eta: gamma_t = eta (2/7) m_eff / dt, viscous law (an isolated pair is stable below 2)"},
 }};
 
 // Calls visit(name, value) for every parameter in a fixed order, the law's keyword included as a
@@ -114,7 +115,7 @@ struct ContactLaw {
   double damping_factor = 0;  // gamma_n = damping_factor * sqrt(m_eff k_n)
   double friction = 0;
   TangentialLaw tangential = TangentialLaw::spring;
-  double tangential_stiffness = 0;  // k_t, N/m
+  double tangential_stiffness = 0;          // k_t, N/m
   double inverse_tangential_stiffness = 0;  // 1 / k_t (0 when k_t = 0): the kernels multiply
   double tangential_damping_ratio = 1;
   double viscous_fraction = 0;

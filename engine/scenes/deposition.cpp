@@ -20,7 +20,8 @@ double kinetic_energy_ratio(const Simulation& simulation) {
   return (energy.translational + energy.walls) / (weight * mean_diameter);
 }
 
-SettleReport settle(Simulation& simulation, const SettleSettings& settings, const SettleProgress& progress, double start) {
+SettleReport settle(Simulation& simulation, const SettleSettings& settings, const SettleProgress& progress,
+                    double start) {
   SettleReport report;
   if (std::isnan(start)) start = simulation.time();
   const auto steps_per_check =

@@ -8,12 +8,12 @@
 namespace pendular {
 
 struct SettleSettings {
-  // Settled when translational kinetic energy (grains and moving walls) / (total weight x mean diameter) falls below this: 1e-5
-  // means grains moving at about 0.6 mm/s for millimetre grains. With the viscous tangential law (no
-  // static friction) a frictional bed under gravity creeps at a fraction of a mm/s for a long time, so
-  // a much lower target would never be reached with it.
+  // Settled when translational kinetic energy (grains and moving walls) / (total weight x mean diameter) falls below
+  // this: 1e-5 means grains moving at about 0.6 mm/s for millimetre grains. With the viscous tangential law (no static
+  // friction) a frictional bed under gravity creeps at a fraction of a mm/s for a long time, so a much lower target
+  // would never be reached with it.
   double kinetic_energy_ratio = 1e-5;
-  double max_time = 1.0;       // s of simulated time before giving up
+  double max_time = 1.0;         // s of simulated time before giving up
   double check_interval = 1e-3;  // s between checks
 };
 

@@ -73,12 +73,14 @@ PreparedSample prepare_sample(const PreparationSpec& spec, const PhaseProgress& 
   return prepare_sample(spec, hooks, nullptr);
 }
 
-PreparedSample prepare_sample(const PreparationSpec& spec, const PreparationHooks& hooks, const PreparationProgress* resume,
-                              const DepositedBed* bed) {
+PreparedSample prepare_sample(const PreparationSpec& spec, const PreparationHooks& hooks,
+                              const PreparationProgress* resume, const DepositedBed* bed) {
   const ShearCellGeometry& g = spec.geometry;
-  if (!(g.diameter > 0 && g.lower_height > 0 && g.upper_sample_height > 0 && g.upper_ring_height > g.upper_sample_height))
+  if (!(g.diameter > 0 && g.lower_height > 0 && g.upper_sample_height > 0 &&
+        g.upper_ring_height > g.upper_sample_height))
     throw std::invalid_argument("shear cell: bad geometry");
-  if (resume && resume->phase != 1 && resume->phase != 2) throw std::invalid_argument("prepare_sample: bad checkpoint phase");
+  if (resume && resume->phase != 1 && resume->phase != 2)
+    throw std::invalid_argument("prepare_sample: bad checkpoint phase");
   const double area = g.area();
   SimulationSettings settings;
   settings.time_step = spec.time_step;
@@ -100,7 +102,9 @@ PreparedSample prepare_sample(const PreparationSpec& spec, const PreparationHook
     p.deposition_time = out.deposition_time;
     p.attribution = out.attribution;
     hooks.checkpoint(p);
-    if (stop) throw PreparationInterrupted(phase == 1 ? "preparation interrupted during deposition" : "preparation interrupted during consolidation");
+    if (stop)
+      throw PreparationInterrupted(phase == 1 ? "preparation interrupted during deposition"
+                                              : "preparation interrupted during consolidation");
   };
 
   std::optional<Simulation> sim;
@@ -131,7 +135,8 @@ PreparedSample prepare_sample(const PreparationSpec& spec, const PreparationHook
         const double placed = static_cast<double>(grains) * spec.material.sizes.mean_grain_volume();
         const double height = placed / (spec.placement_solid_fraction * area);
         PlacementRegion region;
-        region.box = {Vec3(-0.5 * g.diameter, -0.5 * g.diameter, 0.0), Vec3(0.5 * g.diameter, 0.5 * g.diameter, height)};
+        region.box = {Vec3(-0.5 * g.diameter, -0.5 * g.diameter, 0.0),
+                      Vec3(0.5 * g.diameter, 0.5 * g.diameter, height)};
         region.cylinder_radius = 0.5 * g.diameter;
         const auto centers = place_without_overlap(radii, region, spec.seed + 1);
         Particles particles;
@@ -149,10 +154,13 @@ PreparedSample prepare_sample(const PreparationSpec& spec, const PreparationHook
                         cell_walls(spec, deposition_top, lid_mass, 0.0, deposition_top), settings);
         deposit->walls()[lid_wall].drive = WallDrive::fixed;
       }
-      const SettleReport settled = settle(*deposit, spec.deposition, [&](double t, double ratio) {
-        if (hooks.progress) hooks.progress("deposition", t, ratio);
-        if (ratio >= spec.deposition.kinetic_energy_ratio) at_check(*deposit, 1);  // not the check that ends it
-      }, 0.0);
+      const SettleReport settled = settle(
+          *deposit, spec.deposition,
+          [&](double t, double ratio) {
+            if (hooks.progress) hooks.progress("deposition", t, ratio);
+            if (ratio >= spec.deposition.kinetic_energy_ratio) at_check(*deposit, 1);  // not the check that ends it
+          },
+          0.0);
       out.deposition_time = settled.time;
       deposited = deposit->particles();
       for (auto& v : deposited.velocity) v.setZero();
@@ -177,8 +185,10 @@ PreparedSample prepare_sample(const PreparationSpec& spec, const PreparationHook
     SimulationSettings consolidating = settings;
     consolidating.overlap_bound = spec.consolidation_overlap_bound;
     sim.emplace(std::move(deposited), InteractionTable::uniform(law),
-                cell_walls(spec, top, lid_mass, spec.consolidation_stress * area), consolidating);  // lid resting on the top grain
-    if (out.water_volume > 0.0) out.attribution = sim->wet(out.water_volume, spec.material.liquid, Redistribution::global);
+                cell_walls(spec, top, lid_mass, spec.consolidation_stress * area),
+                consolidating);  // lid resting on the top grain
+    if (out.water_volume > 0.0)
+      out.attribution = sim->wet(out.water_volume, spec.material.liquid, Redistribution::global);
   } else {
     law.friction = 0.0;
     sim.emplace(resume->simulation, InteractionTable::uniform(law));
@@ -257,12 +267,13 @@ ShearSummary run_shear(const PreparedSample& sample, const PreparationSpec& prep
   SimulationSettings resting = settings;
   resting.overlap_bound = std::max(settings.overlap_bound, preparation.consolidation_overlap_bound);
   Simulation sim = resume ? Simulation(resume->simulation, interactions)
-                          : Simulation(sample.particles, interactions, cell_walls(preparation, sample.lid_height, lid_mass, load),
-                                       resting);
+                          : Simulation(sample.particles, interactions,
+                                       cell_walls(preparation, sample.lid_height, lid_mass, load), resting);
   ShearSummary summary = resume ? resume->summary : ShearSummary{};
   if (sample.water_volume > 0.0 && !resume) {
     sim.restore_liquid(sample.water_volume, preparation.material.liquid, spec.method, sample.bonds);
-    if (spec.bond_removal_fraction > 0.0) summary.bonds_removed = sim.remove_bonds_at_random(spec.bond_removal_fraction, spec.seed);
+    if (spec.bond_removal_fraction > 0.0)
+      summary.bonds_removed = sim.remove_bonds_at_random(spec.bond_removal_fraction, spec.seed);
   }
   const double gravity = sim.settings().gravity.norm();
   struct WallStresses {
@@ -276,9 +287,10 @@ ShearSummary run_shear(const PreparedSample& sample, const PreparationSpec& prep
     for (std::size_t i = 0; i < p.size(); ++i)
       (p.position[i].z() > g.lower_height ? weight_above : weight_below) += p.mass[i] * gravity;
     const auto& w = sim.walls();
-    return WallStresses{(load + weight_above) / area,
-                        (-w[floor_wall].force_from_grains.z() - w[lower_ring].force_from_grains.z() - weight_below) / area,
-                        w[lid_wall].force_from_grains.z() / area, -w[upper_ring].force_from_grains.z() / area};
+    return WallStresses{
+        (load + weight_above) / area,
+        (-w[floor_wall].force_from_grains.z() - w[lower_ring].force_from_grains.z() - weight_below) / area,
+        w[lid_wall].force_from_grains.z() / area, -w[upper_ring].force_from_grains.z() / area};
   };
   if (!resume) {
     // The sample was consolidated under consolidation_stress: move the lid's load to the case's over
@@ -316,7 +328,8 @@ ShearSummary run_shear(const PreparedSample& sample, const PreparationSpec& prep
       summary.rest_lid_stress = sum.lid / static_cast<double>(window);
       summary.rest_ring_stress = sum.ring / static_cast<double>(window);
       quiet_windows = at_rest((lid_height_of(sim) - lid_before) / (static_cast<double>(window) * spec.time_step))
-                          ? quiet_windows + 1 : 0;
+                          ? quiet_windows + 1
+                          : 0;
       summary.came_to_rest = quiet_windows >= 2;
     } while (!summary.came_to_rest && relaxed < spec.max_relax_time);
     summary.relaxation_time = relaxed;
@@ -326,7 +339,8 @@ ShearSummary run_shear(const PreparedSample& sample, const PreparationSpec& prep
   const double mean_diameter = preparation.material.sizes.volume_mean_diameter();
   summary.inertial_number = spec.velocity / (10.0 * mean_diameter) * mean_diameter *
                             std::sqrt(preparation.material.density / spec.confining_stress);
-  const double half_height = spec.control_volume_half_height > 0 ? spec.control_volume_half_height : 2.0 * mean_diameter;
+  const double half_height =
+      spec.control_volume_half_height > 0 ? spec.control_volume_half_height : 2.0 * mean_diameter;
   const double volume = solids_volume(sim.particles());
   auto& walls = sim.walls();
   walls[upper_ring].drive = WallDrive::velocity;
@@ -357,7 +371,8 @@ ShearSummary run_shear(const PreparedSample& sample, const PreparationSpec& prep
     lid_window.push_back(r.lid_stress);
     if (lid_window.size() > spec.lid_check_records) lid_window.pop_front();
     if (lid_window.size() < spec.lid_check_records) return;
-    const double mean = std::accumulate(lid_window.begin(), lid_window.end(), 0.0) / static_cast<double>(lid_window.size());
+    const double mean =
+        std::accumulate(lid_window.begin(), lid_window.end(), 0.0) / static_cast<double>(lid_window.size());
     if (std::abs(mean - spec.confining_stress) <= spec.lid_stress_margin * spec.confining_stress) return;
     std::ostringstream what;
     what << "step " << sim.step_count() << ": the lid lost the confining stress: the grains push it with " << mean
@@ -399,8 +414,10 @@ ShearSummary run_shear(const PreparedSample& sample, const PreparationSpec& prep
     }
     if (shear_distance >= spec.distance) break;
     const bool stop = hooks.stop_requested && hooks.stop_requested();
-    if (hooks.checkpoint && (stop || (hooks.checkpoint_due && hooks.checkpoint_due()))) hooks.checkpoint(progress_state());
-    if (stop) throw ShearInterrupted("interrupted at a shear distance of " + std::to_string(shear_distance * 1e3) + " mm");
+    if (hooks.checkpoint && (stop || (hooks.checkpoint_due && hooks.checkpoint_due())))
+      hooks.checkpoint(progress_state());
+    if (stop)
+      throw ShearInterrupted("interrupted at a shear distance of " + std::to_string(shear_distance * 1e3) + " mm");
     sim.step();
   }
   summary.steps = sim.step_count() - first_step;

@@ -15,18 +15,18 @@
 namespace pendular {
 
 struct ShearCellGeometry {
-  double diameter = 46e-3;              // m, inner diameter (paper)
-  double lower_height = 15e-3;          // m, fixed lower ring; its top is the shear plane
-  double upper_sample_height = 10e-3;   // m, sample thickness above the shear plane (paper: about 10 mm)
-  double upper_ring_height = 25e-3;     // m, tall enough to hold the loose deposit
+  double diameter = 46e-3;             // m, inner diameter (paper)
+  double lower_height = 15e-3;         // m, fixed lower ring; its top is the shear plane
+  double upper_sample_height = 10e-3;  // m, sample thickness above the shear plane (paper: about 10 mm)
+  double upper_ring_height = 25e-3;    // m, tall enough to hold the loose deposit
   double area() const;
 };
 
 struct GrainMaterial {
   SizeDistribution sizes;
-  double density = 2500;             // kg/m^3
-  ContactLawParameters grain_law;    // k_n, e_n, mu (mu = the shear value; consolidation runs at 0)
-  double wall_friction = 0.4;        // grain-wall (the manifests set it; the reproduction uses 0, docs/physics.md)
+  double density = 2500;           // kg/m^3
+  ContactLawParameters grain_law;  // k_n, e_n, mu (mu = the shear value; consolidation runs at 0)
+  double wall_friction = 0.4;      // grain-wall (the manifests set it; the reproduction uses 0, docs/physics.md)
   LiquidProperties liquid;
 };
 
@@ -36,12 +36,12 @@ struct PreparationSpec {
   double water_content = 0;           // w = m_w / m_s
   double consolidation_stress = 300;  // Pa, on the lid while consolidating
   double target_solid_fraction = 0.6;
-  double time_step = 1e-6;            // s
-  double skin_fraction = 0.05;        // Verlet skin over the number-mean diameter
+  double time_step = 1e-6;      // s
+  double skin_fraction = 0.05;  // Verlet skin over the number-mean diameter
   std::uint64_t seed = 1;
-  std::size_t grains = 0;             // 0: as many as fill the sample height at the target solid fraction
+  std::size_t grains = 0;  // 0: as many as fill the sample height at the target solid fraction
   double placement_solid_fraction = 0.35;
-  double deposition_drag = 50;        // 1/s, see SimulationSettings::background_damping
+  double deposition_drag = 50;  // 1/s, see SimulationSettings::background_damping
   SettleSettings deposition{1e-4, 2.0, 1e-3};
   double max_consolidation_time = 0.5;  // s
   // The lid lands on the highest grains with the whole load: for soft contacts (k_n = 500 N/m at
@@ -50,19 +50,19 @@ struct PreparationSpec {
   // the lid then rests on one column of grains and overlaps grow past any bound; see
   // tests/bench/README.md, speed/accuracy study).
   double consolidation_overlap_bound = 0.10;  // of the smaller radius
-  double lid_mass = 0;                // kg; 0: a tenth of the grains' total mass (light enough to follow dilation)
+  double lid_mass = 0;  // kg; 0: a tenth of the grains' total mass (light enough to follow dilation)
 };
 
 // What preparation leaves: the grains at rest under the lid, their bonds, and how it went.
 struct PreparedSample {
   Particles particles;
   std::vector<BondRecord> bonds;
-  double water_volume = 0;        // m^3
-  double lid_height = 0;          // m, lid above the floor
-  double solid_fraction = 0;      // between floor and lid
-  bool reached_target = false;    // phi >= target before max_consolidation_time
-  double coordination = 0;        // wet z after consolidation
-  AttributionReport attribution;  // at the attribution step, before consolidation
+  double water_volume = 0;                             // m^3
+  double lid_height = 0;                               // m, lid above the floor
+  double solid_fraction = 0;                           // between floor and lid
+  bool reached_target = false;                         // phi >= target before max_consolidation_time
+  double coordination = 0;                             // wet z after consolidation
+  AttributionReport attribution;                       // at the attribution step, before consolidation
   double deposition_time = 0, consolidation_time = 0;  // s simulated
 };
 
@@ -71,10 +71,10 @@ using PhaseProgress = std::function<void(const char* phase, double simulated_tim
 // Where an interrupted preparation stands, at one of its checks: enough to finish it exactly as an
 // uninterrupted preparation would.
 struct PreparationProgress {
-  int phase = 1;                   // 1: deposition, 2: consolidation (after the attribution)
+  int phase = 1;  // 1: deposition, 2: consolidation (after the attribution)
   SimulationState simulation;
-  double deposition_time = 0;      // s, phase 2 only
-  AttributionReport attribution;   // phase 2 only
+  double deposition_time = 0;     // s, phase 2 only
+  AttributionReport attribution;  // phase 2 only
 };
 
 class PreparationInterrupted : public std::runtime_error {
@@ -91,10 +91,10 @@ struct DepositedBed {
 
 struct PreparationHooks {
   PhaseProgress progress;
-  std::function<void(const DepositedBed&)> deposited;             // once the deposition has settled
-  std::function<bool()> checkpoint_due;                           // asked at every check of either phase
+  std::function<void(const DepositedBed&)> deposited;  // once the deposition has settled
+  std::function<bool()> checkpoint_due;                // asked at every check of either phase
   std::function<void(const PreparationProgress&)> checkpoint;
-  std::function<bool()> stop_requested;                           // SIGINT/SIGTERM: checkpoint, then PreparationInterrupted
+  std::function<bool()> stop_requested;  // SIGINT/SIGTERM: checkpoint, then PreparationInterrupted
 };
 
 PreparedSample prepare_sample(const PreparationSpec& spec, const PhaseProgress& progress = {});
@@ -106,14 +106,14 @@ PreparedSample prepare_sample(const PreparationSpec& spec, const PreparationHook
                               const PreparationProgress* resume = nullptr, const DepositedBed* bed = nullptr);
 
 struct ShearSpec {
-  double confining_stress = 300;      // Pa, N / S on the lid
-  double velocity = 0.02;             // m/s of the upper ring (the lid rides free on the grains)
-  double distance = 5e-3;             // m of shear displacement
-  double time_step = 1e-6;            // s
+  double confining_stress = 300;  // Pa, N / S on the lid
+  double velocity = 0.02;         // m/s of the upper ring (the lid rides free on the grains)
+  double distance = 5e-3;         // m of shear displacement
+  double time_step = 1e-6;        // s
   Redistribution method = Redistribution::global;
-  double bond_removal_fraction = 0;   // paper Fig. 17
+  double bond_removal_fraction = 0;  // paper Fig. 17
   std::uint64_t seed = 1;
-  double relax_time = 10e-3;          // s under the case's load before the ring moves, at least
+  double relax_time = 10e-3;  // s under the case's load before the ring moves, at least
   // ... and then on, in windows of 1 ms, until the sample is at rest under the load (two windows in
   // a row with the grains' mean push on the lid within 2 % of it and the lid sinking slower than a
   // quarter of the shear velocity), for at most max_relax_time. Consolidation stops the moment phi
@@ -122,8 +122,8 @@ struct ShearSpec {
   // check stopped it. "A quarter", not less: with the viscous tangential law (docs/physics.md,
   // "Tangential force") a loaded bed keeps creeping at a few mm/s (the paper's cell still sank at
   // 4 mm/s on average after 0.2 s, with its push within 0.01 % of the load).
-  double max_relax_time = 0.2;        // s
-  double record_interval = 2e-5;      // m of shear distance between records
+  double max_relax_time = 0.2;             // s
+  double record_interval = 2e-5;           // m of shear distance between records
   std::vector<double> snapshot_distances;  // m
   double control_volume_half_height = 0;   // m around the shear plane; 0: two mean diameters
   // The run stops (SimulationFault) when the grains' push on the lid, averaged over the last
@@ -142,15 +142,15 @@ struct ShearSpec {
 
 // One row of the time series, measured at the walls as the experiments do (docs/physics.md).
 struct ShearRecord {
-  double time = 0;              // s since the ring started
-  double shear_distance = 0;    // m, ring displacement
-  double tau = 0;               // Pa, -F_x(grains on the upper ring) / S: the pull on the upper part
-  double sigma = 0;             // Pa, N / S + weight of the grains above the shear plane / S
-  double lid_height = 0;        // m
-  double lid_stress = 0;        // Pa, what the grains push the lid up with, / S (equals N / S at rest)
-  double plane_stress = 0;      // Pa, (floor + lower-ring vertical reactions - weight below the plane) / S
+  double time = 0;            // s since the ring started
+  double shear_distance = 0;  // m, ring displacement
+  double tau = 0;             // Pa, -F_x(grains on the upper ring) / S: the pull on the upper part
+  double sigma = 0;           // Pa, N / S + weight of the grains above the shear plane / S
+  double lid_height = 0;      // m
+  double lid_stress = 0;      // Pa, what the grains push the lid up with, / S (equals N / S at rest)
+  double plane_stress = 0;    // Pa, (floor + lower-ring vertical reactions - weight below the plane) / S
   double solid_fraction = 0;
-  double kinetic_energy = 0;    // J
+  double kinetic_energy = 0;  // J
   double z_contact_compressive = 0, z_contact_tensile = 0, z_gap = 0;
   double gap_bond_fraction = 0;
   std::array<double, 6> contact_stress{};  // Pa, xx yy zz xy xz yz over the control volume (Eq. stress_tensor)
@@ -171,7 +171,7 @@ struct ShearSummary {
 // Where a shear run stands between two steps: enough to continue it bit for bit.
 struct ShearProgress {
   SimulationState simulation;
-  double next_record = 0;          // m of shear distance
+  double next_record = 0;  // m of shear distance
   std::size_t next_snapshot = 0;
   Vec3 ring_start = Vec3::Zero();  // ring displacement when it started to move
   double start_time = 0;           // s, simulation time when it started to move

@@ -12,15 +12,15 @@ namespace pendular {
 
 struct StandardBedSpec {
   std::size_t particles = 10000;
-  double box_side = 46e-3;  // m, the paper's cell diameter as a square
-  double density = 2500;    // kg/m^3
+  double box_side = 46e-3;   // m, the paper's cell diameter as a square
+  double density = 2500;     // kg/m^3
   ContactLawParameters law;  // k_n 1e3 N/m, e_n 0.3, mu 0.4, the spring law
   // 1, 1.5 and 2 mm at 20/30/50 % by volume.
   SizeDistribution mix{{{1.0e-3, 0.2}, {1.5e-3, 0.3}, {2.0e-3, 0.5}}, FractionBasis::volume};
   std::uint64_t seed = 1;
   double placement_solid_fraction = 0.35;  // how loosely grains are dropped
-  double time_step = 1e-6;                // s, the timed phase (paper)
-  double skin_fraction = 0.02;           // Verlet skin over the mean diameter (tuned: tests/bench/README.md)
+  double time_step = 1e-6;                 // s, the timed phase (paper)
+  double skin_fraction = 0.02;             // Verlet skin over the mean diameter (tuned: tests/bench/README.md)
   // Settling only: a time step at this fraction of the stability guide, and a drag capping the fall
   // speed at g / settle_drag (about 0.2 m/s) so that impacts stay well inside the overlap bound.
   double settle_time_step_fraction = 0.5;

@@ -55,7 +55,8 @@ int main(int argc, char** argv) {
       }
   scene.cell = CellOutline{radius, lower, 25e-3, 2e-3, height_sample};
   scene.label = "render bench";
-  fmt::print("render bench: {} grains, {} pairs, {}x{} (supersampled 2x)\n", scene.position.size(), scene.pairs.size(), width, height);
+  fmt::print("render bench: {} grains, {} pairs, {}x{} (supersampled 2x)\n", scene.position.size(), scene.pairs.size(),
+             width, height);
   auto time = [&](const char* what, auto&& draw) {
     const auto t0 = std::chrono::steady_clock::now();
     const Image image = draw();

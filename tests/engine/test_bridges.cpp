@@ -1,8 +1,8 @@
-#include <catch2/catch.hpp>
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
-#include <vector>
 #include <map>
+#include <vector>
 
 #include "engine/observables.hpp"
 #include "engine/scenes/deposition.hpp"
@@ -71,7 +71,7 @@ TEST_CASE("a bond ruptures exactly at delta_max, kept across many neighbor-list 
       const double gap = pair_gap(sim);
       const bool bonded = sim.liquid()->bond_count() == 1;
       if (gap <= rupture) {
-        REQUIRE(bonded);  // never lost early, whatever the rebuilds did
+        REQUIRE(bonded);                                           // never lost early, whatever the rebuilds did
         if (gap > 0.0) REQUIRE(sim.pair_normal_force()[0] < 0.0);  // attracts across the gap
       } else {
         REQUIRE_FALSE(bonded);  // breaks on the very step the gap passes delta_max
@@ -179,8 +179,10 @@ TEST_CASE("attribution: bond volumes span a factor 8 and rupture distances a fac
     // Every bond lies within its rupture distance (the fixed point is self-consistent).
     REQUIRE(gap <= bonds.bridges.rupture_gap[q]);
     if (gap > 0.0) continue;  // compare touching pairs, whose l_ij = d_i/2 + d_j/2 up to a tiny overlap
-    if (p.radius[i] < 0.75e-3 && p.radius[j] < 0.75e-3) small_volume = bonds.volume[q], small_rupture = bonds.bridges.rupture_gap[q];
-    if (p.radius[i] > 0.75e-3 && p.radius[j] > 0.75e-3) large_volume = bonds.volume[q], large_rupture = bonds.bridges.rupture_gap[q];
+    if (p.radius[i] < 0.75e-3 && p.radius[j] < 0.75e-3)
+      small_volume = bonds.volume[q], small_rupture = bonds.bridges.rupture_gap[q];
+    if (p.radius[i] > 0.75e-3 && p.radius[j] > 0.75e-3)
+      large_volume = bonds.volume[q], large_rupture = bonds.bridges.rupture_gap[q];
   }
   REQUIRE(small_volume > 0.0);
   REQUIRE(large_volume > 0.0);
@@ -295,7 +297,8 @@ TEST_CASE("liquid is conserved under shear, both methods, and they give nearly t
 
 TEST_CASE("half the bonds removed at random keeps the water on the grains", "[bridges]") {
   Simulation sim = settled_bimodal_bed(300, 41);
-  sim.wet(water_volume_for_content(0.01, sim.particles().total_mass(), 1000.0), LiquidProperties{}, Redistribution::local);
+  sim.wet(water_volume_for_content(0.01, sim.particles().total_mass(), 1000.0), LiquidProperties{},
+          Redistribution::local);
   const std::size_t before = sim.liquid()->bond_count();
   const std::size_t removed = sim.remove_bonds_at_random(0.5, 7);
   CHECK(removed == (before + 1) / 2);
@@ -308,7 +311,8 @@ TEST_CASE("half the bonds removed at random keeps the water on the grains", "[br
 
 TEST_CASE("bond classes: z = z^{c+} + z^{c-} + z^- counts every bond once", "[bridges]") {
   Simulation sim = settled_bimodal_bed(300, 41);
-  sim.wet(water_volume_for_content(0.01, sim.particles().total_mass(), 1000.0), LiquidProperties{}, Redistribution::global);
+  sim.wet(water_volume_for_content(0.01, sim.particles().total_mass(), 1000.0), LiquidProperties{},
+          Redistribution::global);
   sim.run(200);
   const BondCounts counts = bond_counts(sim);
   CHECK(counts.bonds() == sim.liquid()->bond_count());
@@ -319,7 +323,8 @@ TEST_CASE("bond classes: z = z^{c+} + z^{c-} + z^- counts every bond once", "[br
 
 TEST_CASE("liquid lost between steps stops the run, naming the step and the grain", "[bridges][faults]") {
   Simulation sim = settled_bimodal_bed(300, 41);
-  sim.wet(water_volume_for_content(0.01, sim.particles().total_mass(), 1000.0), LiquidProperties{}, Redistribution::local);
+  sim.wet(water_volume_for_content(0.01, sim.particles().total_mass(), 1000.0), LiquidProperties{},
+          Redistribution::local);
   for (int s = 0; s < 150; ++s) sim.step();  // a healthy run passes its checks
   // Liquid that vanished from grain 17 (as a corrupted restart or a redistribution bug would lose it).
   sim.particles().free_liquid[17] = -1e-3 * sim.liquid()->water_volume;

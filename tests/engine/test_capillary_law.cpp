@@ -13,7 +13,8 @@ TEST_CASE("Eq. cohesion-law, equal radii, theta = 0", "[capillary]") {
   const LiquidProperties water;
   // Contact: -2.287079e-4 (e^0.517762 + 0.069711) = -2.287079e-4 * 1.747933 = -3.997766e-4 N.
   CHECK(capillary_force(0.0, 1e-3, 1e-3, 1e-11, water) == Approx(-3.997766484e-4).epsilon(1e-8));
-  CHECK(capillary_force(-2e-6, 1e-3, 1e-3, 1e-11, water) == Approx(-3.997766484e-4).epsilon(1e-8));  // constant in contact
+  CHECK(capillary_force(-2e-6, 1e-3, 1e-3, 1e-11, water) ==
+        Approx(-3.997766484e-4).epsilon(1e-8));  // constant in contact
   // Gap 50 um, delta* = 0.05: e^(-12.629690 * 0.05 + 0.517762) = e^-0.113723 = 0.892500; -2.287079e-4 * 0.962211.
   CHECK(capillary_force(5e-5, 1e-3, 1e-3, 1e-11, water) == Approx(-2.200665919e-4).epsilon(1e-8));
   // Rupture at V_b^(1/3) = 2.154435e-4 m: just inside attracts, just beyond is zero.
@@ -72,7 +73,7 @@ TEST_CASE("the bond loop's exponential is within 2 ulp of std::exp on x <= 0", "
     const double ulp = std::nextafter(expected, 2.0) - expected;
     worst_ulps = std::max(worst_ulps, std::abs(exp_of_nonpositive(x) - expected) / ulp);
   };
-  for (int k = 0; k <= 700000; ++k) check(-0.001 * k);         // the range reduction's every branch
+  for (int k = 0; k <= 700000; ++k) check(-0.001 * k);               // the range reduction's every branch
   for (int k = 0; k <= 1000; ++k) check(-std::ldexp(1.0, -k / 20));  // tiny arguments, down to 2^-50
   for (int k = 0; k <= 4000; ++k) check(-0.5 * std::log(2.0) * (1.0 + 1e-4 * (k - 2000)));  // near |r| = ln 2 / 2
   CHECK(worst_ulps <= 2.0);

@@ -35,7 +35,7 @@ CollisionOutcome collide(double restitution, double dt) {
 TEST_CASE("head-on collision restores e_n and lasts pi / omega_d", "[collision]") {
   const double radius = 1e-3, k = 1e3;
   const double m_eff = 0.5 * sphere_mass(radius);  // 5.236e-6 kg
-  const double dt = 1e-6;                           // about 1/230 of the contact time
+  const double dt = 1e-6;                          // about 1/230 of the contact time
   for (const double e : {0.1, 0.5, 0.9}) {
     CAPTURE(e);
     const CollisionOutcome out = collide(e, dt);

@@ -94,7 +94,8 @@ TEST_CASE("spring law: static friction from the history, Coulomb beyond it", "[c
   }
   SECTION("a history off the tangent plane is turned into it, keeping its length") {
     // (5e-6, 5e-6, 0) with n = x: length 7.0711e-6 m, turned onto y; f_t = 285.714 * 7.0711e-6 = 2.0203e-3 N.
-    const PairForce f = evaluate_contact(law, m_eff, Vec3::UnitX(), -1e-5, Vec3::Zero(), 0.0, dt, dt, Vec3(5e-6, 5e-6, 0));
+    const PairForce f =
+        evaluate_contact(law, m_eff, Vec3::UnitX(), -1e-5, Vec3::Zero(), 0.0, dt, dt, Vec3(5e-6, 5e-6, 0));
     CHECK(f.history.x() == 0.0);
     CHECK(f.history.y() == Approx(7.0710678e-6));
     CHECK(f.force_on_first.y() == Approx(2.0203051e-3));

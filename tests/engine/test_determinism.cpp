@@ -1,5 +1,5 @@
-#include <catch2/catch.hpp>
 #include <omp.h>
+#include <catch2/catch.hpp>
 
 #include <cstring>
 
@@ -20,11 +20,10 @@ std::vector<Vec3> falling_grains(int threads) {
   SimulationSettings settings;
   settings.time_step = 4e-6;
   settings.skin = 1e-4;
-  std::vector<Wall> walls{Wall::make_plane(Vec3::Zero(), Vec3::UnitZ(), law),
-                          Wall::make_plane(Vec3::Zero(), Vec3::UnitX(), law),
-                          Wall::make_plane(Vec3(side, 0, 0), -Vec3::UnitX(), law),
-                          Wall::make_plane(Vec3::Zero(), Vec3::UnitY(), law),
-                          Wall::make_plane(Vec3(0, side, 0), -Vec3::UnitY(), law)};
+  std::vector<Wall> walls{
+      Wall::make_plane(Vec3::Zero(), Vec3::UnitZ(), law), Wall::make_plane(Vec3::Zero(), Vec3::UnitX(), law),
+      Wall::make_plane(Vec3(side, 0, 0), -Vec3::UnitX(), law), Wall::make_plane(Vec3::Zero(), Vec3::UnitY(), law),
+      Wall::make_plane(Vec3(0, side, 0), -Vec3::UnitY(), law)};
   settings.background_damping = 30;
   settings.min_parallel_grains = 0;  // small scene, but every loop must really run on `threads` threads
   Simulation sim(std::move(grains), InteractionTable::uniform(law), walls, settings);
@@ -69,11 +68,10 @@ TEST_CASE("a captured state continues bit for bit, dry and wet with either metho
     const double side = 10e-3;
     const ContactLawParameters law{1e3, 0.3, 0.4};
     const SimulationSettings settings = often_rebuilt();
-    std::vector<Wall> walls{Wall::make_plane(Vec3::Zero(), Vec3::UnitZ(), law),
-                            Wall::make_plane(Vec3::Zero(), Vec3::UnitX(), law),
-                            Wall::make_plane(Vec3(side, 0, 0), -Vec3::UnitX(), law),
-                            Wall::make_plane(Vec3::Zero(), Vec3::UnitY(), law),
-                            Wall::make_plane(Vec3(0, side, 0), -Vec3::UnitY(), law)};
+    std::vector<Wall> walls{
+        Wall::make_plane(Vec3::Zero(), Vec3::UnitZ(), law), Wall::make_plane(Vec3::Zero(), Vec3::UnitX(), law),
+        Wall::make_plane(Vec3(side, 0, 0), -Vec3::UnitX(), law), Wall::make_plane(Vec3::Zero(), Vec3::UnitY(), law),
+        Wall::make_plane(Vec3(0, side, 0), -Vec3::UnitY(), law)};
     Simulation original(random_grains(200, side, 20e-3, 35), InteractionTable::uniform(law), walls, settings);
     original.run(mode == 3 ? 20000 : 3000);  // a settling heap (mode 3: settled, so that many contacts exist)
     if (mode > 0)
@@ -164,7 +162,8 @@ TEST_CASE("tangential histories belong to their contacts, not to list slots", "[
   const double side = 10e-3;
   const ContactLawParameters law{1e3, 0.3, 0.4};
   const SimulationSettings settings = often_rebuilt();
-  std::vector<Wall> walls{Wall::make_plane(Vec3::Zero(), Vec3::UnitZ(), law), Wall::make_plane(Vec3::Zero(), Vec3::UnitX(), law),
+  std::vector<Wall> walls{Wall::make_plane(Vec3::Zero(), Vec3::UnitZ(), law),
+                          Wall::make_plane(Vec3::Zero(), Vec3::UnitX(), law),
                           Wall::make_plane(Vec3(side, 0, 0), -Vec3::UnitX(), law)};
   Simulation sim(random_grains(200, side, 20e-3, 35), InteractionTable::uniform(law), walls, settings);
   sim.run(40000);  // 0.16 s: the heap has landed

@@ -75,9 +75,7 @@ TEST_CASE("Verlet list equals brute force for a moving polydisperse system", "[n
   check_against_brute_force(false);
 }
 
-TEST_CASE("Verlet list equals brute force with periodic x and y", "[neighbors]") {
-  check_against_brute_force(true);
-}
+TEST_CASE("Verlet list equals brute force with periodic x and y", "[neighbors]") { check_against_brute_force(true); }
 
 TEST_CASE("a short periodic direction never lists a pair twice", "[neighbors]") {
   // Box only two cells wide: the stencil must deduplicate wrapped cells.

@@ -90,7 +90,8 @@ Scene random_pairs(std::size_t pairs, std::size_t law_count, bool periodic, std:
     // must turn them into the tangent plane); a fifth of the pairs have none.
     const ContactLaw& law = s.contact_laws[l];
     const double cap_length = law.friction * law.normal_stiffness * std::max(0.0, -gap) / law.tangential_stiffness;
-    const Vec3 h = p % 5 == 1 ? Vec3(Vec3::Zero()) : Vec3(1.5 * fraction(rng) * cap_length * Vec3(unit(rng), unit(rng), unit(rng)));
+    const Vec3 h = p % 5 == 1 ? Vec3(Vec3::Zero())
+                              : Vec3(1.5 * fraction(rng) * cap_length * Vec3(unit(rng), unit(rng), unit(rng)));
     s.history.x.push_back(h.x()), s.history.y.push_back(h.y()), s.history.z.push_back(h.z());
   }
   return s;
@@ -134,18 +135,23 @@ void check_against_scalar_law(const Scene& s, bool parallel) {
     const Vec3 d = s.frame.wrap(s.position[j] - s.position[i]);
     const Vec3 n = d.normalized();
     const double gap = d.norm() - s.radius[i] - s.radius[j];
-    const Vec3 u = (s.velocity[j] - s.radius[j] * s.spin[j].cross(n)) - (s.velocity[i] + s.radius[i] * s.spin[i].cross(n));
+    const Vec3 u =
+        (s.velocity[j] - s.radius[j] * s.spin[j].cross(n)) - (s.velocity[i] + s.radius[i] * s.spin[i].cross(n));
     const ContactLaw& law = s.contact_laws[s.law[p]];
-    const PairForce f = evaluate_contact(law, s.effective_mass[p], n, gap, u, 0.0, s.time_step, s.time_step, s.history.at(p));
-    INFO("pair " << p << ", gap " << gap);    INFO("pair " << p << ", gap " << gap);
+    const PairForce f =
+        evaluate_contact(law, s.effective_mass[p], n, gap, u, 0.0, s.time_step, s.time_step, s.history.at(p));
+    INFO("pair " << p << ", gap " << gap);
+    INFO("pair " << p << ", gap " << gap);
     // Both are the same arithmetic in another order: agreement to round-off of the largest term, plus
     // k_n times the gap's own round-off (1e-15 m, checked below; the gap is a difference of millimetres).
-    const double scale = 1e-12 * (std::abs(f.normal_force) + f.force_on_first.norm() + 1e-12) + law.normal_stiffness * 1e-15;
+    const double scale =
+        1e-12 * (std::abs(f.normal_force) + f.force_on_first.norm() + 1e-12) + law.normal_stiffness * 1e-15;
     CHECK(std::abs(out.gap[p] - gap) <= 1e-15);
     CHECK((out.force(p) - f.force_on_first).norm() <= scale);
     CHECK((out.torque_axis(p) - f.torque_axis).norm() <= scale);
     CHECK(std::abs(out.normal_force[p] - f.normal_force) <= scale);
-    if (s.tangential == TangentialLaw::spring) CHECK((after.at(p) - f.history).norm() <= 1e-12 * (f.history.norm() + 1e-12));
+    if (s.tangential == TangentialLaw::spring)
+      CHECK((after.at(p) - f.history).norm() <= 1e-12 * (f.history.norm() + 1e-12));
     if (gap < 0.0) {
       ++touching;
       const Vec3 t = f.torque_axis.cross(n);  // n x f_t crossed with n again: f_t itself
@@ -167,7 +173,9 @@ TEST_CASE("the vectorized pair kernel gives the scalar contact law pair by pair"
   for (const auto& entry : tangential_laws) {  // every registered law
     const TangentialLaw law = entry.law;
     INFO("tangential law " << keyword_of(law));
-    SECTION(std::string(keyword_of(law)) + ", one law") { check_against_scalar_law(random_pairs(1003, 1, false, 5, law), false); }
+    SECTION(std::string(keyword_of(law)) + ", one law") {
+      check_against_scalar_law(random_pairs(1003, 1, false, 5, law), false);
+    }
     SECTION(std::string(keyword_of(law)) + ", a table of laws") {
       check_against_scalar_law(random_pairs(1003, 3, false, 6, law), false);
     }
@@ -218,8 +226,8 @@ Rows random_rows(std::size_t grains, std::uint32_t seed) {
   r.pairs.resize(pairs);
   for (std::size_t p = 0; p < pairs; ++p) {
     const bool apart = p % 3 == 0;
-    for (auto* column : {&r.pairs.force_x, &r.pairs.force_y, &r.pairs.force_z, &r.pairs.axis_x, &r.pairs.axis_y,
-                         &r.pairs.axis_z})
+    for (auto* column :
+         {&r.pairs.force_x, &r.pairs.force_y, &r.pairs.force_z, &r.pairs.axis_x, &r.pairs.axis_y, &r.pairs.axis_z})
       (*column)[p] = apart ? 0.0 : 1e-3 * unit(rng);
   }
   // Incoming lists: for each grain, the pairs naming it as partner, in pair order.
@@ -273,8 +281,8 @@ TEST_CASE("pairs taken in blocks give the bits of one pass", "[kernel][determini
     const TangentialHistory history_whole = s.history_after;
     double worst_blocks = -1.0;
     for (std::size_t begin = 0, size = 1; begin < in.pairs; begin += size, size = 2 * size + 1)
-      worst_blocks =
-          std::max(worst_blocks, evaluate_pair_contacts(in, blocks, begin, std::min(in.pairs, begin + size)).worst_excess);
+      worst_blocks = std::max(worst_blocks,
+                              evaluate_pair_contacts(in, blocks, begin, std::min(in.pairs, begin + size)).worst_excess);
     CHECK(worst_blocks == worst_whole);
     CHECK(same_bits(whole.force_x, blocks.force_x));
     CHECK(same_bits(whole.force_y, blocks.force_y));
@@ -311,8 +319,7 @@ TEST_CASE("pairs taken in blocks give the bits of one pass", "[kernel][determini
     CHECK(same_bits(flat(torque_whole), flat(torque_threads)));
     // And the sums are the sums: body force plus +f as owner, -f as partner; torque r x (axes).
     std::vector<Vec3> force(n), axes(n, Vec3::Zero());
-    for (std::size_t i = 0; i < n; ++i)
-      force[i] = r.mass[i] * (in.gravity - drag * r.velocity[i]) + r.applied[i];
+    for (std::size_t i = 0; i < n; ++i) force[i] = r.mass[i] * (in.gravity - drag * r.velocity[i]) + r.applied[i];
     for (std::size_t i = 0; i < n; ++i)
       for (Index p = r.first[i]; p < r.first[i + 1]; ++p) {
         force[i] += r.pairs.force(p), force[r.partner[p]] -= r.pairs.force(p);
@@ -347,8 +354,8 @@ TEST_CASE("the wet kernel adds the bridges' force to bonded pairs within rupture
   CapillaryColumns columns;  // as the engine keeps them (engine/bridges.hpp)
   columns.assign(pairs);
   for (std::size_t p = 0; p < pairs; ++p) columns.set(p, law[p]);
-  const CapillaryInput bonds{volume.data(), columns.scaled_exp_b.data(), columns.scaled_c.data(),
-                             columns.decay.data(), columns.rupture_gap.data()};
+  const CapillaryInput bonds{volume.data(), columns.scaled_exp_b.data(), columns.scaled_c.data(), columns.decay.data(),
+                             columns.rupture_gap.data()};
   PairKernelInput in = kernel_input(s);
   PairColumns dry, wet, blocks, threads;
   for (PairColumns* out : {&dry, &wet, &blocks, &threads}) out->resize(pairs);
@@ -384,7 +391,7 @@ TEST_CASE("the wet kernel adds the bridges' force to bonded pairs within rupture
   CHECK(wet_outcome.stretched == expected_beyond);
   CHECK(expected_beyond > 10);  // the scene tests both sides of rupture
   CHECK(attracted > 200);
-  CHECK(touching_bonds > 20);   // and bonds in contact as well as across gaps
+  CHECK(touching_bonds > 20);  // and bonds in contact as well as across gaps
   CHECK(touching_bonds < attracted);
   std::size_t beyond_in_blocks = 0;
   for (std::size_t begin = 0, size = 1; begin < pairs; begin += size, size = 2 * size + 1)

@@ -16,8 +16,8 @@ TEST_CASE("a sphere launched sliding decelerates at mu g, then rolls at 5/7 of i
   SimulationSettings settings;
   settings.time_step = 1e-6;
   settings.skin = 1e-4;
-  Simulation sim(std::move(particles), InteractionTable::uniform(law), {Wall::make_plane(Vec3::Zero(), Vec3::UnitZ(), law)},
-                 settings);
+  Simulation sim(std::move(particles), InteractionTable::uniform(law),
+                 {Wall::make_plane(Vec3::Zero(), Vec3::UnitZ(), law)}, settings);
   // Sliding lasts t = 2 v0 / (7 mu g) = 7.28 ms: v(t) = v0 - mu g t and R omega = (5/2) mu g t meet at 5/7 v0.
   const double sliding_time = 2 * v0 / (7 * mu * g);
   const auto steps_to = [&](double t) { return static_cast<std::size_t>(t / settings.time_step); };

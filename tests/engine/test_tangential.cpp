@@ -15,9 +15,9 @@ namespace {
 constexpr double radius = 1e-3, k_n = 1e3, mu = 0.4, v_normal = 0.1, dt = 1e-7;
 
 struct Rebound {
-  double tangential_velocity;  // of the centre, m/s
-  double spin_speed;           // R omega_y, m/s
-  double normal_velocity;      // m/s, positive away from the plane
+  double tangential_velocity;                                               // of the centre, m/s
+  double spin_speed;                                                        // R omega_y, m/s
+  double normal_velocity;                                                   // m/s, positive away from the plane
   double contact_slip() const { return tangential_velocity - spin_speed; }  // of the contact point
 };
 
@@ -31,8 +31,8 @@ Rebound oblique_impact(double v_t, const ContactLawParameters& law) {
   settings.time_step = dt;
   settings.gravity = Vec3::Zero();
   settings.skin = 0.1 * radius;
-  Simulation sim(std::move(particles), InteractionTable::uniform(law), {Wall::make_plane(Vec3::Zero(), Vec3::UnitZ(), law)},
-                 settings);
+  Simulation sim(std::move(particles), InteractionTable::uniform(law),
+                 {Wall::make_plane(Vec3::Zero(), Vec3::UnitZ(), law)}, settings);
   // The contact lasts pi / omega = pi sqrt(m / k_n) = 0.32 ms; run until well after it ends.
   sim.run(static_cast<std::size_t>(1e-3 / dt));
   const auto& p = sim.particles();
@@ -75,7 +75,8 @@ TEST_CASE("oblique impact, sticking: the viscous law never reverses the slip", "
   CHECK(r.contact_slip() < v_t);
 }
 
-TEST_CASE("oblique impact, gross sliding: the tangential impulse is mu times the normal one", "[contact_law][tangential]") {
+TEST_CASE("oblique impact, gross sliding: the tangential impulse is mu times the normal one",
+          "[contact_law][tangential]") {
   // Far above the sliding limit (v_t / v_n = 10 / (mu (1 + e)) keeps the contact point sliding all
   // through), f_t = mu f_e at every step. The elastic part's impulse is the whole normal impulse
   // m (1 + e) v_n (the dashpot's integrates to gamma_n [delta] = 0 over a contact that starts and ends at
@@ -125,7 +126,8 @@ double slide_on_incline(double angle, TangentialLaw tangential, double time) {
 
 }  // namespace
 
-TEST_CASE("a block on an incline below atan(mu): the spring holds it, the viscous law lets it creep", "[contact_law][tangential]") {
+TEST_CASE("a block on an incline below atan(mu): the spring holds it, the viscous law lets it creep",
+          "[contact_law][tangential]") {
   const double angle = 15.0 * std::numbers::pi / 180.0;  // tan 15 deg = 0.268 < mu = 0.4
   const double time = 0.2;
   const double mass = sphere_mass(radius);
@@ -141,7 +143,8 @@ TEST_CASE("a block on an incline below atan(mu): the spring holds it, the viscou
   CHECK(creep > 20.0 * std::abs(spring));
 }
 
-TEST_CASE("a block on an incline above atan(mu) slides at g (sin a - mu cos a) with either law", "[contact_law][tangential]") {
+TEST_CASE("a block on an incline above atan(mu) slides at g (sin a - mu cos a) with either law",
+          "[contact_law][tangential]") {
   const double angle = 30.0 * std::numbers::pi / 180.0;  // tan 30 deg = 0.577 > mu
   const double time = 0.05;
   const double acceleration = 9.81 * (std::sin(angle) - mu * std::cos(angle));

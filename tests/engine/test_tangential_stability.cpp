@@ -59,7 +59,8 @@ double resting_energy(double eta, std::size_t steps) {
 
 }  // namespace
 
-TEST_CASE("the viscous law's default eta is half its chatter onset in a packing", "[contact_law][tangential][stability]") {
+TEST_CASE("the viscous law's default eta is half its chatter onset in a packing",
+          "[contact_law][tangential][stability]") {
   const double fallback = ContactLawParameters{}.viscous_fraction;
   REQUIRE(fallback == 0.5);
   const double creeping = resting_energy(0.1, 5000), chosen = resting_energy(fallback, 5000),

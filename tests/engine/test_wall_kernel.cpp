@@ -90,7 +90,8 @@ void check_against_scalar_law(bool parallel, TangentialLaw tangential) {
       const Vec3& n = near.normal;
       const Vec3 u = wall.velocity - (before.velocity[i] + r * before.spin[i].cross(n));
       const PairForce f = evaluate_contact(wall.law, before.mass[i], n, gap, u, 0.0, dt, dt, history.at(c));
-      if (tangential == TangentialLaw::spring) CHECK((history_after.at(c) - f.history).norm() <= 1e-9 * (1e-12 + f.history.norm()));
+      if (tangential == TangentialLaw::spring)
+        CHECK((history_after.at(c) - f.history).norm() <= 1e-9 * (1e-12 + f.history.norm()));
       if (std::abs(f.torque_axis.norm() - wall.law.friction * f.elastic_force) < 1e-9 * f.elastic_force) ++capped;
       expected_worst = std::max(expected_worst, -gap / r);
       force += f.force_on_first;
@@ -120,6 +121,8 @@ void check_against_scalar_law(bool parallel, TangentialLaw tangential) {
 TEST_CASE("the vectorized plane-wall loop gives the scalar grain-wall law grain by grain", "[walls][kernel]") {
   for (const auto& entry : tangential_laws) {  // every registered law
     SECTION(std::string(entry.keyword) + ", one thread") { check_against_scalar_law(false, entry.law); }
-    SECTION(std::string(entry.keyword) + ", threads share the candidates") { check_against_scalar_law(true, entry.law); }
+    SECTION(std::string(entry.keyword) + ", threads share the candidates") {
+      check_against_scalar_law(true, entry.law);
+    }
   }
 }

@@ -1,11 +1,11 @@
-#include <catch2/catch.hpp>
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
 
+#include "config/config.hpp"
 #include "config/manifest.hpp"
 #include "experiments/orchestrator.hpp"
-#include "config/config.hpp"
 
 using namespace pendular;
 
@@ -83,15 +83,18 @@ TEST_CASE("the full-scale yield locus of tests/bench is the paper run at one wat
 }
 
 TEST_CASE("what shapes a case: not the wording, the checks or the swept lists, but every setting", "[experiments]") {
-  const std::string base = "experiment: x\npaper: P\ndescription: D\nmaterial: a.yaml\nshear: {velocity: 20 mm/s}\n"
-                           "sweep: {confining_stress: [200 Pa], water_content: [0.01]}\nchecks: [fig10.c_m]\n";
-  const std::string reworded = "experiment: x\npaper: Q\ndescription: E\nmaterial: ../b.yaml\nshear: {velocity: 20 mm/s}\n"
-                               "sweep: {confining_stress: [200 Pa, 400 Pa], water_content: [0.02]}\nchecks: []\n";
+  const std::string base =
+      "experiment: x\npaper: P\ndescription: D\nmaterial: a.yaml\nshear: {velocity: 20 mm/s}\n"
+      "sweep: {confining_stress: [200 Pa], water_content: [0.01]}\nchecks: [fig10.c_m]\n";
+  const std::string reworded =
+      "experiment: x\npaper: Q\ndescription: E\nmaterial: ../b.yaml\nshear: {velocity: 20 mm/s}\n"
+      "sweep: {confining_stress: [200 Pa, 400 Pa], water_content: [0.02]}\nchecks: []\n";
   CHECK(case_inputs(base) == case_inputs(reworded));
   CHECK(case_inputs(base) != case_inputs("experiment: x\nshear: {velocity: 10 mm/s}\n"));
   // A swept method or removal fraction shapes its cases even as a single value.
-  const std::string method_two = "experiment: x\nshear: {velocity: 20 mm/s}\n"
-                                 "sweep: {confining_stress: [200 Pa], water_content: [0.01], method: [2]}\n";
+  const std::string method_two =
+      "experiment: x\nshear: {velocity: 20 mm/s}\n"
+      "sweep: {confining_stress: [200 Pa], water_content: [0.01], method: [2]}\n";
   CHECK(case_inputs(base) != case_inputs(method_two));
 }
 
@@ -114,8 +117,9 @@ TEST_CASE("bad manifests give errors naming file, line, key and what was expecte
              Catch::Contains("shear.velocity: unknown unit 'mm' (expected m/s, mm/s)"));
   CHECK_THAT(manifest_error("stiffness.yaml", "normal_stiffness: 1000 N/m", "normal_stiffness: -1000 N/m"),
              Catch::Contains("contact.normal_stiffness: must be positive"));
-  CHECK_THAT(manifest_error("water.yaml", "water_content: [0.01]", "water_content: [0.01, 0.08]"),
-             Catch::Contains("sweep.water_content: every value must lie in the pendular range 0 <= w < 0.05, got 0.08"));
+  CHECK_THAT(
+      manifest_error("water.yaml", "water_content: [0.01]", "water_content: [0.01, 0.08]"),
+      Catch::Contains("sweep.water_content: every value must lie in the pendular range 0 <= w < 0.05, got 0.08"));
   CHECK_THAT(manifest_error("dt.yaml", "time_step: 2 us, max", "time_step: 50 us, max"),
              Catch::Contains("preparation.time_step: must be positive and at most the stability guide"));
   CHECK_THAT(manifest_error("card.yaml", "simulation-mix.yaml", "no-such-card.yaml"),
@@ -141,7 +145,8 @@ TEST_CASE("analysis manifests name the runs the report and the checks read", "[l
   CHECK(expand_cases(m).empty());
 }
 
-TEST_CASE("a shear time step above the guide loads only when forced, and the stability map sweeps factors of it", "[lab][manifest]") {
+TEST_CASE("a shear time step above the guide loads only when forced, and the stability map sweeps factors of it",
+          "[lab][manifest]") {
   const Manifest map = load_manifest(root / "experiments/stability.yaml", "quick");
   CHECK(map.kind == ManifestKind::stability);
   REQUIRE(map.stability.time_step_factors.size() >= 2);

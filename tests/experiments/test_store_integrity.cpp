@@ -1,5 +1,5 @@
-#include <catch2/catch.hpp>
 #include <hdf5.h>
+#include <catch2/catch.hpp>
 
 #include <filesystem>
 #include <string>
@@ -54,7 +54,8 @@ TEST_CASE("a file pendular wrote opens; one changed after, or never sealed, is r
   SECTION("the digest is the content's: the same content gives the same digest, in another file") {
     const auto twin = fresh("twin");
     write_example(twin);
-    CHECK(store::File::open(path).string_attribute("content_digest") == store::File::open(twin).string_attribute("content_digest"));
+    CHECK(store::File::open(path).string_attribute("content_digest") ==
+          store::File::open(twin).string_attribute("content_digest"));
   }
   SECTION("a dataset edited by 1e-7 relative") {
     edit(path, true);

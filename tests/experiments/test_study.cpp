@@ -4,8 +4,8 @@
 #include <functional>
 #include <map>
 
-#include "config/manifest.hpp"
 #include "config/config.hpp"
+#include "config/manifest.hpp"
 #include "validation/speed_accuracy.hpp"
 
 using namespace pendular;
@@ -24,7 +24,8 @@ std::filesystem::path experiments_dir(const std::string& name) {
   const auto dir = std::filesystem::temp_directory_path() / name / "experiments";
   std::filesystem::create_directories(dir);
   std::filesystem::create_directories(dir.parent_path() / "materials" / "cards");
-  std::filesystem::copy_file(root / "materials/cards/simulation-mix.yaml", dir.parent_path() / "materials/cards/simulation-mix.yaml",
+  std::filesystem::copy_file(root / "materials/cards/simulation-mix.yaml",
+                             dir.parent_path() / "materials/cards/simulation-mix.yaml",
                              std::filesystem::copy_options::overwrite_existing);
   return dir;
 }
@@ -112,8 +113,10 @@ TEST_CASE("the chosen values together are one more scene, unless they are one of
     REQUIRE(text.find(from) != std::string::npos);
     text.replace(text.find(from), from.size(), to);
   };
-  replace("values: [0.5 us, 1 us, 2 us, 4 us, 8 us], chosen: 4 us}", "values: [0.5 us, 1 us, 2 us, 4 us, 8 us], chosen: 8 us}");
-  replace("values: [0.005 mm, 0.02 mm, 0.1 mm, 0.4 mm], chosen: 0.1 mm}", "values: [0.005 mm, 0.02 mm, 0.1 mm, 0.4 mm], chosen: 0.02 mm}");
+  replace("values: [0.5 us, 1 us, 2 us, 4 us, 8 us], chosen: 4 us}",
+          "values: [0.5 us, 1 us, 2 us, 4 us, 8 us], chosen: 8 us}");
+  replace("values: [0.005 mm, 0.02 mm, 0.1 mm, 0.4 mm], chosen: 0.1 mm}",
+          "values: [0.005 mm, 0.02 mm, 0.1 mm, 0.4 mm], chosen: 0.02 mm}");
   replace("values: [46 mm, 30 mm, 20 mm, 14 mm], chosen: 20 mm}", "values: [46 mm, 30 mm, 20 mm, 14 mm]}");
   const auto dir = experiments_dir("pendular-study-chosen");
   std::ofstream(dir / "one.yaml") << text;
@@ -125,7 +128,8 @@ TEST_CASE("the chosen values together are one more scene, unless they are one of
   CHECK(flagged == 1);
   for (const auto& s : one_settings)
     if (s.combined) CHECK(s.slug == "time_step-8us");
-  replace("values: [8 mm, 6 mm, 4 mm, 3 mm, 2 mm], chosen: 4 mm}", "values: [8 mm, 6 mm, 4 mm, 3 mm, 2 mm], chosen: 3 mm}");
+  replace("values: [8 mm, 6 mm, 4 mm, 3 mm, 2 mm], chosen: 4 mm}",
+          "values: [8 mm, 6 mm, 4 mm, 3 mm, 2 mm], chosen: 3 mm}");
   std::ofstream(dir / "two.yaml") << text;
   const Manifest two = load_manifest(dir / "two.yaml", "paper");
   const auto two_settings = expand_study(two);
@@ -141,11 +145,13 @@ TEST_CASE("the chosen values together are one more scene, unless they are one of
 TEST_CASE("a bad study names the knob at fault", "[lab][study]") {
   const std::string typo = study_error("key: shear.velocity", "key: shear.velocty");
   CHECK_THAT(typo, Catch::Contains("study.knobs") && Catch::Contains("velocty"));
-  const std::string too_large = study_error("values: [0.5 us, 1 us, 2 us, 4 us, 8 us]", "values: [0.5 us, 4 us, 20 us]");
+  const std::string too_large =
+      study_error("values: [0.5 us, 1 us, 2 us, 4 us, 8 us]", "values: [0.5 us, 4 us, 20 us]");
   CHECK_THAT(too_large, Catch::Contains("shear.time_step = 20 us") && Catch::Contains("stability guide"));
   const std::string no_section = study_error("key: shear.velocity", "key: shearing.velocity");
   CHECK_THAT(no_section, Catch::Contains("no such section"));
-  const std::string with_count = study_error("shear.time_step: [1 us, 1.414 us, 2 us, 2.828 us, 4 us]", "shear.time_step: [1 us]");
+  const std::string with_count =
+      study_error("shear.time_step: [1 us, 1.414 us, 2 us, 2.828 us, 4 us]", "shear.time_step: [1 us]");
   CHECK_THAT(with_count, Catch::Contains("one value per value of the knob"));
   const std::string chosen = study_error("chosen: 20 mm}", "chosen: 25 mm}");
   CHECK_THAT(chosen, Catch::Contains("chosen") && Catch::Contains("one of the knob's values"));
@@ -165,11 +171,13 @@ TEST_CASE("every shear manifest's quick profile uses the values the study chose"
     for (std::size_t k = 0; k < study.study.knobs.size(); ++k) {
       const StudyKnob& knob = study.study.knobs[k];
       if (knob.chosen.empty()) {  // measured, not chosen: the quick profile keeps the paper profile's value
-        INFO(entry.path().filename().string() << ": " << knob.key << " is not the study's to choose; quick must keep paper's");
+        INFO(entry.path().filename().string()
+             << ": " << knob.key << " is not the study's to choose; quick must keep paper's");
         CHECK(knob_fields().at(knob.key)(quick) == Approx(knob_fields().at(knob.key)(paper)).epsilon(1e-9));
         continue;
       }
-      const std::size_t v = static_cast<std::size_t>(std::find(knob.values.begin(), knob.values.end(), knob.chosen) - knob.values.begin());
+      const std::size_t v = static_cast<std::size_t>(std::find(knob.values.begin(), knob.values.end(), knob.chosen) -
+                                                     knob.values.begin());
       const Manifest chosen = study_setting_manifest(study, StudySetting{"probe", {k}, {v}});
       INFO(entry.path().filename().string() << ": " << knob.key << " should be " << knob.chosen);
       if (knob.key == "record.interval")  // finer records cost little and lose nothing (Fig. 9 needs its rise)

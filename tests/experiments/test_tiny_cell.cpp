@@ -55,9 +55,9 @@ TEST_CASE("a tiny wet shear cell runs end to end and stores every dataset", "[la
   CHECK_FALSE(file.string_attribute("material_card").empty());
   CHECK_FALSE(file.string_attribute("pendular_git_revision").empty());
   const store::Group series = file.open_group("series");
-  for (const char* name : {"time", "shear_distance", "tau", "sigma", "lid_height", "lid_stress", "plane_stress",
-                           "solid_fraction", "kinetic_energy", "z_contact_compressive", "z_contact_tensile", "z_gap",
-                           "gap_bond_fraction", "contact_stress"})
+  for (const char* name :
+       {"time", "shear_distance", "tau", "sigma", "lid_height", "lid_stress", "plane_stress", "solid_fraction",
+        "kinetic_energy", "z_contact_compressive", "z_contact_tensile", "z_gap", "gap_bond_fraction", "contact_stress"})
     CHECK(series.has(name));
   const auto tau = series.read_doubles("tau");
   const auto distance = series.read_doubles("shear_distance");
@@ -76,7 +76,8 @@ TEST_CASE("a tiny wet shear cell runs end to end and stores every dataset", "[la
   CHECK(snap.read_integers("pairs").size() == 2 * snap.read_doubles("pair_normal_force").size());
 }
 
-TEST_CASE("a preparation continued from a checkpoint of either phase gives the same sample bit for bit", "[lab][resume]") {
+TEST_CASE("a preparation continued from a checkpoint of either phase gives the same sample bit for bit",
+          "[lab][resume]") {
   Manifest m = load_manifest(root / "tests/lab/tiny-shear.yaml", "quick");
   PreparationSpec spec = m.preparation;
   spec.water_content = 0.01;
@@ -136,16 +137,19 @@ TEST_CASE("the capillary-law manifest tabulates Fig. 8 with rupture distances an
   REQUIRE(force.size() == volume.size() * gap.size());
   for (std::size_t v = 0; v < volume.size(); ++v) {
     CHECK(rupture[v] == Approx(std::cbrt(volume[v])));  // theta = 0: delta_max = V_b^(1/3)
-    CHECK(kappa[v] == Approx(0.40).epsilon(0.032));      // Eq. kappa (see test_capillary_law)
+    CHECK(kappa[v] == Approx(0.40).epsilon(0.032));     // Eq. kappa (see test_capillary_law)
     for (std::size_t k = 1; k < gap.size(); ++k) {
       const double before = force[v * gap.size() + k - 1], now = force[v * gap.size() + k];
-      if (gap[k] <= rupture[v]) CHECK(now >= before);  // attraction weakens with the gap
-      else CHECK(now == 0.0);                          // and vanishes beyond rupture
+      if (gap[k] <= rupture[v])
+        CHECK(now >= before);  // attraction weakens with the gap
+      else
+        CHECK(now == 0.0);  // and vanishes beyond rupture
     }
   }
 }
 
-TEST_CASE("a lid that no longer carries the confining stress stops the case with the step and the cause", "[lab][faults]") {
+TEST_CASE("a lid that no longer carries the confining stress stops the case with the step and the cause",
+          "[lab][faults]") {
   // Provoked by a margin tighter than the lid's own fluctuations (about 1 % over 10 records): the
   // check must fire, name the stresses and mark the case failed without a result file.
   Manifest m = load_manifest(root / "tests/lab/tiny-shear.yaml", "quick");
@@ -162,7 +166,8 @@ TEST_CASE("a lid that no longer carries the confining stress stops the case with
   CHECK_FALSE(std::filesystem::exists(case_file(m, expand_cases(m)[0], options.out)));
 }
 
-TEST_CASE("grains placed above the rings fall into the cell, and a ring shorter than the deposited bed is refused", "[lab]") {
+TEST_CASE("grains placed above the rings fall into the cell, and a ring shorter than the deposited bed is refused",
+          "[lab]") {
   // The paper's cell places 43 mm of loose grains (solid fraction 0.35) under 40 mm of rings; here
   // the same in small: 9 mm of sample is placed 15.4 mm high, and the rings end at 12 mm.
   Manifest m = load_manifest(root / "tests/lab/tiny-shear.yaml", "quick");
@@ -197,7 +202,8 @@ TEST_CASE("one deposition serves every water content: the sample is the one depo
   check_same_sample(shared, straight);
 }
 
-TEST_CASE("a resumed shear keeps the lid-load check's window: it stops at the step the uninterrupted run stops", "[lab][faults][checkpoint]") {
+TEST_CASE("a resumed shear keeps the lid-load check's window: it stops at the step the uninterrupted run stops",
+          "[lab][faults][checkpoint]") {
   // A margin tighter than the lid's fluctuations makes the check fire as soon as its window is full
   // (10 records); a checkpoint after 5 records must carry those 5, or the resumed run would fire 5
   // records late. Dry, so that the preparation is quick.
@@ -234,7 +240,8 @@ TEST_CASE("a resumed shear keeps the lid-load check's window: it stops at the st
   CHECK(fault_step({}, &forgetful) > uninterrupted);
 }
 
-TEST_CASE("a sample stored with a grain pressed into the lid beyond the engine's bound still rests and shears", "[lab][faults]") {
+TEST_CASE("a sample stored with a grain pressed into the lid beyond the engine's bound still rests and shears",
+          "[lab][faults]") {
   // Consolidation stops while the lid still sinks and allows 10 % overlaps; the shear's own cell is
   // built around the stored sample, and its first force evaluation came before the rest phase raised
   // the bound: a paper-scale sample with a grain 5.6 % into the lid stopped at "step 0". Here the top

@@ -10,9 +10,9 @@
 #include <fstream>
 #include <string>
 
-#include "config/manifest.hpp"
 #include "config/card.hpp"
 #include "config/config.hpp"
+#include "config/manifest.hpp"
 
 namespace {
 std::filesystem::path input_file;
@@ -22,7 +22,8 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
   const std::filesystem::path work = std::filesystem::path(PENDULAR_FUZZ_WORK_DIR) / std::to_string(::getpid());
   std::filesystem::create_directories(work / "experiments");
   std::filesystem::create_directories(work / "materials");
-  std::filesystem::copy(std::filesystem::path(PENDULAR_SOURCE_DIR) / "materials" / "cards", work / "materials" / "cards",
+  std::filesystem::copy(std::filesystem::path(PENDULAR_SOURCE_DIR) / "materials" / "cards",
+                        work / "materials" / "cards",
                         std::filesystem::copy_options::recursive | std::filesystem::copy_options::overwrite_existing);
   input_file = work / "experiments" / "input.yaml";
   return 0;

@@ -110,7 +110,8 @@ TEST_CASE("bad cards give errors naming file, line, key and what was expected", 
     CHECK_THAT(e, Catch::Contains("grains.friction: expected a finite number, got 'nan'"));
   }
   SECTION("fractions that do not add up") {
-    const auto e = card_error("fractions.yaml", replace(good_card, "fraction: 0.5}\n      - {diameter: 1 mm", "fraction: 0.7}\n      - {diameter: 1 mm"));
+    const auto e = card_error("fractions.yaml", replace(good_card, "fraction: 0.5}\n      - {diameter: 1 mm",
+                                                        "fraction: 0.7}\n      - {diameter: 1 mm"));
     CHECK_THAT(e, Catch::Contains("classes: fractions must add up to 1"));
   }
   SECTION("syntax error") {
@@ -118,7 +119,8 @@ TEST_CASE("bad cards give errors naming file, line, key and what was expected", 
     CHECK_THAT(e, Catch::Contains("YAML syntax error"));
   }
   SECTION("missing file") {
-    CHECK_THROWS_WITH(load_material_card("/nonexistent/card.yaml"), Catch::Contains("/nonexistent/card.yaml: no such file"));
+    CHECK_THROWS_WITH(load_material_card("/nonexistent/card.yaml"),
+                      Catch::Contains("/nonexistent/card.yaml: no such file"));
   }
 }
 
@@ -158,7 +160,8 @@ TEST_CASE("a card is read from a regular file of bounded size, once", "[material
   }
 }
 
-TEST_CASE("YAML whose shape would recurse, explode or drop a key is refused before it is built", "[materials][hostile]") {
+TEST_CASE("YAML whose shape would recurse, explode or drop a key is refused before it is built",
+          "[materials][hostile]") {
   const auto error = [](const std::string& text) {
     try {
       config::Section::load_string(text, "t.yaml");
@@ -178,9 +181,11 @@ TEST_CASE("YAML whose shape would recurse, explode or drop a key is refused befo
   }
   CHECK_THAT(error(bomb.str()), Catch::Contains("more than 100000 values once its aliases"));
   CHECK_THAT(error(std::string(70, '[') + std::string(70, ']') + "\n"), Catch::Contains("nested more than 64 levels"));
-  CHECK_THAT(error("a: 1\nb: {c: 2, c: 3}\n"), Catch::Contains("t.yaml:2: the key 'c' appears twice in one mapping (first on line 2)"));
+  CHECK_THAT(error("a: 1\nb: {c: 2, c: 3}\n"),
+             Catch::Contains("t.yaml:2: the key 'c' appears twice in one mapping (first on line 2)"));
   CHECK_THAT(error("a: 1\n---\nb: 2\n"), Catch::Contains("a second YAML document"));
   // What stays allowed: an alias to a finished node, the same key in two mappings, a scalar equal to a key.
   CHECK(error("a: &x {k: 1}\nb: *x\nc: {k: 2}\nd: k\n") == "no error");
-  CHECK_THAT(error(std::string(60, '[') + std::string(60, ']') + "\n"), Catch::Contains("expected a mapping"));  // 60 deep passes the bound
+  CHECK_THAT(error(std::string(60, '[') + std::string(60, ']') + "\n"),
+             Catch::Contains("expected a mapping"));  // 60 deep passes the bound
 }

@@ -4,9 +4,9 @@
 #include <iterator>
 
 #include "experiments/orchestrator.hpp"
-#include "render/snapshot_scene.hpp"
 #include "render/image.hpp"
 #include "render/renders.hpp"
+#include "render/snapshot_scene.hpp"
 
 using namespace pendular;
 using namespace pendular::render;
@@ -81,7 +81,8 @@ TEST_CASE("a two-grain, one-bond network: the bond's pixels where it lies, backg
   CHECK(colour_is(image, stats.to_pixel({-1.6e-3, 0, 5e-3}), white));
   CHECK(colour_is(image, stats.to_pixel({1.6e-3, 0, 5e-3}), white));
   // 2 mm of bond spans 2 mm / (metres per pixel).
-  CHECK((stats.to_pixel({1e-3, 0, 5e-3}) - stats.to_pixel({-1e-3, 0, 5e-3})).norm() == Approx(2e-3 / stats.metres_per_pixel).epsilon(1e-3));
+  CHECK((stats.to_pixel({1e-3, 0, 5e-3}) - stats.to_pixel({-1e-3, 0, 5e-3})).norm() ==
+        Approx(2e-3 / stats.metres_per_pixel).epsilon(1e-3));
   // The tensile image of the same scene has no bond to draw.
   network.kind = NetworkKind::tensile;
   const Image tensile = render_network(two_grains(), network, view, &stats);
@@ -117,7 +118,8 @@ TEST_CASE("grains are drawn as shaded spheres with their silhouettes in place", 
   RenderStats stats;
   const Image image = render_grains(two_grains(), GrainOptions{}, view, &stats);
   CHECK(stats.grains_drawn == 2);
-  const auto centre = image.pixel(int(stats.to_pixel({-1e-3, -0.9e-3, 5e-3}).x()), int(stats.to_pixel({-1e-3, -0.9e-3, 5e-3}).y()));
+  const auto centre =
+      image.pixel(int(stats.to_pixel({-1e-3, -0.9e-3, 5e-3}).x()), int(stats.to_pixel({-1e-3, -0.9e-3, 5e-3}).y()));
   CHECK((centre[0] != 255 || centre[1] != 255 || centre[2] != 255));
   // Just outside a sphere's silhouette (5 % beyond its radius) is background; the gap between the two is too.
   CHECK(colour_is(image, stats.to_pixel({-1e-3 - 0.95e-3, 0, 5e-3}), eight_bit(colours::background)));
@@ -125,7 +127,8 @@ TEST_CASE("grains are drawn as shaded spheres with their silhouettes in place", 
   CHECK(colour_is(image, stats.to_pixel({0, 0, 5e-3}), eight_bit(colours::background)));
 }
 
-TEST_CASE("a real snapshot: compressive and tensile networks differ, neither is blank, legends are drawn, bytes repeat", "[render]") {
+TEST_CASE("a real snapshot: compressive and tensile networks differ, neither is blank, legends are drawn, bytes repeat",
+          "[render]") {
   Manifest m = load_manifest(root / "tests/lab/tiny-shear.yaml", "quick");
   RunOptions options;
   options.out = std::filesystem::temp_directory_path() / "pendular-render-snapshot";
@@ -174,7 +177,8 @@ TEST_CASE("image files: a PNG round-trips, and unreadable or unwritable paths ar
   write_png(file, image);
   CHECK(read_png(file).rgb == image.rgb);
   CHECK_FALSE(std::filesystem::exists(file.string() + ".partial"));
-  CHECK_THROWS_WITH(write_png("/nonexistent-dir/x.png", image), Catch::Contains("/nonexistent-dir/x.png.partial: cannot open for writing"));
+  CHECK_THROWS_WITH(write_png("/nonexistent-dir/x.png", image),
+                    Catch::Contains("/nonexistent-dir/x.png.partial: cannot open for writing"));
   CHECK_THROWS_WITH(read_png("/nonexistent-dir/x.png"), Catch::Contains("/nonexistent-dir/x.png: cannot open"));
   const auto bad = std::filesystem::temp_directory_path() / "pendular-not-a.png";
   std::ofstream(bad) << "not a png";

@@ -54,12 +54,15 @@ TEST_CASE("the repository's references load and every measurement exists", "[val
   for (const auto& c : checks) {
     CAPTURE(c.id);
     // Only Table II needs no run (it comes from the cards); it passes from the cards alone.
-    if (c.measure == "theory.c_th") CHECK(c.verdict == Verdict::pass);
-    else CHECK(c.verdict == Verdict::not_run);
+    if (c.measure == "theory.c_th")
+      CHECK(c.verdict == Verdict::pass);
+    else
+      CHECK(c.verdict == Verdict::not_run);
   }
 }
 
-TEST_CASE("every manifest's checks exist, and every reference value is claimed by a manifest", "[validation][checker]") {
+TEST_CASE("every manifest's checks exist, and every reference value is claimed by a manifest",
+          "[validation][checker]") {
   std::set<std::string> references_ids, claimed;
   for (const auto& c : check_results(std::filesystem::temp_directory_path() / "pendular-no-results",
                                      root / "validation" / "references.yaml", root / "materials" / "cards", {}))
@@ -78,7 +81,8 @@ TEST_CASE("every manifest's checks exist, and every reference value is claimed b
   }
 }
 
-TEST_CASE("checker: Fig. 16's saturation as the paper's own 8 at w = 0.01 and 9 saturated allow", "[validation][checker]") {
+TEST_CASE("checker: Fig. 16's saturation as the paper's own 8 at w = 0.01 and 9 saturated allow",
+          "[validation][checker]") {
   // z from 8 at w = 0.01 to 9 at the sweep's end rises by 9/8 - 1: exactly the bound, so the paper's
   // own numbers pass; 9.2 does not; a z that falls fails. The previous reading (last decade's rise
   // under a third of the first's) is judged with its own compare and value.

@@ -23,7 +23,8 @@ TEST_CASE("Mohr-Coulomb fit recovers mu and c within their standard errors", "[v
       tau.push_back(0.48 * s + 120.0 + 5.0 * noise);
     }
     const LineFit fit = fit_line(sigma, tau);
-    if (std::abs(fit.slope - 0.48) < 2 * fit.slope_error && std::abs(fit.intercept - 120.0) < 2 * fit.intercept_error) ++within;
+    if (std::abs(fit.slope - 0.48) < 2 * fit.slope_error && std::abs(fit.intercept - 120.0) < 2 * fit.intercept_error)
+      ++within;
   }
   CHECK(within > 0.85 * trials);
   // Exact data: exact fit, zero errors.
@@ -45,9 +46,10 @@ TEST_CASE("steady state and saturation water content", "[validation][fits]") {
   // 81.4 + 2 sqrt(6.7^2 + (0.9 x 4)^2) = 81.4 + 15.2 = 96.6 reaches it, at 1e-4, 40 + 12.3 does not.
   const SaturationEstimate rising = saturation_within_errors({1e-4, 1e-3, 1e-2}, {40, 81.4, 102.7}, {5, 6.7, 4});
   CHECK(rising.water_content == 1e-3);
-  CHECK(rising.resolved);  // 1e-4 lies clearly below
+  CHECK(rising.resolved);                                                          // 1e-4 lies clearly below
   CHECK(saturation_water_content({1e-4, 1e-3, 1e-2}, {40, 81.4, 102.7}) == 1e-2);  // point values: not yet at 1e-3
-  CHECK(saturation_within_errors({1e-4, 1e-3, 1e-2}, {40, 81.4, 102.7}, {NAN, NAN, NAN}).water_content == 1e-2);  // no error: the point reading
+  CHECK(saturation_within_errors({1e-4, 1e-3, 1e-2}, {40, 81.4, 102.7}, {NAN, NAN, NAN}).water_content ==
+        1e-2);  // no error: the point reading
   // A dip clearly below the threshold (50 +- 1 against 0.9 x 110 = 99) at 1e-2: saturated only from 2e-2,
   // where the point reading takes the first w to reach it (1e-3).
   CHECK(saturation_within_errors({1e-3, 1e-2, 2e-2}, {100, 50, 110}, {1, 1, 1}).water_content == 2e-2);

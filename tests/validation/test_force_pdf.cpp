@@ -41,13 +41,15 @@ TEST_CASE("Eq. force_pdf fits recover alpha, beta and gamma from samples of the 
   CHECK(fit.beta.bins >= 8);
 }
 
-TEST_CASE("the tensile extent the paper's exponents imply makes Eq. force_pdf a distribution of mean 1", "[validation][force-pdf]") {
+TEST_CASE("the tensile extent the paper's exponents imply makes Eq. force_pdf a distribution of mean 1",
+          "[validation][force-pdf]") {
   // alpha 0.4, beta 0.16, gamma 0.15, P_0 = 0: by hand, A (6.25 + 1.667) + 0.075 x0^2 = 1 and
   // A (6.25 + 39.06 + 0.625) - 0.025 x0^3 = 1 give 0.435 x0^2 + 0.025 x0^3 = 4.80, x0 = 3.06.
   const double x0 = implied_tensile_extent(0.4, 0.16, 0.15);
   CHECK(x0 == Approx(3.06).margin(0.01));
   // Property: with that extent both the total and the mean are 1, for other exponents too.
-  for (const auto& [alpha, beta, gamma] : {std::tuple{0.4, 0.16, 0.15}, std::tuple{0.3, 0.5, 0.4}, std::tuple{0.2, 0.3, 1.0}}) {
+  for (const auto& [alpha, beta, gamma] :
+       {std::tuple{0.4, 0.16, 0.15}, std::tuple{0.3, 0.5, 0.4}, std::tuple{0.2, 0.3, 1.0}}) {
     const double x = implied_tensile_extent(alpha, beta, gamma);
     REQUIRE(std::isfinite(x));
     const double a = (1 - gamma * x * x / 2) / (1 / beta + 1 / (1 - alpha));

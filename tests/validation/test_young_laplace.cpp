@@ -20,11 +20,13 @@ constexpr double pi = std::numbers::pi;
 double willett_force(double volume, double gap, double theta) {
   const double l = std::log(volume), t = theta, t2 = theta * theta;
   const double f1 = (-0.44507 + 0.050832 * t - 1.1466 * t2) + (-0.1119 - 0.000411 * t - 0.1490 * t2) * l +
-                    (-0.012101 - 0.0036456 * t - 0.01255 * t2) * l * l + (-0.0005 - 0.0003505 * t - 0.00029076 * t2) * l * l * l;
+                    (-0.012101 - 0.0036456 * t - 0.01255 * t2) * l * l +
+                    (-0.0005 - 0.0003505 * t - 0.00029076 * t2) * l * l * l;
   const double f2 = (1.9222 - 0.57473 * t - 1.2918 * t2) + (-0.0668 - 0.1201 * t - 0.22574 * t2) * l +
                     (-0.0013375 - 0.0068988 * t - 0.01137 * t2) * l * l;
   const double f3 = (1.268 - 0.01396 * t - 0.23566 * t2) + (0.198 + 0.092 * t - 0.06418 * t2) * l +
-                    (0.02232 + 0.02238 * t - 0.009853 * t2) * l * l + (0.0008585 + 0.001318 * t - 0.00053 * t2) * l * l * l;
+                    (0.02232 + 0.02238 * t - 0.009853 * t2) * l * l +
+                    (0.0008585 + 0.001318 * t - 0.00053 * t2) * l * l * l;
   const double f4 = (-0.010703 + 0.073776 * t - 0.34742 * t2) + (0.03345 + 0.04543 * t - 0.09056 * t2) * l +
                     (0.0018574 + 0.004456 * t - 0.006257 * t2) * l * l;
   const double s = std::log(0.5 * gap / std::sqrt(volume));
@@ -32,7 +34,8 @@ double willett_force(double volume, double gap, double theta) {
 }
 }  // namespace
 
-TEST_CASE("Young-Laplace: the axial force is the same at both contact lines and along the meniscus", "[validation][young-laplace]") {
+TEST_CASE("Young-Laplace: the axial force is the same at both contact lines and along the meniscus",
+          "[validation][young-laplace]") {
   // F = 2 pi gamma y cos(phi) - pi y^2 dP is a first integral of the equation: any drift is the
   // integrator's. Equal and unequal spheres, wetting and not, in contact and apart.
   for (const double ratio : {1.0, 2.0, 4.0})
@@ -43,12 +46,13 @@ TEST_CASE("Young-Laplace: the axial force is the same at both contact lines and 
         REQUIRE(bridge);
         CHECK(bridge->force_second_contact == Approx(bridge->force).epsilon(1e-9));
         CHECK(bridge->largest_force_drift < 1e-9);
-        CHECK(bridge->force > 0);  // attractive
+        CHECK(bridge->force > 0);     // attractive
         CHECK(bridge->pressure < 0);  // a concave meniscus at these filling angles
       }
 }
 
-TEST_CASE("Young-Laplace: a bridge holds the volume asked for, and converges with the step", "[validation][young-laplace]") {
+TEST_CASE("Young-Laplace: a bridge holds the volume asked for, and converges with the step",
+          "[validation][young-laplace]") {
   const Spheres spheres{0.5, 1.0, 0.01, 0.3};
   const auto coarse = solve(spheres, 1e-3, 1.0, Accuracy{100});
   const auto fine = solve(spheres, 1e-3, 1.0, Accuracy{400});
@@ -73,7 +77,8 @@ TEST_CASE("Young-Laplace: swapping the spheres changes nothing but which is firs
   }
 }
 
-TEST_CASE("Young-Laplace: a vanishing bridge at contact pulls with Derjaguin's 4 pi gamma R* cos theta", "[validation][young-laplace]") {
+TEST_CASE("Young-Laplace: a vanishing bridge at contact pulls with Derjaguin's 4 pi gamma R* cos theta",
+          "[validation][young-laplace]") {
   // The meniscus's own curvature corrects the limit at first order in the filling angle beta (the
   // toroidal solution's 1 / (1 + tan(beta / 2)) for equal spheres): the deficit stays below beta / 2
   // and shrinks with the volume.
@@ -93,7 +98,8 @@ TEST_CASE("Young-Laplace: a vanishing bridge at contact pulls with Derjaguin's 4
     }
 }
 
-TEST_CASE("Young-Laplace: the toroidal (circle) meniscus is close, and meets it at contact as the bridge vanishes", "[validation][young-laplace]") {
+TEST_CASE("Young-Laplace: the toroidal (circle) meniscus is close, and meets it at contact as the bridge vanishes",
+          "[validation][young-laplace]") {
   // The toroidal approximation for equal spheres at filling angle beta (Lian et al. 1993): a circular
   // meridian of radius rho_1 = (R (1 - cos beta) + D/2) / cos(beta + theta) and neck radius
   // rho_2 = R sin beta - rho_1 (1 - sin(beta + theta)); the gorge force pi gamma rho_2 (1 + rho_2 / rho_1).
@@ -113,14 +119,16 @@ TEST_CASE("Young-Laplace: the toroidal (circle) meniscus is close, and meets it 
       }
 }
 
-TEST_CASE("Young-Laplace: no bridge past its rupture distance, one just short of it", "[validation][young-laplace][lab]") {
+TEST_CASE("Young-Laplace: no bridge past its rupture distance, one just short of it",
+          "[validation][young-laplace][lab]") {
   const Spheres spheres{1.0, 1.0, 0.0, 0.0};
   const double rupture = rupture_gap(spheres, 1e-3);
   CHECK(solve(Spheres{1.0, 1.0, 0.98 * rupture, 0.0}, 1e-3, 1.0));
   CHECK_FALSE(solve(Spheres{1.0, 1.0, 1.02 * rupture, 0.0}, 1e-3, 1.0));
 }
 
-TEST_CASE("Young-Laplace: rupture distances against Willett's and Lian's expressions", "[validation][young-laplace][lab]") {
+TEST_CASE("Young-Laplace: rupture distances against Willett's and Lian's expressions",
+          "[validation][young-laplace][lab]") {
   // Willett et al. (2000) fitted (1 + theta/2)(V*^(1/3) + 0.1 V*^(2/3)) to their numerical solutions;
   // Lian et al. (1993), the law's rupture, drop the second term. Measured with theta = 0: 0.05 % at
   // V* = 1e-4, 0.2 % at 1e-3, 0.5 % at 1e-2 from Willett's (the term's own rounding to 0.1 is larger
@@ -141,7 +149,8 @@ TEST_CASE("Young-Laplace: rupture distances against Willett's and Lian's express
     }
 }
 
-TEST_CASE("Young-Laplace: forces against Willett's regression of their numerical solutions", "[validation][young-laplace][lab]") {
+TEST_CASE("Young-Laplace: forces against Willett's regression of their numerical solutions",
+          "[validation][young-laplace][lab]") {
   // Willett et al. fitted their solutions for equal spheres with the regression above. Measured between
   // the two: at most 1.9 % from contact to 0.6 of the rupture distance with theta = 0, and 3.6 % with
   // theta > 0 to 0.3 of it (40 degrees, V* = 1e-4); nearer rupture they part by up to 8 %, where the
@@ -161,7 +170,8 @@ TEST_CASE("Young-Laplace: forces against Willett's regression of their numerical
     }
 }
 
-TEST_CASE("The report's capillary map is kept by its grid and read back, never trusted without its key", "[validation][young-laplace][lab]") {
+TEST_CASE("The report's capillary map is kept by its grid and read back, never trusted without its key",
+          "[validation][young-laplace][lab]") {
   const auto dir = std::filesystem::temp_directory_path() / "pendular-capillary-map";
   std::filesystem::remove_all(dir);
   pendular::AnalysisSpec grid;
