@@ -4,10 +4,10 @@
 set -euo pipefail
 packages=(cmake g++ make libeigen3-dev libyaml-cpp-dev libhdf5-dev libosmesa6-dev libfmt-dev catch2 libcli11-dev
           libpng-dev libstb-dev pkg-config gnuplot-nox hdf5-tools)
-# The tests also fuzz the YAML loaders with libFuzzer (clang), run cases over MPI ranks (OpenMPI)
-# and load the report in a real browser (chromium, headless).
+# The tests also fuzz the YAML loaders with libFuzzer (clang), run cases over MPI ranks (OpenMPI),
+# load the report in a real browser (chromium, headless) and check the house style (clang-format-14).
 if [ "${1:-}" = "--tests" ]; then
-  packages+=(clang libclang-rt-14-dev libomp-14-dev libopenmpi-dev openmpi-bin chromium)
+  packages+=(clang libclang-rt-14-dev libomp-14-dev libopenmpi-dev openmpi-bin chromium clang-format-14)
 fi
 missing=()
 for p in "${packages[@]}"; do

@@ -70,7 +70,9 @@ endif()
 add_test(NAME cli.reproduce COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/reproduce_cli.sh $<TARGET_FILE:pendular>)
 # The house's dependencies run one way (scripts/check_layers.sh), and the check fails a planted back-edge.
 add_test(NAME house.layers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/layers_cli.sh ${PROJECT_SOURCE_DIR})
-set_tests_properties(house.layers PROPERTIES LABELS unit)
+# Every C++ file as .clang-format makes it (clang-format-14), and the check fails a misindented copy.
+add_test(NAME house.format COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/format_cli.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(house.layers house.format PROPERTIES LABELS unit)
 
 # Benchmarks: built with the tests, run by hand (tests/bench/README.md); never pass/fail.
 add_executable(render_bench bench/render_bench.cpp)
