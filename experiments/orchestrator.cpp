@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "engine/simulation.hpp"
+#include "store/case_layout.hpp"
 #include "store/hdf5_file.hpp"
 #include "store/safe_files.hpp"
 #include "store/state_io.hpp"
@@ -128,28 +129,13 @@ void save_sample(const std::filesystem::path& path, const Manifest& m, double wa
 // A preparation checkpoint: the phase, the simulation, and what the finished phases reported.
 void write_preparation_checkpoint(const store::Group& g, const PreparationProgress& p) {
   store::write_state(g.create_group("state"), p.simulation);
-  const AttributionReport& a = p.attribution;
-  g.write("preparation",
-          std::vector<double>{double(p.phase), p.deposition_time, double(a.bonds), double(a.candidate_pairs),
-                              double(a.passes), a.lambda, a.largest_rupture_gap, a.required_reach, a.coordination});
+  store::write_preparation_progress(g, p);
 }
 
 PreparationProgress read_preparation_checkpoint(const store::Group& g, double density) {
   PreparationProgress p;
   p.simulation = store::read_state(g.open_group("state"), density);
-  const auto v = g.read_doubles("preparation");
-  if (v.size() != 9)
-    throw store::Hdf5Error("a preparation checkpoint needs 9 values in 'preparation', found " +
-                           std::to_string(v.size()));
-  p.phase = static_cast<int>(v[0]);
-  p.deposition_time = v[1];
-  p.attribution.bonds = static_cast<std::size_t>(v[2]);
-  p.attribution.candidate_pairs = static_cast<std::size_t>(v[3]);
-  p.attribution.passes = static_cast<std::size_t>(v[4]);
-  p.attribution.lambda = v[5];
-  p.attribution.largest_rupture_gap = v[6];
-  p.attribution.required_reach = v[7];
-  p.attribution.coordination = v[8];
+  store::read_preparation_progress(g, p);
   return p;
 }
 
@@ -183,112 +169,6 @@ class Board {
  private:
   std::mutex mutex_;
 };
-
-// The time series of a case, column by column, with the names and units of the results layout.
-struct SeriesColumns {
-  std::vector<double> time, shear_distance, tau, sigma, lid_height, lid_stress, plane_stress, solid_fraction,
-      kinetic_energy, z_cp, z_cm, z_gap, gap_fraction, stress;
-  struct Column {
-    const char* name;
-    std::vector<double> SeriesColumns::*values;
-    std::size_t width;
-    const char* units;
-  };
-  static constexpr Column columns[] = {
-      {"time", &SeriesColumns::time, 1, "s"},
-      {"shear_distance", &SeriesColumns::shear_distance, 1, "m"},
-      {"tau", &SeriesColumns::tau, 1, "Pa"},
-      {"sigma", &SeriesColumns::sigma, 1, "Pa"},
-      {"lid_height", &SeriesColumns::lid_height, 1, "m"},
-      {"lid_stress", &SeriesColumns::lid_stress, 1, "Pa"},
-      {"plane_stress", &SeriesColumns::plane_stress, 1, "Pa"},
-      {"solid_fraction", &SeriesColumns::solid_fraction, 1, "1"},
-      {"kinetic_energy", &SeriesColumns::kinetic_energy, 1, "J"},
-      {"z_contact_compressive", &SeriesColumns::z_cp, 1, "bonds per grain"},
-      {"z_contact_tensile", &SeriesColumns::z_cm, 1, "bonds per grain"},
-      {"z_gap", &SeriesColumns::z_gap, 1, "bonds per grain"},
-      {"gap_bond_fraction", &SeriesColumns::gap_fraction, 1, "1"},
-      {"contact_stress", &SeriesColumns::stress, 6, "Pa (xx yy zz xy xz yz)"},
-  };
-  void add(const ShearRecord& r) {
-    time.push_back(r.time);
-    shear_distance.push_back(r.shear_distance);
-    tau.push_back(r.tau);
-    sigma.push_back(r.sigma);
-    lid_height.push_back(r.lid_height);
-    lid_stress.push_back(r.lid_stress);
-    plane_stress.push_back(r.plane_stress);
-    solid_fraction.push_back(r.solid_fraction);
-    kinetic_energy.push_back(r.kinetic_energy);
-    z_cp.push_back(r.z_contact_compressive);
-    z_cm.push_back(r.z_contact_tensile);
-    z_gap.push_back(r.z_gap);
-    gap_fraction.push_back(r.gap_bond_fraction);
-    stress.insert(stress.end(), r.contact_stress.begin(), r.contact_stress.end());
-  }
-  void write(const store::Group& g) const {
-    for (const auto& c : columns) g.write(c.name, this->*c.values, c.width, c.units);
-  }
-  void read(const store::Group& g) {
-    for (const auto& c : columns) this->*c.values = g.read_doubles(c.name);
-  }
-};
-
-struct Snapshot {
-  double distance = 0;
-  std::vector<double> position, velocity, radius, pair_volume, pair_gap, pair_normal_force, pair_force;
-  std::vector<std::int64_t> pairs;
-  void write(const store::Group& g) const {
-    g.attribute("shear_distance_m", distance);
-    g.write("position", position, 3, "m");
-    g.write("velocity", velocity, 3, "m/s");
-    g.write("radius", radius, 1, "m");
-    g.write("pairs", pairs, 2);
-    g.write("pair_bond_volume", pair_volume, 1, "m^3");
-    g.write("pair_gap", pair_gap, 1, "m");
-    g.write("pair_normal_force", pair_normal_force, 1, "N (positive in compression)");
-    g.write("pair_force_on_first", pair_force, 3, "N");
-  }
-  void read(const store::Group& g) {
-    distance = g.double_attribute("shear_distance_m");
-    position = g.read_doubles("position");
-    velocity = g.read_doubles("velocity");
-    radius = g.read_doubles("radius");
-    pairs = g.read_integers("pairs");
-    pair_volume = g.read_doubles("pair_bond_volume");
-    pair_gap = g.read_doubles("pair_gap");
-    pair_normal_force = g.read_doubles("pair_normal_force");
-    pair_force = g.read_doubles("pair_force_on_first");
-  }
-};
-
-void write_snapshots(const store::Group& parent, const std::vector<Snapshot>& snapshots) {
-  const store::Group g = parent.create_group("snapshots");
-  for (std::size_t n = 0; n < snapshots.size(); ++n) snapshots[n].write(g.create_group(fmt::format("{:03d}", n)));
-}
-
-void write_summary(const store::Group& g, const ShearSummary& s) {
-  g.write("summary",
-          std::vector<double>{static_cast<double>(s.records), static_cast<double>(s.steps), s.inertial_number,
-                              static_cast<double>(s.bonds_removed), s.rest_sigma, s.rest_plane_stress,
-                              s.rest_lid_stress, s.relaxation_time, s.came_to_rest ? 1.0 : 0.0, s.rest_ring_stress});
-}
-
-ShearSummary read_summary(const store::Group& g) {
-  const auto v = g.read_doubles("summary");
-  ShearSummary s;
-  s.records = static_cast<std::size_t>(v.at(0));
-  s.steps = static_cast<std::size_t>(v.at(1));
-  s.inertial_number = v.at(2);
-  s.bonds_removed = static_cast<std::size_t>(v.at(3));
-  s.rest_sigma = v.at(4);
-  s.rest_plane_stress = v.at(5);
-  s.rest_lid_stress = v.at(6);
-  s.relaxation_time = v.at(7);
-  s.came_to_rest = v.at(8) != 0.0;
-  s.rest_ring_stress = v.at(9);
-  return s;
-}
 
 }  // namespace
 
@@ -809,8 +689,8 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
     spec.confining_stress = c.confining_stress;
     spec.method = c.method;
     spec.bond_removal_fraction = c.bond_removal_fraction;
-    SeriesColumns series;
-    std::vector<Snapshot> snapshots;
+    store::SeriesColumns series;
+    std::vector<store::Snapshot> snapshots;
     const auto checkpoint_path = checkpoint_file(target);
     std::optional<ShearProgress> resume_from;
     // The case's cost over all its segments: each earlier one up to its last checkpoint (the work kept).
@@ -826,21 +706,14 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
       const store::File& file = *checkpoint;
       ShearProgress progress;
       progress.simulation = store::read_state(file.open_group("state"), manifest.material.grain_density);
-      const auto loop = file.read_doubles("loop");
-      progress.next_record = loop.at(0);
-      progress.next_snapshot = static_cast<std::size_t>(loop.at(1));
-      progress.ring_start = Vec3(loop.at(2), loop.at(3), loop.at(4));
-      progress.start_time = loop.at(5);
-      progress.first_step = static_cast<std::size_t>(loop.at(6));
-      progress.summary = read_summary(file);
-      series.read(file.open_group("series"));
+      store::read_shear_loop(file, progress);
+      progress.summary = store::read_shear_summary(file);
+      series.read(file.open_group(store::series_group));
       // The lid-load check's window is the series' last records (the checkpoint holds every record so far).
       const std::size_t window = std::min(series.lid_stress.size(), spec.lid_check_records);
       progress.recent_lid_stress.assign(series.lid_stress.end() - static_cast<std::ptrdiff_t>(window),
                                         series.lid_stress.end());
-      const store::Group stored = file.open_group("snapshots");
-      for (std::size_t n = 0; stored.has(fmt::format("{:03d}", n)); ++n)
-        snapshots.emplace_back().read(stored.open_group(fmt::format("{:03d}", n)));
+      snapshots = store::read_snapshots(file);
       resume_from = std::move(progress);
       if (file.has_attribute("wall_time_s")) earlier_wall = file.double_attribute("wall_time_s");
       board.line(fmt::format("[{}/{}] {}: resuming from {} ({} records so far)", k + 1, cases.size(), c.id,
@@ -861,13 +734,10 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
         write_provenance(file, manifest, threads_per_job);
         file.attribute("wall_time_s", earlier_wall + std::chrono::duration<double>(Clock::now() - t0).count());
         store::write_state(file.create_group("state"), progress.simulation);
-        file.write("loop",
-                   std::vector<double>{progress.next_record, static_cast<double>(progress.next_snapshot),
-                                       progress.ring_start.x(), progress.ring_start.y(), progress.ring_start.z(),
-                                       progress.start_time, static_cast<double>(progress.first_step)});
-        write_summary(file, progress.summary);
-        series.write(file.create_group("series"));
-        write_snapshots(file, snapshots);
+        store::write_shear_loop(file, progress);
+        store::write_shear_summary(file, progress.summary);
+        series.write(file.create_group(store::series_group));
+        store::write_snapshots(file, snapshots);
       });
       last_checkpoint = Clock::now();
     };
@@ -883,8 +753,8 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
                              c.id, distance * 1e3, spec.distance * 1e3, tau, eta));
     };
     hooks.snapshot = [&](const Simulation& sim, double distance) {
-      Snapshot snap;
-      snap.distance = distance;
+      store::Snapshot snap;
+      snap.shear_distance = distance;
       const auto& p = sim.particles();
       for (std::size_t i = 0; i < p.size(); ++i) {
         snap.position.insert(snap.position.end(), {p.position[i].x(), p.position[i].y(), p.position[i].z()});
@@ -899,11 +769,11 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
         const double volume = bonds ? bonds->volume[q] : 0.0;
         if (gap >= 0.0 && volume <= 0.0) continue;  // neither touching nor bonded
         snap.pairs.insert(snap.pairs.end(), {i, j});
-        snap.pair_volume.push_back(volume);
+        snap.pair_bond_volume.push_back(volume);
         snap.pair_gap.push_back(gap);
         snap.pair_normal_force.push_back(sim.pair_normal_force()[q]);
         const Vec3 f = sim.pair_force(q);
-        snap.pair_force.insert(snap.pair_force.end(), {f.x(), f.y(), f.z()});
+        snap.pair_force_on_first.insert(snap.pair_force_on_first.end(), {f.x(), f.y(), f.z()});
       }
       snapshots.push_back(std::move(snap));
     };
@@ -942,8 +812,8 @@ RunSummary run_manifest(const Manifest& manifest, const RunOptions& options) {
         file.attribute("cell_lower_height_m", manifest.preparation.geometry.lower_height);
         file.attribute("cell_upper_ring_height_m", manifest.preparation.geometry.upper_ring_height);
         file.attribute("resumed", static_cast<std::int64_t>(resume_from.has_value()));
-        series.write(file.create_group("series"));
-        write_snapshots(file, snapshots);
+        series.write(file.create_group(store::series_group));
+        store::write_snapshots(file, snapshots);
       });
       std::filesystem::remove(checkpoint_path);
       std::lock_guard lock(summary_mutex);

@@ -4,12 +4,11 @@
 
 #include <algorithm>
 
+#include "store/case_layout.hpp"
 #include "store/hdf5_file.hpp"
 
 namespace pendular::store {
 namespace {
-
-std::string snapshot_name(std::size_t n) { return fmt::format("{:03d}", n); }
 
 std::vector<Eigen::Vector3d> vectors(const std::vector<double>& flat) {
   std::vector<Eigen::Vector3d> out(flat.size() / 3);
@@ -32,11 +31,8 @@ double interpolate(const std::vector<double>& x, const std::vector<double>& y, d
 
 std::size_t snapshot_count(const std::filesystem::path& case_file) {
   const File h5 = store::File::open(case_file);
-  if (!h5.has("snapshots")) return 0;
-  const Group snapshots = h5.open_group("snapshots");
-  std::size_t n = 0;
-  while (snapshots.has(snapshot_name(n))) ++n;
-  return n;
+  if (!h5.has(snapshots_group)) return 0;
+  return snapshot_count(h5.open_group(snapshots_group));
 }
 
 render::SnapshotScene load_snapshot_scene(const std::filesystem::path& case_file, long index) {
@@ -48,22 +44,23 @@ render::SnapshotScene load_snapshot_scene(const std::filesystem::path& case_file
     throw std::runtime_error(fmt::format("{}: snapshot {} asked for, the file holds {} (000 to {:03d})",
                                          case_file.string(), index, count, count - 1));
   const File h5 = store::File::open(case_file);
-  const Group snapshots = h5.open_group("snapshots");
+  const Group snapshots = h5.open_group(snapshots_group);
   const Group snap = snapshots.open_group(snapshot_name(std::size_t(chosen)));
   render::SnapshotScene scene;
-  scene.position = vectors(snap.read_doubles("position"));
-  scene.radius = snap.read_doubles("radius");
-  const auto pairs = snap.read_integers("pairs");
+  scene.position = vectors(read_column(snap, &Snapshot::position));
+  scene.radius = read_column(snap, &Snapshot::radius);
+  const auto pairs = snap.read_integers(snapshot_pairs);
   for (std::size_t p = 0; p + 1 < pairs.size(); p += 2) scene.pairs.push_back({long(pairs[p]), long(pairs[p + 1])});
-  scene.normal_force = snap.read_doubles("pair_normal_force");
-  scene.bond_volume = snap.read_doubles("pair_bond_volume");
+  scene.normal_force = read_column(snap, &Snapshot::pair_normal_force);
+  scene.bond_volume = read_column(snap, &Snapshot::pair_bond_volume);
   for (const auto& pair : scene.pairs)
     for (const long g : pair)
       if (g < 0 || std::size_t(g) >= scene.position.size())
         throw std::runtime_error(fmt::format("{}: snapshot {:03d} names grain {} of {}", case_file.string(), chosen, g,
                                              scene.position.size()));
-  scene.shear_distance = snap.double_attribute("shear_distance_m");
-  const std::vector<Eigen::Vector3d> first = vectors(snapshots.open_group(snapshot_name(0)).read_doubles("position"));
+  scene.shear_distance = snap.double_attribute(snapshot_distance);
+  const std::vector<Eigen::Vector3d> first =
+      vectors(read_column(snapshots.open_group(snapshot_name(0)), &Snapshot::position));
   if (first.size() == scene.position.size()) {
     scene.displacement.resize(first.size());
     for (std::size_t i = 0; i < first.size(); ++i) scene.displacement[i] = scene.position[i] - first[i];
@@ -76,10 +73,10 @@ render::SnapshotScene load_snapshot_scene(const std::filesystem::path& case_file
     cell.lower_height = h5.double_attribute("cell_lower_height_m");
     cell.upper_ring_height = h5.double_attribute("cell_upper_ring_height_m");
     cell.ring_offset = scene.shear_distance;  // the ring moved by the shear distance
-    if (h5.has("series")) {
-      const Group series = h5.open_group("series");
-      cell.lid_height =
-          interpolate(series.read_doubles("shear_distance"), series.read_doubles("lid_height"), scene.shear_distance);
+    if (h5.has(series_group)) {
+      const Group series = h5.open_group(series_group);
+      cell.lid_height = interpolate(read_column(series, &SeriesColumns::shear_distance),
+                                    read_column(series, &SeriesColumns::lid_height), scene.shear_distance);
     }
     scene.cell = cell;
   }

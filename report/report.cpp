@@ -17,6 +17,7 @@
 #include "render/renders.hpp"
 #include "render/snapshot_scene.hpp"
 #include "report/capillary_reference.hpp"
+#include "store/case_layout.hpp"
 #include "store/hdf5_file.hpp"
 #include "validation/checker.hpp"
 #include "validation/cohesion_model.hpp"
@@ -174,14 +175,16 @@ std::string paper_value(const std::vector<CheckResult>& checks, const std::strin
   return value ? num(*value, 3) + unit : std::string("?");
 }
 
-// Series of one case file as CSV rows: shear distance over <d>, then the named columns.
-fs::path case_series_csv(const fs::path& case_file, const fs::path& out, const std::vector<std::string>& columns) {
+// Series of one case file as CSV rows: shear distance over <d>, then the given columns under their
+// layout names.
+using SeriesColumn = std::vector<double> store::SeriesColumns::*;
+fs::path case_series_csv(const fs::path& case_file, const fs::path& out, const std::vector<SeriesColumn>& columns) {
   const store::File f = store::File::open(case_file);
   const double d = f.double_attribute("mean_diameter_m");
-  const store::Group s = f.open_group("series");
-  const auto distance = s.read_doubles("shear_distance");
+  const store::Group s = f.open_group(store::series_group);
+  const auto distance = store::read_column(s, &store::SeriesColumns::shear_distance);
   std::vector<std::vector<double>> data;
-  for (const auto& c : columns) data.push_back(s.read_doubles(c));
+  for (const auto& c : columns) data.push_back(store::read_column(s, c));
   std::vector<std::vector<double>> rows;
   for (std::size_t k = 0; k < distance.size(); ++k) {
     std::vector<double> row{distance[k] / d};
@@ -189,7 +192,9 @@ fs::path case_series_csv(const fs::path& case_file, const fs::path& out, const s
     rows.push_back(row);
   }
   std::string header = "shear_distance_over_d";
-  for (const auto& c : columns) header += "," + c;
+  for (const auto& c : columns)
+    for (const auto& column : store::SeriesColumns::columns())
+      if (column.values == c) header += std::string(",") + column.name;
   plots::write_csv(out, header, rows);
   return out;
 }
@@ -251,7 +256,8 @@ std::vector<ReportFigure> draw_figures(const fs::path& results, const fs::path& 
                       {}};
     ReportFigure rf{paper, caption, fig.output.string() + ".png", {}};
     for (const auto& c : a->cases) {
-      const fs::path csv = case_series_csv(c.file, fig.output.string() + "_" + c.id + ".csv", {"tau"});
+      const fs::path csv =
+          case_series_csv(c.file, fig.output.string() + "_" + c.id + ".csv", {&store::SeriesColumns::tau});
       fig.curves.push_back({csv, 1, 2, c.id, "lines"});
       rf.data.push_back(csv);
     }
@@ -484,8 +490,9 @@ std::vector<ReportFigure> draw_figures(const fs::path& results, const fs::path& 
     }
     // Fig. 12: partial coordination numbers for the w = 0.01 case at the middle stress.
     if (const CaseStrength* chosen = pick("coordination")) {
-      const fs::path z =
-          case_series_csv(chosen->file, dir / "fig12.csv", {"z_contact_compressive", "z_contact_tensile", "z_gap"});
+      const fs::path z = case_series_csv(chosen->file, dir / "fig12.csv",
+                                         {&store::SeriesColumns::z_contact_compressive,
+                                          &store::SeriesColumns::z_contact_tensile, &store::SeriesColumns::z_gap});
       plots::Figure fig{dir / "fig12",
                         "Fig. 12: partial coordination numbers (" + chosen->id + ")",
                         "delta_l / <d>",

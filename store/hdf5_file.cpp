@@ -161,8 +161,17 @@ double Group::double_attribute(const std::string& name) const {
   return value;
 }
 
+std::int64_t Group::integer_attribute(const std::string& name) const {
+  Handle attr{check(H5Aopen(id_, name.c_str(), H5P_DEFAULT), "no attribute " + name + " on " + path_ + " in " + file_),
+              H5Aclose};
+  std::int64_t value = 0;
+  check_status(H5Aread(attr.id, H5T_NATIVE_INT64, &value), "cannot read attribute " + name + " in " + file_);
+  return value;
+}
+
 namespace {
 constexpr const char* digest_attribute = "content_digest";
+constexpr const char* layout_attribute = "layout_version";
 
 // FNV-1a, 64 bits: an edit or a flipped bit changes it; not a defence against a forger, who could
 // recompute it (the files are the user's own).
@@ -274,6 +283,17 @@ File File::open(const std::filesystem::path& path) {
   if (stored != now)
     throw IntegrityError(path.string() + " has changed since pendular wrote it (content digest " + now + ", recorded " +
                          stored + ")");
+  if (!file.has_attribute(layout_attribute))
+    throw LayoutError(path.string() +
+                      " was written before result layouts were numbered (layout 1); this pendular reads"
+                      " layout " +
+                      std::to_string(layout_version) + ": run it again (CHANGELOG.md says what changed)");
+  const std::int64_t layout = file.integer_attribute(layout_attribute);
+  if (layout != layout_version)
+    throw LayoutError(path.string() + " has result layout " + std::to_string(layout) + "; this pendular reads layout " +
+                      std::to_string(layout_version) +
+                      ": run it again with this pendular, or read it with the one that"
+                      " wrote it (its pendular_git_revision attribute)");
   return file;
 }
 
@@ -283,6 +303,7 @@ void File::close() {
   if (id_ < 0) return;
   if (writable_) {
     writable_ = false;
+    attribute(layout_attribute, layout_version);  // before the digest, which covers it
     attribute(digest_attribute, content_digest(id_));
   }
   const hid_t id = id_;

@@ -22,6 +22,19 @@ class IntegrityError : public Hdf5Error {
   using Hdf5Error::Hdf5Error;
 };
 
+// A file of another result layout than this pendular's (its names, shapes or meanings differ): read
+// as one that fails its integrity check, so a run sets it aside and redoes it and validate refuses it.
+class LayoutError : public IntegrityError {
+ public:
+  using IntegrityError::IntegrityError;
+};
+
+// The result layout every file carries as its root attribute "layout_version" (written by close()).
+// Raised whenever a dataset, attribute or group of any file kind is renamed, removed, reshaped or
+// changes meaning (CHANGELOG.md lists each); files from before the attribute existed are layout 1.
+// 2: the shear summary and the checkpoint's loop state as named attributes (were positional arrays).
+inline constexpr std::int64_t layout_version = 2;
+
 // A group (or the file's root) that datasets and attributes are written into and read from.
 class Group {
  public:
@@ -48,6 +61,7 @@ class Group {
   void attribute(const std::string& name, std::int64_t value) const;
   std::string string_attribute(const std::string& name) const;
   double double_attribute(const std::string& name) const;
+  std::int64_t integer_attribute(const std::string& name) const;
 
  protected:
   hid_t id_;

@@ -8,17 +8,13 @@
 #include <tuple>
 
 #include "engine/capillary_law.hpp"
+#include "store/case_layout.hpp"
 #include "store/hdf5_file.hpp"
 #include "validation/cohesion_model.hpp"
 
 namespace pendular {
 
 namespace {
-std::string fmt_index(int n) {
-  char name[16];
-  std::snprintf(name, sizeof name, "%03d", n);
-  return name;
-}
 
 double steady_mean(const std::vector<double>& distance, const std::vector<double>& values, double start) {
   return steady_state(distance, values, start).mean;
@@ -38,16 +34,19 @@ CaseStrength read_case(const std::filesystem::path& file) {
   c.mean_diameter = h5.double_attribute("mean_diameter_m");
   // Files written before the law became a parameter (2026-12-18) ran the viscous law.
   c.tangential_law = h5.has_attribute("tangential_law") ? h5.string_attribute("tangential_law") : "viscous";
-  const store::Group series = h5.open_group("series");
-  const auto distance = series.read_doubles("shear_distance");
+  const store::Group series = h5.open_group(store::series_group);
+  const auto distance = store::read_column(series, &store::SeriesColumns::shear_distance);
   // docs/physics.md: tau_m is the mean over the steady state, delta_l >= <d>, to the end of the run.
-  c.tau_series = series.read_doubles("tau");
+  c.tau_series = store::read_column(series, &store::SeriesColumns::tau);
   c.tau = steady_state(distance, c.tau_series, c.mean_diameter);
-  c.sigma = steady_mean(distance, series.read_doubles("sigma"), c.mean_diameter);
-  c.z_gap = steady_mean(distance, series.read_doubles("z_gap"), c.mean_diameter);
-  c.z_contact_tensile = steady_mean(distance, series.read_doubles("z_contact_tensile"), c.mean_diameter);
-  c.z_contact_compressive = steady_mean(distance, series.read_doubles("z_contact_compressive"), c.mean_diameter);
-  c.gap_fraction = steady_mean(distance, series.read_doubles("gap_bond_fraction"), c.mean_diameter);
+  c.sigma = steady_mean(distance, store::read_column(series, &store::SeriesColumns::sigma), c.mean_diameter);
+  c.z_gap = steady_mean(distance, store::read_column(series, &store::SeriesColumns::z_gap), c.mean_diameter);
+  c.z_contact_tensile =
+      steady_mean(distance, store::read_column(series, &store::SeriesColumns::z_contact_tensile), c.mean_diameter);
+  c.z_contact_compressive =
+      steady_mean(distance, store::read_column(series, &store::SeriesColumns::z_contact_compressive), c.mean_diameter);
+  c.gap_fraction =
+      steady_mean(distance, store::read_column(series, &store::SeriesColumns::gap_bond_fraction), c.mean_diameter);
   c.solid_fraction = h5.double_attribute("sample_solid_fraction");
   c.distance = distance;
   c.wall_time = h5.double_attribute("wall_time_s");
@@ -60,10 +59,10 @@ CaseStrength read_case(const std::filesystem::path& file) {
 namespace {
 SnapshotForces read_snapshot_forces(const store::Group& snap) {
   SnapshotForces out;
-  out.normal_force = snap.read_doubles("pair_normal_force");
-  out.shear_distance = snap.double_attribute("shear_distance_m");
-  const auto position = snap.read_doubles("position");
-  const auto pairs = snap.read_integers("pairs");
+  out.normal_force = store::read_column(snap, &store::Snapshot::pair_normal_force);
+  out.shear_distance = snap.double_attribute(store::snapshot_distance);
+  const auto position = store::read_column(snap, &store::Snapshot::position);
+  const auto pairs = snap.read_integers(store::snapshot_pairs);
   for (std::size_t p = 0; p < out.normal_force.size(); ++p)
     for (int a = 0; a < 3; ++a)
       out.branch.push_back(position[3 * static_cast<std::size_t>(pairs[2 * p + 1]) + a] -
@@ -80,27 +79,26 @@ SnapshotForces last_snapshot_forces(const std::filesystem::path& case_file) {
 std::vector<SnapshotForces> all_snapshot_forces(const std::filesystem::path& case_file) {
   const store::File h5 = store::File::open(case_file);
   std::vector<SnapshotForces> out;
-  if (!h5.has("snapshots")) return out;
-  const store::Group snapshots = h5.open_group("snapshots");
-  for (int n = 0; snapshots.has(fmt_index(n)); ++n)
-    out.push_back(read_snapshot_forces(snapshots.open_group(fmt_index(n))));
+  if (!h5.has(store::snapshots_group)) return out;
+  const store::Group snapshots = h5.open_group(store::snapshots_group);
+  for (std::size_t n = 0, count = store::snapshot_count(snapshots); n < count; ++n)
+    out.push_back(read_snapshot_forces(snapshots.open_group(store::snapshot_name(n))));
   return out;
 }
 
 std::optional<SnapshotBonds> last_snapshot_bonds(const std::filesystem::path& case_file) {
   const store::File h5 = store::File::open(case_file);
-  if (!h5.has("snapshots")) return std::nullopt;
-  const store::Group snapshots = h5.open_group("snapshots");
-  int last = -1;
-  while (snapshots.has(fmt_index(last + 1))) ++last;
-  if (last < 0) return std::nullopt;
-  const store::Group snap = snapshots.open_group(fmt_index(last));
+  if (!h5.has(store::snapshots_group)) return std::nullopt;
+  const store::Group snapshots = h5.open_group(store::snapshots_group);
+  const std::size_t count = store::snapshot_count(snapshots);
+  if (count == 0) return std::nullopt;
+  const store::Group snap = snapshots.open_group(store::snapshot_name(count - 1));
   return SnapshotBonds{
-      snap.read_doubles("radius"),
-      snap.read_doubles("pair_bond_volume"),
-      snap.read_doubles("pair_gap"),
-      snap.read_doubles("pair_normal_force"),
-      snap.read_integers("pairs"),
+      store::read_column(snap, &store::Snapshot::radius),
+      store::read_column(snap, &store::Snapshot::pair_bond_volume),
+      store::read_column(snap, &store::Snapshot::pair_gap),
+      store::read_column(snap, &store::Snapshot::pair_normal_force),
+      snap.read_integers(store::snapshot_pairs),
       load_material_card_text(h5.string_attribute("material_card"), case_file.string() + " (its material card)")};
 }
 

@@ -1,0 +1,188 @@
+#include "store/case_layout.hpp"
+
+#include <cstdio>
+
+namespace pendular::store {
+
+const std::vector<SeriesColumns::Column>& SeriesColumns::columns() {
+  static const std::vector<Column> table = {
+      {"time", &SeriesColumns::time, 1, "s"},
+      {"shear_distance", &SeriesColumns::shear_distance, 1, "m"},
+      {"tau", &SeriesColumns::tau, 1, "Pa"},
+      {"sigma", &SeriesColumns::sigma, 1, "Pa"},
+      {"lid_height", &SeriesColumns::lid_height, 1, "m"},
+      {"lid_stress", &SeriesColumns::lid_stress, 1, "Pa"},
+      {"plane_stress", &SeriesColumns::plane_stress, 1, "Pa"},
+      {"solid_fraction", &SeriesColumns::solid_fraction, 1, "1"},
+      {"kinetic_energy", &SeriesColumns::kinetic_energy, 1, "J"},
+      {"z_contact_compressive", &SeriesColumns::z_contact_compressive, 1, "bonds per grain"},
+      {"z_contact_tensile", &SeriesColumns::z_contact_tensile, 1, "bonds per grain"},
+      {"z_gap", &SeriesColumns::z_gap, 1, "bonds per grain"},
+      {"gap_bond_fraction", &SeriesColumns::gap_bond_fraction, 1, "1"},
+      {"contact_stress", &SeriesColumns::contact_stress, 6, "Pa (xx yy zz xy xz yz)"},
+  };
+  return table;
+}
+
+void SeriesColumns::add(const ShearRecord& r) {
+  time.push_back(r.time);
+  shear_distance.push_back(r.shear_distance);
+  tau.push_back(r.tau);
+  sigma.push_back(r.sigma);
+  lid_height.push_back(r.lid_height);
+  lid_stress.push_back(r.lid_stress);
+  plane_stress.push_back(r.plane_stress);
+  solid_fraction.push_back(r.solid_fraction);
+  kinetic_energy.push_back(r.kinetic_energy);
+  z_contact_compressive.push_back(r.z_contact_compressive);
+  z_contact_tensile.push_back(r.z_contact_tensile);
+  z_gap.push_back(r.z_gap);
+  gap_bond_fraction.push_back(r.gap_bond_fraction);
+  contact_stress.insert(contact_stress.end(), r.contact_stress.begin(), r.contact_stress.end());
+}
+
+void SeriesColumns::write(const Group& g) const {
+  for (const auto& c : columns()) g.write(c.name, this->*c.values, c.width, c.units);
+}
+
+void SeriesColumns::read(const Group& g) {
+  for (const auto& c : columns()) this->*c.values = g.read_doubles(c.name);
+}
+
+const std::vector<Snapshot::Column>& Snapshot::columns() {
+  static const std::vector<Column> table = {
+      {"position", &Snapshot::position, 3, "m"},
+      {"velocity", &Snapshot::velocity, 3, "m/s"},
+      {"radius", &Snapshot::radius, 1, "m"},
+      {"pair_bond_volume", &Snapshot::pair_bond_volume, 1, "m^3"},
+      {"pair_gap", &Snapshot::pair_gap, 1, "m"},
+      {"pair_normal_force", &Snapshot::pair_normal_force, 1, "N (positive in compression)"},
+      {"pair_force_on_first", &Snapshot::pair_force_on_first, 3, "N"},
+  };
+  return table;
+}
+
+void Snapshot::write(const Group& g) const {
+  g.attribute(snapshot_distance, shear_distance);
+  // The written order is the layout's (position, velocity, radius, pairs, then the pair columns).
+  const auto& c = columns();
+  for (std::size_t k = 0; k < 3; ++k) g.write(c[k].name, this->*c[k].values, c[k].width, c[k].units);
+  g.write(snapshot_pairs, pairs, 2);
+  for (std::size_t k = 3; k < c.size(); ++k) g.write(c[k].name, this->*c[k].values, c[k].width, c[k].units);
+}
+
+void Snapshot::read(const Group& g) {
+  shear_distance = g.double_attribute(snapshot_distance);
+  for (const auto& c : columns()) this->*c.values = g.read_doubles(c.name);
+  pairs = g.read_integers(snapshot_pairs);
+}
+
+std::string snapshot_name(std::size_t n) {
+  char name[24];
+  std::snprintf(name, sizeof name, "%03zu", n);
+  return name;
+}
+
+std::size_t snapshot_count(const Group& snapshots) {
+  std::size_t n = 0;
+  while (snapshots.has(snapshot_name(n))) ++n;
+  return n;
+}
+
+void write_snapshots(const Group& parent, const std::vector<Snapshot>& snapshots) {
+  const Group g = parent.create_group(snapshots_group);
+  for (std::size_t n = 0; n < snapshots.size(); ++n) snapshots[n].write(g.create_group(snapshot_name(n)));
+}
+
+std::vector<Snapshot> read_snapshots(const Group& parent) {
+  const Group g = parent.open_group(snapshots_group);
+  std::vector<Snapshot> snapshots(snapshot_count(g));
+  for (std::size_t n = 0; n < snapshots.size(); ++n) snapshots[n].read(g.open_group(snapshot_name(n)));
+  return snapshots;
+}
+
+namespace {
+std::int64_t count(std::size_t n) { return static_cast<std::int64_t>(n); }
+std::size_t size_of(const Group& g, const char* name) { return static_cast<std::size_t>(g.integer_attribute(name)); }
+}  // namespace
+
+void write_shear_summary(const Group& parent, const ShearSummary& s) {
+  const Group g = parent.create_group("summary");
+  g.attribute("records", count(s.records));
+  g.attribute("steps", count(s.steps));
+  g.attribute("inertial_number", s.inertial_number);
+  g.attribute("bonds_removed", count(s.bonds_removed));
+  g.attribute("rest_sigma_Pa", s.rest_sigma);
+  g.attribute("rest_plane_stress_Pa", s.rest_plane_stress);
+  g.attribute("rest_lid_stress_Pa", s.rest_lid_stress);
+  g.attribute("rest_ring_stress_Pa", s.rest_ring_stress);
+  g.attribute("relaxation_time_s", s.relaxation_time);
+  g.attribute("came_to_rest", count(s.came_to_rest ? 1 : 0));
+}
+
+ShearSummary read_shear_summary(const Group& parent) {
+  const Group g = parent.open_group("summary");
+  ShearSummary s;
+  s.records = size_of(g, "records");
+  s.steps = size_of(g, "steps");
+  s.inertial_number = g.double_attribute("inertial_number");
+  s.bonds_removed = size_of(g, "bonds_removed");
+  s.rest_sigma = g.double_attribute("rest_sigma_Pa");
+  s.rest_plane_stress = g.double_attribute("rest_plane_stress_Pa");
+  s.rest_lid_stress = g.double_attribute("rest_lid_stress_Pa");
+  s.rest_ring_stress = g.double_attribute("rest_ring_stress_Pa");
+  s.relaxation_time = g.double_attribute("relaxation_time_s");
+  s.came_to_rest = g.integer_attribute("came_to_rest") != 0;
+  return s;
+}
+
+void write_shear_loop(const Group& parent, const ShearProgress& p) {
+  const Group g = parent.create_group("loop");
+  g.attribute("next_record_m", p.next_record);
+  g.attribute("next_snapshot", count(p.next_snapshot));
+  g.attribute("ring_start_x_m", p.ring_start.x());
+  g.attribute("ring_start_y_m", p.ring_start.y());
+  g.attribute("ring_start_z_m", p.ring_start.z());
+  g.attribute("start_time_s", p.start_time);
+  g.attribute("first_step", count(p.first_step));
+}
+
+void read_shear_loop(const Group& parent, ShearProgress& p) {
+  const Group g = parent.open_group("loop");
+  p.next_record = g.double_attribute("next_record_m");
+  p.next_snapshot = size_of(g, "next_snapshot");
+  p.ring_start = Vec3(g.double_attribute("ring_start_x_m"), g.double_attribute("ring_start_y_m"),
+                      g.double_attribute("ring_start_z_m"));
+  p.start_time = g.double_attribute("start_time_s");
+  p.first_step = size_of(g, "first_step");
+}
+
+void write_preparation_progress(const Group& parent, const PreparationProgress& p) {
+  const Group g = parent.create_group("preparation");
+  g.attribute("phase", count(static_cast<std::size_t>(p.phase)));
+  g.attribute("deposition_time_s", p.deposition_time);
+  const AttributionReport& a = p.attribution;
+  g.attribute("attribution_bonds", count(a.bonds));
+  g.attribute("attribution_candidate_pairs", count(a.candidate_pairs));
+  g.attribute("attribution_passes", count(a.passes));
+  g.attribute("attribution_lambda_per_m", a.lambda);
+  g.attribute("attribution_largest_rupture_gap_m", a.largest_rupture_gap);
+  g.attribute("attribution_required_reach_m", a.required_reach);
+  g.attribute("attribution_coordination", a.coordination);
+}
+
+void read_preparation_progress(const Group& parent, PreparationProgress& p) {
+  const Group g = parent.open_group("preparation");
+  p.phase = static_cast<int>(g.integer_attribute("phase"));
+  p.deposition_time = g.double_attribute("deposition_time_s");
+  AttributionReport& a = p.attribution;
+  a.bonds = size_of(g, "attribution_bonds");
+  a.candidate_pairs = size_of(g, "attribution_candidate_pairs");
+  a.passes = size_of(g, "attribution_passes");
+  a.lambda = g.double_attribute("attribution_lambda_per_m");
+  a.largest_rupture_gap = g.double_attribute("attribution_largest_rupture_gap_m");
+  a.required_reach = g.double_attribute("attribution_required_reach_m");
+  a.coordination = g.double_attribute("attribution_coordination");
+}
+
+}  // namespace pendular::store

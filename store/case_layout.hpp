@@ -1,0 +1,77 @@
+#pragma once
+// The shear case file's layout, written and read in this one place: the time series and snapshots of
+// a case (and of its checkpoint), the checkpoint's loop state and shear summary, and a preparation
+// checkpoint's progress. Each group's names and units are listed once, in a table the writer and
+// every reader use; scalar records are named attributes, never positional arrays. A change here is a
+// new store::layout_version.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "engine/scenes/shear_cell.hpp"
+#include "store/hdf5_file.hpp"
+
+namespace pendular::store {
+
+// The groups of a case file (and of a shear checkpoint), and a snapshot's non-column names.
+inline constexpr const char* series_group = "series";
+inline constexpr const char* snapshots_group = "snapshots";
+inline constexpr const char* snapshot_distance = "shear_distance_m";  // attribute of each snapshot, m
+inline constexpr const char* snapshot_pairs = "pairs";                // integer dataset, P x 2
+
+// A case's group "series": one value a record (contact_stress: six).
+struct SeriesColumns {
+  std::vector<double> time, shear_distance, tau, sigma, lid_height, lid_stress, plane_stress, solid_fraction,
+      kinetic_energy, z_contact_compressive, z_contact_tensile, z_gap, gap_bond_fraction, contact_stress;
+  struct Column {
+    const char* name;
+    std::vector<double> SeriesColumns::*values;
+    std::size_t width;
+    const char* units;
+  };
+  static const std::vector<Column>& columns();
+  void add(const ShearRecord& r);
+  void write(const Group& g) const;
+  void read(const Group& g);
+};
+
+// One snapshot, the group "snapshots/NNN": the grains, and the pairs that touch or hold a bond.
+struct Snapshot {
+  double shear_distance = 0;  // m
+  std::vector<double> position, velocity, radius, pair_bond_volume, pair_gap, pair_normal_force, pair_force_on_first;
+  std::vector<std::int64_t> pairs;  // two grain indices a pair
+  struct Column {
+    const char* name;
+    std::vector<double> Snapshot::*values;
+    std::size_t width;
+    const char* units;
+  };
+  static const std::vector<Column>& columns();  // the double columns (pairs is an integer dataset)
+  void write(const Group& g) const;
+  void read(const Group& g);
+};
+
+// Reads one column of a series or snapshot group by its member, with the layout's name.
+template <class Columns>
+std::vector<double> read_column(const Group& g, std::vector<double> Columns::*member) {
+  for (const auto& c : Columns::columns())
+    if (c.values == member) return g.read_doubles(c.name);
+  throw Hdf5Error("read_column: a column the layout does not list");
+}
+
+std::string snapshot_name(std::size_t n);            // "000", "001", ...
+std::size_t snapshot_count(const Group& snapshots);  // in the group "snapshots"
+void write_snapshots(const Group& parent, const std::vector<Snapshot>& snapshots);
+std::vector<Snapshot> read_snapshots(const Group& parent);
+
+// A checkpoint's group "summary" and "loop" (where the shear stands), named attributes.
+void write_shear_summary(const Group& parent, const ShearSummary& s);
+ShearSummary read_shear_summary(const Group& parent);
+void write_shear_loop(const Group& parent, const ShearProgress& p);
+void read_shear_loop(const Group& parent, ShearProgress& p);  // fills next_record .. first_step
+
+// A preparation checkpoint's group "preparation": the phase and what the finished phases reported.
+void write_preparation_progress(const Group& parent, const PreparationProgress& p);
+void read_preparation_progress(const Group& parent, PreparationProgress& p);  // all but the simulation
+
+}  // namespace pendular::store
