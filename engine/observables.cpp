@@ -76,4 +76,19 @@ BondCounts bond_counts(const Simulation& simulation) {
   return counts;
 }
 
+std::vector<PairState> touching_or_bonded_pairs(const Simulation& simulation) {
+  const auto& p = simulation.particles();
+  const auto& list = simulation.neighbors();
+  const LiquidBridges* bonds = simulation.liquid();
+  std::vector<PairState> out;
+  for (std::size_t q = 0; q < list.pair_count(); ++q) {
+    const Index i = list.owner[q], j = list.partner[q];
+    const double gap = list.frame().wrap(p.position[j] - p.position[i]).norm() - p.radius[i] - p.radius[j];
+    const double volume = bonds ? bonds->volume[q] : 0.0;
+    if (gap >= 0.0 && volume <= 0.0) continue;  // neither touching nor bonded
+    out.push_back({i, j, gap, volume, simulation.pair_normal_force()[q], simulation.pair_force(q)});
+  }
+  return out;
+}
+
 }  // namespace pendular

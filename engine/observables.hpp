@@ -34,4 +34,15 @@ struct BondCounts {
 };
 BondCounts bond_counts(const Simulation& simulation);
 
+// The pairs a snapshot keeps: every neighbor pair that touches (delta_n < 0) or holds a liquid bond,
+// in neighbor-list order, with the forces of the last step.
+struct PairState {
+  Index first = 0, second = 0;
+  double gap = 0;                      // delta_n, m (negative = overlap)
+  double bond_volume = 0;              // m^3, 0 = dry contact
+  double normal_force = 0;             // N, positive in compression
+  Vec3 force_on_first = Vec3::Zero();  // N
+};
+std::vector<PairState> touching_or_bonded_pairs(const Simulation& simulation);
+
 }  // namespace pendular

@@ -7,7 +7,9 @@ if(GIT_FOUND)
                   OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
 endif()
 
-add_library(pendular_experiments orchestrator.cpp)
+add_library(pendular_experiments orchestrator.cpp run_context.cpp sample_cache.cpp case_runner.cpp
+  kinds/kinds.cpp kinds/shear.cpp kinds/capillary_law.cpp kinds/bond_attribution.cpp kinds/analysis.cpp
+  kinds/stability.cpp kinds/speed_accuracy.cpp)
 target_include_directories(pendular_experiments PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(pendular_experiments PUBLIC pendular_config pendular_store fmt::fmt PRIVATE pendular_warnings)
 # Recorded in every result file (revision at configure time).

@@ -424,4 +424,18 @@ ShearSummary run_shear(const PreparedSample& sample, const PreparationSpec& prep
   return summary;
 }
 
+std::vector<AttributionReport> attribute_on_dry_sample(const Particles& dry, const ContactLawParameters& grain_law,
+                                                       const LiquidProperties& liquid, double skin,
+                                                       const std::vector<double>& water_contents) {
+  SimulationSettings settings;
+  settings.skin = skin;
+  std::vector<AttributionReport> reports;
+  for (const double w : water_contents) {
+    Simulation sim(dry, InteractionTable::uniform(grain_law), {}, settings);
+    const double water = water_volume_for_content(w, sim.particles().total_mass(), liquid.density);
+    reports.push_back(sim.wet(water, liquid, Redistribution::global));
+  }
+  return reports;
+}
+
 }  // namespace pendular

@@ -97,6 +97,12 @@ struct PreparationHooks {
   std::function<bool()> stop_requested;  // SIGINT/SIGTERM: checkpoint, then PreparationInterrupted
 };
 
+// Fig. 16's protocol: the paper's attribution (method 1) on a prepared dry sample, once for each water
+// content, each from the same dry state; `skin` is the neighbor list's (m).
+std::vector<AttributionReport> attribute_on_dry_sample(const Particles& dry, const ContactLawParameters& grain_law,
+                                                       const LiquidProperties& liquid, double skin,
+                                                       const std::vector<double>& water_contents);
+
 PreparedSample prepare_sample(const PreparationSpec& spec, const PhaseProgress& progress = {});
 // The same with checkpoints, or continued from one (`resume`): the sample is bit for bit the one an
 // uninterrupted preparation gives.

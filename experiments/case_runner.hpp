@@ -1,0 +1,16 @@
+#pragma once
+// The case runner: one shear case from its sample to its stored file. A stored case made from the
+// same inputs is kept; a checkpoint of the same inputs is resumed (with --resume) bit for bit; the
+// case's series and snapshots go to DIR/<experiment>/<case>.h5 (store/case_layout.hpp).
+#include <vector>
+
+#include "experiments/run_context.hpp"
+#include "experiments/sample_cache.hpp"
+
+namespace pendular::run {
+
+// Runs cases[k] (its index names it in the progress lines) from its water content's sample; a
+// failure or interruption is told on the board and counted in the context's tally.
+void run_shear_case(RunContext& context, const std::vector<ShearCase>& cases, std::size_t k, const SampleSet& samples);
+
+}  // namespace pendular::run

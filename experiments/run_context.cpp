@@ -1,0 +1,124 @@
+#include "experiments/run_context.hpp"
+
+#include <fmt/core.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <atomic>
+#include <exception>
+#include <sstream>
+#include <thread>
+#include <vector>
+
+#ifndef PENDULAR_GIT_REVISION
+#define PENDULAR_GIT_REVISION "unknown"
+#endif
+#ifndef PENDULAR_BUILD_FLAGS
+#define PENDULAR_BUILD_FLAGS "unknown"
+#endif
+
+namespace pendular::run {
+
+std::uint64_t fnv1a(const std::string& text) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (const unsigned char c : text) h = (h ^ c) * 0x100000001b3ull;
+  return h;
+}
+
+std::string sample_identity(const Manifest& m, double water_content) {
+  const PreparationSpec& p = m.preparation;
+  std::ostringstream id;
+  id.precision(17);
+  // v2: the contact law's every parameter (its description, engine/contact/parameters.hpp) and the free lid.
+  id << "v2|" << m.material.text << "|" << m.profile << "|" << p.seed << "|" << p.geometry.diameter << "|"
+     << p.geometry.lower_height << "|" << p.geometry.upper_sample_height << "|" << p.geometry.upper_ring_height << "|"
+     << water_content << "|" << p.consolidation_stress << "|" << p.target_solid_fraction << "|" << p.time_step << "|"
+     << p.grains << "|" << p.max_consolidation_time << "|" << p.lid_mass << "|" << p.material.wall_friction << "|"
+     << p.skin_fraction;
+  for_each_contact_value(p.material.grain_law,
+                         [&](std::string_view key, double value) { id << "|" << key << "=" << value; });
+  return id.str();
+}
+
+void write_provenance(const store::Group& root, const Manifest& m, int threads) {
+  root.attribute("pendular_git_revision", std::string(PENDULAR_GIT_REVISION));
+  root.attribute("compiler", std::string(__VERSION__));
+  root.attribute("build_flags", std::string(PENDULAR_BUILD_FLAGS));
+  root.attribute("threads", static_cast<std::int64_t>(threads));
+  root.attribute("seed", static_cast<std::int64_t>(m.preparation.seed));
+  root.attribute("experiment", m.experiment);
+  root.attribute("profile", m.profile);
+  root.attribute("manifest_file", m.file);
+  root.attribute("manifest_resolved", m.resolved_yaml);
+  root.attribute("material_card_file", m.material.file);
+  root.attribute("material_card", m.material.text);
+  // The contact law as run, from its one description (engine/contact/parameters.hpp).
+  const ContactLawParameters& law = m.preparation.material.grain_law;
+  root.attribute("tangential_law", std::string(keyword_of(law.tangential)));
+  for (const auto& field : contact_parameter_fields)
+    root.attribute("contact_" + std::string(field.key), law.*field.member);
+}
+
+void Board::line(const std::string& text) {
+  std::lock_guard lock(mutex_);
+  fmt::print(stderr, "{}\n", text);
+}
+
+WorkPool::WorkPool(const RunOptions& options)
+    : jobs_(std::max(1, options.jobs)),
+      threads_per_job_(std::max(1, omp_get_max_threads() / std::max(1, options.jobs))),
+      rank_(options.rank),
+      ranks_(std::max(1, options.ranks)) {}
+
+void WorkPool::for_each(std::size_t count, const std::function<void(std::size_t)>& body) const {
+  std::atomic<std::size_t> next{0};
+  std::vector<std::thread> workers;
+  std::vector<std::exception_ptr> errors(static_cast<std::size_t>(jobs_));
+  for (int w = 0; w < jobs_; ++w)
+    workers.emplace_back([&, w] {
+      omp_set_num_threads(threads_per_job_);
+      try {
+        for (std::size_t k = next++; k < count; k = next++) body(k);
+      } catch (...) {
+        errors[static_cast<std::size_t>(w)] = std::current_exception();  // rethrown once all have stopped
+        next = count;
+      }
+    });
+  for (auto& t : workers) t.join();
+  for (auto& e : errors)
+    if (e) std::rethrow_exception(e);
+}
+
+RunContext::RunContext(const Manifest& m, const RunOptions& o) : manifest(m), options(o), pool(o) {}
+
+RunSummary RunContext::summary() {
+  std::lock_guard lock(mutex_);
+  RunSummary s = tally_.summary;
+  s.wall_seconds = seconds_since(start);
+  return s;
+}
+
+std::optional<RunSummary> RunContext::ended_before_the_cases() {
+  if (stop_requested()) {
+    tally([](Tally& t) { t.summary.interrupted = std::max<std::size_t>(t.summary.interrupted, 1); });
+    return summary();
+  }
+  if (options.prepare_only) return summary();
+  return std::nullopt;
+}
+
+std::optional<store::File> RunContext::whole(const std::filesystem::path& file) {
+  if (!std::filesystem::exists(file)) return std::nullopt;
+  try {
+    return store::File::open(file);
+  } catch (const store::Hdf5Error& e) {
+    const std::filesystem::path aside = file.string() + ".rejected";
+    std::error_code ec;
+    std::filesystem::rename(file, aside, ec);
+    if (ec) throw store::Hdf5Error(std::string(e.what()) + "; it cannot be set aside: " + ec.message());
+    board.line(fmt::format("{}; set aside as {}, its work is done again", e.what(), aside.string()));
+    return std::nullopt;
+  }
+}
+
+}  // namespace pendular::run

@@ -1,0 +1,245 @@
+#include "experiments/sample_cache.hpp"
+
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <future>
+
+#include "store/case_layout.hpp"
+#include "store/state_io.hpp"
+
+namespace pendular {
+
+std::filesystem::path sample_file(const Manifest& manifest, double water_content, const std::filesystem::path& out) {
+  return out / "samples" / fmt::format("sample-{:016x}.h5", run::fnv1a(run::sample_identity(manifest, water_content)));
+}
+
+namespace run {
+namespace {
+
+// wall_seconds: every segment's; earlier_seconds: those before a resume (0 for one segment).
+void save_sample(const std::filesystem::path& path, const Manifest& m, double water_content, const PreparedSample& s,
+                 double wall_seconds, double earlier_seconds, int threads) {
+  write_atomically(path, [&](store::File& file) {
+    write_provenance(file, m, threads);
+    file.attribute("sample_identity", sample_identity(m, water_content));
+    file.attribute("water_content", water_content);
+    file.attribute("water_volume_m3", s.water_volume);
+    file.attribute("lid_height_m", s.lid_height);
+    file.attribute("solid_fraction", s.solid_fraction);
+    file.attribute("reached_target_solid_fraction", static_cast<std::int64_t>(s.reached_target));
+    file.attribute("wet_coordination", s.coordination);
+    file.attribute("attribution_bonds", static_cast<std::int64_t>(s.attribution.bonds));
+    file.attribute("attribution_coordination", s.attribution.coordination);
+    file.attribute("deposition_time_s", s.deposition_time);
+    file.attribute("consolidation_time_s", s.consolidation_time);
+    file.attribute("preparation_wall_time_s", wall_seconds);
+    file.attribute("preparation_earlier_wall_time_s", earlier_seconds);
+    const auto& p = s.particles;
+    std::vector<double> position, radius(p.radius), free(p.free_liquid);
+    for (const auto& x : p.position) position.insert(position.end(), {x.x(), x.y(), x.z()});
+    file.write("position", position, 3, "m");
+    file.write("radius", radius, 1, "m");
+    file.write("free_liquid", free, 1, "m^3");
+    store::write_bonds(file, s.bonds);
+  });
+}
+
+// A preparation checkpoint: the phase, the simulation, and what the finished phases reported.
+void write_preparation_checkpoint(const store::Group& g, const PreparationProgress& p) {
+  store::write_state(g.create_group("state"), p.simulation);
+  store::write_preparation_progress(g, p);
+}
+
+PreparationProgress read_preparation_checkpoint(const store::Group& g, double density) {
+  PreparationProgress p;
+  p.simulation = store::read_state(g.open_group("state"), density);
+  store::read_preparation_progress(g, p);
+  return p;
+}
+
+std::optional<PreparedSample> load_sample(const store::File& file, const Manifest& m, double water_content) {
+  if (file.string_attribute("sample_identity") != sample_identity(m, water_content)) return std::nullopt;
+  PreparedSample s;
+  s.water_volume = file.double_attribute("water_volume_m3");
+  s.lid_height = file.double_attribute("lid_height_m");
+  s.solid_fraction = file.double_attribute("solid_fraction");
+  s.coordination = file.double_attribute("wet_coordination");
+  const auto position = file.read_doubles("position");
+  const auto radius = file.read_doubles("radius");
+  const auto free = file.read_doubles("free_liquid");
+  for (std::size_t i = 0; i < radius.size(); ++i) {
+    s.particles.add(Vec3(position[3 * i], position[3 * i + 1], position[3 * i + 2]), radius[i],
+                    m.material.grain_density);
+    s.particles.free_liquid[i] = free[i];
+  }
+  s.bonds = store::read_bonds(file);
+  return s;
+}
+
+}  // namespace
+
+std::size_t SampleSet::index_of(double water_content) const {
+  return static_cast<std::size_t>(std::find(waters.begin(), waters.end(), water_content) - waters.begin());
+}
+
+bool any_case_needs(const RunContext& context, const std::vector<ShearCase>& cases, double water_content) {
+  for (std::size_t c = 0; c < cases.size(); ++c)
+    if (context.pool.mine(c) && cases[c].water_content == water_content) return true;
+  return false;
+}
+
+std::optional<RunSummary> failed_sample(RunContext& context, const SampleSet& samples) {
+  if (!context.pool.mine(0) || samples.samples[0] || samples.failures[0].empty()) return std::nullopt;
+  context.tally([&](RunContext::Tally& t) {
+    t.summary.failed = 1;
+    t.summary.failures.push_back("sample: " + samples.failures[0]);
+  });
+  return context.summary();
+}
+
+SampleSet prepare_samples(RunContext& context, std::vector<double> water_contents,
+                          const std::function<bool(std::size_t)>& needed_here) {
+  const Manifest& manifest = context.manifest;
+  const RunOptions& options = context.options;
+  const int threads_per_job = context.pool.threads_per_job();
+  auto& board = context.board;
+  const auto whole = [&](const std::filesystem::path& file) { return context.whole(file); };
+  const auto mine = [&](std::size_t index) { return context.pool.mine(index); };
+  SampleSet set;
+  set.waters = std::move(water_contents);
+  set.samples.resize(set.waters.size());
+  set.failures.resize(set.waters.size());
+  const std::vector<double>& waters = set.waters;
+  auto& samples = set.samples;
+  auto& sample_failures = set.failures;
+  std::mutex deposition_mutex;
+  std::optional<std::shared_future<std::optional<DepositedBed>>> shared_deposition;
+  std::string deposited_by;
+  context.pool.for_each(waters.size(), [&](std::size_t k) {
+    if (options.stop && options.stop->load()) return;
+    if (!mine(k)) return;  // another rank prepares it
+    const auto path = sample_file(manifest, waters[k], options.out);
+    const auto reuse = [&]() -> std::optional<PreparedSample> {  // the stored file closes before any rewrite
+      const auto stored = whole(path);
+      return stored ? load_sample(*stored, manifest, waters[k]) : std::nullopt;
+    };
+    if (auto cached = reuse()) {
+      samples[k] = std::move(cached);
+      context.tally([](RunContext::Tally& t) { ++t.summary.samples_reused; });
+      board.line(fmt::format("sample w = {:g}: reused {}", waters[k], path.string()));
+      return;
+    }
+    PreparationSpec spec = manifest.preparation;
+    spec.water_content = waters[k];
+    const auto t0 = Clock::now();
+    auto last = t0;
+    auto last_checkpoint = t0;
+    // A preparation checkpoint counts only if made for this very sample (same identity).
+    const std::filesystem::path checkpoint_path = checkpoint_file(path);
+    std::optional<PreparationProgress> resume_from;
+    double earlier_wall = 0.0;  // the earlier segments' cost, each up to its last checkpoint
+    if (const auto checkpoint = options.resume ? whole(checkpoint_path) : std::nullopt) {
+      const store::File& file = *checkpoint;
+      if (file.has_attribute("sample_identity") &&
+          file.string_attribute("sample_identity") == sample_identity(manifest, waters[k])) {
+        resume_from = read_preparation_checkpoint(file, manifest.material.grain_density);
+        if (file.has_attribute("wall_time_s")) earlier_wall = file.double_attribute("wall_time_s");
+        board.line(fmt::format("sample w = {:g}: resuming the {} from {}", waters[k],
+                               resume_from->phase == 1 ? "deposition" : "consolidation", checkpoint_path.string()));
+      } else {
+        board.line(fmt::format("sample w = {:g}: the checkpoint {} was made for another sample; preparing afresh",
+                               waters[k], checkpoint_path.string()));
+      }
+    }
+    PreparationHooks hooks;
+    hooks.progress = [&](const char* phase, double t, double measure) {
+      if (Clock::now() - last < std::chrono::seconds(5)) return;
+      last = Clock::now();
+      board.line(fmt::format("sample w = {:g}: {} at {:.3f} s simulated ({} {:.4g})", waters[k], phase, t,
+                             std::string(phase) == "consolidation" ? "phi" : "kinetic energy ratio", measure));
+    };
+    hooks.checkpoint_due = [&] {
+      return std::chrono::duration<double>(Clock::now() - last_checkpoint).count() >= options.checkpoint_interval;
+    };
+    hooks.checkpoint = [&](const PreparationProgress& progress) {
+      write_atomically(checkpoint_path, [&](store::File& file) {
+        write_provenance(file, manifest, threads_per_job);
+        file.attribute("sample_identity", sample_identity(manifest, waters[k]));
+        file.attribute("wall_time_s", earlier_wall + std::chrono::duration<double>(Clock::now() - t0).count());
+        write_preparation_checkpoint(file, progress);
+      });
+      last_checkpoint = Clock::now();
+    };
+    if (options.stop) hooks.stop_requested = [&] { return options.stop->load(); };
+    std::optional<DepositedBed> bed;
+    std::optional<std::promise<std::optional<DepositedBed>>> depositing;  // set: this sample deposits for all
+    if (!resume_from || resume_from->phase == 1) {
+      std::unique_lock lock(deposition_mutex);
+      if (shared_deposition) {
+        const auto future = *shared_deposition;
+        const std::string by = deposited_by;
+        lock.unlock();
+        bed = future.get();
+        if (bed) board.line(fmt::format("sample w = {:g}: deposition shared with sample w = {}", waters[k], by));
+      } else {
+        depositing.emplace();
+        shared_deposition = depositing->get_future().share();
+        deposited_by = fmt::format("{:g}", waters[k]);
+        hooks.deposited = [&](const DepositedBed& deposited) {
+          depositing->set_value(deposited);
+          depositing.reset();
+        };
+      }
+    }
+    // Whatever ends this preparation, a waiting sample must not wait for ever.
+    struct ReleaseWaiting {
+      std::optional<std::promise<std::optional<DepositedBed>>>& promise;
+      ~ReleaseWaiting() {
+        if (promise) promise->set_value(std::nullopt);
+      }
+    } release_waiting{depositing};
+    PreparedSample s;
+    try {
+      // With a shared bed the sample's own deposition checkpoint, if any, is not needed.
+      s = prepare_sample(spec, hooks, bed || !resume_from ? nullptr : &*resume_from, bed ? &*bed : nullptr);
+    } catch (const PreparationInterrupted& stop) {
+      board.line(fmt::format("sample w = {:g}: {}; checkpoint {}", waters[k], stop.what(), checkpoint_path.string()));
+      context.tally([](RunContext::Tally& t) { ++t.summary.interrupted; });
+      return;
+    } catch (const SimulationFault& fault) {
+      // Its cases are marked FAILED below; the other samples and cases go on.
+      sample_failures[k] = fault.what();
+      board.line(fmt::format("sample w = {:g}: FAILED: {}", waters[k], fault.what()));
+      context.tally([](RunContext::Tally& t) { ++t.summary.samples_failed; });
+      return;
+    }
+    const double wall = earlier_wall + std::chrono::duration<double>(Clock::now() - t0).count();
+    save_sample(path, manifest, waters[k], s, wall, earlier_wall, threads_per_job);
+    std::filesystem::remove(checkpoint_path);
+    board.line(fmt::format("sample w = {:g}: {} grains, phi = {:.4f}{}, wet z = {:.2f}, {:.0f} s -> {}", waters[k],
+                           s.particles.size(), s.solid_fraction,
+                           s.reached_target ? "" : " (target not reached: limited by the walls)", s.coordination, wall,
+                           path.string()));
+    samples[k] = std::move(s);
+    context.tally([](RunContext::Tally& t) { ++t.summary.samples_prepared; });
+  });
+  if (options.ranks > 1) {
+    // Every rank waits for every sample, then loads those its cases need from the store.
+    options.barrier();
+    for (std::size_t k = 0; k < waters.size(); ++k) {
+      if (samples[k] || options.prepare_only || !sample_failures[k].empty()) continue;
+      if (!needed_here(k)) continue;
+      const auto path = sample_file(manifest, waters[k], options.out);
+      if (const auto stored = whole(path)) samples[k] = load_sample(*stored, manifest, waters[k]);
+      if (!samples[k] &&
+          !(options.stop && options.stop->load()))  // its preparation failed there: that rank's log says why
+        sample_failures[k] =
+            "the sample another rank was to prepare is missing (" + path.string() + "); see that rank's log";
+    }
+  }
+  return set;
+}
+
+}  // namespace run
+}  // namespace pendular
