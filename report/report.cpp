@@ -18,6 +18,7 @@
 #include "render/snapshot_scene.hpp"
 #include "report/capillary_reference.hpp"
 #include "store/case_layout.hpp"
+#include "store/experiment_layouts.hpp"
 #include "store/hdf5_file.hpp"
 #include "validation/checker.hpp"
 #include "validation/cohesion_model.hpp"
@@ -215,9 +216,10 @@ std::vector<ReportFigure> draw_figures(const fs::path& results, const fs::path& 
     return nullptr;
   };
   // Fig. 8: capillary force against the gap.
-  if (fs::exists(results / "capillary-law" / "curves.h5")) {
-    const store::File f = store::File::open(results / "capillary-law" / "curves.h5");
-    const auto gap = f.read_doubles("gap"), volume = f.read_doubles("volume"), force = f.read_doubles("force");
+  if (fs::exists(results / "capillary-law" / store::CapillaryCurveTable::file)) {
+    store::CapillaryCurveTable curves;
+    curves.read(store::File::open(results / "capillary-law" / store::CapillaryCurveTable::file));
+    const auto &gap = curves.gap, &volume = curves.volume, &force = curves.force;
     plots::Figure fig{
         dir / "fig8", "Fig. 8: capillary force against the gap (R = 1 mm)", "gap (mm)", "f_n^c (mN)", false, {}, {}};
     ReportFigure rf{"Fig. 8",
@@ -510,9 +512,10 @@ std::vector<ReportFigure> draw_figures(const fs::path& results, const fs::path& 
     }
   }
   // Fig. 16: z(w) from the attribution.
-  if (fs::exists(results / "bond-attribution" / "attribution.h5")) {
-    const store::File f = store::File::open(results / "bond-attribution" / "attribution.h5");
-    const auto w = f.read_doubles("water_content"), z = f.read_doubles("coordination");
+  if (fs::exists(results / "bond-attribution" / store::AttributionTable::file)) {
+    store::AttributionTable table;
+    table.read(store::File::open(results / "bond-attribution" / store::AttributionTable::file));
+    const auto &w = table.water_content, &z = table.coordination;
     std::vector<std::vector<double>> rows;
     for (std::size_t k = 0; k < w.size(); ++k) rows.push_back({w[k], z[k]});
     const fs::path csv = dir / "fig16.csv";
@@ -532,11 +535,11 @@ std::vector<ReportFigure> draw_figures(const fs::path& results, const fs::path& 
          {csv}});
   }
   // The stability map (experiments/stability.yaml): each run's class against dt / guide, per method.
-  if (const fs::path map = results / "stability" / "map.h5"; fs::exists(map)) {
+  if (const fs::path map = results / "stability" / store::StabilityMap::file; fs::exists(map)) {
     const store::File h5 = store::File::open(map);
-    const auto factor = h5.read_doubles("time_step_factor"), method = h5.read_doubles("method"),
-               cls = h5.read_doubles("class");
-    const auto tau = h5.read_doubles("tau_mean");
+    store::StabilityMap table;
+    table.read(h5);
+    const auto &factor = table.time_step_factor, &method = table.method, &cls = table.verdict, &tau = table.tau_mean;
     const char* names[3] = {"stable", "inaccurate", "failed"};
     std::vector<plots::Curve> curves;
     std::vector<fs::path> data;
@@ -1115,7 +1118,7 @@ ReportSummary write_report(const ReportInputs& in) {
   std::vector<std::pair<std::string, std::optional<StudyAnalysis>>> studies;
   if (fs::is_directory(in.results))
     for (const auto& entry : fs::directory_iterator(in.results))
-      if (fs::exists(entry.path() / "study.h5"))
+      if (fs::exists(entry.path() / store::study_index_file))
         studies.emplace_back(entry.path().filename().string(),
                              analyze_study(entry.path(), study_tolerances(in.references)));
   std::sort(studies.begin(), studies.end(), [](const auto& a, const auto& b) {

@@ -4,8 +4,8 @@
 
 namespace pendular::store {
 
-const std::vector<SeriesColumns::Column>& SeriesColumns::columns() {
-  static const std::vector<Column> table = {
+const std::vector<Column<SeriesColumns>>& SeriesColumns::columns() {
+  static const std::vector<Column<SeriesColumns>> table = {
       {"time", &SeriesColumns::time, 1, "s"},
       {"shear_distance", &SeriesColumns::shear_distance, 1, "m"},
       {"tau", &SeriesColumns::tau, 1, "Pa"},
@@ -41,16 +41,12 @@ void SeriesColumns::add(const ShearRecord& r) {
   contact_stress.insert(contact_stress.end(), r.contact_stress.begin(), r.contact_stress.end());
 }
 
-void SeriesColumns::write(const Group& g) const {
-  for (const auto& c : columns()) g.write(c.name, this->*c.values, c.width, c.units);
-}
+void SeriesColumns::write(const Group& g) const { write_columns(g, *this); }
 
-void SeriesColumns::read(const Group& g) {
-  for (const auto& c : columns()) this->*c.values = g.read_doubles(c.name);
-}
+void SeriesColumns::read(const Group& g) { read_columns(g, *this); }
 
-const std::vector<Snapshot::Column>& Snapshot::columns() {
-  static const std::vector<Column> table = {
+const std::vector<Column<Snapshot>>& Snapshot::columns() {
+  static const std::vector<Column<Snapshot>> table = {
       {"position", &Snapshot::position, 3, "m"},
       {"velocity", &Snapshot::velocity, 3, "m/s"},
       {"radius", &Snapshot::radius, 1, "m"},
@@ -73,7 +69,7 @@ void Snapshot::write(const Group& g) const {
 
 void Snapshot::read(const Group& g) {
   shear_distance = g.double_attribute(snapshot_distance);
-  for (const auto& c : columns()) this->*c.values = g.read_doubles(c.name);
+  read_columns(g, *this);
   pairs = g.read_integers(snapshot_pairs);
 }
 

@@ -13,6 +13,24 @@
 
 namespace pendular::store {
 
+// One double dataset of a record type's group: its name, the member holding it, values per row and
+// units. A layout is a table of these, which the writer and every reader go through.
+template <class Record>
+struct Column {
+  const char* name;
+  std::vector<double> Record::*values;
+  std::size_t width;
+  const char* units;
+};
+template <class Record>
+void write_columns(const Group& g, const Record& record) {
+  for (const auto& c : Record::columns()) g.write(c.name, record.*c.values, c.width, c.units);
+}
+template <class Record>
+void read_columns(const Group& g, Record& record) {
+  for (const auto& c : Record::columns()) record.*c.values = g.read_doubles(c.name);
+}
+
 // The groups of a case file (and of a shear checkpoint), and a snapshot's non-column names.
 inline constexpr const char* series_group = "series";
 inline constexpr const char* snapshots_group = "snapshots";
@@ -23,13 +41,7 @@ inline constexpr const char* snapshot_pairs = "pairs";                // integer
 struct SeriesColumns {
   std::vector<double> time, shear_distance, tau, sigma, lid_height, lid_stress, plane_stress, solid_fraction,
       kinetic_energy, z_contact_compressive, z_contact_tensile, z_gap, gap_bond_fraction, contact_stress;
-  struct Column {
-    const char* name;
-    std::vector<double> SeriesColumns::*values;
-    std::size_t width;
-    const char* units;
-  };
-  static const std::vector<Column>& columns();
+  static const std::vector<Column<SeriesColumns>>& columns();
   void add(const ShearRecord& r);
   void write(const Group& g) const;
   void read(const Group& g);
@@ -39,14 +51,8 @@ struct SeriesColumns {
 struct Snapshot {
   double shear_distance = 0;  // m
   std::vector<double> position, velocity, radius, pair_bond_volume, pair_gap, pair_normal_force, pair_force_on_first;
-  std::vector<std::int64_t> pairs;  // two grain indices a pair
-  struct Column {
-    const char* name;
-    std::vector<double> Snapshot::*values;
-    std::size_t width;
-    const char* units;
-  };
-  static const std::vector<Column>& columns();  // the double columns (pairs is an integer dataset)
+  std::vector<std::int64_t> pairs;                        // two grain indices a pair
+  static const std::vector<Column<Snapshot>>& columns();  // the double columns (pairs is an integer dataset)
   void write(const Group& g) const;
   void read(const Group& g);
 };

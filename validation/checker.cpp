@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "config/config.hpp"
+#include "store/experiment_layouts.hpp"
 #include "store/hdf5_file.hpp"
 #include "validation/cohesion_model.hpp"
 #include "validation/fabric.hpp"
@@ -187,7 +188,13 @@ std::optional<Measurement> pdf_piece(Results& r, PieceFit ForcePdfFit::*piece) {
 
 // ... of the case Fig. 13 most likely shows: at the force-pdf case's water content, the stress whose
 // tensile extent f_0 / <f_n> is nearest the one the paper's own exponents imply.
-std::optional<Measurement> pdf_piece_at_paper_extent(Results& r, PieceFit ForcePdfFit::*piece) {
+// The yield-loci case Fig. 13 most likely shows: among those like the force-pdf case, the one whose
+// tensile extent f_0 / <f_n> is nearest the one the paper's exponents imply; with how it was found.
+struct PaperExtentCase {
+  const CaseStrength* c = nullptr;
+  std::string why;
+};
+std::optional<PaperExtentCase> case_of_paper_extent(Results& r) {
   const CaseStrength* like = r.analysed("force-pdf");
   const auto alpha = r.reference_value("fig13.alpha"), beta = r.reference_value("fig13.beta"),
              gamma = r.reference_value("fig13.gamma");
@@ -198,9 +205,35 @@ std::optional<Measurement> pdf_piece_at_paper_extent(Results& r, PieceFit ForceP
   const CaseStrength* c = case_at_tensile_extent(*runs, *like, extent);
   if (!c) return std::nullopt;
   const auto scale = tensile_scale(c->file);  // found by its scale, so it has one
-  return pdf_piece_of(c, piece,
-                      c->id + " (f_0/<f_n> " + format(scale->mean_threshold / scale->mean_force) + ", the paper's " +
-                          format(extent) + ")");
+  return PaperExtentCase{c, c->id + " (f_0/<f_n> " + format(scale->mean_threshold / scale->mean_force) +
+                                ", the paper's " + format(extent) + ")"};
+}
+
+std::optional<Measurement> pdf_piece_at_paper_extent(Results& r, PieceFit ForcePdfFit::*piece) {
+  const auto found = case_of_paper_extent(r);
+  if (!found) return std::nullopt;
+  return pdf_piece_of(found->c, piece, found->why);
+}
+
+// Fig. 13's "robust during shear": the exponents fitted at every snapshot of case `c` from <d> on,
+// and the largest range (max - min) of alpha, beta or gamma over those snapshots.
+std::optional<Measurement> exponent_spread(const CaseStrength* c, const std::string& which) {
+  if (!c) return std::nullopt;
+  std::vector<ForcePdfFit> fits;
+  for (const auto& s : snapshot_pdf_fits(c->file))
+    if (s.shear_distance >= 0.99 * c->mean_diameter) fits.push_back(s.fit);
+  if (fits.size() < 2) return std::nullopt;
+  double worst = 0;
+  std::string detail;
+  for (const auto& [name, piece] : {std::pair{"alpha", &ForcePdfFit::alpha}, std::pair{"beta", &ForcePdfFit::beta},
+                                    std::pair{"gamma", &ForcePdfFit::gamma}}) {
+    double lo = INFINITY, hi = -INFINITY;
+    for (const auto& f : fits) lo = std::min(lo, (f.*piece).value), hi = std::max(hi, (f.*piece).value);
+    worst = std::max(worst, hi - lo);
+    detail += (detail.empty() ? "" : ", ") + std::string(name) + " " + format(std::round(1000 * lo) / 1000) + ".." +
+              format(std::round(1000 * hi) / 1000);
+  }
+  return Measurement{worst, {}, {}, which + ", " + std::to_string(fits.size()) + " snapshots: " + detail};
 }
 
 // Fig. 14's fabric at the end of the run fabric.yaml names (w = 0.02); `pick` turns the four classes into one number.
@@ -225,7 +258,7 @@ const std::map<std::string, Measure>& measures() {
        [](Results& r) -> std::optional<Measurement> {
          auto f = r.file("capillary-law/curves.h5");
          if (!f) return std::nullopt;
-         const auto kappa = f->read_doubles("kappa");
+         const auto kappa = store::read_column(*f, &store::CapillaryCurveTable::kappa);
          double sum = 0;
          for (double k : kappa) sum += k;
          return Measurement{sum / static_cast<double>(kappa.size()),
@@ -237,7 +270,8 @@ const std::map<std::string, Measure>& measures() {
        [](Results& r) -> std::optional<Measurement> {
          auto f = r.file("capillary-law/curves.h5");
          if (!f) return std::nullopt;
-         const auto volume = f->read_doubles("volume"), rupture = f->read_doubles("rupture_gap");
+         const auto volume = store::read_column(*f, &store::CapillaryCurveTable::volume),
+                    rupture = store::read_column(*f, &store::CapillaryCurveTable::rupture_gap);
          double worst = 0;
          for (std::size_t k = 0; k < volume.size(); ++k)
            worst = std::max(worst, std::abs(rupture[k] - std::cbrt(volume[k])) / std::cbrt(volume[k]));
@@ -247,7 +281,8 @@ const std::map<std::string, Measure>& measures() {
        [](Results& r) -> std::optional<Measurement> {
          auto f = r.file("bond-attribution/attribution.h5");
          if (!f) return std::nullopt;
-         return Measurement{0, f->read_doubles("water_content"), f->read_doubles("coordination"),
+         return Measurement{0, store::read_column(*f, &store::AttributionTable::water_content),
+                            store::read_column(*f, &store::AttributionTable::coordination),
                             "bond-attribution/attribution.h5"};
        }},
       {"bond-attribution.z_rise_beyond_0.01",
@@ -256,7 +291,8 @@ const std::map<std::string, Measure>& measures() {
        [](Results& r) -> std::optional<Measurement> {
          auto f = r.file("bond-attribution/attribution.h5");
          if (!f) return std::nullopt;
-         const auto w = f->read_doubles("water_content"), z = f->read_doubles("coordination");
+         const auto w = store::read_column(*f, &store::AttributionTable::water_content),
+                    z = store::read_column(*f, &store::AttributionTable::coordination);
          if (w.size() < 2 || !(w.back() > 0.01)) return std::nullopt;
          if (!(z.back() > z.front())) return Measurement{INFINITY, {}, {}, "z does not rise with w"};
          for (std::size_t k = 1; k < w.size(); ++k)
@@ -274,7 +310,8 @@ const std::map<std::string, Measure>& measures() {
        [](Results& r) -> std::optional<Measurement> {
          auto f = r.file("bond-attribution/attribution.h5");
          if (!f) return std::nullopt;
-         const auto w = f->read_doubles("water_content"), z = f->read_doubles("coordination");
+         const auto w = store::read_column(*f, &store::AttributionTable::water_content),
+                    z = store::read_column(*f, &store::AttributionTable::coordination);
          for (std::size_t k = 1; k < w.size(); ++k)
            if (w[k - 1] <= 0.01 && w[k] >= 0.01) {  // interpolated in log w
              const double t = (std::log(0.01) - std::log(w[k - 1])) / (std::log(w[k]) - std::log(w[k - 1]));
@@ -459,27 +496,14 @@ const std::map<std::string, Measure>& measures() {
                             "tau_m " + format(one->tau.mean) + " and " + format(two->tau.mean) + " Pa"};
        }},
       {"force-pdf.exponent_spread",
-       // Fig. 13: the exponents are "robust during shear": fitted at every snapshot from <d> on, the
-       // largest range (max - min) of alpha, beta or gamma over those snapshots.
        [](Results& r) -> std::optional<Measurement> {
          const CaseStrength* c = r.analysed("force-pdf");
-         if (!c) return std::nullopt;
-         std::vector<ForcePdfFit> fits;
-         for (const auto& s : snapshot_pdf_fits(c->file))
-           if (s.shear_distance >= 0.99 * c->mean_diameter) fits.push_back(s.fit);
-         if (fits.size() < 2) return std::nullopt;
-         double worst = 0;
-         std::string detail;
-         for (const auto& [name, piece] :
-              {std::pair{"alpha", &ForcePdfFit::alpha}, std::pair{"beta", &ForcePdfFit::beta},
-               std::pair{"gamma", &ForcePdfFit::gamma}}) {
-           double lo = INFINITY, hi = -INFINITY;
-           for (const auto& f : fits) lo = std::min(lo, (f.*piece).value), hi = std::max(hi, (f.*piece).value);
-           worst = std::max(worst, hi - lo);
-           detail += (detail.empty() ? "" : ", ") + std::string(name) + " " + format(std::round(1000 * lo) / 1000) +
-                     ".." + format(std::round(1000 * hi) / 1000);
-         }
-         return Measurement{worst, {}, {}, c->id + ", " + std::to_string(fits.size()) + " snapshots: " + detail};
+         return c ? exponent_spread(c, c->id) : std::nullopt;
+       }},
+      {"yield-loci.exponent_spread_at_paper_extent",
+       [](Results& r) -> std::optional<Measurement> {
+         const auto found = case_of_paper_extent(r);
+         return found ? exponent_spread(found->c, found->why) : std::nullopt;
        }},
       {"yield-loci.pdf_alpha", [](Results& r) { return pdf_piece(r, &ForcePdfFit::alpha); }},
       {"yield-loci.pdf_beta", [](Results& r) { return pdf_piece(r, &ForcePdfFit::beta); }},

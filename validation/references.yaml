@@ -253,9 +253,16 @@ references:
     ci: false
     ci_why: "a force distribution of a few hundred bonds"
   - id: fig13.robust
-    quantity: largest range of alpha, beta or gamma over the snapshots from <d> on (force-pdf case)
+    quantity: largest range of alpha, beta or gamma over the snapshots from <d> on (the case Fig. 13 shows)
     source: Fig. 13 ("robust during shear")
-    measure: force-pdf.exponent_spread
+    measure: yield-loci.exponent_spread_at_paper_extent
+    previous:
+      measure: force-pdf.exponent_spread
+      reading: the force-pdf manifest's case, w = 0.01 at the stress nearest 400 Pa
+      changed_because: >-
+        "robust during shear" is said of the distribution Fig. 13 shows; fig13.alpha, beta and gamma
+        judge the case whose tensile extent f_0 / <f_n> is nearest the 3.06 the paper's own exponents
+        imply (docs/experiments.md, "Fig. 13"), so its robustness is judged on that same case
     compare: below
     value: 0.15
     why: a spread wider than the band each exponent is judged in would make a one-snapshot verdict a matter of luck

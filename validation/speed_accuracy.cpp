@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "config/config.hpp"
+#include "store/experiment_layouts.hpp"
 #include "store/hdf5_file.hpp"
 #include "validation/results_analysis.hpp"
 
@@ -37,12 +38,12 @@ std::vector<bool> pareto_front(const std::vector<double>& cost, const std::vecto
 }
 
 std::optional<StudyAnalysis> analyze_study(const std::filesystem::path& dir, const StudyTolerances& tolerances) {
-  const auto index = dir / "study.h5";
+  const auto index = dir / store::study_index_file;
   if (!std::filesystem::exists(index)) return std::nullopt;
   StudyAnalysis out;
   out.tolerances = tolerances;
   const store::File h5 = store::File::open(index);
-  const store::Group entries = h5.open_group("entries");
+  const std::vector<store::StudyEntry> entries = store::read_study_entries(h5);
   // Each scene's reduction, once (the base scene stands for one value of every knob).
   struct Scene {
     bool ok = false;
@@ -82,20 +83,16 @@ std::optional<StudyAnalysis> analyze_study(const std::filesystem::path& dir, con
     }
     return scenes[slug] = s;
   };
-  for (std::size_t n = 0;; ++n) {
-    char name[16];
-    std::snprintf(name, sizeof name, "%03zu", n);
-    if (!entries.has(name)) break;
-    const store::Group e = entries.open_group(name);
+  for (const store::StudyEntry& e : entries) {
     StudyPoint p;
-    p.knob = e.string_attribute("knob");
-    p.key = e.string_attribute("key");
-    p.value = e.string_attribute("value");
-    p.scene = e.string_attribute("scene");
-    p.knob_index = static_cast<std::size_t>(e.double_attribute("knob_index"));
-    p.value_index = static_cast<std::size_t>(e.double_attribute("value_index"));
-    p.reference = e.double_attribute("reference") != 0;
-    p.chosen = e.double_attribute("chosen") != 0;
+    p.knob = e.knob;
+    p.key = e.key;
+    p.value = e.value;
+    p.scene = e.scene;
+    p.knob_index = e.knob_index;
+    p.value_index = e.value_index;
+    p.reference = e.reference;
+    p.chosen = e.chosen;
     const Scene& s = scene(p.scene);
     if (!s.ok) continue;
     p.tau_dry = s.tau_dry;

@@ -7,6 +7,7 @@
 #include "experiments/kinds/kinds.hpp"
 #include "experiments/run_context.hpp"
 #include "experiments/sample_cache.hpp"
+#include "store/experiment_layouts.hpp"
 
 namespace pendular {
 
@@ -36,18 +37,13 @@ RunSummary run_bond_attribution_experiment(const Manifest& manifest, const RunOp
     board.line(fmt::format("{}: w = {:g}: z = {:.3f} ({} bonds, {} pass(es))", manifest.experiment,
                            manifest.water_contents[k], report.coordination, report.bonds, report.passes));
   }
-  const auto target = options.out / manifest.experiment / "attribution.h5";
+  const auto target = options.out / manifest.experiment / store::AttributionTable::file;
   run::write_atomically(target, [&](store::File& file) {
     run::write_provenance(file, manifest, omp_get_max_threads());
     file.attribute("grains", static_cast<std::int64_t>(dry.particles.size()));
     file.attribute("sample_solid_fraction", dry.solid_fraction);
     file.attribute("sample_file", sample_file(manifest, 0.0, options.out).string());
-    file.write("water_content", manifest.water_contents, 1, "1");
-    file.write("coordination", z, 1, "bonds per grain");
-    file.write("bonds", bonds, 1, "1");
-    file.write("lambda", lambda, 1, "1/m (V_b = lambda d_i d_j l_ij)");
-    file.write("largest_rupture_gap", rupture, 1, "m");
-    file.write("passes", passes, 1, "1");
+    store::AttributionTable{manifest.water_contents, z, bonds, lambda, rupture, passes}.write(file);
   });
   board.line(
       fmt::format("{}: {} water contents -> {}", manifest.experiment, manifest.water_contents.size(), target.string()));

@@ -6,6 +6,7 @@
 
 #include "experiments/kinds/kinds.hpp"
 #include "experiments/run_context.hpp"
+#include "store/experiment_layouts.hpp"
 
 namespace pendular {
 
@@ -47,25 +48,17 @@ RunSummary run_speed_accuracy_experiment(const Manifest& m, const RunOptions& op
     for (const auto& f : s.failures) total.failures.push_back(setting.slug + "/" + f);
   }
   if (options.rank == 0 && !options.prepare_only && total.interrupted == 0) {
-    const auto target = options.out / m.experiment / "study.h5";
+    const auto target = options.out / m.experiment / store::study_index_file;
     run::write_atomically(target, [&](store::File& file) {
       run::write_provenance(file, m, omp_get_max_threads());
       file.attribute("scenes", static_cast<std::int64_t>(settings.size()));
-      const store::Group entries = file.create_group("entries");
-      std::size_t n = 0;
+      std::vector<store::StudyEntry> entries;
       for (const StudySetting& setting : settings)
         for (std::size_t p = 0; p < setting.knobs.size(); ++p) {
           const StudyKnob& knob = m.study.knobs[setting.knobs[p]];
           const std::size_t v = setting.values[p];
-          const store::Group e = entries.create_group(fmt::format("{:03d}", n++));
-          e.attribute("knob_index", static_cast<std::int64_t>(setting.knobs[p]));
-          e.attribute("knob", knob.name);
-          e.attribute("key", knob.key);
-          e.attribute("value", knob.values[v]);
-          e.attribute("value_index", static_cast<std::int64_t>(v));
-          e.attribute("scene", setting.slug);
-          e.attribute("reference", static_cast<std::int64_t>(v == 0));
-          e.attribute("chosen", static_cast<std::int64_t>(!knob.chosen.empty() && knob.values[v] == knob.chosen));
+          entries.push_back({setting.knobs[p], v, knob.name, knob.key, knob.values[v], setting.slug, v == 0,
+                             !knob.chosen.empty() && knob.values[v] == knob.chosen});
         }
       // The chosen combination as one more knob, with the base scene as its reference.
       for (const StudySetting& setting : settings) {
@@ -73,18 +66,12 @@ RunSummary run_speed_accuracy_experiment(const Manifest& m, const RunOptions& op
         std::string values;
         for (const auto& knob : m.study.knobs)
           if (!knob.chosen.empty()) values += (values.empty() ? "" : ", ") + split_last(knob.key) + " " + knob.chosen;
-        for (int reference = 1; reference >= 0; --reference) {
-          const store::Group e = entries.create_group(fmt::format("{:03d}", n++));
-          e.attribute("knob_index", static_cast<std::int64_t>(m.study.knobs.size()));
-          e.attribute("knob", std::string("chosen combination"));
-          e.attribute("key", std::string("(every chosen value)"));
-          e.attribute("value", reference ? std::string("the base scene") : values);
-          e.attribute("value_index", static_cast<std::int64_t>(reference ? 0 : 1));
-          e.attribute("scene", reference ? std::string("base") : setting.slug);
-          e.attribute("reference", static_cast<std::int64_t>(reference));
-          e.attribute("chosen", static_cast<std::int64_t>(!reference));
-        }
+        for (const bool reference : {true, false})
+          entries.push_back({m.study.knobs.size(), reference ? 0u : 1u, "chosen combination", "(every chosen value)",
+                             reference ? std::string("the base scene") : values,
+                             reference ? std::string("base") : setting.slug, reference, !reference});
       }
+      store::write_study_entries(file, entries);
     });
     fmt::print(stderr, "{}: {} scenes, index -> {}\n", m.experiment, settings.size(), target.string());
   }

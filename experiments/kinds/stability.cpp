@@ -8,6 +8,7 @@
 #include "experiments/kinds/kinds.hpp"
 #include "experiments/run_context.hpp"
 #include "experiments/sample_cache.hpp"
+#include "store/experiment_layouts.hpp"
 
 namespace pendular {
 
@@ -66,7 +67,7 @@ RunSummary run_stability_map(const Manifest& m, const PreparedSample& sample, co
       wall.push_back(seconds);
     }
   }
-  const auto target = options.out / m.experiment / "map.h5";
+  const auto target = options.out / m.experiment / store::StabilityMap::file;
   run::write_atomically(target, [&](store::File& file) {
     run::write_provenance(file, m, threads);
     file.attribute("time_step_guide_s", m.time_step_guide);
@@ -74,13 +75,7 @@ RunSummary run_stability_map(const Manifest& m, const PreparedSample& sample, co
     file.attribute("energy_bound", st.energy_bound);
     file.attribute("confining_stress_Pa", m.confining_stresses.front());
     file.attribute("water_content", m.water_contents.front());
-    file.write("time_step_factor", factor, 1, "1 (of the guide)");
-    file.write("method", method, 1, "1 or 2");
-    file.write("class", verdict, 1, "0 stable, 1 inaccurate, 2 failed");
-    file.write("tau_mean", tau_mean, 1, "Pa (second half of the run; NaN when failed)");
-    file.write("kinetic_energy_mean", energy_mean, 1, "J");
-    file.write("steps", steps, 1, "1");
-    file.write("wall_time", wall, 1, "s");
+    store::StabilityMap{factor, method, verdict, tau_mean, energy_mean, steps, wall}.write(file);
   });
   fmt::print(stderr, "{}: {} runs -> {}\n", m.experiment, factor.size(), target.string());
   RunSummary summary;
