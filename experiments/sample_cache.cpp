@@ -89,6 +89,12 @@ bool any_case_needs(const RunContext& context, const std::vector<ShearCase>& cas
   return false;
 }
 
+SampleSet prepare_samples_for_cases(RunContext& context, const std::vector<ShearCase>& cases) {
+  context.tally([&](RunContext::Tally& t) { t.summary.cases = cases.size(); });
+  const std::vector<double>& waters = context.manifest.water_contents;
+  return prepare_samples(context, waters, [&](std::size_t k) { return any_case_needs(context, cases, waters[k]); });
+}
+
 std::optional<RunSummary> failed_sample(RunContext& context, const SampleSet& samples) {
   if (!context.pool.mine(0) || samples.samples[0] || samples.failures[0].empty()) return std::nullopt;
   context.tally([&](RunContext::Tally& t) {

@@ -25,6 +25,10 @@ struct SampleSet {
 SampleSet prepare_samples(RunContext& context, std::vector<double> water_contents,
                           const std::function<bool(std::size_t)>& needed_here);
 
+// The samples of the manifest's water contents that this rank's share of `cases` shears (and the
+// tally's case count).
+SampleSet prepare_samples_for_cases(RunContext& context, const std::vector<ShearCase>& cases);
+
 // Whether a case of this rank's share shears the sample of `water_content`.
 bool any_case_needs(const RunContext& context, const std::vector<ShearCase>& cases, double water_content);
 

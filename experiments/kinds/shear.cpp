@@ -9,10 +9,7 @@ namespace pendular {
 RunSummary run_shear_experiment(const Manifest& manifest, const RunOptions& options) {
   run::RunContext context(manifest, options);
   const auto cases = expand_cases(manifest);
-  context.tally([&](run::RunContext::Tally& t) { t.summary.cases = cases.size(); });
-  const run::SampleSet samples = run::prepare_samples(context, manifest.water_contents, [&](std::size_t k) {
-    return run::any_case_needs(context, cases, manifest.water_contents[k]);
-  });
+  const run::SampleSet samples = run::prepare_samples_for_cases(context, cases);
   if (const auto ended = context.ended_before_the_cases()) return *ended;
   context.pool.for_each(cases.size(), [&](std::size_t k) {
     if (context.stop_requested()) return;  // interrupted: start nothing new

@@ -89,10 +89,7 @@ RunSummary run_stability_map(const Manifest& m, const PreparedSample& sample, co
 RunSummary run_stability_experiment(const Manifest& manifest, const RunOptions& options) {
   run::RunContext context(manifest, options);
   const auto cases = expand_cases(manifest);
-  context.tally([&](run::RunContext::Tally& t) { t.summary.cases = cases.size(); });
-  const run::SampleSet samples = run::prepare_samples(context, manifest.water_contents, [&](std::size_t k) {
-    return run::any_case_needs(context, cases, manifest.water_contents[k]);
-  });
+  const run::SampleSet samples = run::prepare_samples_for_cases(context, cases);
   if (const auto ended = context.ended_before_the_cases()) return *ended;
   if (const auto failed = run::failed_sample(context, samples)) return *failed;
   if (!context.pool.mine(0)) return context.summary();
