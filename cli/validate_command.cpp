@@ -98,8 +98,9 @@ int run_validate(const ValidateOptions& o) {
   if (!mismatches.empty()) {
     for (const auto& m : mismatches) fmt::print(stderr, "pendular: validate: {}\n", m);
     fmt::print(stderr,
-               "pendular: validate: refused: {} result file(s) do not come from the manifests given; rerun them or "
-               "pass the manifests they were made from (--manifest)\n",
+               "pendular: validate: refused: {} result file(s) above cannot be judged (damaged, of another result "
+               "layout, or made from other inputs than the manifests given): rerun them, or pass the manifests they "
+               "were made from (--manifest)\n",
                mismatches.size());
     return 2;
   }
