@@ -1,7 +1,8 @@
 #pragma once
-// The reproduction report: a Markdown page and a self-contained HTML twin (figures embedded), with
-// our figures beside the paper's stated values, Table II, the verdicts, the replication notes and
-// the parameters the paper leaves open. Every figure links to the CSV it was drawn from.
+// The reproduction report: one document (report/document.hpp) written as a Markdown page and a
+// self-contained HTML page (figures embedded), with our figures beside the paper's stated values,
+// Table II, the verdicts, the replication notes and the parameters the paper leaves open. Every
+// figure links to the CSV it was drawn from; a figure without data is shown missing, with why.
 #include <filesystem>
 #include <map>
 #include <string>
@@ -28,8 +29,8 @@ struct ReportInputs {
 };
 
 struct ReportSummary {
-  std::size_t passed = 0, failed = 0, not_run = 0, conflicts = 0,
-              figures = 0;  // conflicts: with the paper's own numbers
+  std::size_t passed = 0, failed = 0, not_run = 0, conflicts = 0;  // conflicts: with the paper's own numbers
+  std::size_t figures = 0, missing_figures = 0;                    // drawn; shown as missing, each with why
   std::filesystem::path markdown, html;
 };
 

@@ -39,6 +39,7 @@ add_executable(lab_tests
   validation/test_force_pdf.cpp
   validation/test_fabric.cpp
   validation/test_young_laplace.cpp
+  report/test_report_model.cpp
 )
 target_link_libraries(lab_tests PRIVATE pendular_catch_main pendular_experiments pendular_report pendular_validation Catch2::Catch2
   pendular_warnings)
