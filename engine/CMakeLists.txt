@@ -5,6 +5,7 @@ add_library(pendular_engine
   neighbors.cpp
   pair_kernel.cpp
   wall_kernel.cpp
+  wall_contacts.cpp
   integration.cpp
   walls.cpp
   simulation.cpp

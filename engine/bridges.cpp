@@ -122,6 +122,101 @@ std::size_t remove_bonds_at_random(Particles& particles, const NeighborList& lis
   return removed;
 }
 
+void BondEvents::start(std::size_t threads) {
+  broken_.resize(threads);
+  touching_.resize(threads);
+  for (auto& list : broken_) list.clear();
+  for (auto& list : touching_) list.clear();
+}
+
+void BondEvents::record(LiquidBridges& bonds, const Particles& grains, const NeighborList& list, const double* gap,
+                        std::size_t begin, std::size_t end, std::size_t thread, bool any_stretched) {
+  const CapillaryColumns& law = bonds.bridges;
+  if (any_stretched) {
+    auto& broken = broken_[thread];
+    for (std::size_t p = begin; p < end; ++p)  // they break for good; their liquid is released after the pass
+      if (bonds.volume[p] > 0.0 && gap[p] > law.rupture_gap[p]) broken.push_back(static_cast<Index>(p));
+  }
+  if (bonds.method != Redistribution::local) return;
+  const auto& free = grains.free_liquid;
+  const auto& owner = list.owner;
+  const auto& partner = list.partner;
+  auto& touching = touching_[thread];
+  for (std::size_t p = begin; p < end; ++p) {
+    if (!(bonds.volume[p] > 0.0) && gap[p] < 0.0 && !bonds.touching[p] &&
+        (free[owner[p]] > 0.0 || free[partner[p]] > 0.0))
+      touching.push_back(static_cast<Index>(p));  // a new contact: it did not touch at the last evaluation
+    bonds.touching[p] = gap[p] < 0.0;
+  }
+}
+
+bool BondEvents::apply(LiquidBridges& bonds, Particles& grains, const NeighborList& list, double& reach) {
+  const auto& owner = list.owner;
+  const auto& partner = list.partner;
+  // Broken bonds: their liquid goes to the two grains (method 2's rule; method 1 collects it again at
+  // the next rebuild). Thread lists are in pair order, so this is the same for any thread count.
+  for (const auto& broken : broken_)
+    for (const Index p : broken) {
+      release_to_grains(grains, owner[p], partner[p], bonds.volume[p]);
+      bonds.volume[p] = 0.0;
+    }
+  if (bonds.method != Redistribution::local) return false;
+  // Method 2, new contacts: each grain gives all its free liquid, split evenly over the contacts it
+  // made in this step (its last one takes the remainder, so nothing is lost to rounding), and the
+  // new bond holds what both grains give.
+  auto& count = new_contacts_of_grain_;
+  auto& even_share = even_share_of_grain_;
+  count.resize(grains.size(), 0);
+  even_share.resize(grains.size(), 0.0);
+  auto& free = grains.free_liquid;
+  for (const auto& touching : touching_)
+    for (const Index p : touching) ++count[owner[p]], ++count[partner[p]];
+  for (const auto& touching : touching_)
+    for (const Index p : touching)
+      for (const Index g : {owner[p], partner[p]}) even_share[g] = free[g] / static_cast<double>(count[g]);
+  bool widened = false;
+  for (const auto& touching : touching_)
+    for (const Index p : touching) {
+      double volume = 0.0;
+      for (const Index g : {owner[p], partner[p]}) {
+        const double share = count[g] == 1 ? free[g] : std::min(even_share[g], free[g]);
+        free[g] -= share;
+        --count[g];
+        volume += share;
+      }
+      if (!(volume > 0.0)) continue;
+      bonds.set_bond(p, volume, grains.radius[owner[p]], grains.radius[partner[p]]);
+      if (bonds.bridges.rupture_gap[p] > reach) {
+        reach = 1.1 * bonds.bridges.rupture_gap[p];
+        widened = true;
+      }
+    }
+  return widened;
+}
+
+KeptBonds KeptBonds::remember(const LiquidBridges& bonds, const NeighborList& list) {
+  KeptBonds kept;
+  if (bonds.method != Redistribution::local) return kept;
+  for (std::size_t p = 0; p < bonds.volume.size(); ++p) {
+    if (bonds.volume[p] > 0.0)
+      kept.bonds_.push_back({list.owner[p], list.partner[p], bonds.volume[p], bonds.bridges.at(p)});
+    if (bonds.touching[p]) kept.touching_.emplace_back(list.owner[p], list.partner[p]);
+  }
+  return kept;
+}
+
+std::optional<std::pair<Index, Index>> KeptBonds::restore(LiquidBridges& bonds, const NeighborList& list) const {
+  for (const Bond& bond : bonds_) {
+    const std::size_t p = list.find(bond.i, bond.j);
+    if (p == NeighborList::npos) return std::pair{bond.i, bond.j};
+    bonds.volume[p] = bond.volume;
+    bonds.bridges.set(p, bond.bridge);
+  }
+  for (const auto& [i, j] : touching_)  // a touching pair is within the cutoff, so it is in the new list
+    if (const std::size_t p = list.find(i, j); p != NeighborList::npos) bonds.touching[p] = 1;
+  return std::nullopt;
+}
+
 double liquid_balance_error(const Particles& particles, const LiquidBridges& bridges) {
   CompensatedSum total;
   for (const double v : bridges.volume) total.add(v);

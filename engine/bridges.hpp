@@ -3,6 +3,8 @@
 // water content to bonds (docs/physics.md, "Water content and bond volumes"), the two redistribution
 // methods, and the liquid budget. Bonds are stored aligned with the neighbor list's pairs.
 #include <cstdint>
+#include <optional>
+#include <utility>
 #include <vector>
 
 #include "engine/capillary_law.hpp"
@@ -100,6 +102,46 @@ inline void release_to_grains(Particles& particles, Index i, Index j, double rel
 // liquid, so the water content is unchanged. Returns the number removed.
 std::size_t remove_bonds_at_random(Particles& particles, const NeighborList& list, LiquidBridges& bridges,
                                    double fraction, std::uint64_t seed);
+
+// The bond lifecycle between rebuilds of the neighbor list: a force evaluation records, per thread
+// and in pair order, the bonds stretched past their rupture distance and, under method 2, the new
+// contacts; apply() then releases each broken bond's liquid to its grains and forms method 2's new
+// bonds from their grains' free liquid (docs/physics.md, "Water content and bond volumes").
+class BondEvents {
+ public:
+  void start(std::size_t threads);
+  // The pairs [begin, end) of the evaluation just done, by their gaps (m); `any_stretched`: the
+  // kernel counted a bond past rupture among them. Updates method 2's touching flags.
+  void record(LiquidBridges& bonds, const Particles& grains, const NeighborList& list, const double* gap,
+              std::size_t begin, std::size_t end, std::size_t thread, bool any_stretched);
+  // Applies what was recorded, in pair order (the same for any thread count). A new bond must not
+  // outrun the list: `reach` (m) widens to 1.1 times its rupture distance; returns whether it did.
+  bool apply(LiquidBridges& bonds, Particles& grains, const NeighborList& list, double& reach);
+
+ private:
+  std::vector<std::vector<Index>> broken_, touching_;  // per thread, in pair order
+  std::vector<Index> new_contacts_of_grain_;
+  std::vector<double> even_share_of_grain_;
+};
+
+// Method 2's bonds and touching contacts across a neighbor-list rebuild, by grain pair (method 1
+// keeps none: it re-attributes all the liquid at the rebuild).
+class KeptBonds {
+ public:
+  static KeptBonds remember(const LiquidBridges& bonds, const NeighborList& list);
+  // Puts them into `bonds`, already sized to the rebuilt list; returns the grains of the first bond
+  // the new list lacks (its reach fell short of the bond's rupture distance), if any.
+  std::optional<std::pair<Index, Index>> restore(LiquidBridges& bonds, const NeighborList& list) const;
+
+ private:
+  struct Bond {
+    Index i, j;
+    double volume;
+    CapillaryBridge bridge;
+  };
+  std::vector<Bond> bonds_;
+  std::vector<std::pair<Index, Index>> touching_;
+};
 
 // |bonds + free liquid - V_w| / V_w, summed with compensation so the check is exact to rounding.
 double liquid_balance_error(const Particles& particles, const LiquidBridges& bridges);

@@ -171,23 +171,12 @@ void Simulation::set_grain_friction(double friction) {
 }
 
 void Simulation::rebuild_neighbors() {
-  // Method 2 keeps its bonds across the rebuild: remember them by grain pair, find them again after.
-  struct KeptBond {
-    Index i, j;
-    double volume;
-    CapillaryBridge bridge;
-  };
-  std::vector<KeptBond> kept;
-  std::vector<std::pair<Index, Index>> touching;  // method 2 forms bonds at new contacts only: remember the old ones
-  if (liquid_ && liquid_->method == Redistribution::local)
-    for (std::size_t p = 0; p < liquid_->volume.size(); ++p) {
-      if (liquid_->volume[p] > 0.0)
-        kept.push_back({neighbors_.owner[p], neighbors_.partner[p], liquid_->volume[p], liquid_->bridges.at(p)});
-      if (liquid_->touching[p]) touching.emplace_back(neighbors_.owner[p], neighbors_.partner[p]);
-    }
+  // Method 2 keeps its bonds across the rebuild (and forms bonds at new contacts only, so it keeps
+  // the old contacts too): by grain pair, found again after.
+  const KeptBonds kept = liquid_ ? KeptBonds::remember(*liquid_, neighbors_) : KeptBonds{};
   // The contacts' tangential histories belong to their grain pairs and walls, not to list slots.
   const std::vector<PairHistoryRecord> pair_history = pair_history_records();
-  const std::vector<WallHistoryRecord> wall_history = wall_history_records();
+  const std::vector<WallHistoryRecord> wall_history = wall_contacts_.history_records();
   NeighborSettings ns{settings_.skin, settings_.reach, settings_.periodic, settings_.periodic_box,
                       settings_.min_parallel_grains};
   neighbors_.build(particles_, ns);
@@ -196,29 +185,14 @@ void Simulation::rebuild_neighbors() {
   compute_pair_damping();
   if (liquid_) {
     liquid_->resize(pairs);
-    for (const KeptBond& bond : kept) {
-      const std::size_t p = neighbors_.find(bond.i, bond.j);
-      if (p == NeighborList::npos)
-        throw SimulationFault(
-            steps_, {bond.i, bond.j},
-            "step " + std::to_string(steps_) + ": the liquid bond between grains " + std::to_string(bond.i) + " and " +
-                std::to_string(bond.j) +
-                " fell out of the neighbor list at a rebuild (reach shorter than its rupture distance)");
-      liquid_->volume[p] = bond.volume;
-      liquid_->bridges.set(p, bond.bridge);
-    }
-    for (const auto& [i, j] : touching)  // a touching pair is within the cutoff, so it is in the new list
-      if (const std::size_t p = neighbors_.find(i, j); p != NeighborList::npos) liquid_->touching[p] = 1;
+    if (const auto lost = kept.restore(*liquid_, neighbors_))
+      throw SimulationFault(
+          steps_, {lost->first, lost->second},
+          "step " + std::to_string(steps_) + ": the liquid bond between grains " + std::to_string(lost->first) +
+              " and " + std::to_string(lost->second) +
+              " fell out of the neighbor list at a rebuild (reach shorter than its rupture distance)");
   }
-  // Wall candidates: grains within the skin of each wall; walls move at most skin/2 between builds.
-  wall_candidates_.resize(walls_.size());
-  for (std::size_t w = 0; w < walls_.size(); ++w) {
-    auto& list = wall_candidates_[w];
-    list.clear();
-    for (std::size_t i = 0; i < particles_.size(); ++i)
-      if (wall_proximity(walls_[w], particles_.position[i]).distance < particles_.radius[i] + settings_.skin)
-        list.push_back(static_cast<Index>(i));
-  }
+  wall_contacts_.rebuild(particles_, walls_, settings_.skin);
   for (auto& wall : walls_) wall.displacement_at_build = wall.displacement;
   restore_histories(pair_history, wall_history);
   if (liquid_ && liquid_->method == Redistribution::global) attribute_with_enough_reach();
@@ -233,16 +207,7 @@ std::vector<PairHistoryRecord> Simulation::pair_history_records() const {
   return out;
 }
 
-std::vector<WallHistoryRecord> Simulation::wall_history_records() const {
-  std::vector<WallHistoryRecord> out;
-  for (std::size_t w = 0; w < wall_history_.size(); ++w) {
-    const TangentialHistory& h = wall_history_[w];
-    for (std::size_t c = 0; c < h.size(); ++c)
-      if (h.x[c] != 0.0 || h.y[c] != 0.0 || h.z[c] != 0.0)
-        out.push_back({static_cast<Index>(w), wall_candidates_[w][c], h.at(c)});
-  }
-  return out;
-}
+std::vector<WallHistoryRecord> Simulation::wall_history_records() const { return wall_contacts_.history_records(); }
 
 void Simulation::restore_histories(const std::vector<PairHistoryRecord>& pairs,
                                    const std::vector<WallHistoryRecord>& walls) {
@@ -254,20 +219,7 @@ void Simulation::restore_histories(const std::vector<PairHistoryRecord>& pairs,
   for (const auto& record : pairs)
     if (const std::size_t p = neighbors_.find(record.i, record.j); spring && p != NeighborList::npos)
       pair_history_.set(p, record.history);
-  wall_history_.resize(walls_.size());
-  wall_history_next_.resize(walls_.size());
-  for (std::size_t w = 0; w < walls_.size(); ++w) {
-    const std::size_t n = walls_[w].law.tangential == TangentialLaw::spring ? wall_candidates_[w].size() : 0;
-    wall_history_[w].assign_zero(n);
-    wall_history_next_[w].assign_zero(n);
-  }
-  for (const auto& record : walls) {
-    if (record.wall >= walls_.size() || wall_history_[record.wall].size() == 0) continue;
-    const auto& list = wall_candidates_[record.wall];
-    const auto found = std::lower_bound(list.begin(), list.end(), record.grain);  // candidates are in grain order
-    if (found != list.end() && *found == record.grain)
-      wall_history_[record.wall].set(static_cast<std::size_t>(found - list.begin()), record.history);
-  }
+  wall_contacts_.restore_history(walls, walls_);
 }
 
 void Simulation::attribute_with_enough_reach() {
@@ -288,7 +240,7 @@ void Simulation::attribute_with_enough_reach() {
     neighbors_.build(particles_, ns);
     liquid_->resize(neighbors_.pair_count());
     compute_pair_damping();
-    restore_histories(pair_history, wall_history_records());
+    restore_histories(pair_history, wall_contacts_.history_records());
   }
 }
 
@@ -349,49 +301,6 @@ std::size_t Simulation::remove_bonds_at_random(double fraction, std::uint64_t se
   const std::size_t removed = pendular::remove_bonds_at_random(particles_, neighbors_, *liquid_, fraction, seed);
   compute_forces();
   return removed;
-}
-
-void Simulation::update_bonds() {
-  LiquidBridges& bonds = *liquid_;
-  const auto& owner = neighbors_.owner;
-  const auto& partner = neighbors_.partner;
-  // Broken bonds: their liquid goes to the two grains (method 2's rule; method 1 collects it again at
-  // the next rebuild). Thread lists are in pair order, so this is the same for any thread count.
-  for (const auto& list : thread_broken_)
-    for (const Index p : list) {
-      release_to_grains(particles_, owner[p], partner[p], bonds.volume[p]);
-      bonds.volume[p] = 0.0;
-    }
-  if (bonds.method != Redistribution::local) return;
-  // Method 2, new contacts: each grain gives all its free liquid, split evenly over the contacts it
-  // made in this step (its last one takes the remainder, so nothing is lost to rounding), and the
-  // new bond holds what both grains give.
-  auto& count = new_contacts_of_grain_;
-  auto& even_share = even_share_of_grain_;
-  count.resize(particles_.size(), 0);
-  even_share.resize(particles_.size(), 0.0);
-  auto& free = particles_.free_liquid;
-  for (const auto& list : thread_touching_)
-    for (const Index p : list) ++count[owner[p]], ++count[partner[p]];
-  for (const auto& list : thread_touching_)
-    for (const Index p : list)
-      for (const Index g : {owner[p], partner[p]}) even_share[g] = free[g] / static_cast<double>(count[g]);
-  for (const auto& list : thread_touching_)
-    for (const Index p : list) {
-      double volume = 0.0;
-      for (const Index g : {owner[p], partner[p]}) {
-        const double share = count[g] == 1 ? free[g] : std::min(even_share[g], free[g]);
-        free[g] -= share;
-        --count[g];
-        volume += share;
-      }
-      if (!(volume > 0.0)) continue;
-      bonds.set_bond(p, volume, particles_.radius[owner[p]], particles_.radius[partner[p]]);
-      if (bonds.bridges.rupture_gap[p] > settings_.reach) {  // the list must keep reaching this bond
-        settings_.reach = 1.1 * bonds.bridges.rupture_gap[p];
-        force_rebuild_ = true;
-      }
-    }
 }
 
 void Simulation::compute_pair_damping() {
@@ -459,7 +368,7 @@ void Simulation::accumulate_pair_forces() {
     bonds = {liquid.volume.data(), law.scaled_exp_b.data(), law.scaled_c.data(), law.decay.data(),
              law.rupture_gap.data()};
     kernel_input.bonds = &bonds;
-    start_bond_events(parallel ? omp_get_max_threads() : 1);
+    bond_events_.start(static_cast<std::size_t>(parallel ? omp_get_max_threads() : 1));
   }
   if (parallel) {
     const PairOutcome outcome = evaluate_pair_contacts(kernel_input, pair_, true);
@@ -470,8 +379,8 @@ void Simulation::accumulate_pair_forces() {
         const std::size_t pairs = neighbors_.pair_count(), threads = static_cast<std::size_t>(omp_get_num_threads());
         const std::size_t thread = static_cast<std::size_t>(omp_get_thread_num()),
                           share = (pairs + threads - 1) / threads;
-        record_bond_events(std::min(pairs, thread * share), std::min(pairs, (thread + 1) * share), thread,
-                           outcome.stretched > 0);
+        bond_events_.record(*liquid_, particles_, neighbors_, pair_.gap.data(), std::min(pairs, thread * share),
+                            std::min(pairs, (thread + 1) * share), thread, outcome.stretched > 0);
       }
     }
     if (outcome.worst_excess > 0.0) report_overlap();
@@ -486,39 +395,12 @@ void Simulation::accumulate_pair_forces() {
     const std::size_t end = std::min(pairs, begin + block);
     const PairOutcome outcome = evaluate_pair_contacts(kernel_input, pair_, begin, end);
     worst_excess = std::max(worst_excess, outcome.worst_excess);
-    if constexpr (Wet) record_bond_events(begin, end, 0, outcome.stretched > 0);
+    if constexpr (Wet)
+      bond_events_.record(*liquid_, particles_, neighbors_, pair_.gap.data(), begin, end, 0, outcome.stretched > 0);
     sums.sum_up_to(end);
   }
   sums.finish();
   if (worst_excess > 0.0) report_overlap();
-}
-
-void Simulation::start_bond_events(int threads) {
-  thread_broken_.resize(static_cast<std::size_t>(threads));
-  thread_touching_.resize(static_cast<std::size_t>(threads));
-  for (auto& list : thread_broken_) list.clear();
-  for (auto& list : thread_touching_) list.clear();
-}
-
-void Simulation::record_bond_events(std::size_t begin, std::size_t end, std::size_t thread, bool any_stretched) {
-  LiquidBridges& bonds = *liquid_;
-  const CapillaryColumns& law = bonds.bridges;
-  if (any_stretched) {
-    auto& broken = thread_broken_[thread];
-    for (std::size_t p = begin; p < end; ++p)  // they break for good; their liquid is released after the pass
-      if (bonds.volume[p] > 0.0 && pair_.gap[p] > law.rupture_gap[p]) broken.push_back(static_cast<Index>(p));
-  }
-  if (bonds.method != Redistribution::local) return;
-  const auto& free = particles_.free_liquid;
-  const auto& owner = neighbors_.owner;
-  const auto& partner = neighbors_.partner;
-  auto& touching = thread_touching_[thread];
-  for (std::size_t p = begin; p < end; ++p) {
-    const double gap = pair_.gap[p];
-    if (!(bonds.volume[p] > 0.0) && gap < 0.0 && !bonds.touching[p] && (free[owner[p]] > 0.0 || free[partner[p]] > 0.0))
-      touching.push_back(static_cast<Index>(p));  // a new contact: it did not touch at the last evaluation
-    bonds.touching[p] = gap < 0.0;
-  }
 }
 
 GrainSumInput Simulation::grain_sum_input() const {
@@ -544,73 +426,14 @@ void Simulation::sum_pair_forces(bool parallel) {
 }
 
 void Simulation::accumulate_wall_forces() {
-  for (std::size_t wi = 0; wi < walls_.size(); ++wi) {
-    Wall& wall = walls_[wi];
-    const auto& candidates = wall_candidates_[wi];
-    wall_contribution_force_.resize(candidates.size());
-    wall_contribution_torque_.resize(candidates.size());
-    const bool parallel = omp_get_max_threads() > 1 && candidates.size() >= settings_.min_parallel_grains;
-    double worst_overlap = 0.0;
-    const bool spring = wall.law.tangential == TangentialLaw::spring;
-    if (wall.shape == WallShapeKind::plane) {  // vectorized over the candidates (engine/wall_kernel.hpp)
-      PlaneWallInput in = plane_wall_input(wall, candidates, particles_, settings_.time_step);
-      in.history_before = &wall_history_[wi];
-      in.history_after = &wall_history_next_[wi];
-      in.advance = advance_;
-      worst_overlap = plane_wall_contacts(in, particles_.force.data(), particles_.torque.data(),
-                                          wall_contribution_force_.data(), wall_contribution_torque_.data(), parallel);
-    } else {
-      const Vec3 wall_velocity = wall.current_velocity();
-      const Vec3 reference = wall.reference_point();
-      const TangentialHistory& before = wall_history_[wi];
-      TangentialHistory& after = wall_history_next_[wi];
-#pragma omp parallel for schedule(static) reduction(max : worst_overlap) if (parallel)
-      for (std::size_t c = 0; c < candidates.size(); ++c) {
-        const Index i = candidates[c];
-        const WallProximity near = wall_proximity(wall, particles_.position[i]);
-        const double ri = particles_.radius[i];
-        const double gap = near.distance - ri;
-        if (gap >= 0.0) {
-          wall_contribution_force_[c].setZero();
-          wall_contribution_torque_[c].setZero();
-          if (spring) after.set(c, Vec3::Zero());  // apart: the history ends
-          continue;
-        }
-        const Vec3& n = near.normal;  // grain towards wall
-        const Vec3 relative_velocity = wall_velocity - (particles_.velocity[i] + ri * particles_.spin[i].cross(n));
-        const PairForce f = evaluate_contact(wall.law, particles_.mass[i], n, gap, relative_velocity, 0.0,
-                                             settings_.time_step, advance_, spring ? before.at(c) : Vec3::Zero());
-        if (spring) after.set(c, f.history);
-        worst_overlap = std::max(worst_overlap, -gap / ri);
-        particles_.force[i] += f.force_on_first;
-        particles_.torque[i] += ri * f.torque_axis;
-        const Vec3 contact_point = particles_.position[i] + ri * n;
-        wall_contribution_force_[c] = -f.force_on_first;
-        wall_contribution_torque_[c] = (contact_point - reference).cross(-f.force_on_first);
-      }
-    }
-    // Serial sum in candidate order: the wall's measured load is the same for any thread count.
-    Vec3 total_force = Vec3::Zero();
-    Vec3 total_torque = Vec3::Zero();
-    for (std::size_t c = 0; c < candidates.size(); ++c) {
-      total_force += wall_contribution_force_[c];
-      total_torque += wall_contribution_torque_[c];
-    }
-    wall.force_from_grains = total_force;
-    wall.torque_from_grains = total_torque;
-    if (worst_overlap > settings_.overlap_bound) {
-      std::ostringstream what;
-      what << "step " << steps_ << ": a grain overlaps wall " << wi << " by " << worst_overlap * 100
-           << " % of its radius (bound " << settings_.overlap_bound * 100 << " %); likely cause: the wall's "
-           << "stiffness is too low for the load, or a driven wall moves too fast";
-      std::vector<Index> culprits;
-      for (const Index i : candidates)
-        if (wall_proximity(wall, particles_.position[i]).distance - particles_.radius[i] <
-            -settings_.overlap_bound * particles_.radius[i])
-          culprits.push_back(i);
-      throw SimulationFault(steps_, culprits, what.str());
-    }
-  }
+  const auto overlap = wall_contacts_.accumulate(particles_, walls_, settings_.time_step, advance_,
+                                                 settings_.overlap_bound, settings_.min_parallel_grains);
+  if (!overlap) return;
+  std::ostringstream what;
+  what << "step " << steps_ << ": a grain overlaps wall " << overlap->wall << " by " << overlap->worst * 100
+       << " % of its radius (bound " << settings_.overlap_bound * 100 << " %); likely cause: the wall's "
+       << "stiffness is too low for the load, or a driven wall moves too fast";
+  throw SimulationFault(steps_, overlap->grains, what.str());
 }
 
 void Simulation::report_overlap() const {
@@ -757,8 +580,8 @@ void Simulation::step() {
   compute_forces(dt);
   pair_history_.x.swap(pair_history_next_.x), pair_history_.y.swap(pair_history_next_.y),
       pair_history_.z.swap(pair_history_next_.z);
-  wall_history_.swap(wall_history_next_);
-  if (liquid_) update_bonds();
+  wall_contacts_.commit_histories();
+  if (liquid_ && bond_events_.apply(*liquid_, particles_, neighbors_, settings_.reach)) force_rebuild_ = true;
   times_.forces += seconds_since(start);
   if (liquid_ && settings_.liquid_check_interval > 0 && steps_ % settings_.liquid_check_interval == 0) check_liquid();
 

@@ -1,5 +1,7 @@
 #pragma once
-// The time loop: velocity Verlet over grains and walls, forces from the neighbor list.
+// The time loop: velocity Verlet over grains and walls, forces from the neighbor list. The parts it
+// steps have their own types: the pair kernel (engine/pair_kernel.hpp), the grain-wall contacts
+// (engine/wall_contacts.hpp) and the liquid bonds' lifecycle (engine/bridges.hpp).
 #include <array>
 #include <optional>
 #include <span>
@@ -13,6 +15,7 @@
 #include "engine/neighbors.hpp"
 #include "engine/pair_kernel.hpp"
 #include "engine/particles.hpp"
+#include "engine/wall_contacts.hpp"
 #include "engine/walls.hpp"
 
 namespace pendular {
@@ -63,13 +66,10 @@ class SimulationFault : public std::runtime_error {
 };
 
 // The spring law's tangential history of one contact (docs/physics.md, "Tangential force"), by the
-// bodies it joins, so that it outlives neighbor-list rebuilds and goes into checkpoints.
+// grains it joins, so that it outlives neighbor-list rebuilds and goes into checkpoints (a wall's
+// contacts: WallHistoryRecord, engine/wall_contacts.hpp).
 struct PairHistoryRecord {
   Index i = 0, j = 0;           // grains, i < j
-  Vec3 history = Vec3::Zero();  // m
-};
-struct WallHistoryRecord {
-  Index wall = 0, grain = 0;
   Vec3 history = Vec3::Zero();  // m
 };
 
@@ -171,15 +171,10 @@ class Simulation {
   template <bool Wet>
   void accumulate_pair_forces();
   PairKernelInput pair_kernel_input();
-  void start_bond_events(int threads);
-  // The kernel's bond events among pairs [begin, end): bonds stretched beyond rupture (scanned only
-  // when the kernel counted one) and, for method 2, new contacts.
-  void record_bond_events(std::size_t begin, std::size_t end, std::size_t thread, bool any_stretched);
   GrainSumInput grain_sum_input() const;
   void sum_pair_forces(bool parallel);
   void sync_law_columns();
   void attribute_with_enough_reach();
-  void update_bonds();
   void accumulate_wall_forces();
   void kick(double half_dt);
   GrainColumns grain_columns();
@@ -197,25 +192,21 @@ class Simulation {
   std::vector<Wall> walls_;
   SimulationSettings settings_;
   NeighborList neighbors_;
-  std::vector<std::vector<Index>> wall_candidates_;
-  std::vector<Vec3> wall_contribution_force_, wall_contribution_torque_;
+  WallContacts wall_contacts_;
   PairLawColumns law_columns_;
   PairColumns pair_;                   // what each listed pair exerted at the last evaluation
   std::vector<double> grain_records_;  // one thread: each grain's pair sums, built as the pairs stream by (scratch)
   std::vector<double> pair_damping_;   // gamma_n of each listed pair, fixed between builds
   std::vector<double> pair_tangential_damping_;  // gamma_t of each listed pair, fixed between builds
   double damping_time_step_ = 0;                 // the time step gamma_t was computed for (viscous law: eta m_t / dt)
-  // Spring law: the histories as of the last step (by pair; by wall and candidate) and the ones the
-  // evaluation in progress writes; a step's evaluation makes them the current ones.
+  // Spring law: the pairs' histories as of the last step and the ones the evaluation in progress
+  // writes; a step's evaluation makes them the current ones.
   TangentialHistory pair_history_, pair_history_next_;
-  std::vector<TangentialHistory> wall_history_, wall_history_next_;
   double advance_ = 0;
   std::vector<Index> pair_law_;  // each listed pair's law, fixed between builds
   std::optional<LiquidBridges> liquid_;
   AttributionReport last_attribution_;
-  std::vector<std::vector<Index>> thread_broken_, thread_touching_;  // per thread, in pair order
-  std::vector<Index> new_contacts_of_grain_;
-  std::vector<double> even_share_of_grain_;
+  BondEvents bond_events_;
   bool force_rebuild_ = false;
   PhaseTimes times_;
   double time_ = 0;
