@@ -22,26 +22,8 @@ void save_sample(const std::filesystem::path& path, const Manifest& m, double wa
                  double wall_seconds, double earlier_seconds, int threads) {
   write_atomically(path, [&](store::File& file) {
     write_provenance(file, m, threads);
-    file.attribute("sample_identity", sample_identity(m, water_content));
-    file.attribute("water_content", water_content);
-    file.attribute("water_volume_m3", s.water_volume);
-    file.attribute("lid_height_m", s.lid_height);
-    file.attribute("solid_fraction", s.solid_fraction);
-    file.attribute("reached_target_solid_fraction", static_cast<std::int64_t>(s.reached_target));
-    file.attribute("wet_coordination", s.coordination);
-    file.attribute("attribution_bonds", static_cast<std::int64_t>(s.attribution.bonds));
-    file.attribute("attribution_coordination", s.attribution.coordination);
-    file.attribute("deposition_time_s", s.deposition_time);
-    file.attribute("consolidation_time_s", s.consolidation_time);
-    file.attribute("preparation_wall_time_s", wall_seconds);
-    file.attribute("preparation_earlier_wall_time_s", earlier_seconds);
-    const auto& p = s.particles;
-    std::vector<double> position, radius(p.radius), free(p.free_liquid);
-    for (const auto& x : p.position) position.insert(position.end(), {x.x(), x.y(), x.z()});
-    file.write("position", position, 3, "m");
-    file.write("radius", radius, 1, "m");
-    file.write("free_liquid", free, 1, "m^3");
-    store::write_bonds(file, s.bonds);
+    file.attribute(store::sample_identity_attribute, sample_identity(m, water_content));
+    store::write_prepared_sample(file, s, water_content, wall_seconds, earlier_seconds);
   });
 }
 
@@ -59,22 +41,8 @@ PreparationProgress read_preparation_checkpoint(const store::Group& g, double de
 }
 
 std::optional<PreparedSample> load_sample(const store::File& file, const Manifest& m, double water_content) {
-  if (file.string_attribute("sample_identity") != sample_identity(m, water_content)) return std::nullopt;
-  PreparedSample s;
-  s.water_volume = file.double_attribute("water_volume_m3");
-  s.lid_height = file.double_attribute("lid_height_m");
-  s.solid_fraction = file.double_attribute("solid_fraction");
-  s.coordination = file.double_attribute("wet_coordination");
-  const auto position = file.read_doubles("position");
-  const auto radius = file.read_doubles("radius");
-  const auto free = file.read_doubles("free_liquid");
-  for (std::size_t i = 0; i < radius.size(); ++i) {
-    s.particles.add(Vec3(position[3 * i], position[3 * i + 1], position[3 * i + 2]), radius[i],
-                    m.material.grain_density);
-    s.particles.free_liquid[i] = free[i];
-  }
-  s.bonds = store::read_bonds(file);
-  return s;
+  if (file.string_attribute(store::sample_identity_attribute) != sample_identity(m, water_content)) return std::nullopt;
+  return store::read_prepared_sample(file, m.material.grain_density);
 }
 
 }  // namespace
@@ -147,8 +115,8 @@ SampleSet prepare_samples(RunContext& context, std::vector<double> water_content
     double earlier_wall = 0.0;  // the earlier segments' cost, each up to its last checkpoint
     if (const auto checkpoint = options.resume ? whole(checkpoint_path) : std::nullopt) {
       const store::File& file = *checkpoint;
-      if (file.has_attribute("sample_identity") &&
-          file.string_attribute("sample_identity") == sample_identity(manifest, waters[k])) {
+      if (file.has_attribute(store::sample_identity_attribute) &&
+          file.string_attribute(store::sample_identity_attribute) == sample_identity(manifest, waters[k])) {
         resume_from = read_preparation_checkpoint(file, manifest.material.grain_density);
         if (file.has_attribute("wall_time_s")) earlier_wall = file.double_attribute("wall_time_s");
         board.line(fmt::format("sample w = {:g}: resuming the {} from {}", waters[k],
@@ -171,7 +139,7 @@ SampleSet prepare_samples(RunContext& context, std::vector<double> water_content
     hooks.checkpoint = [&](const PreparationProgress& progress) {
       write_atomically(checkpoint_path, [&](store::File& file) {
         write_provenance(file, manifest, threads_per_job);
-        file.attribute("sample_identity", sample_identity(manifest, waters[k]));
+        file.attribute(store::sample_identity_attribute, sample_identity(manifest, waters[k]));
         file.attribute("wall_time_s", earlier_wall + std::chrono::duration<double>(Clock::now() - t0).count());
         write_preparation_checkpoint(file, progress);
       });

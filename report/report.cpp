@@ -14,6 +14,7 @@
 #include "report/capillary_reference.hpp"
 #include "report/document.hpp"
 #include "report/figures.hpp"
+#include "store/case_layout.hpp"
 #include "store/experiment_layouts.hpp"
 #include "store/hdf5_file.hpp"
 #include "validation/checker.hpp"
@@ -54,7 +55,7 @@ std::map<std::string, StoredCost> stored_costs(const fs::path& results) {
   for (const auto& dir : fs::directory_iterator(results)) {
     if (!dir.is_directory()) continue;
     const std::string name = dir.path().filename().string();
-    const char* attribute = name == "samples" ? "preparation_wall_time_s" : "wall_time_s";
+    const char* attribute = name == "samples" ? store::preparation_wall_time_attribute : "wall_time_s";
     for (const auto& entry : fs::recursive_directory_iterator(dir.path())) {
       if (!entry.is_regular_file() || entry.path().extension() != ".h5") continue;
       try {

@@ -2,6 +2,8 @@
 
 #include <cstdio>
 
+#include "store/state_io.hpp"
+
 namespace pendular::store {
 
 const std::vector<Column<SeriesColumns>>& SeriesColumns::columns() {
@@ -179,6 +181,50 @@ void read_preparation_progress(const Group& parent, PreparationProgress& p) {
   a.largest_rupture_gap = g.double_attribute("attribution_largest_rupture_gap_m");
   a.required_reach = g.double_attribute("attribution_required_reach_m");
   a.coordination = g.double_attribute("attribution_coordination");
+}
+
+void write_prepared_sample(const File& file, const PreparedSample& s, double water_content, double wall_seconds,
+                           double earlier_seconds) {
+  file.attribute("water_content", water_content);
+  file.attribute("water_volume_m3", s.water_volume);
+  file.attribute("lid_height_m", s.lid_height);
+  file.attribute("solid_fraction", s.solid_fraction);
+  file.attribute("reached_target_solid_fraction", static_cast<std::int64_t>(s.reached_target));
+  file.attribute("wet_coordination", s.coordination);
+  file.attribute("attribution_bonds", static_cast<std::int64_t>(s.attribution.bonds));
+  file.attribute("attribution_coordination", s.attribution.coordination);
+  file.attribute("deposition_time_s", s.deposition_time);
+  file.attribute("consolidation_time_s", s.consolidation_time);
+  file.attribute(preparation_wall_time_attribute, wall_seconds);
+  file.attribute("preparation_earlier_wall_time_s", earlier_seconds);
+  const auto& p = s.particles;
+  std::vector<double> position, radius(p.radius), free(p.free_liquid);
+  for (const auto& x : p.position) position.insert(position.end(), {x.x(), x.y(), x.z()});
+  file.write("position", position, 3, "m");
+  file.write("radius", radius, 1, "m");
+  file.write("free_liquid", free, 1, "m^3");
+  write_bonds(file, s.bonds);
+}
+
+PreparedSample read_prepared_sample(const File& file, double grain_density) {
+  PreparedSample s;
+  s.water_volume = file.double_attribute("water_volume_m3");
+  s.lid_height = file.double_attribute("lid_height_m");
+  s.solid_fraction = file.double_attribute("solid_fraction");
+  s.coordination = file.double_attribute("wet_coordination");
+  const auto position = file.read_doubles("position");
+  const auto radius = file.read_doubles("radius");
+  const auto free = file.read_doubles("free_liquid");
+  if (position.size() != 3 * radius.size() || free.size() != radius.size())
+    throw IntegrityError("a sample's position, radius and free_liquid have " + std::to_string(position.size()) + ", " +
+                         std::to_string(radius.size()) + " and " + std::to_string(free.size()) +
+                         " values: not 3 per grain, 1 per grain and 1 per grain");
+  for (std::size_t i = 0; i < radius.size(); ++i) {
+    s.particles.add(Vec3(position[3 * i], position[3 * i + 1], position[3 * i + 2]), radius[i], grain_density);
+    s.particles.free_liquid[i] = free[i];
+  }
+  s.bonds = read_bonds(file);
+  return s;
 }
 
 }  // namespace pendular::store

@@ -80,4 +80,14 @@ void read_shear_loop(const Group& parent, ShearProgress& p);  // fills next_reco
 void write_preparation_progress(const Group& parent, const PreparationProgress& p);
 void read_preparation_progress(const Group& parent, PreparationProgress& p);  // all but the simulation
 
+// A prepared sample's file (DIR/samples/sample-*.h5): the grains, their free liquid and bonds, and
+// what the preparation reported, as named attributes. The sample's identity and the provenance are
+// the caller's (experiments/sample_cache.*), which decides whether a stored sample may be reused.
+inline constexpr const char* sample_identity_attribute = "sample_identity";
+inline constexpr const char* preparation_wall_time_attribute = "preparation_wall_time_s";
+// wall_seconds: every segment's; earlier_seconds: those before a resume (0 for one segment).
+void write_prepared_sample(const File& file, const PreparedSample& s, double water_content, double wall_seconds,
+                           double earlier_seconds);
+PreparedSample read_prepared_sample(const File& file, double grain_density);  // kg/m^3, the card's
+
 }  // namespace pendular::store
