@@ -8,14 +8,54 @@
 
 #include "cli/commands.hpp"
 #include "render/plots.hpp"
+#include "store/experiment_layouts.hpp"
 #include "validation/results_analysis.hpp"
+#include "validation/speed_accuracy.hpp"
+
+#ifndef PENDULAR_SOURCE_DIR
+#define PENDULAR_SOURCE_DIR "."
+#endif
 
 namespace pendular::cli {
 
 namespace {
+// Every study under the results (speed-accuracy kind): one row per scene, printed and written as
+// <results>/analysis/<study>_study.csv. Returns the number of studies.
+std::size_t analyze_studies(const std::filesystem::path& results) {
+  const StudyTolerances tolerances =
+      study_tolerances(std::filesystem::path(PENDULAR_SOURCE_DIR) / "validation" / "references.yaml");
+  std::size_t studies = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(results)) {
+    if (!std::filesystem::exists(entry.path() / store::study_index_file)) continue;
+    const auto study = analyze_study(entry.path(), tolerances);
+    if (!study) continue;
+    ++studies;
+    const std::string name = entry.path().filename().string();
+    std::string csv = "knob,value,scene,reference,cost_s,tau_dry_Pa,tau_wet_Pa,c_Pa,mu,c_change,tau_change,mu_change\n";
+    fmt::print(
+        "## Study {}\n\n| knob | value | cost (s) | tau_m dry / wet (Pa) | c (Pa) | mu | change of c | change of "
+        "tau_m |\n| --- | --- | --- | --- | --- | --- | --- | --- |\n",
+        name);
+    for (const StudyPoint& p : study->points) {
+      fmt::print("| {} | {}{} | {:.1f} | {:.1f} / {:.1f} | {:.1f} | {:.3f} | {:+.1f} % | {:+.1f} % |\n", p.knob,
+                 p.value, p.reference ? " (reference)" : "", p.cost_seconds, p.tau_dry, p.tau_wet, p.cohesion,
+                 p.friction, 100 * p.cohesion_change, 100 * p.tau_change);
+      csv += fmt::format("\"{}\",\"{}\",{},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g}\n", p.knob,
+                         p.value, p.scene, p.reference, p.cost_seconds, p.tau_dry, p.tau_wet, p.cohesion, p.friction,
+                         p.cohesion_change, p.tau_change, p.friction_change);
+    }
+    for (const auto& why : study->skipped) fmt::print("- not reduced: {}\n", why);
+    fmt::print("\n");
+    plots::write_text(results / "analysis" / (name + "_study.csv"), csv);
+  }
+  return studies;
+}
+
 int run_analyze(const std::string& results) {
   const auto analyses = analyze_results(results);
+  const std::size_t studies = analyze_studies(results);
   if (analyses.empty()) {
+    if (studies > 0) return 0;
     fmt::print(stderr, "analyze: no case files under {}\n", results);
     return 1;
   }
