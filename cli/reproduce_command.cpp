@@ -1,6 +1,7 @@
 // `pendular reproduce`: every manifest, then the analysis, the verdicts and the report.
 #include <fmt/core.h>
 #include <omp.h>
+#include <sys/resource.h>
 
 #include <algorithm>
 #include <atomic>
@@ -8,12 +9,15 @@
 #include <csignal>
 #include <filesystem>
 #include <memory>
+#include <mutex>
 #include <numeric>
 #include <optional>
+#include <thread>
 
 #include "cli/commands.hpp"
 #include "cli/mpi_session.hpp"
 #include "config/config.hpp"
+#include "experiments/job_slots.hpp"
 #include "experiments/orchestrator.hpp"
 #include "report/report.hpp"
 #include "store/hdf5_file.hpp"
@@ -51,6 +55,14 @@ std::optional<std::string> stored_profile(const std::filesystem::path& out) {
     }
   }
   return std::nullopt;
+}
+
+// User and system time of every thread of this process so far, s.
+double process_cpu_seconds() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  const auto seconds = [](const timeval& t) { return double(t.tv_sec) + 1e-6 * double(t.tv_usec); };
+  return seconds(usage.ru_utime) + seconds(usage.ru_stime);
 }
 
 std::atomic<bool> stop_reproduce{false};
@@ -97,6 +109,7 @@ int run_reproduce(const ReproduceOptions& o) {
   inputs.analyses = load_analysis_manifests(source / "experiments", inputs.profile);
   const int jobs = o.jobs > 0 ? o.jobs : omp_get_max_threads();
   const auto start = std::chrono::steady_clock::now();
+  const double cpu_at_start = process_cpu_seconds();
   std::size_t failed = 0;
   // Every manifest loaded first (a bad one stops the run before any work), with the work it asks
   // for: the whole run's ETA is the work left at the rate measured on the work done so far.
@@ -109,37 +122,92 @@ int run_reproduce(const ReproduceOptions& o) {
   };
   std::vector<Manifest> loaded;
   std::vector<double> work;
-  std::size_t total_cases = 0, cases_done = 0;
+  std::size_t total_cases = 0;
   for (std::size_t k = 0; k < manifests.size() && !o.report_only; ++k) {
     loaded.push_back(load_manifest(manifests[k], o.profile));
     work.push_back(estimated_work(loaded.back()));
     total_cases += case_count(loaded.back());
   }
   const double total_work = std::accumulate(work.begin(), work.end(), 0.0);
-  double work_done = 0.0;
-  for (std::size_t k = 0; k < loaded.size(); ++k) {
-    const Manifest& manifest = loaded[k];
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    // The rate once some work has taken measurable time (reused results take none and count as done).
-    const std::string eta = work_done > 0.0 && elapsed > 1.0
-                                ? fmt::format("about {:.0f} s left", elapsed * (total_work - work_done) / work_done)
-                                : std::string("no ETA yet");
-    fmt::print(stderr,
-               "reproduce [{}/{}]: {} ({}); whole run: {} of {} shear cases done (or reused), {:.0f} % of the work, "
-               "{:.0f} s, {}\n",
-               k + 1, loaded.size(), manifest.experiment, manifest.paper, cases_done, total_cases,
-               total_work > 0 ? 100.0 * work_done / total_work : 100.0, elapsed, eta);
+  const auto options_for = [&](std::size_t k) {
     RunOptions options;
     options.out = o.out;
     options.jobs = jobs;
     options.resume = o.resume;
     options.checkpoint_interval = o.checkpoint_every;
     options.stop = &stop_reproduce;
-    mpi.split(options);
-    const RunSummary s = mpi.combine(run_manifest(manifest, options));
-    inputs.timings.push_back({manifest.experiment, s.wall_seconds, s.cases, s.failed});
-    work_done += work[k];
-    cases_done += case_count(manifest);
+    options.priority = work[k];  // longest first
+    return options;
+  };
+  std::vector<RunSummary> summaries(loaded.size());
+  JobSlots slots(jobs);
+  if (mpi.size() > 1) {
+    // Under MPI one manifest at a time: each one's summary is combined over the ranks.
+    for (std::size_t k = 0; k < loaded.size() && !stop_reproduce; ++k) {
+      fmt::print(stderr, "reproduce [{}/{}]: {} ({})\n", k + 1, loaded.size(), loaded[k].experiment, loaded[k].paper);
+      RunOptions options = options_for(k);
+      mpi.split(options);
+      summaries[k] = mpi.combine(run_manifest(loaded[k], options));
+    }
+  } else {
+    // Every manifest at once, sharing `jobs` slots: a sample or case holds one while it runs, the
+    // manifest with the most work first, so no core idles while any manifest has work ready.
+    std::string order;
+    std::vector<std::size_t> by_work(loaded.size());
+    std::iota(by_work.begin(), by_work.end(), std::size_t{0});
+    std::stable_sort(by_work.begin(), by_work.end(), [&](std::size_t a, std::size_t b) { return work[a] > work[b]; });
+    for (const std::size_t k : by_work) order += (order.empty() ? "" : ", ") + loaded[k].experiment;
+    fmt::print(stderr, "reproduce: {} manifests side by side on {} slot(s), the most work first: {}\n", loaded.size(),
+               slots.count(), order);
+    std::mutex progress;
+    double work_done = 0.0;
+    std::size_t cases_finished = 0, manifests_done = 0;
+    std::vector<std::exception_ptr> errors(loaded.size());
+    std::vector<std::thread> runners;
+    for (std::size_t k = 0; k < loaded.size(); ++k)
+      runners.emplace_back([&, k] {
+        try {
+          RunOptions options = options_for(k);
+          options.slots = &slots;
+          summaries[k] = run_manifest(loaded[k], options);
+        } catch (...) {
+          errors[k] = std::current_exception();
+          stop_reproduce = true;  // the others checkpoint and stop; the error is reported below
+        }
+        std::lock_guard hold_progress(progress);
+        work_done += work[k];
+        cases_finished += case_count(loaded[k]);
+        ++manifests_done;
+        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        // The rate once some work has taken measurable time (reused results take none and count as done).
+        const std::string eta = work_done > 0.0 && elapsed > 1.0 && work_done < total_work
+                                    ? fmt::format("about {:.0f} s left", elapsed * (total_work - work_done) / work_done)
+                                    : std::string("no ETA yet");
+        fmt::print(stderr,
+                   "reproduce [{}/{} done]: {} ({}) in {:.0f} s; whole run: {} of {} shear cases done (or reused), "
+                   "{:.0f} % of the work, {:.0f} s, {}\n",
+                   manifests_done, loaded.size(), loaded[k].experiment, loaded[k].paper, summaries[k].wall_seconds,
+                   cases_finished, total_cases, total_work > 0 ? 100.0 * work_done / total_work : 100.0, elapsed,
+                   manifests_done == loaded.size() ? std::string("done") : eta);
+      });
+    for (auto& runner : runners) runner.join();
+    for (const auto& e : errors)
+      if (e) std::rethrow_exception(e);
+  }
+  const double run_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!loaded.empty() && mpi.size() <= 1) {
+    // Two measures: the slots held (work the queue had ready) and the CPU time the system gave us.
+    inputs.busy_cores = (process_cpu_seconds() - cpu_at_start) / std::max(run_seconds, 1e-9);
+    inputs.busy_slots = slots.busy_seconds() / std::max(run_seconds, 1e-9);
+    inputs.cores_available = slots.count();
+    fmt::print(stderr,
+               "reproduce: the manifests took {:.0f} s; on average {:.2f} of {} slot(s) held, {:.2f} cores busy (CPU "
+               "time over wall time)\n",
+               run_seconds, inputs.busy_slots, slots.count(), inputs.busy_cores);
+  }
+  for (std::size_t k = 0; k < loaded.size(); ++k) {
+    const RunSummary& s = summaries[k];
+    inputs.timings.push_back({loaded[k].experiment, s.wall_seconds, s.cases, s.failed});
     failed += s.failed;
     if (s.interrupted > 0 || stop_reproduce) {
       fmt::print(stderr, "reproduce: interrupted; run the same command again to continue from the checkpoints\n");

@@ -11,6 +11,8 @@
 
 namespace pendular {
 
+class JobSlots;  // experiments/job_slots.hpp
+
 struct RunOptions {
   std::filesystem::path out = "results";
   int jobs = 1;
@@ -23,6 +25,10 @@ struct RunOptions {
   // between the samples and the cases, since a case may need a sample another rank prepared.
   int rank = 0, ranks = 1;
   std::function<void()> barrier;
+  // Cores shared with other manifests run side by side (reproduce): each sample and case holds one
+  // of them while it runs, asked for with this priority (higher first). None: `jobs` alone.
+  JobSlots* slots = nullptr;
+  double priority = 0;
 };
 
 struct RunSummary {

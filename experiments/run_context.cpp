@@ -10,6 +10,8 @@
 #include <thread>
 #include <vector>
 
+#include "experiments/job_slots.hpp"
+
 #ifndef PENDULAR_GIT_REVISION
 #define PENDULAR_GIT_REVISION "unknown"
 #endif
@@ -61,14 +63,16 @@ void write_provenance(const store::Group& root, const Manifest& m, int threads) 
 
 void Board::line(const std::string& text) {
   std::lock_guard lock(mutex_);
-  fmt::print(stderr, "{}\n", text);
+  fmt::print(stderr, "{}{}\n", prefix_, text);
 }
 
 WorkPool::WorkPool(const RunOptions& options)
     : jobs_(std::max(1, options.jobs)),
       threads_per_job_(std::max(1, omp_get_max_threads() / std::max(1, options.jobs))),
       rank_(options.rank),
-      ranks_(std::max(1, options.ranks)) {}
+      ranks_(std::max(1, options.ranks)),
+      slots_(options.slots),
+      priority_(options.priority) {}
 
 void WorkPool::for_each(std::size_t count, const std::function<void(std::size_t)>& body) const {
   std::atomic<std::size_t> next{0};
@@ -78,7 +82,13 @@ void WorkPool::for_each(std::size_t count, const std::function<void(std::size_t)
     workers.emplace_back([&, w] {
       omp_set_num_threads(threads_per_job_);
       try {
-        for (std::size_t k = next++; k < count; k = next++) body(k);
+        for (;;) {
+          std::optional<JobSlots::Hold> hold;  // one of the run's cores, while the body runs
+          if (slots_) hold.emplace(*slots_, priority_);
+          const std::size_t k = next++;
+          if (k >= count) break;
+          body(k);
+        }
       } catch (...) {
         errors[static_cast<std::size_t>(w)] = std::current_exception();  // rethrown once all have stopped
         next = count;

@@ -53,16 +53,20 @@ void write_atomically(const std::filesystem::path& target, Write&& write) {
 }
 
 // Progress lines from several workers, one at a time.
+// Each line names the experiment, since several may run side by side (reproduce).
 class Board {
  public:
+  explicit Board(std::string experiment) : prefix_(std::move(experiment) + ": ") {}
   void line(const std::string& text);
 
  private:
+  std::string prefix_;
   std::mutex mutex_;
 };
 
 // `jobs` worker threads, each running OpenMP with its share of the cores; with MPI, this rank's
-// share of the indices (index modulo ranks).
+// share of the indices (index modulo ranks). With shared slots (RunOptions::slots) a worker holds
+// one while it runs a body, so the manifests in flight share the cores.
 class WorkPool {
  public:
   explicit WorkPool(const RunOptions& options);
@@ -75,6 +79,8 @@ class WorkPool {
 
  private:
   int jobs_, threads_per_job_, rank_, ranks_;
+  JobSlots* slots_;
+  double priority_;
 };
 
 // One manifest's run: its inputs, pool and board, and the tally of what was done (under a lock).
@@ -84,7 +90,7 @@ class RunContext {
   const Manifest& manifest;
   const RunOptions& options;
   const WorkPool pool;
-  Board board;
+  Board board{manifest.experiment};
   const Clock::time_point start = Clock::now();
 
   struct Tally {

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <future>
+#include <map>
+#include <mutex>
 
 #include "store/case_layout.hpp"
 #include "store/state_io.hpp"
@@ -16,6 +18,39 @@ std::filesystem::path sample_file(const Manifest& manifest, double water_content
 
 namespace run {
 namespace {
+
+// Samples being prepared in this process, by file: a manifest that needs a sample another manifest
+// beside it is preparing (reproduce runs them side by side) waits for it and reuses it, rather than
+// preparing it twice.
+class SampleClaims {
+ public:
+  // None: the caller prepares the sample and calls done() after. Otherwise the preparation to await.
+  std::optional<std::shared_future<void>> claim(const std::filesystem::path& file) {
+    std::lock_guard lock(mutex_);
+    if (const auto it = running_.find(file); it != running_.end()) return it->second.future;
+    Entry& entry = running_[file];
+    entry.future = entry.promise.get_future().share();
+    return std::nullopt;
+  }
+  void done(const std::filesystem::path& file) {
+    std::lock_guard lock(mutex_);
+    const auto it = running_.find(file);
+    it->second.promise.set_value();
+    running_.erase(it);
+  }
+
+ private:
+  struct Entry {
+    std::promise<void> promise;
+    std::shared_future<void> future;
+  };
+  std::mutex mutex_;
+  std::map<std::filesystem::path, Entry> running_;
+};
+SampleClaims& sample_claims() {
+  static SampleClaims claims;
+  return claims;
+}
 
 // wall_seconds: every segment's; earlier_seconds: those before a resume (0 for one segment).
 void save_sample(const std::filesystem::path& path, const Manifest& m, double water_content, const PreparedSample& s,
@@ -94,6 +129,11 @@ SampleSet prepare_samples(RunContext& context, std::vector<double> water_content
     if (options.stop && options.stop->load()) return;
     if (!mine(k)) return;  // another rank prepares it
     const auto path = sample_file(manifest, waters[k], options.out);
+    while (const auto other = sample_claims().claim(path)) other->wait();  // then it is reused below
+    struct Unclaim {
+      const std::filesystem::path& file;
+      ~Unclaim() { sample_claims().done(file); }
+    } unclaim{path};
     const auto reuse = [&]() -> std::optional<PreparedSample> {  // the stored file closes before any rewrite
       const auto stored = whole(path);
       return stored ? load_sample(*stored, manifest, waters[k]) : std::nullopt;

@@ -194,7 +194,13 @@ Section cost_section(const ReportInputs& in) {
           {text("This run's wall time, and what the stored case files record of their own shears (one thread each; a "
                 "case resumed from a checkpoint records only its last part). Samples: " +
                 std::to_string(stored["samples"].files) + " stored, " + num(std::round(stored["samples"].seconds), 9) +
-                " s of preparation recorded."),
+                " s of preparation recorded. " +
+                (std::isfinite(in.busy_cores)
+                     ? "The manifests ran side by side on " + std::to_string(in.cores_available) +
+                           " slot(s), the most work first: on average " + num(in.busy_slots, 3) + " of them held and " +
+                           num(in.busy_cores, 3) + " cores busy (CPU time over wall time)."
+                     : std::string("Nothing ran in this call (a report of stored results): no measure of busy "
+                                   "cores."))),
            table}};
 }
 

@@ -3,6 +3,7 @@
 // self-contained HTML page (figures embedded), with our figures beside the paper's stated values,
 // Table II, the verdicts, the replication notes and the parameters the paper leaves open. Every
 // figure links to the CSV it was drawn from; a figure without data is shown missing, with why.
+#include <cmath>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -25,6 +26,11 @@ struct ReportInputs {
   std::string profile;
   int threads = 1;
   std::vector<ExperimentTiming> timings;
+  // The run's cores: how many slots it shared among its manifests, how many were held on average
+  // (slot-seconds over the wall time) and how many cores were busy (process CPU time over the wall
+  // time); NaN when nothing ran (a report of stored results).
+  double busy_slots = NAN, busy_cores = NAN;
+  int cores_available = 0;
   std::map<std::string, AnalysisSpec> analyses;  // the analysis manifests: which runs Figs. 11-14 draw
 };
 

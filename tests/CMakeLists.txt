@@ -32,6 +32,7 @@ add_executable(lab_tests
   experiments/test_tiny_cell.cpp
   experiments/test_store_integrity.cpp
   experiments/test_kinds.cpp
+  experiments/test_job_slots.cpp
   experiments/test_study.cpp
   validation/test_cohesion_model.cpp
   validation/test_fits.cpp

@@ -34,8 +34,8 @@ RunSummary run_bond_attribution_experiment(const Manifest& manifest, const RunOp
     lambda.push_back(report.lambda);
     rupture.push_back(report.largest_rupture_gap);
     passes.push_back(static_cast<double>(report.passes));
-    board.line(fmt::format("{}: w = {:g}: z = {:.3f} ({} bonds, {} pass(es))", manifest.experiment,
-                           manifest.water_contents[k], report.coordination, report.bonds, report.passes));
+    board.line(fmt::format("w = {:g}: z = {:.3f} ({} bonds, {} pass(es))", manifest.water_contents[k],
+                           report.coordination, report.bonds, report.passes));
   }
   const auto target = options.out / manifest.experiment / store::AttributionTable::file;
   run::write_atomically(target, [&](store::File& file) {
@@ -45,8 +45,7 @@ RunSummary run_bond_attribution_experiment(const Manifest& manifest, const RunOp
     file.attribute("sample_file", sample_file(manifest, 0.0, options.out).string());
     store::AttributionTable{manifest.water_contents, z, bonds, lambda, rupture, passes}.write(file);
   });
-  board.line(
-      fmt::format("{}: {} water contents -> {}", manifest.experiment, manifest.water_contents.size(), target.string()));
+  board.line(fmt::format("{} water contents -> {}", manifest.water_contents.size(), target.string()));
   context.tally([](run::RunContext::Tally& t) { t.summary.cases = t.summary.ran = 1; });
   return context.summary();
 }

@@ -1,0 +1,50 @@
+#pragma once
+// The cores of one run, shared by every manifest it has in flight: `reproduce` runs its manifests
+// side by side, and a body of any work pool (a sample, a case) runs only while it holds a slot. A
+// free slot goes to the waiting body of the highest priority (the manifest with the most work:
+// longest first), then the earliest, so no core idles while any manifest has work ready. The slots
+// also measure how busy they were.
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <mutex>
+#include <set>
+#include <utility>
+
+namespace pendular {
+
+class JobSlots {
+ public:
+  explicit JobSlots(int count);
+  int count() const { return count_; }
+  // Slot-seconds held so far (the sum over slots of the time each was held).
+  double busy_seconds() const;
+  std::size_t waiting() const;  // bodies waiting for a slot now
+
+  // One slot, held for the holder's lifetime.
+  class Hold {
+   public:
+    Hold(JobSlots& slots, double priority);
+    ~Hold();
+    Hold(const Hold&) = delete;
+    Hold& operator=(const Hold&) = delete;
+
+   private:
+    JobSlots& slots_;
+    std::chrono::steady_clock::time_point since_;
+  };
+
+ private:
+  void acquire(double priority);
+  void release(double held_seconds);
+
+  const int count_;
+  mutable std::mutex mutex_;
+  std::condition_variable freed_;
+  int free_;
+  std::uint64_t next_ticket_ = 0;
+  std::set<std::pair<double, std::uint64_t>> waiting_;  // (-priority, ticket): the first is served first
+  double busy_seconds_ = 0;
+};
+
+}  // namespace pendular

@@ -1,0 +1,53 @@
+#include <atomic>
+#include <catch2/catch.hpp>
+#include <chrono>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "experiments/job_slots.hpp"
+
+using namespace pendular;
+
+TEST_CASE("job slots: never more bodies at once than slots, and every slot is used", "[slots]") {
+  JobSlots slots(2);
+  std::atomic<int> running{0}, most{0};
+  std::vector<std::thread> workers;
+  for (int w = 0; w < 8; ++w)
+    workers.emplace_back([&] {
+      for (int k = 0; k < 20; ++k) {
+        const JobSlots::Hold hold(slots, 1.0);
+        const int now = ++running;
+        for (int seen = most.load(); now > seen && !most.compare_exchange_weak(seen, now);) {
+        }
+        std::this_thread::sleep_for(std::chrono::microseconds(200));
+        --running;
+      }
+    });
+  for (auto& t : workers) t.join();
+  CHECK(most.load() == 2);
+  CHECK(slots.waiting() == 0);
+  // 160 holds of at least 0.2 ms each.
+  CHECK(slots.busy_seconds() >= 160 * 200e-6);
+}
+
+TEST_CASE("job slots: a freed slot goes to the waiting body of the highest priority, then the earliest", "[slots]") {
+  JobSlots slots(1);
+  std::vector<int> served;
+  std::mutex served_mutex;
+  std::vector<std::thread> waiters;
+  {
+    const JobSlots::Hold held(slots, 0.0);  // the one slot is taken while the others line up
+    const double priorities[] = {1.0, 3.0, 2.0, 3.0};
+    for (int w = 0; w < 4; ++w) {
+      waiters.emplace_back([&, w] {
+        const JobSlots::Hold hold(slots, priorities[w]);
+        std::lock_guard lock(served_mutex);
+        served.push_back(w);
+      });
+      while (slots.waiting() < static_cast<std::size_t>(w + 1)) std::this_thread::yield();  // in line, in order
+    }
+  }
+  for (auto& t : waiters) t.join();
+  CHECK(served == std::vector<int>{1, 3, 2, 0});  // priority 3 (the earlier first), then 2, then 1
+}
