@@ -44,4 +44,18 @@ JobSlots::Hold::~Hold() {
   slots_.release(std::chrono::duration<double>(std::chrono::steady_clock::now() - since_).count());
 }
 
+JobSlots::Lend::Lend(JobSlots* slots, double priority) : slots_(slots), priority_(priority) {
+  if (!slots_) return;
+  since_ = std::chrono::steady_clock::now();
+  slots_->release(0.0);
+}
+
+JobSlots::Lend::~Lend() {
+  if (!slots_) return;
+  slots_->acquire(priority_);
+  const double lent = std::chrono::duration<double>(std::chrono::steady_clock::now() - since_).count();
+  std::lock_guard lock(slots_->mutex_);
+  slots_->busy_seconds_ -= lent;  // the holder's Hold counts the whole body; the lent part was not busy
+}
+
 }  // namespace pendular

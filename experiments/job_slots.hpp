@@ -34,6 +34,21 @@ class JobSlots {
     std::chrono::steady_clock::time_point since_;
   };
 
+  // A body that must wait for another (a sample another manifest is preparing) gives its slot back
+  // for the wait and takes one again after, so the wait keeps no core idle. Not counted as busy.
+  class Lend {
+   public:
+    Lend(JobSlots* slots, double priority);  // none: nothing to lend
+    ~Lend();
+    Lend(const Lend&) = delete;
+    Lend& operator=(const Lend&) = delete;
+
+   private:
+    JobSlots* slots_;
+    double priority_;
+    std::chrono::steady_clock::time_point since_;
+  };
+
  private:
   void acquire(double priority);
   void release(double held_seconds);

@@ -7,6 +7,7 @@
 #include <map>
 #include <mutex>
 
+#include "experiments/job_slots.hpp"
 #include "store/case_layout.hpp"
 #include "store/state_io.hpp"
 
@@ -129,7 +130,10 @@ SampleSet prepare_samples(RunContext& context, std::vector<double> water_content
     if (options.stop && options.stop->load()) return;
     if (!mine(k)) return;  // another rank prepares it
     const auto path = sample_file(manifest, waters[k], options.out);
-    while (const auto other = sample_claims().claim(path)) other->wait();  // then it is reused below
+    while (const auto other = sample_claims().claim(path)) {  // then it is reused below
+      const JobSlots::Lend lend(options.slots, options.priority);
+      other->wait();
+    }
     struct Unclaim {
       const std::filesystem::path& file;
       ~Unclaim() { sample_claims().done(file); }
@@ -194,6 +198,10 @@ SampleSet prepare_samples(RunContext& context, std::vector<double> water_content
         const auto future = *shared_deposition;
         const std::string by = deposited_by;
         lock.unlock();
+        {
+          const JobSlots::Lend lend(options.slots, options.priority);
+          future.wait();
+        }
         bed = future.get();
         if (bed) board.line(fmt::format("sample w = {:g}: deposition shared with sample w = {}", waters[k], by));
       } else {

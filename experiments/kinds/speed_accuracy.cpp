@@ -4,6 +4,10 @@
 
 #include <fmt/core.h>
 
+#include <exception>
+#include <thread>
+#include <vector>
+
 #include "experiments/kinds/kinds.hpp"
 #include "experiments/run_context.hpp"
 #include "store/experiment_layouts.hpp"
@@ -21,13 +25,16 @@ std::string split_last(const std::string& dotted) { return dotted.substr(dotted.
 RunSummary run_speed_accuracy_experiment(const Manifest& m, const RunOptions& options) {
   const auto start = run::Clock::now();
   const std::vector<StudySetting> settings = expand_study(m);
-  RunSummary total;
-  for (std::size_t k = 0; k < settings.size(); ++k) {
-    if (options.stop && options.stop->load()) {
-      ++total.interrupted;
-      break;
-    }
+  // Scenes are independent shears: with the run's shared slots (reproduce) they run side by side,
+  // so the study is not a chain of scenes each ending on one busy core; otherwise one at a time.
+  std::vector<RunSummary> scene_summaries(settings.size());
+  std::vector<std::exception_ptr> errors(settings.size());
+  const auto run_scene = [&](std::size_t k) {
     const StudySetting& setting = settings[k];
+    if (options.stop && options.stop->load()) {
+      scene_summaries[k].interrupted = 1;
+      return;
+    }
     const std::string what = setting.slug == "base" ? "the base scene"
                              : setting.knobs.empty()
                                  ? "every knob at its chosen value (the quick profile's scene)"
@@ -35,7 +42,24 @@ RunSummary run_speed_accuracy_experiment(const Manifest& m, const RunOptions& op
                                        m.study.knobs[setting.knobs.front()].values[setting.values.front()];
     if (options.rank == 0)
       fmt::print(stderr, "{}: scene {}/{} ({}): {}\n", m.experiment, k + 1, settings.size(), setting.slug, what);
-    const RunSummary s = run_manifest(study_setting_manifest(m, setting), options);
+    try {
+      scene_summaries[k] = run_manifest(study_setting_manifest(m, setting), options);
+    } catch (...) {
+      errors[k] = std::current_exception();
+    }
+  };
+  if (options.slots && options.ranks <= 1) {
+    std::vector<std::thread> scenes;
+    for (std::size_t k = 0; k < settings.size(); ++k) scenes.emplace_back(run_scene, k);
+    for (auto& scene : scenes) scene.join();
+  } else {
+    for (std::size_t k = 0; k < settings.size(); ++k) run_scene(k);
+  }
+  for (const auto& e : errors)
+    if (e) std::rethrow_exception(e);
+  RunSummary total;
+  for (std::size_t k = 0; k < settings.size(); ++k) {
+    const RunSummary& s = scene_summaries[k];
     total.cases += s.cases;
     total.ran += s.ran;
     total.reused += s.reused;
@@ -45,7 +69,7 @@ RunSummary run_speed_accuracy_experiment(const Manifest& m, const RunOptions& op
     total.samples_failed += s.samples_failed;
     total.failed += s.failed;
     total.interrupted += s.interrupted;
-    for (const auto& f : s.failures) total.failures.push_back(setting.slug + "/" + f);
+    for (const auto& f : s.failures) total.failures.push_back(settings[k].slug + "/" + f);
   }
   if (options.rank == 0 && !options.prepare_only && total.interrupted == 0) {
     const auto target = options.out / m.experiment / store::study_index_file;

@@ -51,3 +51,23 @@ TEST_CASE("job slots: a freed slot goes to the waiting body of the highest prior
   for (auto& t : waiters) t.join();
   CHECK(served == std::vector<int>{1, 3, 2, 0});  // priority 3 (the earlier first), then 2, then 1
 }
+
+TEST_CASE("job slots: a body waiting for another lends its slot for the wait", "[slots]") {
+  JobSlots slots(1);
+  std::atomic<bool> other_ran{false};
+  {
+    const JobSlots::Hold held(slots, 1.0);
+    std::thread other([&] {
+      const JobSlots::Hold hold(slots, 1.0);  // could never start if the waiting body kept the one slot
+      other_ran = true;
+    });
+    {
+      const JobSlots::Lend lend(&slots, 1.0);
+      while (!other_ran) std::this_thread::yield();
+    }
+    other.join();
+  }
+  CHECK(other_ran.load());
+  const JobSlots::Lend nothing(nullptr, 0.0);  // without shared slots a lend does nothing
+  CHECK(slots.waiting() == 0);
+}
