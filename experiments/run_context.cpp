@@ -42,23 +42,27 @@ std::string sample_identity(const Manifest& m, double water_content) {
   return id.str();
 }
 
-void write_provenance(const store::Group& root, const Manifest& m, int threads) {
+void write_sample_provenance(const store::Group& root, const Manifest& m, int threads) {
   root.attribute("pendular_git_revision", std::string(PENDULAR_GIT_REVISION));
   root.attribute("compiler", std::string(__VERSION__));
   root.attribute("build_flags", std::string(PENDULAR_BUILD_FLAGS));
   root.attribute("threads", static_cast<std::int64_t>(threads));
   root.attribute("seed", static_cast<std::int64_t>(m.preparation.seed));
-  root.attribute("experiment", m.experiment);
   root.attribute("profile", m.profile);
-  root.attribute("manifest_file", m.file);
-  root.attribute("manifest_resolved", m.resolved_yaml);
-  root.attribute("material_card_file", m.material.file);
   root.attribute("material_card", m.material.text);
   // The contact law as run, from its one description (engine/contact/parameters.hpp).
   const ContactLawParameters& law = m.preparation.material.grain_law;
   root.attribute("tangential_law", std::string(keyword_of(law.tangential)));
   for (const auto& field : contact_parameter_fields)
     root.attribute("contact_" + std::string(field.key), law.*field.member);
+}
+
+void write_provenance(const store::Group& root, const Manifest& m, int threads) {
+  write_sample_provenance(root, m, threads);
+  root.attribute("experiment", m.experiment);
+  root.attribute("manifest_file", m.file);
+  root.attribute("manifest_resolved", m.resolved_yaml);
+  root.attribute("material_card_file", m.material.file);
 }
 
 void Board::line(const std::string& text) {

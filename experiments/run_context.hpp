@@ -28,6 +28,10 @@ std::string sample_identity(const Manifest& m, double water_content);
 
 // The root attributes every result file carries: revision, build, threads, the manifest and card.
 void write_provenance(const store::Group& root, const Manifest& m, int threads);
+// A sample's (and its preparation checkpoint's): the same without the manifest, which is whichever
+// of the manifests sharing the sample came first (several run side by side); the sample's identity
+// attribute holds every input that shapes it.
+void write_sample_provenance(const store::Group& root, const Manifest& m, int threads);
 
 // Written under a temporary name and renamed when complete: a file with the final name is whole.
 template <class Write>

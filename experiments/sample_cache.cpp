@@ -57,7 +57,7 @@ SampleClaims& sample_claims() {
 void save_sample(const std::filesystem::path& path, const Manifest& m, double water_content, const PreparedSample& s,
                  double wall_seconds, double earlier_seconds, int threads) {
   write_atomically(path, [&](store::File& file) {
-    write_provenance(file, m, threads);
+    write_sample_provenance(file, m, threads);
     file.attribute(store::sample_identity_attribute, sample_identity(m, water_content));
     store::write_prepared_sample(file, s, water_content, wall_seconds, earlier_seconds);
   });
@@ -182,7 +182,7 @@ SampleSet prepare_samples(RunContext& context, std::vector<double> water_content
     };
     hooks.checkpoint = [&](const PreparationProgress& progress) {
       write_atomically(checkpoint_path, [&](store::File& file) {
-        write_provenance(file, manifest, threads_per_job);
+        write_sample_provenance(file, manifest, threads_per_job);
         file.attribute(store::sample_identity_attribute, sample_identity(manifest, waters[k]));
         file.attribute("wall_time_s", earlier_wall + std::chrono::duration<double>(Clock::now() - t0).count());
         write_preparation_checkpoint(file, progress);

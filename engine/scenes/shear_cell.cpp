@@ -195,7 +195,11 @@ PreparedSample prepare_sample(const PreparationSpec& spec, const PreparationHook
     out.deposition_time = resume->deposition_time;
     out.attribution = resume->attribution;
     grain_mass = sim->particles().total_mass();
-    out.water_volume = water_volume_for_content(spec.water_content, grain_mass, spec.material.liquid.density);
+    // The checkpoint's liquid holds V_w as it was computed; summing the masses again in the grains'
+    // sorted order could differ in the last bit.
+    out.water_volume = sim->is_wet()
+                           ? sim->liquid()->water_volume
+                           : water_volume_for_content(spec.water_content, grain_mass, spec.material.liquid.density);
   }
   solids = solids_volume(sim->particles());
   const auto steps_per_check = static_cast<std::size_t>(std::max(1.0, std::round(1e-4 / spec.time_step)));

@@ -42,6 +42,9 @@ void check_same_sample(const PreparedSample& a, const PreparedSample& b) {
   CHECK(a.attribution.bonds == b.attribution.bonds);
   CHECK(a.deposition_time == b.deposition_time);
   CHECK(a.consolidation_time == b.consolidation_time);
+  CHECK(a.water_volume == b.water_volume);  // the sample file's water_volume_m3, to the last bit
+  CHECK(a.coordination == b.coordination);
+  CHECK(a.lid_height == b.lid_height);
 }
 }  // namespace
 
