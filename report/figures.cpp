@@ -54,6 +54,11 @@ const ExperimentAnalysis* analysis_of(const FigureInputs& in, const std::string&
   return nullptr;
 }
 
+// Why a figure drawn from one file of an experiment is missing.
+std::string not_written(const fs::path& file, const std::string& experiment) {
+  return "no " + file.string() + " (experiments/" + experiment + ".yaml has not run into this directory)";
+}
+
 std::string not_run(const std::string& experiment) {
   return "no case of " + experiment + " is in this results directory (experiments/" + experiment +
          ".yaml has not run into it)";
@@ -113,9 +118,7 @@ plots::Figure plot_of(fs::path output, std::string title, std::string x, std::st
 // Fig. 8: capillary force against the gap.
 std::vector<PlannedFigure> capillary_force_figure(const FigureInputs& in) {
   const fs::path file = in.results / "capillary-law" / store::CapillaryCurveTable::file;
-  if (!fs::exists(file))
-    return {planned_missing(
-        "Fig. 8", "no " + file.string() + " (experiments/capillary-law.yaml has not run into this directory)")};
+  if (!fs::exists(file)) return {planned_missing("Fig. 8", not_written(file, "capillary-law"))};
   store::CapillaryCurveTable curves;
   curves.read(store::File::open(file));
   const auto &gap = curves.gap, &volume = curves.volume, &force = curves.force;
@@ -310,17 +313,32 @@ std::vector<PlannedFigure> coordination_figure(const FigureInputs& in) {
 // A snapshot holds too few forces for a distribution below this many.
 constexpr std::size_t fewest_forces = 100;
 
+// The last snapshot of the run an analysis manifest names, or why there is none to draw from.
+struct LastSnapshot {
+  const CaseStrength* run = nullptr;
+  SnapshotForces forces;
+  std::string why_none;
+};
+LastSnapshot last_snapshot_of(const FigureInputs& in, const std::string& manifest, const std::string& what,
+                              const std::string& drawn) {
+  const Chosen chosen = chosen_case(in, manifest);
+  if (!chosen.run) return {nullptr, {}, chosen.why_none};
+  SnapshotForces forces = last_snapshot_forces(chosen.run->file);
+  if (forces.normal_force.size() < fewest_forces)
+    return {nullptr,
+            {},
+            "the last snapshot of " + chosen.run->id + " holds " + std::to_string(forces.normal_force.size()) + " " +
+                what + ", fewer than the " + std::to_string(fewest_forces) + " a " + drawn + " is drawn from"};
+  return {chosen.run, std::move(forces), ""};
+}
+
 // Fig. 13: the normal force distribution of the last snapshot on three scales, and its exponents
 // at every snapshot.
 std::vector<PlannedFigure> force_pdf_figures(const FigureInputs& in) {
-  const Chosen chosen = chosen_case(in, "force-pdf");
-  if (!chosen.run) return {planned_missing("Fig. 13", chosen.why_none)};
-  const CaseStrength* c = chosen.run;
-  const SnapshotForces s = last_snapshot_forces(c->file);
-  if (s.normal_force.size() < fewest_forces)
-    return {planned_missing("Fig. 13", "the last snapshot of " + c->id + " holds " +
-                                           std::to_string(s.normal_force.size()) + " forces, fewer than the " +
-                                           std::to_string(fewest_forces) + " a distribution is drawn from")};
+  const LastSnapshot last = last_snapshot_of(in, "force-pdf", "forces", "distribution");
+  if (!last.run) return {planned_missing("Fig. 13", last.why_none)};
+  const CaseStrength* c = last.run;
+  const SnapshotForces& s = last.forces;
   double mean = 0, lowest = 0, highest = 0;
   for (double f : s.normal_force) mean += f, lowest = std::min(lowest, f), highest = std::max(highest, f);
   mean /= static_cast<double>(s.normal_force.size());
@@ -393,14 +411,10 @@ std::vector<PlannedFigure> force_pdf_figures(const FigureInputs& in) {
 
 // Fig. 14: polar diagrams of bond directions at the end of the run fabric.yaml names.
 std::vector<PlannedFigure> fabric_figures(const FigureInputs& in) {
-  const Chosen chosen = chosen_case(in, "fabric");
-  if (!chosen.run) return {planned_missing("Fig. 14", chosen.why_none)};
-  const CaseStrength* c = chosen.run;
-  const SnapshotForces s = last_snapshot_forces(c->file);
-  if (s.normal_force.size() < fewest_forces)
-    return {planned_missing("Fig. 14", "the last snapshot of " + c->id + " holds " +
-                                           std::to_string(s.normal_force.size()) + " bonds, fewer than the " +
-                                           std::to_string(fewest_forces) + " a fabric is drawn from")};
+  const LastSnapshot last = last_snapshot_of(in, "fabric", "bonds", "fabric");
+  if (!last.run) return {planned_missing("Fig. 14", last.why_none)};
+  const CaseStrength* c = last.run;
+  const SnapshotForces& s = last.forces;
   const auto classes = bond_fabric(s.branch, s.normal_force);
   auto polar_csv = [&](const std::string& name, const std::vector<double>& h) {
     std::vector<std::vector<double>> turn_rows;  // a direction histogram over [0, 180), drawn over the full turn
@@ -446,9 +460,7 @@ std::vector<PlannedFigure> fabric_figures(const FigureInputs& in) {
 // Fig. 16: z(w) from the attribution alone.
 std::vector<PlannedFigure> wet_coordination_figure(const FigureInputs& in) {
   const fs::path file = in.results / "bond-attribution" / store::AttributionTable::file;
-  if (!fs::exists(file))
-    return {planned_missing(
-        "Fig. 16", "no " + file.string() + " (experiments/bond-attribution.yaml has not run into this directory)")};
+  if (!fs::exists(file)) return {planned_missing("Fig. 16", not_written(file, "bond-attribution"))};
   store::AttributionTable table;
   table.read(store::File::open(file));
   std::vector<std::vector<double>> rows;
@@ -467,9 +479,7 @@ std::vector<PlannedFigure> wet_coordination_figure(const FigureInputs& in) {
 // The stability map (experiments/stability.yaml): each run's class against dt / guide, per method.
 std::vector<PlannedFigure> stability_figure(const FigureInputs& in) {
   const fs::path map = in.results / "stability" / store::StabilityMap::file;
-  if (!fs::exists(map))
-    return {planned_missing("Stability map",
-                            "no " + map.string() + " (experiments/stability.yaml has not run into this directory)")};
+  if (!fs::exists(map)) return {planned_missing("Stability map", not_written(map, "stability"))};
   const store::File h5 = store::File::open(map);
   store::StabilityMap table;
   table.read(h5);
