@@ -12,10 +12,6 @@
 #include "validation/results_analysis.hpp"
 #include "validation/speed_accuracy.hpp"
 
-#ifndef PENDULAR_SOURCE_DIR
-#define PENDULAR_SOURCE_DIR "."
-#endif
-
 namespace pendular::cli {
 
 namespace {

@@ -122,12 +122,13 @@ int run_reproduce(const ReproduceOptions& o) {
   };
   std::vector<Manifest> loaded;
   std::vector<double> work;
-  std::size_t total_cases = 0;
+  std::vector<std::size_t> cases_of;
   for (std::size_t k = 0; k < manifests.size() && !o.report_only; ++k) {
     loaded.push_back(load_manifest(manifests[k], o.profile));
     work.push_back(estimated_work(loaded.back()));
-    total_cases += case_count(loaded.back());
+    cases_of.push_back(case_count(loaded.back()));
   }
+  const std::size_t total_cases = std::accumulate(cases_of.begin(), cases_of.end(), std::size_t{0});
   const double total_work = std::accumulate(work.begin(), work.end(), 0.0);
   const auto options_for = [&](std::size_t k) {
     RunOptions options;
@@ -176,7 +177,7 @@ int run_reproduce(const ReproduceOptions& o) {
         }
         std::lock_guard hold_progress(progress);
         work_done += work[k];
-        cases_finished += case_count(loaded[k]);
+        cases_finished += cases_of[k];
         ++manifests_done;
         const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         // The rate once some work has taken measurable time (reused results take none and count as done).

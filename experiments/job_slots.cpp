@@ -16,13 +16,15 @@ std::size_t JobSlots::waiting() const {
   return waiting_.size();
 }
 
-void JobSlots::acquire(double priority) {
+void JobSlots::acquire(double priority, std::optional<std::chrono::steady_clock::time_point> lent_since) {
   std::unique_lock lock(mutex_);
   const std::pair<double, std::uint64_t> me{-priority, next_ticket_++};
   waiting_.insert(me);
   freed_.wait(lock, [&] { return free_ > 0 && *waiting_.begin() == me; });
   waiting_.erase(waiting_.begin());
   --free_;
+  if (lent_since)
+    busy_seconds_ -= std::chrono::duration<double>(std::chrono::steady_clock::now() - *lent_since).count();
   if (free_ > 0 && !waiting_.empty()) freed_.notify_all();  // the next in line may take another free slot
 }
 
@@ -52,10 +54,7 @@ JobSlots::Lend::Lend(JobSlots* slots, double priority) : slots_(slots), priority
 
 JobSlots::Lend::~Lend() {
   if (!slots_) return;
-  slots_->acquire(priority_);
-  const double lent = std::chrono::duration<double>(std::chrono::steady_clock::now() - since_).count();
-  std::lock_guard lock(slots_->mutex_);
-  slots_->busy_seconds_ -= lent;  // the holder's Hold counts the whole body; the lent part was not busy
+  slots_->acquire(priority_, since_);
 }
 
 }  // namespace pendular

@@ -8,6 +8,7 @@
 #include <condition_variable>
 #include <cstdint>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <utility>
 
@@ -50,7 +51,9 @@ class JobSlots {
   };
 
  private:
-  void acquire(double priority);
+  // `lent_since`: when a Lend gave its slot back; the time until the slot is taken again was not busy
+  // and comes off the busy sum (the Lend's Hold counts the whole body).
+  void acquire(double priority, std::optional<std::chrono::steady_clock::time_point> lent_since = std::nullopt);
   void release(double held_seconds);
 
   const int count_;
