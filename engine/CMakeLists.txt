@@ -7,6 +7,7 @@ add_library(pendular_engine
   wall_kernel.cpp
   wall_contacts.cpp
   integration.cpp
+  grain_shares.cpp
   walls.cpp
   simulation.cpp
   observables.cpp

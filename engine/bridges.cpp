@@ -122,18 +122,18 @@ std::size_t remove_bonds_at_random(Particles& particles, const NeighborList& lis
   return removed;
 }
 
-void BondEvents::start(std::size_t threads) {
-  broken_.resize(threads);
-  touching_.resize(threads);
+void BondEvents::start(std::size_t slots) {
+  broken_.resize(slots);
+  touching_.resize(slots);
   for (auto& list : broken_) list.clear();
   for (auto& list : touching_) list.clear();
 }
 
 void BondEvents::record(LiquidBridges& bonds, const Particles& grains, const NeighborList& list, const double* gap,
-                        std::size_t begin, std::size_t end, std::size_t thread, bool any_stretched) {
+                        std::size_t begin, std::size_t end, std::size_t slot, bool any_stretched) {
   const CapillaryColumns& law = bonds.bridges;
   if (any_stretched) {
-    auto& broken = broken_[thread];
+    auto& broken = broken_[slot];
     for (std::size_t p = begin; p < end; ++p)  // they break for good; their liquid is released after the pass
       if (bonds.volume[p] > 0.0 && gap[p] > law.rupture_gap[p]) broken.push_back(static_cast<Index>(p));
   }
@@ -141,7 +141,7 @@ void BondEvents::record(LiquidBridges& bonds, const Particles& grains, const Nei
   const auto& free = grains.free_liquid;
   const auto& owner = list.owner;
   const auto& partner = list.partner;
-  auto& touching = touching_[thread];
+  auto& touching = touching_[slot];
   for (std::size_t p = begin; p < end; ++p) {
     if (!(bonds.volume[p] > 0.0) && gap[p] < 0.0 && !bonds.touching[p] &&
         (free[owner[p]] > 0.0 || free[partner[p]] > 0.0))
@@ -154,7 +154,7 @@ bool BondEvents::apply(LiquidBridges& bonds, Particles& grains, const NeighborLi
   const auto& owner = list.owner;
   const auto& partner = list.partner;
   // Broken bonds: their liquid goes to the two grains (method 2's rule; method 1 collects it again at
-  // the next rebuild). Thread lists are in pair order, so this is the same for any thread count.
+  // the next rebuild). Slot lists joined in slot order are in pair order, so this is the same for any thread count.
   for (const auto& broken : broken_)
     for (const Index p : broken) {
       release_to_grains(grains, owner[p], partner[p], bonds.volume[p]);

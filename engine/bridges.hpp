@@ -103,23 +103,23 @@ inline void release_to_grains(Particles& particles, Index i, Index j, double rel
 std::size_t remove_bonds_at_random(Particles& particles, const NeighborList& list, LiquidBridges& bridges,
                                    double fraction, std::uint64_t seed);
 
-// The bond lifecycle between rebuilds of the neighbor list: a force evaluation records, per thread
+// The bond lifecycle between rebuilds of the neighbor list: a force evaluation records, per slot
 // and in pair order, the bonds stretched past their rupture distance and, under method 2, the new
 // contacts; apply() then releases each broken bond's liquid to its grains and forms method 2's new
 // bonds from their grains' free liquid (docs/physics.md, "Water content and bond volumes").
 class BondEvents {
  public:
-  void start(std::size_t threads);
+  void start(std::size_t slots);
   // The pairs [begin, end) of the evaluation just done, by their gaps (m); `any_stretched`: the
   // kernel counted a bond past rupture among them. Updates method 2's touching flags.
   void record(LiquidBridges& bonds, const Particles& grains, const NeighborList& list, const double* gap,
-              std::size_t begin, std::size_t end, std::size_t thread, bool any_stretched);
+              std::size_t begin, std::size_t end, std::size_t slot, bool any_stretched);
   // Applies what was recorded, in pair order (the same for any thread count). A new bond must not
   // outrun the list: `reach` (m) widens to 1.1 times its rupture distance; returns whether it did.
   bool apply(LiquidBridges& bonds, Particles& grains, const NeighborList& list, double& reach);
 
  private:
-  std::vector<std::vector<Index>> broken_, touching_;  // per thread, in pair order
+  std::vector<std::vector<Index>> broken_, touching_;  // per slot (a block of pairs), in pair order
   std::vector<Index> new_contacts_of_grain_;
   std::vector<double> even_share_of_grain_;
 };

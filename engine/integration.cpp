@@ -3,20 +3,25 @@
 #include <algorithm>
 #include <cmath>
 
+#include <omp.h>
+
 namespace pendular {
 
 static_assert(sizeof(Vec3) == 3 * sizeof(double), "the loops read Vec3 arrays as packed triples");
 
-void kick_grains(const GrainColumns& g, double half_dt, bool parallel) {
+// The loops below take a range of grains (a thread's share: GrainShares) with every pointer in a
+// local: inside a parallel region they were read through the team's shared frame, which the stores
+// may alias, and the serial path of a `parallel for simd if (...)` was compiled without vectors
+// (engine/pair_kernel.cpp).
+void kick_grain_range(const GrainColumns& g, double half_dt, std::size_t begin, std::size_t end) {
   double* v = g.velocity->data();
   double* w = g.spin->data();
   const double* f = g.force->data();
   const double* t = g.torque->data();
   const double* inverse_mass = g.inverse_mass;
   const double* inverse_inertia = g.inverse_inertia;
-  const std::size_t n = g.grains;
-#pragma omp parallel for simd schedule(simd : static) if (parallel : parallel)
-  for (std::size_t i = 0; i < n; ++i) {
+#pragma omp simd
+  for (std::size_t i = begin; i < end; ++i) {
     const double a = half_dt * inverse_mass[i], b = half_dt * inverse_inertia[i];
     const std::size_t c = 3 * i;
     v[c] += a * f[c];
@@ -30,8 +35,8 @@ void kick_grains(const GrainColumns& g, double half_dt, bool parallel) {
 
 namespace {
 template <bool Tracked>
-DriftOutcome drift(const GrainColumns& g, double dt, const double* reference, const MinimumImage& image,
-                   bool parallel) {
+DriftOutcome drift_range(const GrainColumns& g, double dt, const double* reference, const MinimumImage& image,
+                         std::size_t begin, std::size_t end) {
   double* x = g.position->data();
   double* v = g.velocity->data();
   double* w = g.spin->data();
@@ -39,14 +44,13 @@ DriftOutcome drift(const GrainColumns& g, double dt, const double* reference, co
   const double* t = g.torque->data();
   const double* inverse_mass = g.inverse_mass;
   const double* inverse_inertia = g.inverse_inertia;
-  const std::size_t n = g.grains;
   const double half_dt = 0.5 * dt;
   double largest = 0.0;
   // 0 x value is 0 for a finite value and NaN otherwise: one sum tells whether all were finite, in
   // any order (a sum of huge finite values that overflows is a false alarm the caller re-checks).
   double poison = 0.0;
-#pragma omp parallel for simd schedule(simd : static) reduction(max : largest) reduction(+ : poison) if (parallel : parallel)
-  for (std::size_t i = 0; i < n; ++i) {
+#pragma omp simd reduction(max : largest) reduction(+ : poison)
+  for (std::size_t i = begin; i < end; ++i) {
     const double a = half_dt * inverse_mass[i], b = half_dt * inverse_inertia[i];
     double squared = 0.0;
     const std::size_t c = 3 * i;
@@ -69,13 +73,32 @@ DriftOutcome drift(const GrainColumns& g, double dt, const double* reference, co
   }
   return {largest, poison == 0.0};
 }
+
+// The largest displacement is a maximum and the finiteness an and: exact in any order.
+template <bool Tracked>
+DriftOutcome drift(const GrainColumns& g, double dt, const double* reference, const MinimumImage& image,
+                   GrainShares* shares) {
+  if (shares == nullptr) return drift_range<Tracked>(g, dt, reference, image, 0, g.grains);
+  double largest = 0.0;
+  bool finite = true;
+#pragma omp parallel reduction(max : largest) reduction(&& : finite)
+  {
+    const double start = omp_get_wtime();
+    const int thread = omp_get_thread_num();
+    const auto [begin, end] = shares->grains_of(thread, omp_get_num_threads());
+    const DriftOutcome outcome = drift_range<Tracked>(g, dt, reference, image, begin, end);
+    largest = std::max(largest, outcome.largest_squared_displacement);
+    finite = finite && outcome.finite;
+    shares->add_busy(thread, omp_get_wtime() - start);
+  }
+  return {largest, finite};
+}
 }  // namespace
 
 DriftOutcome kick_and_drift_grains(const GrainColumns& g, double dt, const Vec3* reference, const PeriodicFrame& frame,
-                                   bool parallel) {
+                                   GrainShares* shares) {
   const MinimumImage image(frame);
-  return reference ? drift<true>(g, dt, reference->data(), image, parallel)
-                   : drift<false>(g, dt, nullptr, image, parallel);
+  return reference ? drift<true>(g, dt, reference->data(), image, shares) : drift<false>(g, dt, nullptr, image, shares);
 }
 
 }  // namespace pendular

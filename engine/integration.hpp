@@ -4,6 +4,7 @@
 // vector body and the scalar remainder then give the same bits, whatever a thread's share.
 #include <cstddef>
 
+#include "engine/grain_shares.hpp"
 #include "engine/neighbors.hpp"
 #include "engine/types.hpp"
 
@@ -20,8 +21,9 @@ struct GrainColumns {
   std::size_t grains = 0;
 };
 
-// v += h f / m and w += h t / I for every grain.
-void kick_grains(const GrainColumns& g, double half_dt, bool parallel);
+// v += h f / m and w += h t / I for the grains [begin, end), on the calling thread (a thread's share
+// inside a parallel region).
+void kick_grain_range(const GrainColumns& g, double half_dt, std::size_t begin, std::size_t end);
 
 struct DriftOutcome {
   double largest_squared_displacement = 0.0;  // m^2, from `reference` under the frame's minimum image
@@ -29,8 +31,9 @@ struct DriftOutcome {
 };
 
 // A half kick, then x += dt v, in one pass; with a reference (positions at the last neighbor-list
-// build, or null) it also finds how far the farthest grain has moved from it.
+// build, or null) it also finds how far the farthest grain has moved from it. With `shares`, threads
+// take their shares of grains (and record their busy time there); without, the calling thread takes all.
 DriftOutcome kick_and_drift_grains(const GrainColumns& g, double dt, const Vec3* reference, const PeriodicFrame& frame,
-                                   bool parallel);
+                                   GrainShares* shares);
 
 }  // namespace pendular

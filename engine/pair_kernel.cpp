@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <omp.h>
+
 #include "engine/contact/model.hpp"
 
 namespace pendular {
@@ -184,23 +186,30 @@ struct ContactKernel {
 };
 
 template <class Model, bool UniformLaw, bool Periodic>
-PairOutcome contacts(const PairKernelInput& in, PairColumns& out, bool parallel) {
-  const ContactKernel<Model, UniformLaw, Periodic> kernel(in, out);
-  double worst_excess = -1.0, stretched = 0.0;
-  const std::size_t pairs = in.pairs;
-#pragma omp parallel for simd schedule(simd : static) reduction(max : worst_excess) reduction(+ : stretched) \
-    if (parallel : parallel)
-  for (std::size_t p = 0; p < pairs; ++p) worst_excess = std::max(worst_excess, kernel(p, stretched));
-  return {worst_excess, static_cast<std::size_t>(stretched)};
-}
-
-template <class Model, bool UniformLaw, bool Periodic>
 PairOutcome contacts_in_range(const PairKernelInput& in, PairColumns& out, std::size_t begin, std::size_t end) {
   const ContactKernel<Model, UniformLaw, Periodic> kernel(in, out);
   double worst_excess = -1.0, stretched = 0.0;
 #pragma omp simd reduction(max : worst_excess) reduction(+ : stretched)
   for (std::size_t p = begin; p < end; ++p) worst_excess = std::max(worst_excess, kernel(p, stretched));
   return {worst_excess, static_cast<std::size_t>(stretched)};
+}
+
+// Each thread a static block through its own kernel: a kernel shared by the team is read through a
+// pointer that the column stores may alias, so GCC reloaded every field at every pair (3.2x the
+// one-thread time on the bench bed). The reductions (a maximum, a count) are exact in any order.
+template <class Model, bool UniformLaw, bool Periodic>
+PairOutcome contacts(const PairKernelInput& in, PairColumns& out, bool parallel) {
+  if (!parallel) return contacts_in_range<Model, UniformLaw, Periodic>(in, out, 0, in.pairs);
+  double worst_excess = -1.0;
+  std::size_t stretched = 0;
+#pragma omp parallel reduction(max : worst_excess) reduction(+ : stretched)
+  {
+    const auto [begin, end] = static_block(in.pairs, omp_get_thread_num(), omp_get_num_threads());
+    const PairOutcome outcome = contacts_in_range<Model, UniformLaw, Periodic>(in, out, begin, end);
+    worst_excess = std::max(worst_excess, outcome.worst_excess);
+    stretched += outcome.stretched;
+  }
+  return {worst_excess, stretched};
 }
 
 // Calls run.template operator()<Model, UniformLaw, Periodic>() with the input's law and flags as
@@ -263,14 +272,18 @@ struct BodyForce {
 
 }  // namespace
 
-StreamingGrainSums::StreamingGrainSums(const PairColumns& pairs, const GrainSumInput& in, Vec3* force, Vec3* torque,
-                                       std::vector<double>& grain_records)
+GrainSums::GrainSums(const PairColumns& pairs, const GrainSumInput& in, Vec3* force, Vec3* torque,
+                     std::vector<double>& records)
     : pairs_(pairs), in_(in), force_(force->data()), torque_(torque->data()) {
-  grain_records.assign(6 * in.grains, 0.0);
-  records_ = grain_records.data();
+  records.resize(6 * in.grains);
+  records_ = records.data();
 }
 
-void StreamingGrainSums::sum_up_to(std::size_t evaluated) {
+void GrainSums::start(std::size_t block) const {
+  std::fill(records_ + 6 * first_grain(block), records_ + 6 * first_grain(block + 1), 0.0);
+}
+
+void GrainSums::add_near(std::size_t block, std::size_t begin, std::size_t end) const {
   const double* __restrict fx = pairs_.force_x.data();
   const double* __restrict fy = pairs_.force_y.data();
   const double* __restrict fz = pairs_.force_z.data();
@@ -280,73 +293,66 @@ void StreamingGrainSums::sum_up_to(std::size_t evaluated) {
   const Index* __restrict owner = in_.owner;
   const Index* __restrict partner = in_.partner;
   double* __restrict records = records_;
-  // Every new pair into both grains' records, in pair order: one flat loop, no branch on the rows
-  // (a loop over each grain's row mispredicted its exit once a grain, 2.8 pairs on the bench bed).
-  for (std::size_t p = next_pair_; p < evaluated; ++p) {
+  const Index block_end = static_cast<Index>(first_grain(block + 1));
+  // A partner beyond the block is far: its share goes to a sink, not a branch (the loop stays flat; a
+  // loop over each grain's row mispredicted its exit once a grain, 2.8 pairs on the bench bed).
+  double sink[6];
+  for (std::size_t p = begin; p < end; ++p) {
     const double px = fx[p], py = fy[p], pz = fz[p], qx = ax[p], qy = ay[p], qz = az[p];
     double* mine = records + 6 * std::size_t{owner[p]};
-    double* theirs = records + 6 * std::size_t{partner[p]};
+    double* theirs = partner[p] < block_end ? records + 6 * std::size_t{partner[p]} : sink;
     mine[0] += px, mine[1] += py, mine[2] += pz, mine[3] += qx, mine[4] += qy, mine[5] += qz;
     theirs[0] -= px, theirs[1] -= py, theirs[2] -= pz, theirs[3] += qx, theirs[4] += qy, theirs[5] += qz;
   }
-  next_pair_ = std::max(next_pair_, evaluated);
-  // Grains whose rows are all in are complete: their partners' pairs have lower owners, so lie before.
-  const Index* __restrict first = in_.first;
+}
+
+void GrainSums::finish(std::size_t block) const {
+  const double* __restrict fx = pairs_.force_x.data();
+  const double* __restrict fy = pairs_.force_y.data();
+  const double* __restrict fz = pairs_.force_z.data();
+  const double* __restrict ax = pairs_.axis_x.data();
+  const double* __restrict ay = pairs_.axis_y.data();
+  const double* __restrict az = pairs_.axis_z.data();
+  const Index* __restrict owner = in_.owner;
+  const Index* __restrict incoming_first = in_.incoming_first;
+  const Index* __restrict incoming_pair = in_.incoming_pair;
   const double* __restrict r = in_.radius;
-  const BodyForce body(in_);
+  const double* __restrict records = records_;
   double* __restrict force = force_;
   double* __restrict torque = torque_;
-  std::size_t i = next_grain_;
-  for (; i < in_.grains && first[i + 1] <= evaluated; ++i) {
-    const std::size_t c = 3 * i;
-    const double* sum = records + 2 * c;
+  const BodyForce body(in_);
+  const std::size_t block_begin = first_grain(block);
+  for (std::size_t i = block_begin; i < first_grain(block + 1); ++i) {
+    // The far pairs lead i's incoming list (pair order is owner order) and stop at the block's first owner.
+    double s[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+    for (Index k = incoming_first[i]; k < incoming_first[i + 1] && owner[incoming_pair[k]] < block_begin; ++k) {
+      const Index p = incoming_pair[k];
+      s[0] -= fx[p], s[1] -= fy[p], s[2] -= fz[p], s[3] += ax[p], s[4] += ay[p], s[5] += az[p];
+    }
+    const double* near = records + 6 * i;
+    for (int k = 0; k < 6; ++k) s[k] += near[k];
     double f[3];
     body(i, f);
-    force[c] = f[0] + sum[0], force[c + 1] = f[1] + sum[1], force[c + 2] = f[2] + sum[2];
-    torque[c] = r[i] * sum[3], torque[c + 1] = r[i] * sum[4], torque[c + 2] = r[i] * sum[5];
+    const std::size_t c = 3 * i;
+    force[c] = f[0] + s[0], force[c + 1] = f[1] + s[1], force[c + 2] = f[2] + s[2];
+    torque[c] = r[i] * s[3], torque[c + 1] = r[i] * s[4], torque[c + 2] = r[i] * s[5];
   }
-  next_grain_ = i;
 }
 
 void sum_pair_forces(const PairColumns& pairs, const GrainSumInput& in, Vec3* force_out, Vec3* torque_out,
                      std::vector<double>& grain_records, bool parallel) {
-  if (!parallel) {
-    StreamingGrainSums sums(pairs, in, force_out, torque_out, grain_records);
-    sums.finish();
-    return;
-  }
-  const double* fx = pairs.force_x.data();
-  const double* fy = pairs.force_y.data();
-  const double* fz = pairs.force_z.data();
-  const double* ax = pairs.axis_x.data();
-  const double* ay = pairs.axis_y.data();
-  const double* az = pairs.axis_z.data();
-  const Index* first = in.first;
-  const double* r = in.radius;
-  double* force = force_out->data();
-  double* torque = torque_out->data();
-  const Index* incoming_first = in.incoming_first;
-  const Index* incoming_pair = in.incoming_pair;
-  const BodyForce body(in);
-  const std::size_t n = in.grains;
-  // Per grain, the additions of the one-thread records in their order: the pairs naming it as
-  // partner (in pair order), then its own.
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    double f[3], s[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-    body(i, f);
-    for (Index k = incoming_first[i]; k < incoming_first[i + 1]; ++k) {
-      const Index p = incoming_pair[k];
-      s[0] -= fx[p], s[1] -= fy[p], s[2] -= fz[p];
-      s[3] += ax[p], s[4] += ay[p], s[5] += az[p];
+  const GrainSums sums(pairs, in, force_out, torque_out, grain_records);
+  const auto blocks = static_cast<std::ptrdiff_t>(sums.blocks());
+#pragma omp parallel if (parallel)
+  {
+#pragma omp for schedule(dynamic)
+    for (std::ptrdiff_t b = 0; b < blocks; ++b) {
+      sums.start(static_cast<std::size_t>(b));
+      sums.add_near(static_cast<std::size_t>(b), sums.first_pair(static_cast<std::size_t>(b)),
+                    sums.first_pair(static_cast<std::size_t>(b) + 1));
     }
-    for (Index p = first[i]; p < first[i + 1]; ++p) {
-      s[0] += fx[p], s[1] += fy[p], s[2] += fz[p];
-      s[3] += ax[p], s[4] += ay[p], s[5] += az[p];
-    }
-    const std::size_t c = 3 * i;
-    force[c] = f[0] + s[0], force[c + 1] = f[1] + s[1], force[c + 2] = f[2] + s[2];
-    torque[c] = r[i] * s[3], torque[c + 1] = r[i] * s[4], torque[c + 2] = r[i] * s[5];
+#pragma omp for schedule(dynamic)
+    for (std::ptrdiff_t b = 0; b < blocks; ++b) sums.finish(static_cast<std::size_t>(b));
   }
 }
 

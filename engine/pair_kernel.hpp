@@ -4,10 +4,12 @@
 // results in columns, one per component. Compiled with -ffp-contract=off: the vector body and its scalar remainder then
 // give the same bits for every pair, so results do not depend on where a thread's share of pairs starts. In wet runs
 // the same loop adds the bonds' capillary force (Eq. cohesion-law) to each pair.
+#include <algorithm>
 #include <cstddef>
 #include <vector>
 
 #include "engine/contact/parameters.hpp"
+#include "engine/grain_shares.hpp"
 #include "engine/neighbors.hpp"
 #include "engine/types.hpp"
 
@@ -98,7 +100,7 @@ struct PairOutcome {
 PairOutcome evaluate_pair_contacts(const PairKernelInput& in, PairColumns& out, bool parallel);
 
 // The same for the pairs [begin, end) only, on the calling thread (same bits pair by pair): one
-// thread evaluates a block at a time and sums it while it is still in cache (StreamingGrainSums).
+// thread evaluates a piece at a time and sums it while it is still in cache (GrainSums::add_near).
 PairOutcome evaluate_pair_contacts(const PairKernelInput& in, PairColumns& out, std::size_t begin, std::size_t end);
 
 // What the per-grain sums read besides the pair columns.
@@ -117,35 +119,40 @@ struct GrainSumInput {
   std::size_t grains = 0;
 };
 
-// force_i = m_i (g - drag v_i) + applied_i + the pairs' sum (-f as partner, +f as owner) and
-// torque_i = r_i x (the pairs' axes). The pairs' sum starts from 0 and adds, in pair order, those
-// naming i as partner and then i's own (pair order itself: a partner's pairs have lower owners), for
-// any thread count, so the sums are bit for bit the same. One thread adds every pair into both
-// grains' records in `grain_records` (scratch, 6 doubles a grain, resized and zeroed here) as the pairs
-// stream by; several threads gather them per grain through the incoming lists.
-void sum_pair_forces(const PairColumns& pairs, const GrainSumInput& in, Vec3* force, Vec3* torque,
-                     std::vector<double>& grain_records, bool parallel);
+// force_i = m_i (g - drag v_i) + applied_i + the pairs' sum (+f as owner, -f as partner) and
+// torque_i = r_i (the pairs' axes). The grains are cut into blocks of `grain_block` (engine/grain_shares.hpp),
+// a constant, and for grain i of block B the pairs' sum is far_i + near_i, both from 0 in pair order: near_i over
+// the pairs i owns and those naming i as partner whose owner lies in B, far_i over those whose owner
+// lies in an earlier block. The order of every addition then depends on the blocks alone, not on the
+// threads nor on which thread took which block, so any schedule gives the same bits.
 
-// One thread's sum_pair_forces as the pairs become final: sum_up_to(e) adds the pairs [previous e,
-// e) and completes every grain whose own pairs all lie below e, so that the kernel and the sums can
-// take the pairs block by block. Same order of additions, same bits, as one call of sum_pair_forces
-// without threads. `grain_records` is zeroed on construction.
-class StreamingGrainSums {
+// The sums one block at a time: start, then add_near for the block's pairs in order (in pieces as the
+// kernel evaluates them, while they are still in cache), then finish once every earlier block's
+// pairs are evaluated. Different blocks may run on different threads at once: each writes only its
+// own grains' records, forces and torques.
+class GrainSums {
  public:
-  StreamingGrainSums(const PairColumns& pairs, const GrainSumInput& in, Vec3* force, Vec3* torque,
-                     std::vector<double>& grain_records);
-  void sum_up_to(std::size_t evaluated);
-  void finish() { sum_up_to(in_.first[in_.grains]); }  // every pair evaluated: the remaining grains
+  // `records` is scratch: 6 doubles a grain, resized here.
+  GrainSums(const PairColumns& pairs, const GrainSumInput& in, Vec3* force, Vec3* torque, std::vector<double>& records);
+  std::size_t blocks() const { return grain_blocks(in_.grains); }
+  std::size_t first_grain(std::size_t block) const { return std::min(in_.grains, block * grain_block); }
+  std::size_t first_pair(std::size_t block) const { return in_.first[first_grain(block)]; }
+  void start(std::size_t block) const;
+  // The pairs [begin, end), owned by the block's grains, after those before begin.
+  void add_near(std::size_t block, std::size_t begin, std::size_t end) const;
+  void finish(std::size_t block) const;
 
  private:
   const PairColumns& pairs_;
   GrainSumInput in_;
   double* force_;
   double* torque_;
-  double* records_ = nullptr;  // per grain: its pairs' force sum, then their axes' sum
-  std::size_t next_grain_ = 0;
-  std::size_t next_pair_ = 0;
+  double* records_;  // per grain: the near pairs' force sum, then their axes' sum
 };
+
+// Every block's sums, the pairs already evaluated; threads share the blocks when `parallel`.
+void sum_pair_forces(const PairColumns& pairs, const GrainSumInput& in, Vec3* force, Vec3* torque,
+                     std::vector<double>& grain_records, bool parallel);
 
 // The gaps alone, bit for bit those evaluate_pair_contacts computes (for a restored state's flags).
 void evaluate_pair_gaps(const PairKernelInput& in, std::vector<double>& gaps);

@@ -93,10 +93,18 @@ void sort_spatially(Particles& particles, double cell_size) {
   for (std::size_t i = 0; i < n; ++i)
     for (int a = 0; a < 3; ++a)
       key[i][a] = static_cast<long>(std::floor((particles.position[i][a] - lo[a]) / cell_size));
+  // The longest extent leads: the threads' shares (whole blocks in index order) then meet across the
+  // smallest cross-section, where the lower share reads grains the upper one integrates.
+  Vec3 hi = particles.position[0];
+  for (const auto& x : particles.position) hi = hi.cwiseMax(x);
+  const Vec3 extent = hi - lo;
+  std::array<int, 3> axes = {2, 1, 0};  // ties keep z, y, x
+  std::stable_sort(axes.begin(), axes.end(), [&](int a, int b) { return extent[a] > extent[b]; });
   std::vector<Index> order(n);
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](Index a, Index b) {
-    return std::tie(key[a][2], key[a][1], key[a][0]) < std::tie(key[b][2], key[b][1], key[b][0]);
+    return std::tie(key[a][axes[0]], key[a][axes[1]], key[a][axes[2]]) <
+           std::tie(key[b][axes[0]], key[b][axes[1]], key[b][axes[2]]);
   });
   particles.permute(order);
 }

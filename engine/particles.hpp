@@ -30,7 +30,8 @@ struct Particles {
   double total_mass() const;
 };
 
-// Reorders grains along cells of the given size (z, then y, then x), so that neighbors in space are
+// Reorders grains along cells of the given size (the longest extent first, the shortest last; z, y, x
+// on ties), so that neighbors in space are
 // near in memory (the pair kernel's gathers then hit nearby cache lines). Only for grains that are
 // not simulating: nothing else may hold grain indices.
 void sort_spatially(Particles& particles, double cell_size);

@@ -320,14 +320,15 @@ void Simulation::compute_pair_damping() {
   }
 }
 
-void Simulation::compute_forces(double advance) {
+void Simulation::compute_forces(double advance, double kick_half_dt) {
   if (settings_.time_step != damping_time_step_) compute_pair_damping();  // the viscous law's gamma_t goes as 1 / dt
   advance_ = advance;
+  wall_contacts_.prepare(walls_);
   if (liquid_)
-    accumulate_pair_forces<true>();
+    accumulate_forces<true>(kick_half_dt);
   else
-    accumulate_pair_forces<false>();
-  accumulate_wall_forces();
+    accumulate_forces<false>(kick_half_dt);
+  finish_wall_forces();
 }
 
 PairKernelInput Simulation::pair_kernel_input() {
@@ -353,54 +354,73 @@ PairKernelInput Simulation::pair_kernel_input() {
 }
 
 // One contact kernel for dry and wet runs (vectorized over pairs); the capillary part is compiled in
-// only for Wet. A wet pair interacts while its bond holds, in contact or across a gap. One thread
-// takes the pairs in blocks that stay in cache from the kernel to the sums (the order of every
-// addition is unchanged, so the bits are those of one whole pass).
+// only for Wet. A wet pair interacts while its bond holds, in contact or across a gap. Each thread takes
+// the blocks of its share (GrainShares: the grains it integrates), each block's pairs in pieces that stay
+// in cache from the kernel to the sums; once every block is evaluated, it gathers its blocks' far pairs,
+// adds the walls' forces on its grains and kicks them (`kick_half_dt` > 0): one parallel region and one
+// barrier for all of it. The bits depend on the blocks alone (GrainSums), so on no thread count.
 template <bool Wet>
-void Simulation::accumulate_pair_forces() {
-  const bool parallel = omp_get_max_threads() > 1 && particles_.size() >= settings_.min_parallel_grains;
+void Simulation::accumulate_forces(double kick_half_dt) {
+  GrainShares* shares = thread_shares();
   pair_.resize(neighbors_.pair_count());  // a no-op between rebuilds
   PairKernelInput kernel_input = pair_kernel_input();
   CapillaryInput bonds;
+  const GrainSums sums(pair_, grain_sum_input(), particles_.force.data(), particles_.torque.data(), grain_records_);
+  const GrainColumns grains = grain_columns();
   if constexpr (Wet) {
     const LiquidBridges& liquid = *liquid_;
     const CapillaryColumns& law = liquid.bridges;
     bonds = {liquid.volume.data(), law.scaled_exp_b.data(), law.scaled_c.data(), law.decay.data(),
              law.rupture_gap.data()};
     kernel_input.bonds = &bonds;
-    bond_events_.start(static_cast<std::size_t>(parallel ? omp_get_max_threads() : 1));
+    bond_events_.start(sums.blocks());  // one event list a block: joined in block order, they are in pair order
   }
-  if (parallel) {
-    const PairOutcome outcome = evaluate_pair_contacts(kernel_input, pair_, true);
-    if constexpr (Wet) {
-#pragma omp parallel
-      {
-        // Static blocks, one a thread: in thread order the event lists are in pair order.
-        const std::size_t pairs = neighbors_.pair_count(), threads = static_cast<std::size_t>(omp_get_num_threads());
-        const std::size_t thread = static_cast<std::size_t>(omp_get_thread_num()),
-                          share = (pairs + threads - 1) / threads;
-        bond_events_.record(*liquid_, particles_, neighbors_, pair_.gap.data(), std::min(pairs, thread * share),
-                            std::min(pairs, (thread + 1) * share), thread, outcome.stretched > 0);
-      }
-    }
-    if (outcome.worst_excess > 0.0) report_overlap();
-    sum_pair_forces(true);
-    return;
-  }
-  constexpr std::size_t block = 256;  // pairs: their columns (64 B a pair) stay in the first-level cache
-  const GrainSumInput sum_input = grain_sum_input();
-  StreamingGrainSums sums(pair_, sum_input, particles_.force.data(), particles_.torque.data(), grain_records_);
+  constexpr std::size_t piece = 256;  // pairs: their columns (64 B a pair) stay in the first-level cache
   double worst_excess = -1.0;
-  for (std::size_t begin = 0, pairs = neighbors_.pair_count(); begin < pairs; begin += block) {
-    const std::size_t end = std::min(pairs, begin + block);
-    const PairOutcome outcome = evaluate_pair_contacts(kernel_input, pair_, begin, end);
-    worst_excess = std::max(worst_excess, outcome.worst_excess);
-    if constexpr (Wet)
-      bond_events_.record(*liquid_, particles_, neighbors_, pair_.gap.data(), begin, end, 0, outcome.stretched > 0);
-    sums.sum_up_to(end);
+  // Each thread its own copies of the inputs: read through the team's shared ones, they sat in cache
+  // lines beside the first thread's stack.
+#pragma omp parallel if (shares != nullptr) reduction(max : worst_excess) firstprivate(kernel_input)
+  {
+    const double start = omp_get_wtime();
+    const GrainSums my_sums = sums;
+    const int thread = omp_get_thread_num(), team = omp_get_num_threads();
+    const auto [first_block, last_block] =
+        shares ? shares->blocks_of(thread, team) : std::pair<std::size_t, std::size_t>{0, my_sums.blocks()};
+    const bool alone = team == 1;
+    for (std::size_t block = first_block; block < last_block; ++block) {
+      my_sums.start(block);
+      for (std::size_t begin = my_sums.first_pair(block), last = my_sums.first_pair(block + 1); begin < last;
+           begin += piece) {
+        const std::size_t end = std::min(last, begin + piece);
+        const PairOutcome outcome = evaluate_pair_contacts(kernel_input, pair_, begin, end);
+        worst_excess = std::max(worst_excess, outcome.worst_excess);
+        if constexpr (Wet)
+          bond_events_.record(*liquid_, particles_, neighbors_, pair_.gap.data(), begin, end, block,
+                              outcome.stretched > 0);
+        my_sums.add_near(block, begin, end);
+      }
+      if (alone) my_sums.finish(block);  // every earlier block is done
+    }
+    double waited = 0.0;
+    if (!alone) {
+      const double evaluated = omp_get_wtime();
+#pragma omp barrier
+      waited = omp_get_wtime() - evaluated;
+      for (std::size_t block = first_block; block < last_block; ++block) my_sums.finish(block);
+    }
+    const std::size_t first_grain = my_sums.first_grain(first_block), last_grain = my_sums.first_grain(last_block);
+    wall_contacts_.add_share(particles_, walls_, settings_.time_step, advance_, first_grain, last_grain, thread);
+    if (kick_half_dt > 0.0) kick_grain_range(grains, kick_half_dt, first_grain, last_grain);
+    if (shares) shares->add_busy(thread, omp_get_wtime() - start - waited);
   }
-  sums.finish();
   if (worst_excess > 0.0) report_overlap();
+}
+
+// The threads' shares of grains when the grains are many enough for threads, else none (one thread).
+GrainShares* Simulation::thread_shares() {
+  if (omp_get_max_threads() < 2 || particles_.size() < settings_.min_parallel_grains) return nullptr;
+  shares_.reset(particles_.size(), omp_get_max_threads());
+  return &shares_;
 }
 
 GrainSumInput Simulation::grain_sum_input() const {
@@ -420,14 +440,8 @@ GrainSumInput Simulation::grain_sum_input() const {
   return in;
 }
 
-void Simulation::sum_pair_forces(bool parallel) {
-  pendular::sum_pair_forces(pair_, grain_sum_input(), particles_.force.data(), particles_.torque.data(), grain_records_,
-                            parallel);
-}
-
-void Simulation::accumulate_wall_forces() {
-  const auto overlap = wall_contacts_.accumulate(particles_, walls_, settings_.time_step, advance_,
-                                                 settings_.overlap_bound, settings_.min_parallel_grains);
+void Simulation::finish_wall_forces() {
+  const auto overlap = wall_contacts_.finish(particles_, walls_, settings_.overlap_bound);
   if (!overlap) return;
   std::ostringstream what;
   what << "step " << steps_ << ": a grain overlaps wall " << overlap->wall << " by " << overlap->worst * 100
@@ -460,11 +474,6 @@ void Simulation::report_overlap() const {
   else
     what << "the normal stiffness is too low for the loads (confining stress, impact speed)";
   throw SimulationFault(steps_, culprits, what.str());
-}
-
-void Simulation::kick(double half_dt) {
-  kick_grains(grain_columns(), half_dt, particles_.size() >= settings_.min_parallel_grains);
-  kick_walls(half_dt);
 }
 
 GrainColumns Simulation::grain_columns() {
@@ -526,9 +535,8 @@ void Simulation::check_finite() const {
 double Simulation::kick_and_drift(double dt) {
   const auto& reference = neighbors_.reference_positions();
   const bool tracked = reference.size() == particles_.size();
-  const DriftOutcome outcome =
-      kick_and_drift_grains(grain_columns(), dt, tracked ? reference.data() : nullptr, neighbors_.frame(),
-                            particles_.size() >= settings_.min_parallel_grains);
+  const DriftOutcome outcome = kick_and_drift_grains(grain_columns(), dt, tracked ? reference.data() : nullptr,
+                                                     neighbors_.frame(), thread_shares());
   kick_walls(0.5 * dt);
   for (auto& wall : walls_)
     if (wall.drive != WallDrive::fixed) wall.translate(dt * wall.current_velocity());
@@ -577,7 +585,7 @@ void Simulation::step() {
   times_.neighbors += seconds_since(start);
 
   start = Clock::now();
-  compute_forces(dt);
+  compute_forces(dt, 0.5 * dt);  // and the grains' closing half kick, in the same pass
   pair_history_.x.swap(pair_history_next_.x), pair_history_.y.swap(pair_history_next_.y),
       pair_history_.z.swap(pair_history_next_.z);
   wall_contacts_.commit_histories();
@@ -586,7 +594,8 @@ void Simulation::step() {
   if (liquid_ && settings_.liquid_check_interval > 0 && steps_ % settings_.liquid_check_interval == 0) check_liquid();
 
   start = Clock::now();
-  kick(0.5 * dt);
+  kick_walls(0.5 * dt);
+  shares_.step_done();
   ++steps_;
   time_ += dt;
   times_.integration += seconds_since(start);

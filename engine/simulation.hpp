@@ -11,6 +11,7 @@
 
 #include "engine/bridges.hpp"
 #include "engine/contact/model.hpp"
+#include "engine/grain_shares.hpp"
 #include "engine/integration.hpp"
 #include "engine/neighbors.hpp"
 #include "engine/pair_kernel.hpp"
@@ -165,18 +166,18 @@ class Simulation {
   void rebuild_neighbors();
   void compute_pair_damping();
   // `advance`: the time the tangential histories move on by (the time step inside step(), 0 for a
-  // re-evaluation, which leaves them as they were).
-  void compute_forces(double advance = 0.0);
+  // re-evaluation, which leaves them as they were); `kick_half_dt` > 0: then the grains' half kick
+  // v += h f / m (step()'s closing one), each thread on the grains whose forces it summed.
+  void compute_forces(double advance = 0.0, double kick_half_dt = 0.0);
   void restore_histories(const std::vector<PairHistoryRecord>& pairs, const std::vector<WallHistoryRecord>& walls);
   template <bool Wet>
-  void accumulate_pair_forces();
+  void accumulate_forces(double kick_half_dt);
+  GrainShares* thread_shares();
   PairKernelInput pair_kernel_input();
   GrainSumInput grain_sum_input() const;
-  void sum_pair_forces(bool parallel);
   void sync_law_columns();
   void attribute_with_enough_reach();
-  void accumulate_wall_forces();
-  void kick(double half_dt);
+  void finish_wall_forces();
   GrainColumns grain_columns();
   void kick_walls(double half_dt);
   // Half kick, drift and the checks on the new positions in one pass; returns the largest
@@ -194,9 +195,10 @@ class Simulation {
   NeighborList neighbors_;
   WallContacts wall_contacts_;
   PairLawColumns law_columns_;
-  PairColumns pair_;                   // what each listed pair exerted at the last evaluation
-  std::vector<double> grain_records_;  // one thread: each grain's pair sums, built as the pairs stream by (scratch)
-  std::vector<double> pair_damping_;   // gamma_n of each listed pair, fixed between builds
+  PairColumns pair_;                             // what each listed pair exerted at the last evaluation
+  std::vector<double> grain_records_;            // each grain's near pair sums (GrainSums; scratch)
+  GrainShares shares_;                           // the threads' grains, balanced by their busy time
+  std::vector<double> pair_damping_;             // gamma_n of each listed pair, fixed between builds
   std::vector<double> pair_tangential_damping_;  // gamma_t of each listed pair, fixed between builds
   double damping_time_step_ = 0;                 // the time step gamma_t was computed for (viscous law: eta m_t / dt)
   // Spring law: the pairs' histories as of the last step and the ones the evaluation in progress

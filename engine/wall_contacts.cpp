@@ -47,15 +47,26 @@ void WallContacts::restore_history(const std::vector<WallHistoryRecord>& records
   }
 }
 
-std::optional<WallOverlap> WallContacts::accumulate(Particles& grains, std::vector<Wall>& walls, double time_step,
-                                                    double advance, double overlap_bound,
-                                                    std::size_t min_parallel_grains) {
-  for (std::size_t wi = 0; wi < walls.size(); ++wi) {
-    Wall& wall = walls[wi];
+void WallContacts::prepare(const std::vector<Wall>& walls) {
+  const std::size_t wall_count = walls.size();
+  on_wall_force_.resize(wall_count);
+  on_wall_torque_.resize(wall_count);
+  for (std::size_t wi = 0; wi < wall_count; ++wi) {
+    on_wall_force_[wi].resize(candidates_[wi].size());
+    on_wall_torque_[wi].resize(candidates_[wi].size());
+  }
+  worst_by_thread_.assign(wall_count * static_cast<std::size_t>(omp_get_max_threads()), 0.0);
+}
+
+void WallContacts::add_share(Particles& grains, const std::vector<Wall>& walls, double time_step, double advance,
+                             std::size_t first_grain, std::size_t last_grain, int thread) {
+  const std::size_t wall_count = walls.size();
+  for (std::size_t wi = 0; wi < wall_count; ++wi) {
+    const Wall& wall = walls[wi];
     const auto& candidates = candidates_[wi];
-    on_wall_force_.resize(candidates.size());
-    on_wall_torque_.resize(candidates.size());
-    const bool parallel = omp_get_max_threads() > 1 && candidates.size() >= min_parallel_grains;
+    const auto [begin, end] = candidates_among(candidates, first_grain, last_grain);
+    Vec3* on_wall_force = on_wall_force_[wi].data();
+    Vec3* on_wall_torque = on_wall_torque_[wi].data();
     double worst_overlap = 0.0;
     const bool spring = wall.law.tangential == TangentialLaw::spring;
     if (wall.shape == WallShapeKind::plane) {  // vectorized over the candidates (engine/wall_kernel.hpp)
@@ -63,22 +74,21 @@ std::optional<WallOverlap> WallContacts::accumulate(Particles& grains, std::vect
       in.history_before = &current_[wi];
       in.history_after = &next_[wi];
       in.advance = advance;
-      worst_overlap = plane_wall_contacts(in, grains.force.data(), grains.torque.data(), on_wall_force_.data(),
-                                          on_wall_torque_.data(), parallel);
+      worst_overlap =
+          plane_wall_contacts(in, grains.force.data(), grains.torque.data(), on_wall_force, on_wall_torque, begin, end);
     } else {
       const Vec3 wall_velocity = wall.current_velocity();
       const Vec3 reference = wall.reference_point();
       const TangentialHistory& before = current_[wi];
       TangentialHistory& after = next_[wi];
-#pragma omp parallel for schedule(static) reduction(max : worst_overlap) if (parallel)
-      for (std::size_t c = 0; c < candidates.size(); ++c) {
+      for (std::size_t c = begin; c < end; ++c) {
         const Index i = candidates[c];
         const WallProximity near = wall_proximity(wall, grains.position[i]);
         const double ri = grains.radius[i];
         const double gap = near.distance - ri;
         if (gap >= 0.0) {
-          on_wall_force_[c].setZero();
-          on_wall_torque_[c].setZero();
+          on_wall_force[c].setZero();
+          on_wall_torque[c].setZero();
           if (spring) after.set(c, Vec3::Zero());  // apart: the history ends
           continue;
         }
@@ -91,19 +101,32 @@ std::optional<WallOverlap> WallContacts::accumulate(Particles& grains, std::vect
         grains.force[i] += f.force_on_first;
         grains.torque[i] += ri * f.torque_axis;
         const Vec3 contact_point = grains.position[i] + ri * n;
-        on_wall_force_[c] = -f.force_on_first;
-        on_wall_torque_[c] = (contact_point - reference).cross(-f.force_on_first);
+        on_wall_force[c] = -f.force_on_first;
+        on_wall_torque[c] = (contact_point - reference).cross(-f.force_on_first);
       }
     }
+    worst_by_thread_[static_cast<std::size_t>(thread) * wall_count + wi] = worst_overlap;
+  }
+}
+
+std::optional<WallOverlap> WallContacts::finish(const Particles& grains, std::vector<Wall>& walls,
+                                                double overlap_bound) {
+  const std::size_t wall_count = walls.size();
+  for (std::size_t wi = 0; wi < wall_count; ++wi) {
+    Wall& wall = walls[wi];
+    const auto& candidates = candidates_[wi];
     // Serial sum in candidate order: the wall's measured load is the same for any thread count.
     Vec3 total_force = Vec3::Zero();
     Vec3 total_torque = Vec3::Zero();
     for (std::size_t c = 0; c < candidates.size(); ++c) {
-      total_force += on_wall_force_[c];
-      total_torque += on_wall_torque_[c];
+      total_force += on_wall_force_[wi][c];
+      total_torque += on_wall_torque_[wi][c];
     }
     wall.force_from_grains = total_force;
     wall.torque_from_grains = total_torque;
+    double worst_overlap = 0.0;  // a maximum: exact in any order
+    for (std::size_t k = wi; k < worst_by_thread_.size(); k += wall_count)
+      worst_overlap = std::max(worst_overlap, worst_by_thread_[k]);
     if (worst_overlap > overlap_bound) {
       WallOverlap overlap{wi, worst_overlap, {}};
       for (const Index i : candidates)
@@ -113,6 +136,21 @@ std::optional<WallOverlap> WallContacts::accumulate(Particles& grains, std::vect
     }
   }
   return std::nullopt;
+}
+
+std::optional<WallOverlap> WallContacts::accumulate(Particles& grains, std::vector<Wall>& walls, double time_step,
+                                                    double advance, double overlap_bound, GrainShares* shares) {
+  prepare(walls);
+#pragma omp parallel if (shares != nullptr)
+  {
+    const double start = omp_get_wtime();
+    const int thread = omp_get_thread_num();
+    const auto [first_grain, last_grain] = shares ? shares->grains_of(thread, omp_get_num_threads())
+                                                  : std::pair<std::size_t, std::size_t>{0, grains.size()};
+    add_share(grains, walls, time_step, advance, first_grain, last_grain, thread);
+    if (shares) shares->add_busy(thread, omp_get_wtime() - start);
+  }
+  return finish(grains, walls, overlap_bound);
 }
 
 }  // namespace pendular

@@ -6,6 +6,7 @@
 #include <optional>
 #include <vector>
 
+#include "engine/grain_shares.hpp"
 #include "engine/pair_kernel.hpp"
 #include "engine/particles.hpp"
 #include "engine/types.hpp"
@@ -40,10 +41,17 @@ class WallContacts {
 
   // Adds every wall's contact forces to its candidates' force and torque and sets each wall's load
   // from the grains (summed in candidate order: the same for any thread count). `advance`: the time
-  // the histories move on by (0 for a re-evaluation). Stops at the first wall whose worst overlap
-  // passes `overlap_bound` and returns it.
+  // the histories move on by (0 for a re-evaluation). Returns the first wall, in wall order, whose
+  // worst overlap passes `overlap_bound` (the loads of those before it are set). With `shares`, threads take the
+  // candidates among their shares of grains; without, the calling thread takes all.
   std::optional<WallOverlap> accumulate(Particles& grains, std::vector<Wall>& walls, double time_step, double advance,
-                                        double overlap_bound, std::size_t min_parallel_grains);
+                                        double overlap_bound, GrainShares* shares);
+  // accumulate in its parts, for a caller that holds a parallel region already: prepare (one thread),
+  // add_share by each thread for its grains [first_grain, last_grain), finish (one thread, after all).
+  void prepare(const std::vector<Wall>& walls);
+  void add_share(Particles& grains, const std::vector<Wall>& walls, double time_step, double advance,
+                 std::size_t first_grain, std::size_t last_grain, int thread);
+  std::optional<WallOverlap> finish(const Particles& grains, std::vector<Wall>& walls, double overlap_bound);
   // A step's evaluation makes the histories it wrote the current ones.
   void commit_histories() { current_.swap(next_); }
 
@@ -51,8 +59,9 @@ class WallContacts {
 
  private:
   std::vector<std::vector<Index>> candidates_;
-  std::vector<TangentialHistory> current_, next_;     // spring law, per wall and candidate
-  std::vector<Vec3> on_wall_force_, on_wall_torque_;  // per candidate of the wall being summed (scratch)
+  std::vector<TangentialHistory> current_, next_;                  // spring law, per wall and candidate
+  std::vector<std::vector<Vec3>> on_wall_force_, on_wall_torque_;  // per wall and candidate (scratch)
+  std::vector<double> worst_by_thread_;                            // per thread and wall (scratch)
 };
 
 }  // namespace pendular

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <omp.h>
+
 namespace pendular {
 
 namespace {
@@ -101,24 +103,39 @@ struct PlaneWallKernel {
 };
 
 template <class Model>
+double plane_wall_range(const PlaneWallInput& in, Vec3* force, Vec3* torque, Vec3* on_wall_force, Vec3* on_wall_torque,
+                        std::size_t begin, std::size_t end) {
+  const PlaneWallKernel<Model> kernel(in, force, torque, on_wall_force, on_wall_torque);
+  double worst_overlap = 0.0;
+#pragma omp simd reduction(max : worst_overlap)
+  for (std::size_t c = begin; c < end; ++c) worst_overlap = std::max(worst_overlap, kernel(c));
+  return worst_overlap;
+}
+
+// Each thread a static block of candidates through its own kernel: a kernel shared by the team was
+// reloaded through a pointer at every candidate, as in engine/pair_kernel.cpp. Candidates are
+// distinct grains, so the blocks write disjoint sums. (WallContacts splits by GrainShares instead.)
+template <class Model>
 double plane_wall_loop(const PlaneWallInput& in, Vec3* force, Vec3* torque, Vec3* on_wall_force, Vec3* on_wall_torque,
                        bool parallel) {
-  const PlaneWallKernel<Model> kernel(in, force, torque, on_wall_force, on_wall_torque);
-  const std::size_t count = in.count;
+  if (!parallel) return plane_wall_range<Model>(in, force, torque, on_wall_force, on_wall_torque, 0, in.count);
   double worst_overlap = 0.0;
-  // Two loops, not one with an `if` clause: the serial path of `parallel for simd if (...)` was compiled
-  // without vectors (perf showed scalar code on one thread).
-  if (parallel) {
-#pragma omp parallel for simd schedule(simd : static) reduction(max : worst_overlap)
-    for (std::size_t c = 0; c < count; ++c) worst_overlap = std::max(worst_overlap, kernel(c));
-  } else {
-#pragma omp simd reduction(max : worst_overlap)
-    for (std::size_t c = 0; c < count; ++c) worst_overlap = std::max(worst_overlap, kernel(c));
+#pragma omp parallel reduction(max : worst_overlap)
+  {
+    const auto [begin, end] = static_block(in.count, omp_get_thread_num(), omp_get_num_threads());
+    worst_overlap = plane_wall_range<Model>(in, force, torque, on_wall_force, on_wall_torque, begin, end);
   }
   return worst_overlap;
 }
 
 }  // namespace
+
+std::pair<std::size_t, std::size_t> candidates_among(std::span<const Index> candidates, std::size_t first_grain,
+                                                     std::size_t last_grain) {
+  const auto begin = std::lower_bound(candidates.begin(), candidates.end(), static_cast<Index>(first_grain));
+  const auto end = std::lower_bound(begin, candidates.end(), static_cast<Index>(last_grain));
+  return {static_cast<std::size_t>(begin - candidates.begin()), static_cast<std::size_t>(end - candidates.begin())};
+}
 
 PlaneWallInput plane_wall_input(const Wall& wall, std::span<const Index> candidates, const Particles& grains,
                                 double time_step) {
@@ -143,6 +160,13 @@ double plane_wall_contacts(const PlaneWallInput& in, Vec3* force, Vec3* torque, 
                            Vec3* on_wall_torque, bool parallel) {
   return with_tangential_law(in.law.tangential, [&]<class Tangential>() {
     return plane_wall_loop<GranularModel<Tangential>>(in, force, torque, on_wall_force, on_wall_torque, parallel);
+  });
+}
+
+double plane_wall_contacts(const PlaneWallInput& in, Vec3* force, Vec3* torque, Vec3* on_wall_force,
+                           Vec3* on_wall_torque, std::size_t begin, std::size_t end) {
+  return with_tangential_law(in.law.tangential, [&]<class Tangential>() {
+    return plane_wall_range<GranularModel<Tangential>>(in, force, torque, on_wall_force, on_wall_torque, begin, end);
   });
 }
 

@@ -6,6 +6,7 @@
 // closest-point rule (engine/walls.cpp), which branches by region.
 #include <cstddef>
 #include <span>
+#include <utility>
 
 #include "engine/contact/model.hpp"
 #include "engine/pair_kernel.hpp"
@@ -16,7 +17,7 @@
 namespace pendular {
 
 struct PlaneWallInput {
-  const Index* candidates = nullptr;  // grains near the wall, each at most once
+  const Index* candidates = nullptr;  // grains near the wall, each at most once, in grain order
   std::size_t count = 0;
   const Vec3* position = nullptr;
   const Vec3* velocity = nullptr;
@@ -46,5 +47,14 @@ PlaneWallInput plane_wall_input(const Wall& wall, std::span<const Index> candida
 // none touches). Threads share the candidates when `parallel`.
 double plane_wall_contacts(const PlaneWallInput& in, Vec3* force, Vec3* torque, Vec3* on_wall_force,
                            Vec3* on_wall_torque, bool parallel);
+
+// The same for the candidates [begin, end) only, on the calling thread (a thread's share inside a
+// parallel region: WallContacts takes every wall in one).
+double plane_wall_contacts(const PlaneWallInput& in, Vec3* force, Vec3* torque, Vec3* on_wall_force,
+                           Vec3* on_wall_torque, std::size_t begin, std::size_t end);
+
+// The candidates [begin, end) that lie in the grains [first_grain, last_grain) (candidates are in grain order).
+std::pair<std::size_t, std::size_t> candidates_among(std::span<const Index> candidates, std::size_t first_grain,
+                                                     std::size_t last_grain);
 
 }  // namespace pendular

@@ -18,6 +18,7 @@ add_executable(engine_tests
   engine/test_capillary_law.cpp
   engine/test_bridges.cpp
   engine/test_pair_kernel.cpp
+  engine/test_grain_shares.cpp
   engine/test_wall_kernel.cpp
 )
 target_link_libraries(engine_tests PRIVATE pendular_catch_main pendular_engine Catch2::Catch2 pendular_warnings)

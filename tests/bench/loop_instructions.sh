@@ -3,7 +3,7 @@
 # the count does not depend on the machine's load): the longest span closed by a conditional
 # backward jump, with its gathers, moves and divisions counted.
 #   tests/bench/loop_instructions.sh build/pendular 'contacts_in_range<true, false, false>'
-#   tests/bench/loop_instructions.sh build/pendular 'StreamingGrainSums::sum_up_to'
+#   tests/bench/loop_instructions.sh build/pendular 'GrainSums::add_near'
 # The pattern is an awk regular expression matched against objdump's demangled function labels.
 # An omp simd loop's body covers as many pairs as its vector has lanes, times GCC's unrolling (two
 # vsqrtpd a body for the contact law's two square roots mean one vector of pairs).

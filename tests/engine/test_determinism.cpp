@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "engine/bridges.hpp"
+#include "engine/grain_shares.hpp"
 
 #include "helpers.hpp"
 
@@ -58,6 +59,44 @@ TEST_CASE("runs are bit-identical for a given thread count, and across thread co
   // Forces are gathered per grain in a fixed pair order, never reduced across threads: the thread
   // count does not change a single bit either.
   CHECK(bit_identical(one_a, two_a));
+}
+
+namespace {
+// A wide, low heap of more grains than three sum blocks (engine/grain_shares.hpp), wet from the middle
+// on (method 2: bond events recorded per block): the threads' shares meet inside the packing, pairs
+// cross from one share to the next, and the shares move as the threads' busy times differ.
+std::vector<Vec3> wide_heap(int threads) {
+  omp_set_num_threads(threads);
+  const double side = 30e-3;
+  Particles grains = random_grains(1600, side, 10e-3, 41);
+  const ContactLawParameters law{1e3, 0.3, 0.4};
+  SimulationSettings settings = often_rebuilt();
+  settings.min_parallel_grains = 0;
+  std::vector<Wall> walls{
+      Wall::make_plane(Vec3::Zero(), Vec3::UnitZ(), law), Wall::make_plane(Vec3::Zero(), Vec3::UnitX(), law),
+      Wall::make_plane(Vec3(side, 0, 0), -Vec3::UnitX(), law), Wall::make_plane(Vec3::Zero(), Vec3::UnitY(), law),
+      Wall::make_plane(Vec3(0, side, 0), -Vec3::UnitY(), law)};
+  sort_spatially(grains, spatial_sort_cell(grains));
+  Simulation sim(std::move(grains), InteractionTable::uniform(law), walls, settings);
+  sim.run(3000);
+  sim.wet(water_volume_for_content(0.01, sim.particles().total_mass(), 1000.0), LiquidProperties{},
+          Redistribution::local);
+  sim.run(3000);
+  std::vector<Vec3> state = sim.particles().position;
+  state.insert(state.end(), sim.particles().velocity.begin(), sim.particles().velocity.end());
+  state.insert(state.end(), sim.particles().spin.begin(), sim.particles().spin.end());
+  for (const auto& wall : sim.walls()) state.push_back(wall.force_from_grains);
+  return state;
+}
+}  // namespace
+
+TEST_CASE("the threads' shares of grains change no bit, however they are split", "[determinism]") {
+  const int saved = omp_get_max_threads();
+  const auto one = wide_heap(1), two = wide_heap(2), three = wide_heap(3);
+  omp_set_num_threads(saved);
+  REQUIRE(one.size() > 3 * grain_block);
+  CHECK(bit_identical(one, two));
+  CHECK(bit_identical(one, three));  // three threads on fewer cores: unequal, moving shares
 }
 
 TEST_CASE("a captured state continues bit for bit, dry and wet with either method", "[determinism][checkpoint]") {

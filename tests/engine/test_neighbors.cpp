@@ -1,3 +1,5 @@
+#include <algorithm>
+#include <array>
 #include <catch2/catch.hpp>
 #include <limits>
 #include <set>
@@ -103,9 +105,15 @@ TEST_CASE("the spatial sort numbers grains cell by cell and keeps each grain who
   REQUIRE(grains.size() == before.size());
   Vec3 lo = before.position[0];
   for (const auto& x : before.position) lo = lo.cwiseMin(x);
+  Vec3 hi = before.position[0];
+  for (const auto& x : before.position) hi = hi.cwiseMax(x);
+  // The longest extent leads, the shortest comes last (z, y, x on ties): the box is 24 mm tall.
+  std::array<int, 3> axes = {2, 1, 0};
+  std::stable_sort(axes.begin(), axes.end(), [&](int a, int b) { return (hi - lo)[a] > (hi - lo)[b]; });
+  REQUIRE(axes[0] == 2);
   auto key = [&](const Vec3& x) {
     const Vec3 k = ((x - lo) / cell).array().floor();
-    return std::tuple(k.z(), k.y(), k.x());
+    return std::tuple(k[axes[0]], k[axes[1]], k[axes[2]]);
   };
   std::set<std::size_t> tags;
   for (std::size_t n = 0; n < grains.size(); ++n) {
@@ -116,13 +124,20 @@ TEST_CASE("the spatial sort numbers grains cell by cell and keeps each grain who
     CHECK(grains.radius[n] == before.radius[old]);
     CHECK(grains.mass[n] == before.mass[old]);
     CHECK(grains.inverse_inertia[n] == before.inverse_inertia[old]);
-    if (n > 0) CHECK_FALSE(key(grains.position[n]) < key(grains.position[n - 1]));  // cells in z, y, x order
+    if (n > 0) CHECK_FALSE(key(grains.position[n]) < key(grains.position[n - 1]));  // cells in key order
   }
   CHECK(tags.size() == grains.size());  // a permutation
   // Sorting a sorted set changes nothing (a stored bed sorted again on reuse).
   const Particles once = grains;
   sort_spatially(grains, cell);
   CHECK(grains.position == once.position);
+  // Laid flat (x four times as long as z), the same grains lead by x: two threads' runs of grains then
+  // meet across the smallest cross-section.
+  for (auto& x : grains.position) x = Vec3(4.0 * x.z(), x.y(), 0.25 * x.x());
+  sort_spatially(grains, cell);
+  for (std::size_t n = 1; n < grains.size(); ++n)
+    CHECK(std::floor((grains.position[n].x() - lo.z() * 4.0) / cell) >=
+          std::floor((grains.position[n - 1].x() - lo.z() * 4.0) / cell));
 }
 
 // The pair kernel addresses a grain's triple with a signed 32-bit offset 3 i; a list larger than that

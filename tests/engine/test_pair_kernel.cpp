@@ -306,17 +306,49 @@ TEST_CASE("pairs taken in blocks give the bits of one pass", "[kernel][determini
     std::vector<double> scratch;
     sum_pair_forces(r.pairs, in, force_whole.data(), torque_whole.data(), scratch, false);
     {
-      StreamingGrainSums sums(r.pairs, in, force_stream.data(), torque_stream.data(), scratch);
+      // The blocks in reverse order, each in random pieces: what one thread of a team may do.
+      const GrainSums sums(r.pairs, in, force_stream.data(), torque_stream.data(), scratch);
+      REQUIRE(sums.blocks() == 4);  // 2000 grains: blocks that cut rows, their pairs crossing edges
       std::mt19937_64 rng(3);
-      std::uniform_int_distribution<std::size_t> step(0, 300);  // blocks that cut rows, and empty ones
-      for (std::size_t end = 0; end < pairs; end = std::min(pairs, end + step(rng))) sums.sum_up_to(end);
-      sums.finish();
+      std::uniform_int_distribution<std::size_t> step(0, 300);  // pieces that cut rows, and empty ones
+      for (std::size_t b = sums.blocks(); b-- > 0;) {
+        sums.start(b);
+        for (std::size_t begin = sums.first_pair(b), end = begin; begin < sums.first_pair(b + 1); begin = end) {
+          end = std::min(sums.first_pair(b + 1), begin + step(rng));
+          sums.add_near(b, begin, end);
+        }
+      }
+      for (std::size_t b = sums.blocks(); b-- > 0;) sums.finish(b);
     }
     sum_pair_forces(r.pairs, in, force_threads.data(), torque_threads.data(), scratch, true);
     CHECK(same_bits(flat(force_whole), flat(force_stream)));
     CHECK(same_bits(flat(torque_whole), flat(torque_stream)));
     CHECK(same_bits(flat(force_whole), flat(force_threads)));
     CHECK(same_bits(flat(torque_whole), flat(torque_threads)));
+    // The order the header gives, by hand for the grains just past a block edge (they have far pairs):
+    // far from 0 in pair order, near from 0 in pair order, then body + (far + near). The body force is
+    // the engine's, summed over pairs that exert nothing (x + 0 = x), so the test adds and never multiplies:
+    // GCC may fuse a test's multiply-adds (the engine is built with -ffp-contract=off, the tests are not).
+    PairColumns nothing = r.pairs;
+    for (auto* column :
+         {&nothing.force_x, &nothing.force_y, &nothing.force_z, &nothing.axis_x, &nothing.axis_y, &nothing.axis_z})
+      std::fill(column->begin(), column->end(), 0.0);
+    std::vector<Vec3> body(n), unused(n);
+    sum_pair_forces(nothing, in, body.data(), unused.data(), scratch, false);
+    std::size_t with_far = 0;
+    for (std::size_t i = grain_block; i < grain_block + 20; ++i) {
+      Vec3 far = Vec3::Zero(), near = Vec3::Zero();
+      for (std::size_t p = 0; p < pairs; ++p) {
+        if (r.partner[p] == i) (r.owner[p] < grain_block ? far : near) -= r.pairs.force(p);
+        if (r.owner[p] == i) near += r.pairs.force(p);
+        with_far += r.partner[p] == i && r.owner[p] < grain_block;
+      }
+      const Vec3 expected = body[i] + (far + near);
+      INFO("grain " << i);
+      CHECK(same_bits({expected.x(), expected.y(), expected.z()},
+                      {force_whole[i].x(), force_whole[i].y(), force_whole[i].z()}));
+    }
+    CHECK(with_far > 10);  // the check above saw far pairs
     // And the sums are the sums: body force plus +f as owner, -f as partner; torque r x (axes).
     std::vector<Vec3> force(n), axes(n, Vec3::Zero());
     for (std::size_t i = 0; i < n; ++i) force[i] = r.mass[i] * (in.gravity - drag * r.velocity[i]) + r.applied[i];
