@@ -1,6 +1,7 @@
 #include "engine/grain_shares.hpp"
 
 #include <algorithm>
+#include <thread>
 
 #include "engine/types.hpp"
 
@@ -11,6 +12,8 @@ void GrainShares::reset(std::size_t grains, int threads) {
   if (grains == grains_ && count == busy_.size()) return;
   grains_ = grains;
   busy_.assign(count, Busy{});
+  published_ = std::make_unique<Published[]>(count);
+  generation_ = 0;
   first_block_.resize(count + 1);
   for (std::size_t t = 0; t < count; ++t)
     first_block_[t] = static_block(grain_blocks(grains), static_cast<int>(t), static_cast<int>(count)).first;
@@ -27,6 +30,13 @@ std::pair<std::size_t, std::size_t> GrainShares::blocks_of(int thread, int team)
 std::pair<std::size_t, std::size_t> GrainShares::grains_of(int thread, int team) const {
   const auto [first, last] = blocks_of(thread, team);
   return {std::min(grains_, first * grain_block), std::min(grains_, last * grain_block)};
+}
+
+void GrainShares::wait_for(int thread, std::size_t blocks) const {
+  const std::uint64_t target = generation_ << 32 | blocks;
+  const auto& progress = published_[static_cast<std::size_t>(thread)].progress;
+  for (int spins = 0; progress.load(std::memory_order_acquire) < target;)
+    if (++spins > 256) std::this_thread::yield();  // a thread may share a core (more threads than cores)
 }
 
 void GrainShares::step_done() {

@@ -6,7 +6,10 @@
 // written on one core and read on the other halved the speed of two threads. The runs follow each
 // thread's measured busy time, so a slower core, or a part of the packing with more pairs or more
 // wall contacts, takes fewer blocks; the results stay the same bit for bit.
+#include <atomic>
 #include <cstddef>
+#include <cstdint>
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -25,8 +28,19 @@ class GrainShares {
   // size than threads(), as a nested or limited region may get, splits the blocks evenly).
   std::pair<std::size_t, std::size_t> blocks_of(int thread, int team) const;
   std::pair<std::size_t, std::size_t> grains_of(int thread, int team) const;
-  // What `thread` spent working in a parallel region, barriers left out (called by that thread alone).
+  // What `thread` spent in a parallel region before its closing barrier (called by that thread alone).
   void add_busy(int thread, double seconds) { busy_[static_cast<std::size_t>(thread)].seconds += seconds; }
+  // Waits for other threads' progress in place of a barrier. A thread's pairs reach grains of its own
+  // share or of higher ones, so a thread's sums wait only for the lower threads' blocks that own their
+  // far pairs, and its kick only for the lower threads' whole pass (no one reads its grains after).
+  // open() once before the region; publish(thread, n): `thread` has evaluated n of its blocks (it
+  // takes them from the top, where the next thread's far pairs lie); wait_for(thread, n) returns
+  // once it has.
+  void open() { ++generation_; }
+  void publish(int thread, std::size_t blocks) {
+    published_[static_cast<std::size_t>(thread)].progress.store(generation_ << 32 | blocks, std::memory_order_release);
+  }
+  void wait_for(int thread, std::size_t blocks) const;
   // Once a step: every `window` steps, moves one block across each boundary whose two sides' busy
   // times differ by more than a block's (moving it narrows the difference).
   void step_done();
@@ -36,8 +50,13 @@ class GrainShares {
   struct alignas(64) Busy {  // one cache line a thread: the threads add to their own at once
     double seconds = 0.0;
   };
+  struct alignas(64) Published {  // the generation in the high 32 bits, the blocks done in the low ones
+    std::atomic<std::uint64_t> progress{0};
+  };
   std::vector<std::size_t> first_block_;  // per thread, then the end: threads + 1 entries
   std::vector<Busy> busy_;
+  std::unique_ptr<Published[]> published_;  // per thread (atomics do not move, so not a vector)
+  std::uint64_t generation_ = 0;
   std::size_t grains_ = 0;
   std::size_t steps_ = 0;
 };

@@ -275,15 +275,15 @@ struct BodyForce {
 GrainSums::GrainSums(const PairColumns& pairs, const GrainSumInput& in, Vec3* force, Vec3* torque,
                      std::vector<double>& records)
     : pairs_(pairs), in_(in), force_(force->data()), torque_(torque->data()) {
-  records.resize(6 * in.grains);
+  records.resize(12 * in.grains);
   records_ = records.data();
 }
 
 void GrainSums::start(std::size_t block) const {
-  std::fill(records_ + 6 * first_grain(block), records_ + 6 * first_grain(block + 1), 0.0);
+  std::fill(records_ + 12 * first_grain(block), records_ + 12 * first_grain(block + 1), 0.0);
 }
 
-void GrainSums::add_near(std::size_t block, std::size_t begin, std::size_t end) const {
+void GrainSums::add(std::size_t block, std::size_t begin, std::size_t end, std::size_t far_limit) const {
   const double* __restrict fx = pairs_.force_x.data();
   const double* __restrict fy = pairs_.force_y.data();
   const double* __restrict fz = pairs_.force_z.data();
@@ -293,44 +293,47 @@ void GrainSums::add_near(std::size_t block, std::size_t begin, std::size_t end) 
   const Index* __restrict owner = in_.owner;
   const Index* __restrict partner = in_.partner;
   double* __restrict records = records_;
-  const Index block_end = static_cast<Index>(first_grain(block + 1));
-  // A partner beyond the block is far: its share goes to a sink, not a branch (the loop stays flat; a
-  // loop over each grain's row mispredicted its exit once a grain, 2.8 pairs on the bench bed).
+  const Index block_end = static_cast<Index>(first_grain(block + 1)), stream_end = static_cast<Index>(far_limit);
+  // A partner beyond the block is far: its share goes to its far record (below far_limit) or to a sink,
+  // by a select, not a branch (the loop stays flat; a loop over each grain's row mispredicted its exit once
+  // a grain, 2.8 pairs on the bench bed).
   double sink[6];
   for (std::size_t p = begin; p < end; ++p) {
     const double px = fx[p], py = fy[p], pz = fz[p], qx = ax[p], qy = ay[p], qz = az[p];
-    double* mine = records + 6 * std::size_t{owner[p]};
-    double* theirs = partner[p] < block_end ? records + 6 * std::size_t{partner[p]} : sink;
+    double* mine = records + 12 * std::size_t{owner[p]};
+    double* record = records + 12 * std::size_t{partner[p]};
+    double* theirs = partner[p] < block_end ? record : partner[p] < stream_end ? record + 6 : sink;
     mine[0] += px, mine[1] += py, mine[2] += pz, mine[3] += qx, mine[4] += qy, mine[5] += qz;
     theirs[0] -= px, theirs[1] -= py, theirs[2] -= pz, theirs[3] += qx, theirs[4] += qy, theirs[5] += qz;
   }
 }
 
-void GrainSums::finish(std::size_t block) const {
+void GrainSums::finish(std::size_t block, bool streamed) const {
   const double* __restrict fx = pairs_.force_x.data();
   const double* __restrict fy = pairs_.force_y.data();
   const double* __restrict fz = pairs_.force_z.data();
   const double* __restrict ax = pairs_.axis_x.data();
   const double* __restrict ay = pairs_.axis_y.data();
   const double* __restrict az = pairs_.axis_z.data();
-  const Index* __restrict owner = in_.owner;
-  const Index* __restrict incoming_first = in_.incoming_first;
-  const Index* __restrict incoming_pair = in_.incoming_pair;
+  const Index* __restrict far_first = in_.far->first.data();
+  const Index* __restrict far_pair = in_.far->pair.data();
   const double* __restrict r = in_.radius;
   const double* __restrict records = records_;
   double* __restrict force = force_;
   double* __restrict torque = torque_;
   const BodyForce body(in_);
-  const std::size_t block_begin = first_grain(block);
-  for (std::size_t i = block_begin; i < first_grain(block + 1); ++i) {
-    // The far pairs lead i's incoming list (pair order is owner order) and stop at the block's first owner.
+  for (std::size_t i = first_grain(block); i < first_grain(block + 1); ++i) {
+    const double* record = records + 12 * i;
     double s[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-    for (Index k = incoming_first[i]; k < incoming_first[i + 1] && owner[incoming_pair[k]] < block_begin; ++k) {
-      const Index p = incoming_pair[k];
-      s[0] -= fx[p], s[1] -= fy[p], s[2] -= fz[p], s[3] += ax[p], s[4] += ay[p], s[5] += az[p];
+    if (streamed) {
+      for (int k = 0; k < 6; ++k) s[k] = record[6 + k];
+    } else {
+      for (Index k = far_first[i]; k < far_first[i + 1]; ++k) {
+        const Index p = far_pair[k];
+        s[0] -= fx[p], s[1] -= fy[p], s[2] -= fz[p], s[3] += ax[p], s[4] += ay[p], s[5] += az[p];
+      }
     }
-    const double* near = records + 6 * i;
-    for (int k = 0; k < 6; ++k) s[k] += near[k];
+    for (int k = 0; k < 6; ++k) s[k] += record[k];
     double f[3];
     body(i, f);
     const std::size_t c = 3 * i;
@@ -339,20 +342,51 @@ void GrainSums::finish(std::size_t block) const {
   }
 }
 
-void sum_pair_forces(const PairColumns& pairs, const GrainSumInput& in, Vec3* force_out, Vec3* torque_out,
+void FarPairs::build(const GrainSumInput& in) {
+  first.assign(in.grains + 1, 0);
+  pair.clear();
+  lowest_source.resize(grain_blocks(in.grains));
+  for (std::size_t i = 0; i < in.grains; ++i) {
+    const std::size_t block = i / grain_block, block_begin = block * grain_block;
+    if (i == block_begin) lowest_source[block] = block;
+    // The far pairs lead i's incoming list (pair order is owner order) and stop at the block's first owner.
+    for (Index k = in.incoming_first[i]; k < in.incoming_first[i + 1] && in.owner[in.incoming_pair[k]] < block_begin;
+         ++k) {
+      pair.push_back(in.incoming_pair[k]);
+      lowest_source[block] = std::min(lowest_source[block], std::size_t{in.owner[in.incoming_pair[k]]} / grain_block);
+    }
+    first[i + 1] = static_cast<Index>(pair.size());
+  }
+}
+
+void sum_pair_forces(const PairColumns& pairs, const GrainSumInput& input, Vec3* force_out, Vec3* torque_out,
                      std::vector<double>& grain_records, bool parallel) {
+  FarPairs far;
+  far.build(input);
+  GrainSumInput in = input;
+  in.far = &far;
   const GrainSums sums(pairs, in, force_out, torque_out, grain_records);
-  const auto blocks = static_cast<std::ptrdiff_t>(sums.blocks());
-#pragma omp parallel if (parallel)
+  const std::size_t blocks = sums.blocks();
+  if (!parallel) {  // in order, the far pairs added as they stream by
+    for (std::size_t b = 0; b < blocks; ++b) {
+      for (std::size_t c = b; c < blocks; ++c)
+        if (far.lowest_source[c] == b) sums.start(c);
+      sums.add(b, sums.first_pair(b), sums.first_pair(b + 1), in.grains);
+      sums.finish(b, true);
+    }
+    return;
+  }
+  const auto count = static_cast<std::ptrdiff_t>(blocks);
+#pragma omp parallel
   {
 #pragma omp for schedule(dynamic)
-    for (std::ptrdiff_t b = 0; b < blocks; ++b) {
+    for (std::ptrdiff_t b = 0; b < count; ++b) {
       sums.start(static_cast<std::size_t>(b));
-      sums.add_near(static_cast<std::size_t>(b), sums.first_pair(static_cast<std::size_t>(b)),
-                    sums.first_pair(static_cast<std::size_t>(b) + 1));
+      sums.add(static_cast<std::size_t>(b), sums.first_pair(static_cast<std::size_t>(b)),
+               sums.first_pair(static_cast<std::size_t>(b) + 1), 0);
     }
 #pragma omp for schedule(dynamic)
-    for (std::ptrdiff_t b = 0; b < blocks; ++b) sums.finish(static_cast<std::size_t>(b));
+    for (std::ptrdiff_t b = 0; b < count; ++b) sums.finish(static_cast<std::size_t>(b), false);
   }
 }
 

@@ -103,6 +103,8 @@ PairOutcome evaluate_pair_contacts(const PairKernelInput& in, PairColumns& out, 
 // thread evaluates a piece at a time and sums it while it is still in cache (GrainSums::add_near).
 PairOutcome evaluate_pair_contacts(const PairKernelInput& in, PairColumns& out, std::size_t begin, std::size_t end);
 
+struct FarPairs;
+
 // What the per-grain sums read besides the pair columns.
 struct GrainSumInput {
   const Index* first = nullptr;  // the neighbor list's rows (pairs owned by each grain)
@@ -110,6 +112,7 @@ struct GrainSumInput {
   const Index* partner = nullptr;
   const Index* incoming_first = nullptr;  // and, per grain, the pairs where it is the partner
   const Index* incoming_pair = nullptr;
+  const FarPairs* far = nullptr;  // built from the above (GrainSums reads these)
   const double* mass = nullptr;
   const double* radius = nullptr;
   const Vec3* velocity = nullptr;
@@ -126,28 +129,42 @@ struct GrainSumInput {
 // lies in an earlier block. The order of every addition then depends on the blocks alone, not on the
 // threads nor on which thread took which block, so any schedule gives the same bits.
 
-// The sums one block at a time: start, then add_near for the block's pairs in order (in pieces as the
+// The far pairs of every grain, from the neighbor list's incoming lists (built once a list): per
+// grain, those naming it as partner whose owner lies in an earlier block, in pair order; per block,
+// the lowest block that owns one of its grains' far pairs (the block itself when none).
+struct FarPairs {
+  std::vector<Index> first;  // grains + 1 offsets into `pair`
+  std::vector<Index> pair;
+  std::vector<std::size_t> lowest_source;
+  void build(const GrainSumInput& in);
+};
+
+// The sums one block at a time: start, then add for the block's pairs in order (in pieces as the
 // kernel evaluates them, while they are still in cache), then finish once every earlier block's
 // pairs are evaluated. Different blocks may run on different threads at once: each writes only its
-// own grains' records, forces and torques.
+// own grains' records, forces and torques, and finish gathers the far pairs. A thread taking a run of
+// blocks in order may instead add the far pairs owned within the run as they stream by, the same fold
+// for every grain whose far pairs all lie in the run: add streams those whose partner lies below
+// `far_limit` (the run's end; 0 streams none), each block then starting before the first block of the
+// run that owns one of its far pairs (FarPairs::lowest_source), and finish(block, true) takes them.
 class GrainSums {
  public:
-  // `records` is scratch: 6 doubles a grain, resized here.
+  // `records` is scratch: 12 doubles a grain (near force and axes, far force and axes), resized here.
   GrainSums(const PairColumns& pairs, const GrainSumInput& in, Vec3* force, Vec3* torque, std::vector<double>& records);
   std::size_t blocks() const { return grain_blocks(in_.grains); }
   std::size_t first_grain(std::size_t block) const { return std::min(in_.grains, block * grain_block); }
   std::size_t first_pair(std::size_t block) const { return in_.first[first_grain(block)]; }
   void start(std::size_t block) const;
   // The pairs [begin, end), owned by the block's grains, after those before begin.
-  void add_near(std::size_t block, std::size_t begin, std::size_t end) const;
-  void finish(std::size_t block) const;
+  void add(std::size_t block, std::size_t begin, std::size_t end, std::size_t far_limit) const;
+  void finish(std::size_t block, bool streamed) const;
 
  private:
   const PairColumns& pairs_;
   GrainSumInput in_;
   double* force_;
   double* torque_;
-  double* records_;  // per grain: the near pairs' force sum, then their axes' sum
+  double* records_;  // per grain: the near pairs' force and axes sums, then the streamed far pairs'
 };
 
 // Every block's sums, the pairs already evaluated; threads share the blocks when `parallel`.

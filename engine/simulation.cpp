@@ -357,15 +357,22 @@ PairKernelInput Simulation::pair_kernel_input() {
 // only for Wet. A wet pair interacts while its bond holds, in contact or across a gap. Each thread takes
 // the blocks of its share (GrainShares: the grains it integrates), each block's pairs in pieces that stay
 // in cache from the kernel to the sums; once every block is evaluated, it gathers its blocks' far pairs,
-// adds the walls' forces on its grains and kicks them (`kick_half_dt` > 0): one parallel region and one
-// barrier for all of it. The bits depend on the blocks alone (GrainSums), so on no thread count.
+// adds the walls' forces on its grains and kicks them (`kick_half_dt` > 0): one parallel region, in
+// which a thread waits only for the threads below it. The bits depend on the blocks alone (GrainSums), so on no thread
+// count.
 template <bool Wet>
 void Simulation::accumulate_forces(double kick_half_dt) {
   GrainShares* shares = thread_shares();
   pair_.resize(neighbors_.pair_count());  // a no-op between rebuilds
   PairKernelInput kernel_input = pair_kernel_input();
   CapillaryInput bonds;
-  const GrainSums sums(pair_, grain_sum_input(), particles_.force.data(), particles_.torque.data(), grain_records_);
+  GrainSumInput sum_input = grain_sum_input();
+  if (far_pairs_build_ != neighbors_.build_count() || far_pairs_.first.size() != particles_.size() + 1) {
+    far_pairs_.build(sum_input);  // they change with the list alone
+    far_pairs_build_ = neighbors_.build_count();
+  }
+  sum_input.far = &far_pairs_;
+  const GrainSums sums(pair_, sum_input, particles_.force.data(), particles_.torque.data(), grain_records_);
   const GrainColumns grains = grain_columns();
   if constexpr (Wet) {
     const LiquidBridges& liquid = *liquid_;
@@ -377,8 +384,9 @@ void Simulation::accumulate_forces(double kick_half_dt) {
   }
   constexpr std::size_t piece = 256;  // pairs: their columns (64 B a pair) stay in the first-level cache
   double worst_excess = -1.0;
-  // Each thread its own copies of the inputs: read through the team's shared ones, they sat in cache
-  // lines beside the first thread's stack.
+  if (shares) shares->open();
+    // Each thread its own copies of the inputs: read through the team's shared ones, they sat in cache
+    // lines beside the first thread's stack.
 #pragma omp parallel if (shares != nullptr) reduction(max : worst_excess) firstprivate(kernel_input)
   {
     const double start = omp_get_wtime();
@@ -386,9 +394,9 @@ void Simulation::accumulate_forces(double kick_half_dt) {
     const int thread = omp_get_thread_num(), team = omp_get_num_threads();
     const auto [first_block, last_block] =
         shares ? shares->blocks_of(thread, team) : std::pair<std::size_t, std::size_t>{0, my_sums.blocks()};
-    const bool alone = team == 1;
-    for (std::size_t block = first_block; block < last_block; ++block) {
-      my_sums.start(block);
+    const bool alone = team == 1, own_split = alone || (shares && team == shares->threads());
+    const std::size_t far_limit = own_split ? my_sums.first_grain(last_block) : 0;  // far pairs streamed below it
+    const auto evaluate = [&](std::size_t block) {
       for (std::size_t begin = my_sums.first_pair(block), last = my_sums.first_pair(block + 1); begin < last;
            begin += piece) {
         const std::size_t end = std::min(last, begin + piece);
@@ -397,20 +405,50 @@ void Simulation::accumulate_forces(double kick_half_dt) {
         if constexpr (Wet)
           bond_events_.record(*liquid_, particles_, neighbors_, pair_.gap.data(), begin, end, block,
                               outcome.stretched > 0);
-        my_sums.add_near(block, begin, end);
+        my_sums.add(block, begin, end, far_limit);
       }
-      if (alone) my_sums.finish(block);  // every earlier block is done
-    }
+    };
+    // A block's grains complete: their sums, their walls, their kick.
+    const auto close = [&](std::size_t block, bool streamed) {
+      my_sums.finish(block, streamed);
+      const std::size_t first_grain = my_sums.first_grain(block), last_grain = my_sums.first_grain(block + 1);
+      wall_contacts_.add_share(particles_, walls_, settings_.time_step, advance_, first_grain, last_grain, thread);
+      if (kick_half_dt > 0.0) kick_grain_range(grains, kick_half_dt, first_grain, last_grain);
+    };
+    // A block of this share with far pairs owned by a lower share (a share's pairs reach only its own
+    // grains and higher ones, so these are also the only grains a lower share reads).
+    const auto reached_from_below = [&](std::size_t block) { return far_pairs_.lowest_source[block] < first_block; };
     double waited = 0.0;
-    if (!alone) {
-      const double evaluated = omp_get_wtime();
+    if (own_split) {
+      // In order, the far pairs from within the share streamed: a block starts before the first of the
+      // share's blocks that owns one of its far pairs.
+      for (std::size_t block = first_block; block < last_block; ++block) {
+        for (std::size_t later = block; later < last_block; ++later)
+          if (std::max(far_pairs_.lowest_source[later], first_block) == block) my_sums.start(later);
+        evaluate(block);
+        if (alone) close(block, true);  // later blocks' pairs read only later grains
+      }
+      if (!alone) {
+        shares->publish(thread, last_block - first_block);
+        for (std::size_t block = first_block; block < last_block; ++block)
+          if (!reached_from_below(block)) close(block, true);
+        const double before = omp_get_wtime();
+        for (int lower = 0; lower < thread; ++lower) {  // their pairs final, their reads of these grains done
+          const auto [lower_first, lower_last] = shares->blocks_of(lower, team);
+          shares->wait_for(lower, lower_last - lower_first);
+        }
+        waited = omp_get_wtime() - before;
+        for (std::size_t block = first_block; block < last_block; ++block)
+          if (reached_from_below(block)) close(block, false);
+      }
+    } else {  // a team of another size than the split's: even shares and a barrier
+      for (std::size_t block = first_block; block < last_block; ++block) {
+        my_sums.start(block);
+        evaluate(block);
+      }
 #pragma omp barrier
-      waited = omp_get_wtime() - evaluated;
-      for (std::size_t block = first_block; block < last_block; ++block) my_sums.finish(block);
+      for (std::size_t block = first_block; block < last_block; ++block) close(block, false);
     }
-    const std::size_t first_grain = my_sums.first_grain(first_block), last_grain = my_sums.first_grain(last_block);
-    wall_contacts_.add_share(particles_, walls_, settings_.time_step, advance_, first_grain, last_grain, thread);
-    if (kick_half_dt > 0.0) kick_grain_range(grains, kick_half_dt, first_grain, last_grain);
     if (shares) shares->add_busy(thread, omp_get_wtime() - start - waited);
   }
   if (worst_excess > 0.0) report_overlap();

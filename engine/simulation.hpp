@@ -195,9 +195,11 @@ class Simulation {
   NeighborList neighbors_;
   WallContacts wall_contacts_;
   PairLawColumns law_columns_;
-  PairColumns pair_;                             // what each listed pair exerted at the last evaluation
-  std::vector<double> grain_records_;            // each grain's near pair sums (GrainSums; scratch)
-  GrainShares shares_;                           // the threads' grains, balanced by their busy time
+  PairColumns pair_;                   // what each listed pair exerted at the last evaluation
+  std::vector<double> grain_records_;  // each grain's near pair sums (GrainSums; scratch)
+  GrainShares shares_;                 // the threads' grains, balanced by their busy time
+  FarPairs far_pairs_;                 // of the current list
+  std::size_t far_pairs_build_ = static_cast<std::size_t>(-1);
   std::vector<double> pair_damping_;             // gamma_n of each listed pair, fixed between builds
   std::vector<double> pair_tangential_damping_;  // gamma_t of each listed pair, fixed between builds
   double damping_time_step_ = 0;                 // the time step gamma_t was computed for (viscous law: eta m_t / dt)

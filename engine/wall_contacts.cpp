@@ -105,7 +105,8 @@ void WallContacts::add_share(Particles& grains, const std::vector<Wall>& walls, 
         on_wall_torque[c] = (contact_point - reference).cross(-f.force_on_first);
       }
     }
-    worst_by_thread_[static_cast<std::size_t>(thread) * wall_count + wi] = worst_overlap;
+    double& worst = worst_by_thread_[static_cast<std::size_t>(thread) * wall_count + wi];  // over the calls
+    worst = std::max(worst, worst_overlap);
   }
 }
 

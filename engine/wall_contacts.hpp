@@ -47,7 +47,8 @@ class WallContacts {
   std::optional<WallOverlap> accumulate(Particles& grains, std::vector<Wall>& walls, double time_step, double advance,
                                         double overlap_bound, GrainShares* shares);
   // accumulate in its parts, for a caller that holds a parallel region already: prepare (one thread),
-  // add_share by each thread for its grains [first_grain, last_grain), finish (one thread, after all).
+  // add_share by each thread for its grains [first_grain, last_grain) (in one call or several, each
+  // grain once), finish (one thread, after all).
   void prepare(const std::vector<Wall>& walls);
   void add_share(Particles& grains, const std::vector<Wall>& walls, double time_step, double advance,
                  std::size_t first_grain, std::size_t last_grain, int thread);

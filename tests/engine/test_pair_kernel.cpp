@@ -299,14 +299,18 @@ TEST_CASE("pairs taken in blocks give the bits of one pass", "[kernel][determini
   SECTION("the grains' sums, streamed, whole and threaded") {
     const double drag = GENERATE(0.0, 3.0);
     const Rows r = random_rows(2000, 11);
-    const GrainSumInput in = sum_input(r, drag);
+    GrainSumInput in = sum_input(r, drag);
+    FarPairs far;  // what sum_pair_forces builds for itself; GrainSums reads it
+    far.build(in);
+    in.far = &far;
     const std::size_t n = in.grains, pairs = r.partner.size();
     std::vector<Vec3> force_whole(n), torque_whole(n), force_stream(n), torque_stream(n), force_threads(n),
         torque_threads(n);
     std::vector<double> scratch;
     sum_pair_forces(r.pairs, in, force_whole.data(), torque_whole.data(), scratch, false);
     {
-      // The blocks in reverse order, each in random pieces: what one thread of a team may do.
+      // The blocks in reverse order, each in random pieces, the far pairs gathered: what a team may do.
+      // (sum_pair_forces without threads takes them in order, adding the far pairs as they stream by.)
       const GrainSums sums(r.pairs, in, force_stream.data(), torque_stream.data(), scratch);
       REQUIRE(sums.blocks() == 4);  // 2000 grains: blocks that cut rows, their pairs crossing edges
       std::mt19937_64 rng(3);
@@ -315,10 +319,10 @@ TEST_CASE("pairs taken in blocks give the bits of one pass", "[kernel][determini
         sums.start(b);
         for (std::size_t begin = sums.first_pair(b), end = begin; begin < sums.first_pair(b + 1); begin = end) {
           end = std::min(sums.first_pair(b + 1), begin + step(rng));
-          sums.add_near(b, begin, end);
+          sums.add(b, begin, end, 0);
         }
       }
-      for (std::size_t b = sums.blocks(); b-- > 0;) sums.finish(b);
+      for (std::size_t b = sums.blocks(); b-- > 0;) sums.finish(b, false);
     }
     sum_pair_forces(r.pairs, in, force_threads.data(), torque_threads.data(), scratch, true);
     CHECK(same_bits(flat(force_whole), flat(force_stream)));
@@ -337,18 +341,22 @@ TEST_CASE("pairs taken in blocks give the bits of one pass", "[kernel][determini
     sum_pair_forces(nothing, in, body.data(), unused.data(), scratch, false);
     std::size_t with_far = 0;
     for (std::size_t i = grain_block; i < grain_block + 20; ++i) {
-      Vec3 far = Vec3::Zero(), near = Vec3::Zero();
+      Vec3 far_sum = Vec3::Zero(), near = Vec3::Zero();
+      std::vector<Index> far_of_i;
       for (std::size_t p = 0; p < pairs; ++p) {
-        if (r.partner[p] == i) (r.owner[p] < grain_block ? far : near) -= r.pairs.force(p);
+        if (r.partner[p] == i) (r.owner[p] < grain_block ? far_sum : near) -= r.pairs.force(p);
         if (r.owner[p] == i) near += r.pairs.force(p);
-        with_far += r.partner[p] == i && r.owner[p] < grain_block;
+        if (r.partner[p] == i && r.owner[p] < grain_block) far_of_i.push_back(static_cast<Index>(p));
       }
-      const Vec3 expected = body[i] + (far + near);
+      with_far += far_of_i.size();
+      CHECK(std::vector<Index>(far.pair.begin() + far.first[i], far.pair.begin() + far.first[i + 1]) == far_of_i);
+      const Vec3 expected = body[i] + (far_sum + near);
       INFO("grain " << i);
       CHECK(same_bits({expected.x(), expected.y(), expected.z()},
                       {force_whole[i].x(), force_whole[i].y(), force_whole[i].z()}));
     }
-    CHECK(with_far > 10);  // the check above saw far pairs
+    CHECK(with_far > 10);                                              // the check above saw far pairs
+    CHECK(far.lowest_source == std::vector<std::size_t>{0, 0, 1, 2});  // partners lie within 40 grains
     // And the sums are the sums: body force plus +f as owner, -f as partner; torque r x (axes).
     std::vector<Vec3> force(n), axes(n, Vec3::Zero());
     for (std::size_t i = 0; i < n; ++i) force[i] = r.mass[i] * (in.gravity - drag * r.velocity[i]) + r.applied[i];
