@@ -132,7 +132,8 @@ void run_shear_case(RunContext& context, const std::vector<ShearCase>& cases, st
   double resumed_at_distance = -1.0;  // the shear distance this segment started from, for its ETA
   ShearHooks hooks;
   hooks.record = [&](const ShearRecord& r) { series.add(r); };
-  hooks.checkpoint_due = [&] {
+  hooks.checkpoint_due = [&] {  // asked between steps: also where the case takes or gives back idle cores
+    context.pool.share_idle_cores();
     return std::chrono::duration<double>(Clock::now() - last_checkpoint).count() >= options.checkpoint_interval;
   };
   hooks.checkpoint = [&](const ShearProgress& progress) {

@@ -22,18 +22,27 @@ class JobSlots {
   double busy_seconds() const;
   std::size_t waiting() const;  // bodies waiting for a slot now
 
-  // One slot, held for the holder's lifetime.
+  // One slot, held for the holder's lifetime; the calling thread's current() while it lives.
   class Hold {
    public:
     Hold(JobSlots& slots, double priority);
     ~Hold();
     Hold(const Hold&) = delete;
     Hold& operator=(const Hold&) = delete;
+    // Takes the slots that are free while no body waits for one, and gives them all back once one
+    // does (or a Lend begins); returns the slots held now, its own included. The body calls it between
+    // steps and runs that many threads' worth: the last case of a queue gets the idle cores.
+    int share_idle();
+    void give_back_borrowed();
 
    private:
     JobSlots& slots_;
     std::chrono::steady_clock::time_point since_;
+    int borrowed_ = 0;
+    std::chrono::steady_clock::time_point borrowed_since_;
+    Hold* previous_ = nullptr;  // the thread's hold before this one (holds nest)
   };
+  static Hold* current();  // the calling thread's hold, or none
 
   // A body that must wait for another (a sample another manifest is preparing) gives its slot back
   // for the wait and takes one again after, so the wait keeps no core idle. Not counted as busy.

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <exception>
 #include <sstream>
 #include <thread>
@@ -87,11 +88,13 @@ void WorkPool::for_each(std::size_t count, const std::function<void(std::size_t)
       omp_set_num_threads(threads_per_job_);
       try {
         for (;;) {
+          if (next.load() >= count) break;     // no slot taken for no work
           std::optional<JobSlots::Hold> hold;  // one of the run's cores, while the body runs
           if (slots_) hold.emplace(*slots_, priority_);
           const std::size_t k = next++;
           if (k >= count) break;
           body(k);
+          omp_set_num_threads(threads_per_job_);  // a body that shared idle cores gave them back with its hold
         }
       } catch (...) {
         errors[static_cast<std::size_t>(w)] = std::current_exception();  // rethrown once all have stopped
@@ -101,6 +104,17 @@ void WorkPool::for_each(std::size_t count, const std::function<void(std::size_t)
   for (auto& t : workers) t.join();
   for (auto& e : errors)
     if (e) std::rethrow_exception(e);
+}
+
+void WorkPool::share_idle_cores() const {
+  JobSlots::Hold* hold = JobSlots::current();
+  if (!hold) return;
+  thread_local auto last = std::chrono::steady_clock::time_point{};
+  const auto now = std::chrono::steady_clock::now();
+  if (now - last < std::chrono::milliseconds(200)) return;
+  last = now;
+  const int threads = threads_per_job_ * hold->share_idle();
+  if (threads != omp_get_max_threads()) omp_set_num_threads(threads);
 }
 
 RunContext::RunContext(const Manifest& m, const RunOptions& o) : manifest(m), options(o), pool(o) {}

@@ -80,6 +80,10 @@ class WorkPool {
   // body(k) for k < count, taken in order by the workers; the first exception is rethrown here once
   // every worker has stopped.
   void for_each(std::size_t count, const std::function<void(std::size_t)>& body) const;
+  // For a body between its steps: at most every 0.2 s, takes the run's idle slots or gives them back
+  // (JobSlots::Hold::share_idle) and sets this thread's OpenMP team to threads_per_job a slot held.
+  // The engine's results do not depend on the team, so a case may grow and shrink as it runs.
+  void share_idle_cores() const;
 
  private:
   int jobs_, threads_per_job_, rank_, ranks_;

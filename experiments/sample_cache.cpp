@@ -177,7 +177,8 @@ SampleSet prepare_samples(RunContext& context, std::vector<double> water_content
       board.line(fmt::format("sample w = {:g}: {} at {:.3f} s simulated ({} {:.4g})", waters[k], phase, t,
                              std::string(phase) == "consolidation" ? "phi" : "kinetic energy ratio", measure));
     };
-    hooks.checkpoint_due = [&] {
+    hooks.checkpoint_due = [&] {  // asked at every check: also where the preparation takes or gives back idle cores
+      context.pool.share_idle_cores();
       return std::chrono::duration<double>(Clock::now() - last_checkpoint).count() >= options.checkpoint_interval;
     };
     hooks.checkpoint = [&](const PreparationProgress& progress) {

@@ -1,6 +1,7 @@
 #include <omp.h>
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cstring>
 
 #include "engine/bridges.hpp"
@@ -65,8 +66,9 @@ namespace {
 // A wide, low heap of more grains than three sum blocks (engine/grain_shares.hpp), wet from the middle
 // on (method 2: bond events recorded per block): the threads' shares meet inside the packing, pairs
 // cross from one share to the next, and the shares move as the threads' busy times differ.
+// `threads` 0: the team changes between steps (1, 2, 3, 2, ...), as a case that takes idle cores does.
 std::vector<Vec3> wide_heap(int threads) {
-  omp_set_num_threads(threads);
+  omp_set_num_threads(std::max(threads, 1));
   const double side = 30e-3;
   Particles grains = random_grains(1600, side, 10e-3, 41);
   const ContactLawParameters law{1e3, 0.3, 0.4};
@@ -78,10 +80,16 @@ std::vector<Vec3> wide_heap(int threads) {
       Wall::make_plane(Vec3(0, side, 0), -Vec3::UnitY(), law)};
   sort_spatially(grains, spatial_sort_cell(grains));
   Simulation sim(std::move(grains), InteractionTable::uniform(law), walls, settings);
-  sim.run(3000);
+  const auto run = [&](std::size_t steps) {
+    for (std::size_t s = 0; s < steps; s += 250) {
+      if (threads == 0) omp_set_num_threads(1 + static_cast<int>((sim.step_count() / 250) % 3));
+      sim.run(250);
+    }
+  };
+  run(3000);
   sim.wet(water_volume_for_content(0.01, sim.particles().total_mass(), 1000.0), LiquidProperties{},
           Redistribution::local);
-  sim.run(3000);
+  run(3000);
   std::vector<Vec3> state = sim.particles().position;
   state.insert(state.end(), sim.particles().velocity.begin(), sim.particles().velocity.end());
   state.insert(state.end(), sim.particles().spin.begin(), sim.particles().spin.end());
@@ -92,11 +100,12 @@ std::vector<Vec3> wide_heap(int threads) {
 
 TEST_CASE("the threads' shares of grains change no bit, however they are split", "[determinism]") {
   const int saved = omp_get_max_threads();
-  const auto one = wide_heap(1), two = wide_heap(2), three = wide_heap(3);
+  const auto one = wide_heap(1), two = wide_heap(2), three = wide_heap(3), changing = wide_heap(0);
   omp_set_num_threads(saved);
   REQUIRE(one.size() > 3 * grain_block);
   CHECK(bit_identical(one, two));
-  CHECK(bit_identical(one, three));  // three threads on fewer cores: unequal, moving shares
+  CHECK(bit_identical(one, three));     // three threads on fewer cores: unequal, moving shares
+  CHECK(bit_identical(one, changing));  // a team that grows and shrinks between steps
 }
 
 TEST_CASE("a captured state continues bit for bit, dry and wet with either method", "[determinism][checkpoint]") {

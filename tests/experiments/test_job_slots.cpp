@@ -71,3 +71,38 @@ TEST_CASE("job slots: a body waiting for another lends its slot for the wait", "
   const JobSlots::Lend nothing(nullptr, 0.0);  // without shared slots a lend does nothing
   CHECK(slots.waiting() == 0);
 }
+
+TEST_CASE("job slots: the last body takes the idle slots and gives them back once another waits", "[slots]") {
+  JobSlots slots(3);
+  std::atomic<bool> started{false};
+  std::thread later;
+  {
+    JobSlots::Hold held(slots, 1.0);
+    CHECK(JobSlots::current() == &held);
+    CHECK(held.share_idle() == 3);  // nobody waits: both free slots
+    CHECK(held.share_idle() == 3);  // and it keeps them
+    later = std::thread([&] {
+      CHECK(JobSlots::current() == nullptr);  // a hold belongs to its own thread
+      const JobSlots::Hold hold(slots, 1.0);
+      started = true;
+    });
+    while (slots.waiting() == 0) std::this_thread::yield();
+    CHECK_FALSE(started.load());  // every slot is out
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    CHECK(held.share_idle() == 1);  // someone waits: all given back
+    while (!started) std::this_thread::yield();
+    later.join();
+    // Free again; a lend gives borrowed slots back before it lends its own.
+    CHECK(held.share_idle() == 3);
+    {
+      const JobSlots::Lend lend(&slots, 1.0);
+      const JobSlots::Hold a(slots, 1.0), b(slots, 1.0), c(slots, 1.0);  // all three free during the lend
+      CHECK(JobSlots::current() == &c);
+    }
+    CHECK(JobSlots::current() == &held);  // holds nest
+  }
+  CHECK(JobSlots::current() == nullptr);
+  CHECK(slots.waiting() == 0);
+  // The two borrowed slots were busy for at least the 20 ms the waiter was kept.
+  CHECK(slots.busy_seconds() >= 3 * 20e-3);
+}
