@@ -392,8 +392,10 @@ void Simulation::accumulate_forces(double kick_half_dt) {
     const double start = omp_get_wtime();
     const GrainSums my_sums = sums;
     const int thread = omp_get_thread_num(), team = omp_get_num_threads();
-    const auto [first_block, last_block] =
+    // Plain variables, not a structured binding: the lambdas below capture them (Clang 14 refuses that).
+    const std::pair<std::size_t, std::size_t> run =
         shares ? shares->blocks_of(thread, team) : std::pair<std::size_t, std::size_t>{0, my_sums.blocks()};
+    const std::size_t first_block = run.first, last_block = run.second;
     const bool alone = team == 1, own_split = alone || (shares && team == shares->threads());
     const std::size_t far_limit = own_split ? my_sums.first_grain(last_block) : 0;  // far pairs streamed below it
     const auto evaluate = [&](std::size_t block) {
