@@ -410,12 +410,26 @@ void Simulation::accumulate_forces(double kick_half_dt) {
         my_sums.add(block, begin, end, far_limit);
       }
     };
-    // A block's grains complete: their sums, their walls, their kick.
-    const auto close = [&](std::size_t block, bool streamed) {
-      my_sums.finish(block, streamed);
-      const std::size_t first_grain = my_sums.first_grain(block), last_grain = my_sums.first_grain(block + 1);
+    // Blocks whose sums are complete: their walls, their kick, over a run of them at once (a wall's
+    // set-up per block cost one thread 5 % at 16,730 grains).
+    const auto close = [&](std::size_t from_block, std::size_t to_block) {
+      if (from_block >= to_block) return;
+      const std::size_t first_grain = my_sums.first_grain(from_block), last_grain = my_sums.first_grain(to_block);
       wall_contacts_.add_share(particles_, walls_, settings_.time_step, advance_, first_grain, last_grain, thread);
       if (kick_half_dt > 0.0) kick_grain_range(grains, kick_half_dt, first_grain, last_grain);
+    };
+    // finish, then close, the blocks of [from, to) that pass `which`, in runs.
+    const auto close_where = [&](std::size_t from, std::size_t to, bool streamed, auto which) {
+      for (std::size_t block = from; block < to;) {
+        if (!which(block)) {
+          ++block;
+          continue;
+        }
+        std::size_t end = block;
+        for (; end < to && which(end); ++end) my_sums.finish(end, streamed);
+        close(block, end);
+        block = end;
+      }
     };
     // A block of this share with far pairs owned by a lower share (a share's pairs reach only its own
     // grains and higher ones, so these are also the only grains a lower share reads).
@@ -428,20 +442,19 @@ void Simulation::accumulate_forces(double kick_half_dt) {
         for (std::size_t later = block; later < last_block; ++later)
           if (std::max(far_pairs_.lowest_source[later], first_block) == block) my_sums.start(later);
         evaluate(block);
-        if (alone) close(block, true);  // later blocks' pairs read only later grains
+        if (alone) my_sums.finish(block, true);  // while its pairs are in cache: later pairs touch later grains
       }
+      if (alone) close(first_block, last_block);
       if (!alone) {
         shares->publish(thread, last_block - first_block);
-        for (std::size_t block = first_block; block < last_block; ++block)
-          if (!reached_from_below(block)) close(block, true);
+        close_where(first_block, last_block, true, [&](std::size_t block) { return !reached_from_below(block); });
         const double before = omp_get_wtime();
         for (int lower = 0; lower < thread; ++lower) {  // their pairs final, their reads of these grains done
           const auto [lower_first, lower_last] = shares->blocks_of(lower, team);
           shares->wait_for(lower, lower_last - lower_first);
         }
         waited = omp_get_wtime() - before;
-        for (std::size_t block = first_block; block < last_block; ++block)
-          if (reached_from_below(block)) close(block, false);
+        close_where(first_block, last_block, false, reached_from_below);
       }
     } else {  // a team of another size than the split's: even shares and a barrier
       for (std::size_t block = first_block; block < last_block; ++block) {
@@ -449,7 +462,7 @@ void Simulation::accumulate_forces(double kick_half_dt) {
         evaluate(block);
       }
 #pragma omp barrier
-      for (std::size_t block = first_block; block < last_block; ++block) close(block, false);
+      close_where(first_block, last_block, false, [](std::size_t) { return true; });
     }
     if (shares) shares->add_busy(thread, omp_get_wtime() - start - waited);
   }
