@@ -1,6 +1,4 @@
 #include "engine/particles.hpp"
-#include <cstdio>
-#include <cstdlib>
 
 #include <algorithm>
 #include <array>
@@ -101,10 +99,7 @@ void sort_spatially(Particles& particles, double cell_size) {
   for (const auto& x : particles.position) hi = hi.cwiseMax(x);
   const Vec3 extent = hi - lo;
   std::array<int, 3> axes = {2, 1, 0};  // ties keep z, y, x
-  if (!std::getenv("ZSORT"))
-    std::stable_sort(axes.begin(), axes.end(), [&](int a, int b) { return extent[a] > extent[b]; });
-  if (std::getenv("SHOWSORT"))
-    std::fprintf(stderr, "extent %g %g %g axes %d %d %d\n", extent[0], extent[1], extent[2], axes[0], axes[1], axes[2]);
+  std::stable_sort(axes.begin(), axes.end(), [&](int a, int b) { return extent[a] > extent[b]; });
   std::vector<Index> order(n);
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](Index a, Index b) {
