@@ -283,6 +283,17 @@ void GrainSums::start(std::size_t block) const {
   std::fill(records_ + 12 * first_grain(block), records_ + 12 * first_grain(block + 1), 0.0);
 }
 
+void GrainSums::start_in_run(std::size_t block, std::size_t first, std::size_t last) const {
+  const FarPairs& far = *in_.far;
+  if (block == first) {
+    for (std::size_t later = first; later < last; ++later)
+      if (far.lowest_source[later] <= first) start(later);
+    return;
+  }
+  if (far.lowest_source[block] == block) start(block);  // no earlier block adds to it
+  for (Index k = far.fed_first[block]; k < far.fed_first[block + 1] && far.fed[k] < last; ++k) start(far.fed[k]);
+}
+
 void GrainSums::add(std::size_t block, std::size_t begin, std::size_t end, std::size_t far_limit) const {
   const double* __restrict fx = pairs_.force_x.data();
   const double* __restrict fy = pairs_.force_y.data();
@@ -357,6 +368,15 @@ void FarPairs::build(const GrainSumInput& in) {
     }
     first[i + 1] = static_cast<Index>(pair.size());
   }
+  const std::size_t blocks = lowest_source.size();
+  fed_first.assign(blocks + 1, 0);
+  for (std::size_t b = 0; b < blocks; ++b)
+    if (lowest_source[b] < b) ++fed_first[lowest_source[b] + 1];
+  for (std::size_t b = 0; b < blocks; ++b) fed_first[b + 1] += fed_first[b];
+  fed.resize(fed_first[blocks]);
+  std::vector<Index> fill(fed_first.begin(), fed_first.end() - 1);
+  for (std::size_t b = 0; b < blocks; ++b)  // in block order, so each list is sorted
+    if (lowest_source[b] < b) fed[fill[lowest_source[b]]++] = static_cast<Index>(b);
 }
 
 void sum_pair_forces(const PairColumns& pairs, const GrainSumInput& input, Vec3* force_out, Vec3* torque_out,
@@ -369,8 +389,7 @@ void sum_pair_forces(const PairColumns& pairs, const GrainSumInput& input, Vec3*
   const std::size_t blocks = sums.blocks();
   if (!parallel) {  // in order, the far pairs added as they stream by
     for (std::size_t b = 0; b < blocks; ++b) {
-      for (std::size_t c = b; c < blocks; ++c)
-        if (far.lowest_source[c] == b) sums.start(c);
+      sums.start_in_run(b, 0, blocks);
       sums.add(b, sums.first_pair(b), sums.first_pair(b + 1), in.grains);
       sums.finish(b, true);
     }

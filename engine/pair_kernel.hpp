@@ -136,6 +136,7 @@ struct FarPairs {
   std::vector<Index> first;  // grains + 1 offsets into `pair`
   std::vector<Index> pair;
   std::vector<std::size_t> lowest_source;
+  std::vector<Index> fed_first, fed;  // per block b, the later blocks whose lowest source is b, in order
   void build(const GrainSumInput& in);
 };
 
@@ -155,6 +156,10 @@ class GrainSums {
   std::size_t first_grain(std::size_t block) const { return std::min(in_.grains, block * grain_block); }
   std::size_t first_pair(std::size_t block) const { return in_.first[first_grain(block)]; }
   void start(std::size_t block) const;
+  // For a run [first, last) of blocks taken in order with its far pairs streamed: at `block`, starts
+  // the run's blocks that `block` is the first of the run to add to (at `first`, all whose lowest
+  // source lies at or before it).
+  void start_in_run(std::size_t block, std::size_t first, std::size_t last) const;
   // The pairs [begin, end), owned by the block's grains, after those before begin.
   void add(std::size_t block, std::size_t begin, std::size_t end, std::size_t far_limit) const;
   void finish(std::size_t block, bool streamed) const;

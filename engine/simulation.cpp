@@ -436,11 +436,9 @@ void Simulation::accumulate_forces(double kick_half_dt) {
     const auto reached_from_below = [&](std::size_t block) { return far_pairs_.lowest_source[block] < first_block; };
     double waited = 0.0;
     if (own_split) {
-      // In order, the far pairs from within the share streamed: a block starts before the first of the
-      // share's blocks that owns one of its far pairs.
+      // In order, the far pairs from within the share streamed (GrainSums::start_in_run).
       for (std::size_t block = first_block; block < last_block; ++block) {
-        for (std::size_t later = block; later < last_block; ++later)
-          if (std::max(far_pairs_.lowest_source[later], first_block) == block) my_sums.start(later);
+        my_sums.start_in_run(block, first_block, last_block);
         evaluate(block);
         if (alone) my_sums.finish(block, true);  // while its pairs are in cache: later pairs touch later grains
       }

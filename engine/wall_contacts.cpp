@@ -139,19 +139,4 @@ std::optional<WallOverlap> WallContacts::finish(const Particles& grains, std::ve
   return std::nullopt;
 }
 
-std::optional<WallOverlap> WallContacts::accumulate(Particles& grains, std::vector<Wall>& walls, double time_step,
-                                                    double advance, double overlap_bound, GrainShares* shares) {
-  prepare(walls);
-#pragma omp parallel if (shares != nullptr)
-  {
-    const double start = omp_get_wtime();
-    const int thread = omp_get_thread_num();
-    const auto [first_grain, last_grain] = shares ? shares->grains_of(thread, omp_get_num_threads())
-                                                  : std::pair<std::size_t, std::size_t>{0, grains.size()};
-    add_share(grains, walls, time_step, advance, first_grain, last_grain, thread);
-    if (shares) shares->add_busy(thread, omp_get_wtime() - start);
-  }
-  return finish(grains, walls, overlap_bound);
-}
-
 }  // namespace pendular

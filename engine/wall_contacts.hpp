@@ -6,7 +6,6 @@
 #include <optional>
 #include <vector>
 
-#include "engine/grain_shares.hpp"
 #include "engine/pair_kernel.hpp"
 #include "engine/particles.hpp"
 #include "engine/types.hpp"
@@ -39,16 +38,12 @@ class WallContacts {
   // separated from its wall, and its history ends.
   void restore_history(const std::vector<WallHistoryRecord>& records, const std::vector<Wall>& walls);
 
-  // Adds every wall's contact forces to its candidates' force and torque and sets each wall's load
-  // from the grains (summed in candidate order: the same for any thread count). `advance`: the time
-  // the histories move on by (0 for a re-evaluation). Returns the first wall, in wall order, whose
-  // worst overlap passes `overlap_bound` (the loads of those before it are set). With `shares`, threads take the
-  // candidates among their shares of grains; without, the calling thread takes all.
-  std::optional<WallOverlap> accumulate(Particles& grains, std::vector<Wall>& walls, double time_step, double advance,
-                                        double overlap_bound, GrainShares* shares);
-  // accumulate in its parts, for a caller that holds a parallel region already: prepare (one thread),
-  // add_share by each thread for its grains [first_grain, last_grain) (in one call or several, each
-  // grain once), finish (one thread, after all).
+  // Every wall's contact forces added to its candidates' force and torque, in three parts, for a
+  // caller that holds a parallel region: prepare (one thread); add_share by each thread for its grains
+  // [first_grain, last_grain) (in one call or several, each grain once; `advance`: the time the
+  // histories move on by, 0 for a re-evaluation); finish (one thread, after all), which sets each
+  // wall's load from the grains (summed in candidate order: the same for any thread count) and
+  // returns the first wall, in wall order, whose worst overlap passes `overlap_bound`.
   void prepare(const std::vector<Wall>& walls);
   void add_share(Particles& grains, const std::vector<Wall>& walls, double time_step, double advance,
                  std::size_t first_grain, std::size_t last_grain, int thread);
