@@ -10,6 +10,7 @@ add_executable(pendular
   validate_command.cpp
   reproduce_command.cpp
   render_command.cpp
+  plan_command.cpp
   mpi_session.cpp
 )
 target_link_libraries(pendular PRIVATE pendular_experiments pendular_report pendular_validation pendular_render pendular_engine CLI11::CLI11 fmt::fmt

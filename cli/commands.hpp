@@ -47,5 +47,6 @@ void register_analyze(CLI::App& app, std::function<int()>& run);
 void register_validate(CLI::App& app, std::function<int()>& run);
 void register_reproduce(CLI::App& app, std::function<int()>& run);
 void register_render(CLI::App& app, std::function<int()>& run);
+void register_plan(CLI::App& app, std::function<int()>& run);
 
 }  // namespace pendular::cli

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   pendular::cli::register_validate(app, run);
   pendular::cli::register_reproduce(app, run);
   pendular::cli::register_render(app, run);
+  pendular::cli::register_plan(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

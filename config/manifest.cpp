@@ -410,7 +410,7 @@ Manifest load_resolved(YAML::Node root, const std::filesystem::path& file, const
   shear.require(m.shear.relax_time > 0.0, "relax_time", "must be positive (the load is ramped over its first half)");
   m.shear.max_relax_time = shear.number_or("max_relax_time", 0.2, Quantity::time);
   shear.require(m.shear.max_relax_time >= m.shear.relax_time, "max_relax_time", "must be at least relax_time");
-  const double shear_steps = (m.shear.distance / m.shear.velocity + m.shear.max_relax_time) / m.shear.time_step;
+  const double shear_steps = estimated_shear_steps(m.shear);
   if (!(shear_steps <= most_steps))
     shear.fail(m.shear.time_step < 1e-3 * guide                               ? "time_step"
                : m.shear.distance / m.shear.velocity > m.shear.max_relax_time ? "distance"
@@ -615,26 +615,33 @@ std::map<std::string, AnalysisSpec> load_analysis_manifests(const std::filesyste
   return out;
 }
 
+double estimated_shear_steps(const ShearSpec& spec, bool longest_relaxation) {
+  return (spec.distance / spec.velocity + (longest_relaxation ? spec.max_relax_time : spec.relax_time)) /
+         spec.time_step;
+}
+
+double estimated_preparation_steps(const Manifest& m) { return 0.2 / m.preparation.time_step; }
+
+double estimated_stability_steps(const Manifest& m, bool longest_relaxation) {
+  double steps = 0.0;
+  for (const double factor : m.stability.time_step_factors) {
+    ShearSpec spec = m.shear;
+    spec.time_step = factor * m.time_step_guide;
+    steps += double(m.methods.size()) * estimated_shear_steps(spec, longest_relaxation);
+  }
+  return steps;
+}
+
 double estimated_work(const Manifest& m) {
-  const auto shear_steps = [](const ShearSpec& spec) {
-    return (spec.distance / spec.velocity + spec.max_relax_time) / spec.time_step;
-  };
-  const double preparation_steps = 0.2 / m.preparation.time_step;
+  const double preparation_steps = estimated_preparation_steps(m);
   switch (m.kind) {
     case ManifestKind::capillary_law:
     case ManifestKind::analysis:
       return 0.0;
     case ManifestKind::bond_attribution:
       return estimated_grains(m) * preparation_steps;
-    case ManifestKind::stability: {
-      double steps = preparation_steps;
-      for (const double factor : m.stability.time_step_factors) {
-        ShearSpec spec = m.shear;
-        spec.time_step = factor * m.time_step_guide;
-        steps += double(m.methods.size()) * shear_steps(spec);
-      }
-      return estimated_grains(m) * steps;
-    }
+    case ManifestKind::stability:
+      return estimated_grains(m) * (preparation_steps + estimated_stability_steps(m));
     case ManifestKind::speed_accuracy: {
       double work = 0.0;
       for (const StudySetting& setting : expand_study(m)) work += estimated_work(study_setting_manifest(m, setting));
@@ -643,8 +650,8 @@ double estimated_work(const Manifest& m) {
     case ManifestKind::shear:
       break;
   }
-  return estimated_grains(m) *
-         (double(m.water_contents.size()) * preparation_steps + double(expand_cases(m).size()) * shear_steps(m.shear));
+  return estimated_grains(m) * (double(m.water_contents.size()) * preparation_steps +
+                                double(expand_cases(m).size()) * estimated_shear_steps(m.shear));
 }
 
 }  // namespace pendular

@@ -135,5 +135,12 @@ double estimated_grains(const Manifest& manifest);
 // of simulated time: deposition and consolidation usually end well before their limits), times
 // the grains. Reused results count too; the rate that turns it into seconds is measured.
 double estimated_work(const Manifest& manifest);
+// Its parts: a case's shear steps, a sample's preparation steps (0.2 s of simulated time) and a
+// stability map's steps (every time step factor and method). A shear's relaxation counts at its
+// longest (max_relax_time: a bound), or at relax_time, the load's ramp (what it usually takes, for
+// predictions of wall time: experiments/plan.hpp).
+double estimated_shear_steps(const ShearSpec& spec, bool longest_relaxation = true);
+double estimated_preparation_steps(const Manifest& manifest);
+double estimated_stability_steps(const Manifest& manifest, bool longest_relaxation = true);
 
 }  // namespace pendular

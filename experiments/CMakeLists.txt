@@ -7,7 +7,7 @@ if(GIT_FOUND)
                   OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
 endif()
 
-add_library(pendular_experiments orchestrator.cpp run_context.cpp job_slots.cpp sample_cache.cpp case_runner.cpp
+add_library(pendular_experiments orchestrator.cpp run_context.cpp job_slots.cpp sample_cache.cpp case_runner.cpp plan.cpp
   kinds/kinds.cpp kinds/shear.cpp kinds/capillary_law.cpp kinds/bond_attribution.cpp kinds/analysis.cpp
   kinds/stability.cpp kinds/speed_accuracy.cpp)
 target_include_directories(pendular_experiments PUBLIC ${PROJECT_SOURCE_DIR})

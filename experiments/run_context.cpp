@@ -51,6 +51,7 @@ void write_sample_provenance(const store::Group& root, const Manifest& m, int th
   root.attribute("seed", static_cast<std::int64_t>(m.preparation.seed));
   root.attribute("profile", m.profile);
   root.attribute("material_card", m.material.text);
+  root.attribute("preparation_time_step_s", m.preparation.time_step);  // its steps, for `pendular plan`'s rates
   // The contact law as run, from its one description (engine/contact/parameters.hpp).
   const ContactLawParameters& law = m.preparation.material.grain_law;
   root.attribute("tangential_law", std::string(keyword_of(law.tangential)));

@@ -35,6 +35,7 @@ add_executable(lab_tests
   experiments/test_kinds.cpp
   experiments/test_job_slots.cpp
   experiments/test_study.cpp
+  experiments/test_plan.cpp
   validation/test_cohesion_model.cpp
   validation/test_fits.cpp
   validation/test_checker.cpp

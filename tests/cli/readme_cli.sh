@@ -58,7 +58,7 @@ for sub in $subcommands; do
       [ -e "$source_dir/$path" ] || fail "the example '$example' names $path, which does not exist"
     done
     case "$sub" in
-      capillary | theory | prepare)
+      capillary | theory | prepare | plan)
         read -r -a words <<< "${example//\/tmp\/samples/$out/samples}"
         (cd "$source_dir" && "$program" "${words[@]:1}" > /dev/null 2> "$out/example.log") \
           || fail "the example '$example' exited $?: $(tail -2 "$out/example.log")" ;;

@@ -6,11 +6,14 @@
 # PEERS=lammps or PEERS=yade runs one peer only; STEPS sets the timed steps (default 5000).
 # ROUNDS (default 3) repeats every measurement, interleaved, and keeps each code's best: on a
 # shared machine the noise only ever slows a run down, so the best of interleaved rounds is each
-# code's speed under the same conditions.
+# code's speed under the same conditions. PIN=N runs every code on core N alone (taskset): this VM's
+# cores run at unequal, changing speeds, so unpinned rounds may set one code on the slower core.
 set -euo pipefail
 cd "$(dirname "$0")/../../.."
 steps=${STEPS:-5000}
 rounds=${ROUNDS:-3}
+pin=()
+[ -z "${PIN:-}" ] || pin=(taskset -c "$PIN")
 [ -x build/pendular ] || scripts/build.sh
 peers=${PEERS:-lammps yade}
 need=""
@@ -25,9 +28,9 @@ build/pendular bench --threads 1 --steps 10 --json --export-bed "$work/bed.data"
 ours_rate=0 ours_viscous_rate=0 ours_wet_rate=0 lammps_best=0 lammps_history_best=0 yade_dry_best=0 yade_wet_best=0 bonds=""
 for round in $(seq "$rounds"); do
   echo "round $round of $rounds"
-  ours=$(build/pendular bench --threads 1 --steps "$steps" --json --tangential spring)
-  ours_viscous=$(build/pendular bench --threads 1 --steps "$steps" --json --tangential viscous)
-  ours_wet=$(build/pendular bench --threads 1 --steps "$steps" --json --wet)
+  ours=$("${pin[@]}" build/pendular bench --threads 1 --steps "$steps" --json --tangential spring)
+  ours_viscous=$("${pin[@]}" build/pendular bench --threads 1 --steps "$steps" --json --tangential viscous)
+  ours_wet=$("${pin[@]}" build/pendular bench --threads 1 --steps "$steps" --json --wet)
   bonds=$(field "$ours_wet" bonds_per_particle)
   echo "  pendular (1 thread, skin 2.6e-5 m): dry spring $(field "$ours" particle_steps_per_s), dry viscous $(field "$ours_viscous" particle_steps_per_s), wet spring $(field "$ours_wet" particle_steps_per_s) particle-steps/s (w = 0.01, $bonds bonds per grain)"
   ours_rate=$(better "$ours_rate" "$(field "$ours" particle_steps_per_s)")
@@ -37,7 +40,7 @@ for round in $(seq "$rounds"); do
     # LAMMPS at pendular's skin (0.02 <d>_number = 2.6e-5 m) and at the wider one it does best with here.
     for style in gran/hooke gran/hooke/history; do
       for skin in 2.6e-5 6.5e-5; do
-        (cd "$work" && OMP_NUM_THREADS=1 lmp -in "$OLDPWD/tests/bench/peers/lammps_bed.in" -var bed bed.data -var steps "$steps" \
+        (cd "$work" && OMP_NUM_THREADS=1 "${pin[@]}" lmp -in "$OLDPWD/tests/bench/peers/lammps_bed.in" -var bed bed.data -var steps "$steps" \
            -var skin "$skin" -var style "$style" -var wall "${style#gran/}" -log none > lammps.out)
         loop=$(grep "^Loop time" "$work/lammps.out" | tail -1)  # "Loop time of T on 1 procs for N steps with M atoms"
         rate=$(echo "$loop" | awk -v s="$steps" '{printf "%.4g", $12 * s / $4}')
@@ -52,7 +55,7 @@ for round in $(seq "$rounds"); do
                m += $4 * 3.141592653589793 / 6 * $3 ^ 3; n++ } END { printf "%.6g", 0.01 * m / 1000 / (z * n / 2) }' "$work/bed.data")
     for mode in 0 1; do
       for skin in 2.6e-5 6.5e-5; do
-        line=$(cd "$work" && yade -n -j1 -x "$OLDPWD/tests/bench/peers/yade_bed.py" bed.data "$steps" "$skin" "$mode" "$bridge" 2>&1 | grep "^yade ")
+        line=$(cd "$work" && "${pin[@]}" yade -n -j1 -x "$OLDPWD/tests/bench/peers/yade_bed.py" bed.data "$steps" "$skin" "$mode" "$bridge" 2>&1 | grep "^yade ")
         echo "  Yade (1 thread, skin $skin m, bridge volume $bridge m^3): $line"
         rate=$(echo "$line" | sed 's/.*particle_steps_per_s=\([0-9.e+-]*\).*/\1/')
         if [ "$mode" = 0 ]; then yade_dry_best=$(better "$yade_dry_best" "$rate"); else yade_wet_best=$(better "$yade_wet_best" "$rate"); fi
@@ -75,4 +78,4 @@ if [[ $peers == *yade* ]]; then
   awk -v a="$ours_wet_rate" -v b="$yade_wet_best" 'BEGIN {printf "ratio pendular / best Yade (wet): %.1f (goal: 20)\n", a / b}'
   yade --version 2>/dev/null | grep -i "yade" | head -1
 fi
-date -u +"measured %Y-%m-%d %H:%M UTC on $(nproc) cores: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')"
+date -u +"measured %Y-%m-%d %H:%M UTC on $(nproc) cores${PIN:+ (every code pinned to core $PIN)}: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')"

@@ -1,0 +1,90 @@
+#include <catch2/catch.hpp>
+#include <filesystem>
+
+#include "experiments/plan.hpp"
+
+using namespace pendular;
+
+namespace {
+
+const std::filesystem::path root(PENDULAR_SOURCE_DIR);
+
+PlannedJob job(const char* label, bool sample, double seconds, std::ptrdiff_t needs, std::size_t deal) {
+  PlannedJob j;
+  j.experiment = "made-up";
+  j.label = label;
+  j.sample = sample;
+  j.seconds = seconds;
+  j.needs = needs;
+  j.deal = deal;
+  return j;
+}
+
+// Two samples (10 s, 20 s) and three cases: two of 30 s after the first, one of 5 s after the second.
+WorkPlan two_samples() {
+  WorkPlan plan;
+  plan.phases = {"made-up"};
+  plan.jobs = {job("A", true, 10, -1, 0), job("B", true, 20, -1, 1), job("A1", false, 30, 0, 0),
+               job("A2", false, 30, 0, 1), job("B1", false, 5, 1, 2)};
+  return plan;
+}
+
+}  // namespace
+
+TEST_CASE("plan: the critical path, the total and the wall times on N cores, worked by hand", "[plan]") {
+  const WorkPlan plan = two_samples();
+  CHECK(total_seconds(plan) == 95.0);
+  const CriticalPath path = critical_path(plan);
+  CHECK(path.seconds == 40.0);  // A then A1 (B then B1 is 25 s)
+  CHECK(plan.jobs[std::size_t(path.job)].label == "A1");
+  CHECK(one_process_seconds(plan, 1) == 95.0);
+  // Two cores: A and B at 0; at 10 A1 (A2 ties, B1 waits for B); at 20 A2, done at 50; B1 at 40-45.
+  CHECK(one_process_seconds(plan, 2) == 50.0);
+  // Three: the third core waits for A (10), then A1 and A2 run side by side: the critical path.
+  CHECK(one_process_seconds(plan, 3) == 40.0);
+  CHECK(one_process_seconds(plan, 64) == 40.0);
+  // --mpi, two ranks: samples A (rank 0) and B (rank 1), a barrier at 20; cases dealt 0, 1, 2: rank 0
+  // runs A1 and B1 (35 s), rank 1 A2 (30 s).
+  CHECK(mpi_seconds(plan, 2) == 55.0);
+  // Three ranks: 20 + 30; one rank: everything in turn.
+  CHECK(mpi_seconds(plan, 3) == 50.0);
+  CHECK(mpi_seconds(plan, 1) == 95.0);
+}
+
+TEST_CASE("plan: a manifest's samples and cases, each stored file once, timed at the given rates", "[plan]") {
+  const Manifest loci = load_manifest(root / "experiments/yield-loci.yaml", "test");
+  const auto out = std::filesystem::temp_directory_path() / "pendular-plan-test-empty";
+  WorkPlan plan = plan_work({loci}, out);
+  // The test profile: 2 water contents x 2 stresses.
+  REQUIRE(plan.jobs.size() == 6);
+  REQUIRE(plan.phases.size() == 1);
+  std::size_t samples = 0;
+  for (const PlannedJob& j : plan.jobs) {
+    if (j.sample) {
+      ++samples;
+      CHECK(j.needs == -1);
+    } else {
+      REQUIRE(j.needs >= 0);
+      CHECK(plan.jobs[std::size_t(j.needs)].sample);
+      // Its water content's sample: 2 mm of shear at 20 mm/s plus the 2 ms load ramp, at dt = 2 us.
+      CHECK(j.work == Approx(j.grains * (2e-3 / 20e-3 + 2e-3) / 2e-6));
+      CHECK(plan.jobs[std::size_t(j.needs)].label ==
+            (j.label.find("w-0.001") != std::string::npos ? "sample w = 0.001" : "sample w = 0.02"));
+    }
+  }
+  CHECK(samples == 2);
+  // The same manifest twice runs nothing twice: its files are the first one's.
+  CHECK(plan_work({loci, loci}, out).jobs.size() == 6);
+  // Nothing stored: every job at the given rates, 1e6 grain-steps/s for samples and 2e6 for shears.
+  PlanRates given;
+  given.sample_seconds_per_work = 1e-6;
+  given.case_seconds_per_work = 0.5e-6;
+  const PlanRates used = calibrate_plan(plan, given);
+  CHECK(used.samples_measured == 0);
+  CHECK(used.cases_measured == 0);
+  for (const PlannedJob& j : plan.jobs) {
+    CHECK_FALSE(j.measured);
+    CHECK(j.seconds == Approx(j.work * (j.sample ? 1e-6 : 0.5e-6)));
+  }
+  CHECK(measured_rates(out).cases_measured == 0);
+}
