@@ -80,11 +80,14 @@ int run_plan(const PlanOptions& o) {
                last.experiment, last.label,
                last.needs >= 0 ? " after " + plan.jobs[std::size_t(last.needs)].label : std::string());
   }
+  std::vector<double> weights;  // reproduce --mpi deals by the estimates, as here
+  for (const PlannedJob& job : plan.jobs) weights.push_back(job.work);
   fmt::print(
-      "\n| cores | one process, s | --mpi (one core a rank), s | bound max(work / cores, critical path), s |\n"
-      "| --- | --- | --- | --- |\n");
+      "\n| cores | one process, s | reproduce --mpi (one core a rank), s | one run --mpi a manifest after another, s "
+      "| bound max(work / cores, critical path), s |\n| --- | --- | --- | --- | --- |\n");
   for (const int cores : o.cores)
-    fmt::print("| {} | {:.0f} | {:.0f} | {:.0f} |\n", cores, one_process_seconds(plan, cores), mpi_seconds(plan, cores),
+    fmt::print("| {} | {:.0f} | {:.0f} | {:.0f} | {:.0f} |\n", cores, one_process_seconds(plan, cores),
+               mpi_queue_seconds(plan, assign_ranks(plan, weights, cores), cores), mpi_seconds(plan, cores),
                std::max(total / cores, path.seconds));
   return 0;
 }

@@ -8,6 +8,8 @@
 #include <chrono>
 #include <csignal>
 #include <filesystem>
+#include <functional>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <numeric>
@@ -19,6 +21,7 @@
 #include "config/config.hpp"
 #include "experiments/job_slots.hpp"
 #include "experiments/orchestrator.hpp"
+#include "experiments/plan.hpp"
 #include "report/report.hpp"
 #include "store/hdf5_file.hpp"
 #include "store/output_lock.hpp"
@@ -142,24 +145,18 @@ int run_reproduce(const ReproduceOptions& o) {
   };
   std::vector<RunSummary> summaries(loaded.size());
   JobSlots slots(jobs);
-  if (mpi.size() > 1) {
-    // Under MPI one manifest at a time: each one's summary is combined over the ranks.
-    for (std::size_t k = 0; k < loaded.size() && !stop_reproduce; ++k) {
-      fmt::print(stderr, "reproduce [{}/{}]: {} ({})\n", k + 1, loaded.size(), loaded[k].experiment, loaded[k].paper);
-      RunOptions options = options_for(k);
-      mpi.split(options);
-      summaries[k] = mpi.combine(run_manifest(loaded[k], options));
-    }
-  } else {
-    // Every manifest at once, sharing `jobs` slots: a sample or case holds one while it runs, the
-    // manifest with the most work first, so no core idles while any manifest has work ready.
+  // Every manifest at once, sharing `jobs` slots: a sample or case holds one while it runs, the
+  // manifest with the most work first, so no core idles while any manifest has work ready. `adjust`
+  // sets each manifest's options (the MPI deal); `stage` names the pass in the progress lines.
+  const auto side_by_side = [&](const std::function<void(RunOptions&)>& adjust, const std::string& stage,
+                                std::vector<RunSummary>& results) {
     std::string order;
     std::vector<std::size_t> by_work(loaded.size());
     std::iota(by_work.begin(), by_work.end(), std::size_t{0});
     std::stable_sort(by_work.begin(), by_work.end(), [&](std::size_t a, std::size_t b) { return work[a] > work[b]; });
     for (const std::size_t k : by_work) order += (order.empty() ? "" : ", ") + loaded[k].experiment;
-    fmt::print(stderr, "reproduce: {} manifests side by side on {} slot(s), the most work first: {}\n", loaded.size(),
-               slots.count(), order);
+    fmt::print(stderr, "reproduce{}: {} manifests side by side on {} slot(s), the most work first: {}\n", stage,
+               loaded.size(), slots.count(), order);
     std::mutex progress;
     double work_done = 0.0;
     std::size_t cases_finished = 0, manifests_done = 0;
@@ -170,7 +167,8 @@ int run_reproduce(const ReproduceOptions& o) {
         try {
           RunOptions options = options_for(k);
           options.slots = &slots;
-          summaries[k] = run_manifest(loaded[k], options);
+          adjust(options);
+          results[k] = run_manifest(loaded[k], options);
         } catch (...) {
           errors[k] = std::current_exception();
           stop_reproduce = true;  // the others checkpoint and stop; the error is reported below
@@ -185,15 +183,56 @@ int run_reproduce(const ReproduceOptions& o) {
                                     ? fmt::format("about {:.0f} s left", elapsed * (total_work - work_done) / work_done)
                                     : std::string("no ETA yet");
         fmt::print(stderr,
-                   "reproduce [{}/{} done]: {} ({}) in {:.0f} s; whole run: {} of {} shear cases done (or reused), "
+                   "reproduce{} [{}/{} done]: {} ({}) in {:.0f} s; whole run: {} of {} shear cases done (or reused), "
                    "{:.0f} % of the work, {:.0f} s, {}\n",
-                   manifests_done, loaded.size(), loaded[k].experiment, loaded[k].paper, summaries[k].wall_seconds,
+                   stage, manifests_done, loaded.size(), loaded[k].experiment, loaded[k].paper, results[k].wall_seconds,
                    cases_finished, total_cases, total_work > 0 ? 100.0 * work_done / total_work : 100.0, elapsed,
                    manifests_done == loaded.size() ? std::string("done") : eta);
       });
     for (auto& runner : runners) runner.join();
     for (const auto& e : errors)
       if (e) std::rethrow_exception(e);
+  };
+  if (mpi.size() > 1) {
+    // Under MPI one deal over every manifest (experiments/plan.hpp, assign_ranks): each rank makes its
+    // share of all the samples, side by side; the ranks wait for each other once; then each runs its
+    // share of all the cases. A job already stored weighs nothing (it is reused).
+    const WorkPlan plan = plan_work(loaded, o.out);
+    std::vector<double> weights;
+    std::error_code ec;
+    for (const PlannedJob& job : plan.jobs) weights.push_back(std::filesystem::exists(job.file, ec) ? 0.0 : job.work);
+    const std::vector<int> rank_of = assign_ranks(plan, weights, mpi.size());
+    auto owners = std::make_shared<std::map<std::string, int>>();
+    for (std::size_t j = 0; j < plan.jobs.size(); ++j)
+      (*owners)[plan.jobs[j].file.lexically_normal().string()] = rank_of[j];
+    if (mpi.rank() == 0)
+      fmt::print(stderr, "reproduce: {} jobs of {} manifests dealt over {} MPI ranks: the samples, then the cases\n",
+                 plan.jobs.size(), loaded.size(), mpi.size());
+    const auto dealt = [&](RunOptions& options) {
+      mpi.split(options);
+      options.barrier = [] {};  // the one wait is below, between the passes; no rank waits inside a manifest
+      options.owners = owners;
+    };
+    std::vector<RunSummary> prepared(loaded.size());
+    side_by_side(
+        [&](RunOptions& options) {
+          dealt(options);
+          options.prepare_only = true;
+        },
+        " (samples)", prepared);
+    mpi.barrier();  // every sample is stored
+    if (!stop_reproduce) side_by_side(dealt, "", summaries);
+    for (std::size_t k = 0; k < loaded.size(); ++k) {  // in one order on every rank: each combine is collective
+      RunSummary mine = summaries[k];
+      mine.samples_prepared = prepared[k].samples_prepared;  // the second pass finds them stored
+      mine.samples_reused = prepared[k].samples_reused;
+      mine.samples_failed = prepared[k].samples_failed;
+      mine.interrupted += prepared[k].interrupted;
+      mine.wall_seconds += prepared[k].wall_seconds;
+      summaries[k] = mpi.combine(mine);
+    }
+  } else {
+    side_by_side([](RunOptions&) {}, "", summaries);
   }
   const double run_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!loaded.empty() && mpi.size() <= 1) {
@@ -251,8 +290,9 @@ void register_reproduce(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--checkpoint-every", o->checkpoint_every,
                   "Seconds of wall time between checkpoints of a running case")
       ->check(positive_number);
-  cmd->add_flag("--mpi", o->mpi,
-                "Spread each manifest's cases over MPI ranks (run under mpirun); rank 0 writes the report");
+  cmd->add_flag(
+      "--mpi", o->mpi,
+      "Deal every manifest's samples, then their cases, over MPI ranks (run under mpirun); rank 0 writes the report");
   cmd->add_flag("--report-only", o->report_only,
                 "Run nothing: the analysis, the verdicts and the report of what --out holds");
   cmd->callback([&run, o, profile] {

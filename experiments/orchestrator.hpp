@@ -5,6 +5,8 @@
 #include <atomic>
 #include <filesystem>
 #include <functional>
+#include <map>
+#include <memory>
 #include <string>
 
 #include "config/manifest.hpp"
@@ -25,6 +27,10 @@ struct RunOptions {
   // between the samples and the cases, since a case may need a sample another rank prepared.
   int rank = 0, ranks = 1;
   std::function<void()> barrier;
+  // reproduce --mpi's one deal over every manifest (experiments/plan.hpp, assign_ranks): each sample's,
+  // case's and map's file (lexically normal) -> the rank that makes it. A file it does not list goes by
+  // index modulo ranks.
+  std::shared_ptr<const std::map<std::string, int>> owners;
   // Cores shared with other manifests run side by side (reproduce): each sample and case holds one
   // of them while it runs, asked for with this priority (higher first). None: `jobs` alone.
   JobSlots* slots = nullptr;

@@ -274,4 +274,35 @@ double mpi_seconds(const WorkPlan& plan, int ranks) {
   return wall;
 }
 
+std::vector<int> assign_ranks(const WorkPlan& plan, const std::vector<double>& weights, int ranks) {
+  const auto r = static_cast<std::size_t>(std::max(ranks, 1));
+  std::vector<int> rank_of(plan.jobs.size(), 0);
+  for (const bool samples : {true, false}) {  // two deals: all samples are ready before any case starts
+    std::vector<std::size_t> order;
+    for (std::size_t j = 0; j < plan.jobs.size(); ++j)
+      if (plan.jobs[j].sample == samples) order.push_back(j);
+    // Heaviest first; ties in plan order, so every rank computes the same deal.
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return weights[a] > weights[b]; });
+    std::vector<double> load(r, 0.0);
+    for (const std::size_t j : order) {
+      const auto lightest = static_cast<std::size_t>(std::min_element(load.begin(), load.end()) - load.begin());
+      rank_of[j] = static_cast<int>(lightest);
+      load[lightest] += weights[j];
+    }
+  }
+  return rank_of;
+}
+
+double mpi_queue_seconds(const WorkPlan& plan, const std::vector<int>& rank_of, int ranks) {
+  const auto r = static_cast<std::size_t>(std::max(ranks, 1));
+  double wall = 0.0;
+  for (const bool samples : {true, false}) {
+    std::vector<double> busy(r, 0.0);
+    for (std::size_t j = 0; j < plan.jobs.size(); ++j)
+      if (plan.jobs[j].sample == samples) busy[static_cast<std::size_t>(rank_of[j]) % r] += plan.jobs[j].seconds;
+    wall += *std::max_element(busy.begin(), busy.end());
+  }
+  return wall;
+}
+
 }  // namespace pendular

@@ -62,8 +62,16 @@ double total_seconds(const WorkPlan& plan);
 // Wall time on `cores` cores of one process, one job a core: a free core takes, of the jobs whose
 // sample is ready, the one that starts the longest remaining chain (list scheduling).
 double one_process_seconds(const WorkPlan& plan, int cores);
-// Wall time under --mpi on `ranks` ranks of one core each: phase after phase, each rank prepares its
-// samples (deal % ranks), all wait for all, then each runs its cases (and maps) one after another.
+// Wall time of manifests run one `run --mpi` after another on `ranks` ranks of one core each: phase
+// after phase, each rank prepares its samples (deal % ranks), all wait for all, then each runs its
+// cases (and maps) one after another.
 double mpi_seconds(const WorkPlan& plan, int ranks);
+
+// `reproduce --mpi`'s deal: every sample of every manifest over the ranks, then every case and map,
+// each to the rank with the least weight so far, heaviest first (weights: one per job, e.g. its
+// work; 0 for a job already stored). Returns each job's rank.
+std::vector<int> assign_ranks(const WorkPlan& plan, const std::vector<double>& weights, int ranks);
+// Wall time of that deal on ranks of one core each: the samples, one barrier, then the cases.
+double mpi_queue_seconds(const WorkPlan& plan, const std::vector<int>& rank_of, int ranks);
 
 }  // namespace pendular

@@ -77,8 +77,16 @@ WorkPool::WorkPool(const RunOptions& options)
       threads_per_job_(std::max(1, omp_get_max_threads() / std::max(1, options.jobs))),
       rank_(options.rank),
       ranks_(std::max(1, options.ranks)),
+      owners_(options.owners),
       slots_(options.slots),
       priority_(options.priority) {}
+
+bool WorkPool::owns(const std::filesystem::path& file, std::size_t index) const {
+  if (owners_)
+    if (const auto found = owners_->find(file.lexically_normal().string()); found != owners_->end())
+      return found->second == rank_;
+  return mine(index);
+}
 
 void WorkPool::for_each(std::size_t count, const std::function<void(std::size_t)>& body) const {
   std::atomic<std::size_t> next{0};

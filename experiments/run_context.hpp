@@ -77,6 +77,9 @@ class WorkPool {
   int jobs() const { return jobs_; }
   int threads_per_job() const { return threads_per_job_; }
   bool mine(std::size_t index) const { return static_cast<int>(index % std::size_t(ranks_)) == rank_; }
+  // Whether this rank makes the job stored in `file`, the index-th of its kind in its manifest: by
+  // the run's deal (RunOptions::owners) when it lists the file, else by mine(index).
+  bool owns(const std::filesystem::path& file, std::size_t index) const;
   // body(k) for k < count, taken in order by the workers; the first exception is rethrown here once
   // every worker has stopped.
   void for_each(std::size_t count, const std::function<void(std::size_t)>& body) const;
@@ -87,6 +90,7 @@ class WorkPool {
 
  private:
   int jobs_, threads_per_job_, rank_, ranks_;
+  std::shared_ptr<const std::map<std::string, int>> owners_;
   JobSlots* slots_;
   double priority_;
 };

@@ -89,7 +89,9 @@ std::size_t SampleSet::index_of(double water_content) const {
 
 bool any_case_needs(const RunContext& context, const std::vector<ShearCase>& cases, double water_content) {
   for (std::size_t c = 0; c < cases.size(); ++c)
-    if (context.pool.mine(c) && cases[c].water_content == water_content) return true;
+    if (cases[c].water_content == water_content &&
+        context.pool.owns(case_file(context.manifest, cases[c], context.options.out), c))
+      return true;
   return false;
 }
 
@@ -99,8 +101,8 @@ SampleSet prepare_samples_for_cases(RunContext& context, const std::vector<Shear
   return prepare_samples(context, waters, [&](std::size_t k) { return any_case_needs(context, cases, waters[k]); });
 }
 
-std::optional<RunSummary> failed_sample(RunContext& context, const SampleSet& samples) {
-  if (!context.pool.mine(0) || samples.samples[0] || samples.failures[0].empty()) return std::nullopt;
+std::optional<RunSummary> failed_sample(RunContext& context, const SampleSet& samples, bool runs_here) {
+  if (!runs_here || samples.samples[0] || samples.failures[0].empty()) return std::nullopt;
   context.tally([&](RunContext::Tally& t) {
     t.summary.failed = 1;
     t.summary.failures.push_back("sample: " + samples.failures[0]);
@@ -115,9 +117,11 @@ SampleSet prepare_samples(RunContext& context, std::vector<double> water_content
   const int threads_per_job = context.pool.threads_per_job();
   auto& board = context.board;
   const auto whole = [&](const std::filesystem::path& file) { return context.whole(file); };
-  const auto mine = [&](std::size_t index) { return context.pool.mine(index); };
   SampleSet set;
   set.waters = std::move(water_contents);
+  const auto mine = [&](std::size_t k) {
+    return context.pool.owns(sample_file(manifest, set.waters[k], options.out), k);
+  };
   set.samples.resize(set.waters.size());
   set.failures.resize(set.waters.size());
   const std::vector<double>& waters = set.waters;

@@ -33,6 +33,6 @@ SampleSet prepare_samples_for_cases(RunContext& context, const std::vector<Shear
 bool any_case_needs(const RunContext& context, const std::vector<ShearCase>& cases, double water_content);
 
 // For a kind that works on one sample (the first): the summary when this rank's sample failed.
-std::optional<RunSummary> failed_sample(RunContext& context, const SampleSet& samples);
+std::optional<RunSummary> failed_sample(RunContext& context, const SampleSet& samples, bool runs_here);
 
 }  // namespace pendular::run

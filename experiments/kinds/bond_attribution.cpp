@@ -16,11 +16,13 @@ RunSummary run_bond_attribution_experiment(const Manifest& manifest, const RunOp
   auto& board = context.board;
   const auto cases = expand_cases(manifest);
   context.tally([&](run::RunContext::Tally& t) { t.summary.cases = cases.size(); });
+  // The attribution runs where its dry sample is made.
+  const bool here = context.pool.owns(sample_file(manifest, 0.0, options.out), 0);
   const run::SampleSet samples = run::prepare_samples(
-      context, {0.0}, [&](std::size_t) { return context.pool.mine(0) || run::any_case_needs(context, cases, 0.0); });
+      context, {0.0}, [&](std::size_t) { return here || run::any_case_needs(context, cases, 0.0); });
   if (const auto ended = context.ended_before_the_cases()) return *ended;
-  if (const auto failed = run::failed_sample(context, samples)) return *failed;
-  if (!context.pool.mine(0)) return context.summary();
+  if (const auto failed = run::failed_sample(context, samples, here)) return *failed;
+  if (!here) return context.summary();
   // The paper's attribution on the prepared (consolidated, dry) sample, for each water content.
   const PreparedSample& dry = *samples.samples[0];
   const double skin = manifest.preparation.skin_fraction * manifest.material.sizes.number_mean_diameter();

@@ -12,8 +12,8 @@ RunSummary run_shear_experiment(const Manifest& manifest, const RunOptions& opti
   const run::SampleSet samples = run::prepare_samples_for_cases(context, cases);
   if (const auto ended = context.ended_before_the_cases()) return *ended;
   context.pool.for_each(cases.size(), [&](std::size_t k) {
-    if (context.stop_requested()) return;  // interrupted: start nothing new
-    if (!context.pool.mine(k)) return;     // another rank's case
+    if (context.stop_requested()) return;                                           // interrupted: start nothing new
+    if (!context.pool.owns(case_file(manifest, cases[k], options.out), k)) return;  // another rank's case
     run::run_shear_case(context, cases, k, samples);
   });
   return context.summary();

@@ -48,7 +48,7 @@ RunSummary run_speed_accuracy_experiment(const Manifest& m, const RunOptions& op
       errors[k] = std::current_exception();
     }
   };
-  if (options.slots && options.ranks <= 1) {
+  if (options.slots && (options.ranks <= 1 || options.owners)) {  // with a deal, no rank waits inside a scene
     std::vector<std::thread> scenes;
     for (std::size_t k = 0; k < settings.size(); ++k) scenes.emplace_back(run_scene, k);
     for (auto& scene : scenes) scene.join();

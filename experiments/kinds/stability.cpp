@@ -89,10 +89,15 @@ RunSummary run_stability_map(const Manifest& m, const PreparedSample& sample, co
 RunSummary run_stability_experiment(const Manifest& manifest, const RunOptions& options) {
   run::RunContext context(manifest, options);
   const auto cases = expand_cases(manifest);
-  const run::SampleSet samples = run::prepare_samples_for_cases(context, cases);
+  // One job, the map (its scenes one after another), where its sample is loaded.
+  const bool here = context.pool.owns(options.out / manifest.experiment / store::StabilityMap::file, 0);
+  context.tally([&](run::RunContext::Tally& t) { t.summary.cases = cases.size(); });
+  // (The map runs on the first water content's sample.)
+  const run::SampleSet samples =
+      run::prepare_samples(context, manifest.water_contents, [&](std::size_t k) { return here && k == 0; });
   if (const auto ended = context.ended_before_the_cases()) return *ended;
-  if (const auto failed = run::failed_sample(context, samples)) return *failed;
-  if (!context.pool.mine(0)) return context.summary();
+  if (const auto failed = run::failed_sample(context, samples, here)) return *failed;
+  if (!here) return context.summary();
   RunSummary map =
       run_stability_map(manifest, *samples.samples[0], options, context.pool.threads_per_job(), context.start);
   const RunSummary prepared = context.summary();

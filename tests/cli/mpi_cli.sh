@@ -26,4 +26,14 @@ done
 mpi reproduce --mpi --profile test --out "$out/reproduce" --jobs 1 2> "$out/reproduce.log" || fail "mpirun reproduce exited $?: $(tail -3 "$out/reproduce.log")"
 [ -s "$out/reproduce/report/report.md" ] || fail "no report"
 [ "$(grep -c "^reproduce: .* s; checks" "$out/reproduce.log")" -eq 1 ] || fail "the report was not written exactly once"
-echo "MPI CLI: all checks passed (100 cases over 2 ranks, identical to threads; reproduce report on rank 0)"
+grep -q "^reproduce: [0-9]* jobs of [0-9]* manifests dealt over 2 MPI ranks" "$out/reproduce.log" || fail "no deal line: $(head -3 "$out/reproduce.log")"
+# One deal over every manifest, samples then cases: the same files, bit for bit, as one process makes.
+"$program" reproduce --profile test --out "$out/plain-reproduce" --jobs 2 2> "$out/plain-reproduce.log" || fail "reproduce without MPI exited $?"
+mpi_files=$(cd "$out/reproduce" && find . -name '*.h5' -not -path './report/*' | sort)
+plain_files=$(cd "$out/plain-reproduce" && find . -name '*.h5' -not -path './report/*' | sort)
+[ "$mpi_files" = "$plain_files" ] || fail "reproduce under MPI stored other files: $(diff <(echo "$plain_files") <(echo "$mpi_files") | head -5)"
+for f in $(cd "$out/plain-reproduce" && find . -path './*/*.h5' -not -path './report/*'); do
+  diff=$(h5diff -r "$out/plain-reproduce/$f" "$out/reproduce/$f" | awk '/^(dataset|group)/ {what = $0} /differences found/ {if ($1 != "0" && what ~ /^dataset/ && what !~ /wall_time/) print what}')
+  [ -z "$diff" ] || fail "$f: reproduce under MPI and in one process differ in $diff"
+done
+echo "MPI CLI: all checks passed (100 cases over 2 ranks, identical to threads; reproduce dealt over 2 ranks, its files identical to one process's; report on rank 0)"

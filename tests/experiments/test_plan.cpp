@@ -49,6 +49,17 @@ TEST_CASE("plan: the critical path, the total and the wall times on N cores, wor
   // Three ranks: 20 + 30; one rank: everything in turn.
   CHECK(mpi_seconds(plan, 3) == 50.0);
   CHECK(mpi_seconds(plan, 1) == 95.0);
+  // reproduce --mpi's one deal, by seconds: samples B (20) to rank 0, A (10) to rank 1; cases A1 to 0,
+  // A2 to 1, B1 to the lighter, 0 or 1 tied at 30: the first, rank 0. Samples 20, then cases 35.
+  std::vector<double> weights;
+  for (const PlannedJob& j : plan.jobs) weights.push_back(j.seconds);
+  const std::vector<int> ranks = assign_ranks(plan, weights, 2);
+  CHECK(ranks == std::vector<int>{1, 0, 0, 1, 0});
+  CHECK(mpi_queue_seconds(plan, ranks, 2) == 55.0);
+  // Three ranks: each case its own rank, 20 + 30; a stored job (weight 0) goes last, to the lightest.
+  CHECK(mpi_queue_seconds(plan, assign_ranks(plan, weights, 3), 3) == 50.0);
+  weights[2] = 0.0;  // A1 stored
+  CHECK(assign_ranks(plan, weights, 2) == std::vector<int>{1, 0, 1, 0, 1});
 }
 
 TEST_CASE("plan: a manifest's samples and cases, each stored file once, timed at the given rates", "[plan]") {
