@@ -230,7 +230,9 @@ double one_process_seconds(const WorkPlan& plan, int cores) {
   const std::size_t n = plan.jobs.size();
   const std::vector<double> chain = remaining_chain(plan);
   constexpr double unscheduled = std::numeric_limits<double>::infinity();
-  std::vector<double> finish(n, unscheduled), core_free(static_cast<std::size_t>(std::max(cores, 1)), 0.0);
+  // A core beyond one a job never gets one: the simulation needs no more (a million cores cost nothing).
+  const std::size_t used = std::min(static_cast<std::size_t>(std::max(cores, 1)), std::max<std::size_t>(n, 1));
+  std::vector<double> finish(n, unscheduled), core_free(used, 0.0);
   double end = 0.0;
   for (std::size_t placed = 0; placed < n;) {
     double& core = *std::min_element(core_free.begin(), core_free.end());
@@ -261,7 +263,10 @@ double one_process_seconds(const WorkPlan& plan, int cores) {
 }
 
 double mpi_seconds(const WorkPlan& plan, int ranks) {
-  const auto r = static_cast<std::size_t>(std::max(ranks, 1));
+  // Ranks beyond the largest deal index get nothing: deal % ranks is the deal itself there.
+  std::size_t deals = 1;
+  for (const PlannedJob& job : plan.jobs) deals = std::max(deals, job.deal + 1);
+  const auto r = std::min(static_cast<std::size_t>(std::max(ranks, 1)), deals);
   double wall = 0.0;
   for (std::size_t phase = 0; phase < plan.phases.size(); ++phase) {
     for (const bool samples : {true, false}) {  // the samples, a barrier, then the cases
@@ -275,7 +280,8 @@ double mpi_seconds(const WorkPlan& plan, int ranks) {
 }
 
 std::vector<int> assign_ranks(const WorkPlan& plan, const std::vector<double>& weights, int ranks) {
-  const auto r = static_cast<std::size_t>(std::max(ranks, 1));
+  // Ranks beyond one a job get none (the lightest is always among the first): the deal is the same.
+  const auto r = std::min(static_cast<std::size_t>(std::max(ranks, 1)), std::max<std::size_t>(plan.jobs.size(), 1));
   std::vector<int> rank_of(plan.jobs.size(), 0);
   for (const bool samples : {true, false}) {  // two deals: all samples are ready before any case starts
     std::vector<std::size_t> order;
@@ -294,7 +300,7 @@ std::vector<int> assign_ranks(const WorkPlan& plan, const std::vector<double>& w
 }
 
 double mpi_queue_seconds(const WorkPlan& plan, const std::vector<int>& rank_of, int ranks) {
-  const auto r = static_cast<std::size_t>(std::max(ranks, 1));
+  const auto r = std::min(static_cast<std::size_t>(std::max(ranks, 1)), std::max<std::size_t>(plan.jobs.size(), 1));
   double wall = 0.0;
   for (const bool samples : {true, false}) {
     std::vector<double> busy(r, 0.0);

@@ -43,12 +43,14 @@ TEST_CASE("plan: the critical path, the total and the wall times on N cores, wor
   // Three: the third core waits for A (10), then A1 and A2 run side by side: the critical path.
   CHECK(one_process_seconds(plan, 3) == 40.0);
   CHECK(one_process_seconds(plan, 64) == 40.0);
+  CHECK(one_process_seconds(plan, 1 << 20) == 40.0);  // a million cores: as many as jobs, at once
   // --mpi, two ranks: samples A (rank 0) and B (rank 1), a barrier at 20; cases dealt 0, 1, 2: rank 0
   // runs A1 and B1 (35 s), rank 1 A2 (30 s).
   CHECK(mpi_seconds(plan, 2) == 55.0);
   // Three ranks: 20 + 30; one rank: everything in turn.
   CHECK(mpi_seconds(plan, 3) == 50.0);
   CHECK(mpi_seconds(plan, 1) == 95.0);
+  CHECK(mpi_seconds(plan, 1 << 20) == 50.0);
   // reproduce --mpi's one deal, by seconds: samples B (20) to rank 0, A (10) to rank 1; cases A1 to 0,
   // A2 to 1, B1 to the lighter, 0 or 1 tied at 30: the first, rank 0. Samples 20, then cases 35.
   std::vector<double> weights;
@@ -58,6 +60,7 @@ TEST_CASE("plan: the critical path, the total and the wall times on N cores, wor
   CHECK(mpi_queue_seconds(plan, ranks, 2) == 55.0);
   // Three ranks: each case its own rank, 20 + 30; a stored job (weight 0) goes last, to the lightest.
   CHECK(mpi_queue_seconds(plan, assign_ranks(plan, weights, 3), 3) == 50.0);
+  CHECK(mpi_queue_seconds(plan, assign_ranks(plan, weights, 1 << 20), 1 << 20) == 50.0);
   weights[2] = 0.0;  // A1 stored
   CHECK(assign_ranks(plan, weights, 2) == std::vector<int>{1, 0, 1, 0, 1});
 }
