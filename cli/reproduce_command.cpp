@@ -203,8 +203,7 @@ int run_reproduce(const ReproduceOptions& o) {
     for (const PlannedJob& job : plan.jobs) weights.push_back(std::filesystem::exists(job.file, ec) ? 0.0 : job.work);
     const std::vector<int> rank_of = assign_ranks(plan, weights, mpi.size());
     auto owners = std::make_shared<std::map<std::string, int>>();
-    for (std::size_t j = 0; j < plan.jobs.size(); ++j)
-      (*owners)[plan.jobs[j].file.lexically_normal().string()] = rank_of[j];
+    for (std::size_t j = 0; j < plan.jobs.size(); ++j) (*owners)[job_key(plan.jobs[j].file)] = rank_of[j];
     if (mpi.rank() == 0)
       fmt::print(stderr, "reproduce: {} jobs of {} manifests dealt over {} MPI ranks: the samples, then the cases\n",
                  plan.jobs.size(), loaded.size(), mpi.size());

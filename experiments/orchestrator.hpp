@@ -28,7 +28,7 @@ struct RunOptions {
   int rank = 0, ranks = 1;
   std::function<void()> barrier;
   // reproduce --mpi's one deal over every manifest (experiments/plan.hpp, assign_ranks): each sample's,
-  // case's and map's file (lexically normal) -> the rank that makes it. A file it does not list goes by
+  // case's and map's file (job_key) -> the rank that makes it. A file it does not list goes by
   // index modulo ranks.
   std::shared_ptr<const std::map<std::string, int>> owners;
   // Cores shared with other manifests run side by side (reproduce): each sample and case holds one
@@ -53,5 +53,7 @@ std::filesystem::path case_file(const Manifest& manifest, const ShearCase& shear
                                 const std::filesystem::path& out);
 std::filesystem::path sample_file(const Manifest& manifest, double water_content, const std::filesystem::path& out);
 std::filesystem::path checkpoint_file(const std::filesystem::path& case_path);
+// A job's stored file as a key (RunOptions::owners, experiments/plan.cpp): its lexically normal path.
+inline std::string job_key(const std::filesystem::path& file) { return file.lexically_normal().string(); }
 
 }  // namespace pendular

@@ -90,14 +90,14 @@ class PlanBuilder {
   }
 
   std::ptrdiff_t known(const std::filesystem::path& file) const {
-    const auto found = index_.find(file.lexically_normal().string());
+    const auto found = index_.find(job_key(file));
     return found == index_.end() ? -1 : found->second;
   }
 
   std::ptrdiff_t remember(const std::filesystem::path& file, PlannedJob job) {
     const auto index = static_cast<std::ptrdiff_t>(plan_.jobs.size());
     plan_.jobs.push_back(std::move(job));
-    index_[file.lexically_normal().string()] = index;
+    index_[job_key(file)] = index;
     return index;
   }
 
@@ -112,30 +112,50 @@ struct Recorded {
   double seconds = 0, work = 0;
 };
 
+std::optional<Recorded> recorded(const PlannedJob& job, const store::File& file) {
+  const auto number = [&](const char* name) { return file.has_attribute(name) ? file.double_attribute(name) : NAN; };
+  Recorded r;
+  double steps = NAN, grains = job.grains;
+  if (job.sample) {
+    r.seconds = number(store::preparation_wall_time_attribute);
+    steps = (number("deposition_time_s") + number("consolidation_time_s")) / job.time_step;
+  } else {
+    r.seconds = number("wall_time_s");
+    steps = number("steps") + number("relaxation_time_s") / number("shear_time_step_s");
+    if (file.has_attribute("grains")) grains = number("grains");
+  }
+  if (!std::isfinite(r.seconds)) return std::nullopt;
+  r.work = std::isfinite(steps) && grains > 0 ? grains * steps : job.work;  // an older file: the estimate
+  return r;
+}
+
 std::optional<Recorded> recorded(const PlannedJob& job) {
   std::error_code ec;
   if (job.file.empty() || !std::filesystem::is_regular_file(job.file, ec)) return std::nullopt;
   try {
-    const store::File file = store::File::open(job.file);
-    const auto number = [&](const char* name) { return file.has_attribute(name) ? file.double_attribute(name) : NAN; };
-    Recorded r;
-    double steps = NAN, grains = job.grains;
-    if (job.sample) {
-      r.seconds = number(store::preparation_wall_time_attribute);
-      steps = (number("deposition_time_s") + number("consolidation_time_s")) / job.time_step;
-    } else {
-      r.seconds = number("wall_time_s");
-      steps = number("steps") + number("relaxation_time_s") / number("shear_time_step_s");
-      if (file.has_attribute("grains")) grains = number("grains");
-    }
-    if (!std::isfinite(r.seconds)) return std::nullopt;
-    r.work = std::isfinite(steps) && grains > 0 ? grains * steps : job.work;  // an older file: the estimate
-    return r;
+    return recorded(job, store::File::open(job.file));
   } catch (const std::exception&) {
     // Not a readable result (a foreign or damaged file): it tells nothing of the cost.
   }
   return std::nullopt;
 }
+
+// Measured seconds and grain-steps, samples apart from cases: the rates they make.
+struct RateSums {
+  double seconds[2] = {0, 0}, work[2] = {0, 0};
+  PlanRates rates;
+  void add(bool sample, const Recorded& r) {
+    seconds[sample] += r.seconds, work[sample] += r.work;
+    ++(sample ? rates.samples_measured : rates.cases_measured);
+  }
+  // Where none of a kind was measured, `fallback`'s rate.
+  PlanRates result(const PlanRates& fallback) const {
+    PlanRates out = rates;
+    out.sample_seconds_per_work = work[1] > 0 ? seconds[1] / work[1] : fallback.sample_seconds_per_work;
+    out.case_seconds_per_work = work[0] > 0 ? seconds[0] / work[0] : fallback.case_seconds_per_work;
+    return out;
+  }
+};
 
 // Each job's seconds plus the longest chain of jobs waiting on it (a case waits only for its sample).
 std::vector<double> remaining_chain(const WorkPlan& plan) {
@@ -158,20 +178,16 @@ WorkPlan plan_work(const std::vector<Manifest>& manifests, const std::filesystem
 }
 
 PlanRates calibrate_plan(WorkPlan& plan, const PlanRates& fallback) {
-  PlanRates rates;
-  double sample_seconds = 0, sample_work = 0, case_seconds = 0, case_work = 0;
+  RateSums sums;
   for (PlannedJob& job : plan.jobs) {
     const auto stored = recorded(job);
     job.measured = stored.has_value();
     if (!stored) continue;
     job.seconds = stored->seconds;
     job.work = stored->work;
-    (job.sample ? sample_seconds : case_seconds) += stored->seconds;
-    (job.sample ? sample_work : case_work) += stored->work;
-    ++(job.sample ? rates.samples_measured : rates.cases_measured);
+    sums.add(job.sample, *stored);
   }
-  rates.sample_seconds_per_work = sample_work > 0 ? sample_seconds / sample_work : fallback.sample_seconds_per_work;
-  rates.case_seconds_per_work = case_work > 0 ? case_seconds / case_work : fallback.case_seconds_per_work;
+  const PlanRates rates = sums.result(fallback);
   for (PlannedJob& job : plan.jobs)
     if (!job.measured)
       job.seconds = job.work * (job.sample ? rates.sample_seconds_per_work : rates.case_seconds_per_work);
@@ -179,8 +195,7 @@ PlanRates calibrate_plan(WorkPlan& plan, const PlanRates& fallback) {
 }
 
 PlanRates measured_rates(const std::filesystem::path& directory) {
-  PlanRates rates;
-  double sample_seconds = 0, sample_work = 0, case_seconds = 0, case_work = 0;
+  RateSums sums;
   std::error_code ec;
   for (auto it = std::filesystem::recursive_directory_iterator(directory, ec);
        !ec && it != std::filesystem::recursive_directory_iterator(); it.increment(ec)) {
@@ -197,18 +212,13 @@ PlanRates measured_rates(const std::filesystem::path& directory) {
       } else if (!file.has_attribute("steps") || !file.has_attribute("grains")) {
         continue;  // not a finished case
       }
-      const auto stored = recorded(job);
-      if (!stored || !(stored->work > 0)) continue;
-      (job.sample ? sample_seconds : case_seconds) += stored->seconds;
-      (job.sample ? sample_work : case_work) += stored->work;
-      ++(job.sample ? rates.samples_measured : rates.cases_measured);
+      const auto stored = recorded(job, file);
+      if (stored && stored->work > 0) sums.add(job.sample, *stored);
     } catch (const std::exception&) {
       // Not a readable result: it says nothing of the rates.
     }
   }
-  rates.sample_seconds_per_work = sample_work > 0 ? sample_seconds / sample_work : 0.0;
-  rates.case_seconds_per_work = case_work > 0 ? case_seconds / case_work : 0.0;
-  return rates;
+  return sums.result(PlanRates{});
 }
 
 CriticalPath critical_path(const WorkPlan& plan) {

@@ -83,8 +83,7 @@ WorkPool::WorkPool(const RunOptions& options)
 
 bool WorkPool::owns(const std::filesystem::path& file, std::size_t index) const {
   if (owners_)
-    if (const auto found = owners_->find(file.lexically_normal().string()); found != owners_->end())
-      return found->second == rank_;
+    if (const auto found = owners_->find(job_key(file)); found != owners_->end()) return found->second == rank_;
   return mine(index);
 }
 

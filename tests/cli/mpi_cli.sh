@@ -31,6 +31,7 @@ grep -q "^reproduce: [0-9]* jobs of [0-9]* manifests dealt over 2 MPI ranks" "$o
 "$program" reproduce --profile test --out "$out/plain-reproduce" --jobs 2 2> "$out/plain-reproduce.log" || fail "reproduce without MPI exited $?"
 mpi_files=$(cd "$out/reproduce" && find . -name '*.h5' -not -path './report/*' | sort)
 plain_files=$(cd "$out/plain-reproduce" && find . -name '*.h5' -not -path './report/*' | sort)
+[ "$(echo "$plain_files" | grep -c '\.h5$')" -ge 20 ] || fail "reproduce without MPI stored only: $plain_files"
 [ "$mpi_files" = "$plain_files" ] || fail "reproduce under MPI stored other files: $(diff <(echo "$plain_files") <(echo "$mpi_files") | head -5)"
 for f in $(cd "$out/plain-reproduce" && find . -path './*/*.h5' -not -path './report/*'); do
   diff=$(h5diff -r "$out/plain-reproduce/$f" "$out/reproduce/$f" | awk '/^(dataset|group)/ {what = $0} /differences found/ {if ($1 != "0" && what ~ /^dataset/ && what !~ /wall_time/) print what}')
