@@ -278,12 +278,11 @@ void register_reproduce(CLI::App& app, std::function<int()>& run) {
   cmd->footer(
       "Examples:\n  build/pendular reproduce --profile quick --out results\n  build/pendular reproduce --profile quick "
       "--out results --report-only");
-  CLI::Option* profile =
-      cmd->add_option(
-             "--profile", o->profile,
-             "quick, paper (the paper's 46 mm cell, hours), or test (a tiny cell, for the tests); with --report-only, "
-             "by default the profile the stored results were run with")
-          ->check(CLI::IsMember({"quick", "paper", "test"}));
+  CLI::Option* profile = cmd->add_option("--profile", o->profile,
+                                         "quick, paper (the paper's 46 mm cell; a reproduction takes about 40 min on 2 "
+                                         "cores), or test (a tiny cell, for the tests); with --report-only, "
+                                         "by default the profile the stored results were run with")
+                             ->check(CLI::IsMember({"quick", "paper", "test"}));
   cmd->add_option("--out", o->out, "Results directory");
   cmd->add_option("--jobs", o->jobs, "Cases run at once (default: one per core)")->check(CLI::Range(1, 256));
   cmd->add_option("--checkpoint-every", o->checkpoint_every,

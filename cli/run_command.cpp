@@ -81,7 +81,7 @@ void add_common(CLI::App* cmd, const std::shared_ptr<RunCommandOptions>& o) {
   // No existence check here: the loader names a missing file, a device, a FIFO or a link loop.
   cmd->add_option("manifest", o->manifest, "Experiment manifest (experiments/*.yaml)")->required();
   cmd->add_option("--profile", o->profile,
-                  "quick, paper (the paper's 46 mm cell, hours), or test (a tiny cell, for the tests)")
+                  "quick, paper (the paper's 46 mm cell, 16,730 grains), or test (a tiny cell, for the tests)")
       ->check(CLI::IsMember({"quick", "paper", "test"}));
   cmd->add_option("--out", o->out, "Results directory");
   cmd->add_option("--jobs", o->jobs, "Cases run at once; threads are split among them")->check(CLI::Range(1, 256));

@@ -25,7 +25,8 @@ sweep:
   water_content: [0.0001, 0.0002, 0.0005, 0.001, 0.002, 0.005, 0.01, 0.02, 0.03, 0.049]
 checks: [fig16.z_rises_then_saturates, fig16.z_at_0.01]
 profiles:
-  paper: {}
+  paper:                       # the paper's cell; prepared at 2 us, chosen by experiments/speed-accuracy.yaml
+    preparation: {time_step: 2 us}
   quick:
     geometry: {diameter: 20 mm, lower_height: 6 mm, upper_sample_height: 4 mm, upper_ring_height: 12 mm}
     preparation: {time_step: 2 us}

@@ -34,7 +34,9 @@ sweep:
   bond_removal_fraction: [0, 0.5]
 checks: [fig17.initial_half, fig17.recovers]
 profiles:
-  paper: {}
+  paper:                       # the paper's cell with the savings experiments/speed-accuracy.yaml chose at its scale
+    preparation: {time_step: 2 us}
+    shear: {time_step: 4 us, velocity: 40 mm/s}
   quick:                       # chosen by experiments/speed-accuracy.yaml (why: tests/bench/README.md)
     geometry: {diameter: 20 mm, lower_height: 6 mm, upper_sample_height: 4 mm, upper_ring_height: 12 mm}
     preparation: {time_step: 2 us}

@@ -32,7 +32,9 @@ sweep:
   redistribution: [1, 2]
 checks: [text.methods_nearly_identical]
 profiles:
-  paper: {}
+  paper:                       # the paper's cell with the savings experiments/speed-accuracy.yaml chose at its scale
+    preparation: {time_step: 2 us}
+    shear: {time_step: 4 us, velocity: 40 mm/s}
   quick:                       # chosen by experiments/speed-accuracy.yaml (why: tests/bench/README.md)
     geometry: {diameter: 20 mm, lower_height: 6 mm, upper_sample_height: 4 mm, upper_ring_height: 12 mm}
     preparation: {time_step: 2 us}

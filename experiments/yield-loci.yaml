@@ -38,7 +38,9 @@ sweep:
   water_content: [0.0002, 0.0005, 0.001, 0.005, 0.01, 0.02, 0.049]
 checks: [fig10.c_m, fig10.mu, fig10.w_m]
 profiles:
-  paper: {}
+  paper:                       # the paper's cell with the savings experiments/speed-accuracy.yaml chose at its scale
+    preparation: {time_step: 2 us}
+    shear: {time_step: 4 us, velocity: 40 mm/s}
   quick:                       # chosen by experiments/speed-accuracy.yaml (why: tests/bench/README.md)
     geometry: {diameter: 20 mm, lower_height: 6 mm, upper_sample_height: 4 mm, upper_ring_height: 12 mm}
     preparation: {time_step: 2 us}

@@ -273,7 +273,8 @@ Section table2_section(const ReportInputs& in, const std::vector<ExperimentAnaly
 }
 
 // The speed/accuracy study (experiments/speed-accuracy.yaml): change from each knob's reference
-// against cost, one point per scene, the Pareto front, and the table the quick profile is chosen from.
+// against cost, one point per scene, the Pareto front, the savings the profile's manifests take (its
+// chosen values) and what each costs in accuracy, and the table they are chosen from.
 std::optional<Section> study_section(const std::optional<StudyAnalysis>& study, const std::string& experiment,
                                      const fs::path& dir, std::vector<report::PlannedFigure>& figures) {
   if (!study || study->points.empty()) return std::nullopt;
@@ -321,7 +322,7 @@ std::optional<Section> study_section(const std::optional<StudyAnalysis>& study, 
   data.push_back(front_csv);
   const fs::path chosen_csv = dir / (stem + "_chosen.csv");
   plots::write_csv(chosen_csv, "cost_s,error_percent", chosen);
-  curves.push_back({chosen_csv, 1, 2, "chosen for the quick profile",
+  curves.push_back({chosen_csv, 1, 2, "chosen: what this profile's manifests use",
                     "points pointsize 3.5 pointtype 6 linewidth 2 linecolor rgb 'red'"});
   data.push_back(chosen_csv);
   const fs::path labels_csv = dir / (stem + "_labels.csv");
@@ -345,9 +346,9 @@ std::optional<Section> study_section(const std::optional<StudyAnalysis>& study, 
       std::move(fig), experiment == "speed-accuracy" ? std::string("Speed against accuracy") : "Study " + experiment,
       "One point per scene of the " + experiment +
           " study (one knob changed from the base scene); the change is taken against the knob's reference (its most "
-          "expensive value); each point is labelled with its value, the red circles are the values the quick profile "
-          "uses. c = tau_m(w = 0.01) - tau_m(dry) at 300 Pa. The quick profile uses, for each knob, a value within the "
-          "tolerances (table below the verdicts).",
+          "expensive value); each point is labelled with its value, the red circles are the values this profile's "
+          "manifests use (the study's chosen values). c = tau_m(w = 0.01) - tau_m(dry) at 300 Pa. The check "
+          "speed.chosen_within says whether every chosen value is within the tolerances (table below the verdicts).",
       data));
 
   Section section{experiment == "speed-accuracy"
@@ -361,10 +362,28 @@ std::optional<Section> study_section(const std::optional<StudyAnalysis>& study, 
            num(100 * study->tolerances.cohesion) + " % and mu by less than " + num(study->tolerances.friction) +
            " (the tolerances of fig10.c_m and fig10.mu). Cost: wall time of the dry and the wet shear, one thread "
            "each."));
+  // What each saving costs: the chosen values against their knob's reference, in the study's own numbers.
+  std::string savings;
+  for (const auto& p : study->points) {
+    if (!p.chosen || p.reference || std::isnan(p.error)) continue;
+    const StudyPoint* ref = nullptr;
+    for (const auto& q : study->points)
+      if (q.knob_index == p.knob_index && q.reference) ref = &q;
+    savings += std::string(savings.empty() ? "" : "; ") + p.knob + " " + p.value + " against " + ref->value + ": c " +
+               report::percent(p.cohesion_change) + ", tau_m " + report::percent(p.tau_change) + ", mu " +
+               report::signed_fixed(p.friction_change, 3) + ", " + num(ref->cost_seconds / p.cost_seconds, 2) +
+               " times cheaper" + (p.within ? "" : " (outside the tolerances)");
+  }
+  section.blocks.push_back(text(savings.empty() ? "This profile's manifests take none of the study's savings (every "
+                                                  "chosen value is its knob's reference, or its scenes did not run)."
+                                                : "The savings this profile's manifests take, each against its "
+                                                  "knob's reference (the wet case's tau_m; cost: the two shears' "
+                                                  "wall time): " +
+                                                      savings + "."));
   Table table;
   table.header = {"knob",   "value",       "cost (s)",    "grains",          "tau_m dry / wet (Pa)",
                   "c (Pa)", "mu (secant)", "change of c", "change of tau_m", "change of mu",
-                  "within", "Pareto",      "quick"};
+                  "within", "Pareto",      "chosen"};
   for (const auto& p : study->points)
     table.add({{p.knob},
                {p.value + (p.reference ? " (reference)" : "")},
@@ -691,7 +710,8 @@ std::vector<Section> replication_notes() {
       {"Parameters the paper leaves open, and the values used",
        "parameters",
        {text(
-           "Shear velocity 20 mm/s (inertial number 4e-3 to 7e-3 with gamma_dot = v / (10 <d>)); restitution e_n = "
+           "Shear velocity 20 mm/s in the manifests' base (inertial number 4e-3 to 7e-3 with gamma_dot = v / (10 "
+           "<d>)); restitution e_n = "
            "0.3; tangential spring k_t = 2/7 k_n with damping gamma_t = gamma_n; smooth walls (wall friction 0: with "
            "0.4 the slope at the paper's scale was 0.62 against its 0.48, docs/physics.md); a Newtonian lid of a tenth "
            "of the grains' mass under the constant load, free to ride sideways on the grains (only the upper ring is "
@@ -702,7 +722,10 @@ std::vector<Section> replication_notes() {
            "experiments/yield-loci.yaml). The quick profile shrinks the cell to 20 mm (6 + 4 mm high, about 1,270 "
            "grains), prepares with dt = 2 us and shears 4 mm with dt = 4 us and records every 0.1 mm (Fig. 9 and Fig. "
            "17 keep finer records): the time step, records and distance are the speed/accuracy study's choice, the "
-           "diameter is the time budget's (speed.chosen_within says how far it is from the paper's 46 mm).")}}};
+           "diameter is the time budget's (speed.chosen_within says how far it is from the paper's 46 mm). The paper "
+           "profile keeps the paper's cell and law but prepares with dt = 2 us and shears with dt = 4 us at 40 mm/s "
+           "(the paper: dt = 1 us, no velocity given): the savings its speed/accuracy study measures at the paper's "
+           "scale against dt = 1 us and 20 mm/s (what each costs: that study's section).")}}};
 }
 
 }  // namespace

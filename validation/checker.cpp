@@ -529,8 +529,8 @@ const std::map<std::string, Measure>& measures() {
          return fabric_measure(r, [](const auto& k) { return k[0].horizontal_anisotropy / k[0].vertical_anisotropy; });
        }},
       {"speed-accuracy.chosen_over_tolerance",
-       // The quick profile's value of each knob moves c and mu by how much of validation's tolerances:
-       // the worst of |change of c| / tol_c and |change of mu| / tol_mu over the chosen values.
+       // The chosen value of each knob (what the profile's manifests use) moves c and mu by how much of validation's
+       // tolerances: the worst of |change of c| / tol_c and |change of mu| / tol_mu over the chosen values.
        [](Results& r) -> std::optional<Measurement> {
          const auto study = analyze_study(r.root() / "speed-accuracy", study_tolerances(r.references()));
          if (!study) return std::nullopt;

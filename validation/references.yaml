@@ -327,14 +327,14 @@ references:
     ci: true
     ci_why: "Eq. cth from the material cards alone, no simulation"
   - id: speed.chosen_within
-    quantity: worst change of c or mu that a quick-profile knob value makes, over validation's tolerance for it
+    quantity: worst change of c or mu that a chosen knob value (what the profile's manifests use) makes, over validation's tolerance for it
     source: workbench (issue 7, "the cheapest scene whose c and mu stay within the tolerances that validation/ holds")
     measure: speed-accuracy.chosen_over_tolerance
     compare: below
     value: 1
     why: >-
       1 is the tolerance itself (fig10.c_m's relative band for c, fig10.mu's absolute band for mu, read
-      from this file): a chosen value moving c or mu by more would make the quick profile fail checks
-      the paper scene passes
+      from this file): a chosen value moving c or mu by more would make the profile fail checks its
+      study's reference scene passes
     ci: false
-    ci_why: "judges the quick profile's savings; the test profile's study is one knob on a tiny cell"
+    ci_why: "judges the quick and paper profiles' savings; the test profile's study is one knob on a tiny cell"

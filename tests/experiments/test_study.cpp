@@ -12,11 +12,23 @@ using namespace pendular;
 
 namespace {
 const std::filesystem::path root(PENDULAR_SOURCE_DIR);
-const std::filesystem::path study_file = root / "experiments/speed-accuracy.yaml";
+// The study's mechanics are tested on the full quick-cell study (seven knobs, every kind of value);
+// experiments/speed-accuracy.yaml is the reproduction's own, whose choices the manifests must follow.
+const std::filesystem::path study_file = root / "tests/bench/speed-accuracy-quick-cell.yaml";
+const std::filesystem::path reproduction_study = root / "experiments/speed-accuracy.yaml";
 
 std::string read(const std::filesystem::path& p) {
   std::ifstream in(p);
   return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// The study's text as it reads from a temporary experiments/ directory (one level below the card's).
+std::string study_text() {
+  std::string text = read(study_file);
+  const std::string card = "../../materials/";
+  REQUIRE(text.find(card) != std::string::npos);
+  text.replace(text.find(card), card.size(), "../materials/");
+  return text;
 }
 
 // A temporary experiments/ directory with the card at the manifests' relative path.
@@ -32,7 +44,7 @@ std::filesystem::path experiments_dir(const std::string& name) {
 
 // The study manifest with one piece of text replaced, written beside the real one's card path.
 std::string study_error(const std::string& from, const std::string& to) {
-  std::string text = read(study_file);
+  std::string text = study_text();
   REQUIRE(text.find(from) != std::string::npos);
   text.replace(text.find(from), from.size(), to);
   const auto dir = experiments_dir("pendular-study");
@@ -49,6 +61,7 @@ std::string study_error(const std::string& from, const std::string& to) {
 const std::map<std::string, std::function<double(const Manifest&)>>& knob_fields() {
   static const std::map<std::string, std::function<double(const Manifest&)>> fields{
       {"shear.time_step", [](const Manifest& m) { return m.shear.time_step; }},
+      {"preparation.time_step", [](const Manifest& m) { return m.preparation.time_step; }},
       {"shear.velocity", [](const Manifest& m) { return m.shear.velocity; }},
       {"shear.distance", [](const Manifest& m) { return m.shear.distance; }},
       {"contact.normal_stiffness", [](const Manifest& m) { return m.preparation.material.grain_law.normal_stiffness; }},
@@ -82,7 +95,7 @@ TEST_CASE("the speed/accuracy study expands to one scene per distinct knob value
   CHECK(settings.front().slug == "base");
   CHECK(settings.front().knobs.size() == study.study.knobs.size());
   CHECK(base.kind == ManifestKind::shear);
-  CHECK(base.experiment == "speed-accuracy/base");
+  CHECK(base.experiment == "speed-accuracy-quick-cell/base");
   CHECK(base.water_contents == std::vector<double>{0.0, 0.01});
 
   // A scene changes its knob and only it; the stiffness carries its time steps along.
@@ -108,7 +121,7 @@ TEST_CASE("the speed/accuracy study expands to one scene per distinct knob value
 
 TEST_CASE("the chosen values together are one more scene, unless they are one of the others", "[lab][study]") {
   // The study with only its time step chosen off the base (8 us), then its shear distance too.
-  std::string text = read(study_file);
+  std::string text = study_text();
   auto replace = [&](const std::string& from, const std::string& to) {
     REQUIRE(text.find(from) != std::string::npos);
     text.replace(text.find(from), from.size(), to);
@@ -139,7 +152,7 @@ TEST_CASE("the chosen values together are one more scene, unless they are one of
   const Manifest chosen = study_setting_manifest(two, two_settings.back());
   CHECK(chosen.shear.time_step == Approx(8e-6));
   CHECK(chosen.shear.distance == Approx(3e-3));
-  CHECK(chosen.experiment == "speed-accuracy/chosen");
+  CHECK(chosen.experiment == "speed-accuracy-quick-cell/chosen");
 }
 
 TEST_CASE("a bad study names the knob at fault", "[lab][study]") {
@@ -159,34 +172,50 @@ TEST_CASE("a bad study names the knob at fault", "[lab][study]") {
   CHECK_THAT(sweep, Catch::Contains("not the study, its sweep"));
 }
 
-TEST_CASE("every shear manifest's quick profile uses the values the study chose", "[lab][study]") {
-  const Manifest study = load_manifest(study_file, "paper");
-  std::size_t manifests = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(root / "experiments")) {
-    if (entry.path().extension() != ".yaml") continue;
-    const Manifest paper = load_manifest(entry.path(), "paper");
-    if (paper.kind != ManifestKind::shear) continue;
-    const Manifest quick = load_manifest(entry.path(), "quick");
-    ++manifests;
-    for (std::size_t k = 0; k < study.study.knobs.size(); ++k) {
-      const StudyKnob& knob = study.study.knobs[k];
-      if (knob.chosen.empty()) {  // measured, not chosen: the quick profile keeps the paper profile's value
-        INFO(entry.path().filename().string()
-             << ": " << knob.key << " is not the study's to choose; quick must keep paper's");
-        CHECK(knob_fields().at(knob.key)(quick) == Approx(knob_fields().at(knob.key)(paper)).epsilon(1e-9));
-        continue;
+TEST_CASE("every manifest uses, at each profile, the values that profile's study chose", "[lab][study]") {
+  std::size_t manifests = 0, chosen_knobs = 0;
+  for (const std::string profile : {"quick", "paper"}) {
+    const Manifest study = load_manifest(reproduction_study, profile);
+    const Manifest base = study_setting_manifest(study, expand_study(study).front());
+    for (const auto& entry : std::filesystem::directory_iterator(root / "experiments")) {
+      if (entry.path().extension() != ".yaml") continue;
+      const Manifest m = load_manifest(entry.path(), profile);
+      // A bond attribution prepares the samples the shears share: only the sample's knobs bind it.
+      const bool preparation_only = m.kind == ManifestKind::bond_attribution;
+      if (m.kind != ManifestKind::shear && !preparation_only) continue;
+      ++manifests;
+      for (std::size_t k = 0; k < study.study.knobs.size(); ++k) {
+        const StudyKnob& knob = study.study.knobs[k];
+        const auto binds = [&](const std::string& key) {
+          return !preparation_only || key.rfind("preparation.", 0) == 0 || key.rfind("geometry.", 0) == 0;
+        };
+        if (knob.chosen.empty()) {  // measured, not chosen: the manifests keep the study's base value
+          if (!binds(knob.key)) continue;
+          INFO(entry.path().filename().string()
+               << " (" << profile << "): " << knob.key << " is not the study's to choose; it must keep the base's");
+          CHECK(knob_fields().at(knob.key)(m) == Approx(knob_fields().at(knob.key)(base)).epsilon(1e-9));
+          continue;
+        }
+        ++chosen_knobs;
+        const std::size_t v = static_cast<std::size_t>(std::find(knob.values.begin(), knob.values.end(), knob.chosen) -
+                                                       knob.values.begin());
+        const Manifest chosen = study_setting_manifest(study, StudySetting{"probe", {k}, {v}});
+        std::vector<std::string> keys{knob.key};
+        for (const auto& [key, values] : knob.with) keys.push_back(key);  // what the chosen value carries along
+        for (const std::string& key : keys) {
+          if (!binds(key)) continue;
+          INFO(entry.path().filename().string()
+               << " (" << profile << "): " << key << " should be " << knob_fields().at(key)(chosen));
+          if (key == "record.interval")  // finer records cost little and lose nothing (Fig. 9 needs its rise)
+            CHECK(knob_fields().at(key)(m) <= knob_fields().at(key)(chosen) * (1 + 1e-9));
+          else
+            CHECK(knob_fields().at(key)(m) == Approx(knob_fields().at(key)(chosen)).epsilon(1e-9));
+        }
       }
-      const std::size_t v = static_cast<std::size_t>(std::find(knob.values.begin(), knob.values.end(), knob.chosen) -
-                                                     knob.values.begin());
-      const Manifest chosen = study_setting_manifest(study, StudySetting{"probe", {k}, {v}});
-      INFO(entry.path().filename().string() << ": " << knob.key << " should be " << knob.chosen);
-      if (knob.key == "record.interval")  // finer records cost little and lose nothing (Fig. 9 needs its rise)
-        CHECK(knob_fields().at(knob.key)(quick) <= knob_fields().at(knob.key)(chosen) * (1 + 1e-9));
-      else
-        CHECK(knob_fields().at(knob.key)(quick) == Approx(knob_fields().at(knob.key)(chosen)).epsilon(1e-9));
     }
   }
-  CHECK(manifests >= 4);  // yield-loci, stress-strain, half-bonds, method-compare
+  CHECK(manifests >= 10);     // yield-loci, stress-strain, half-bonds, method-compare, bond-attribution, twice
+  CHECK(chosen_knobs >= 35);  // quick chooses five knobs and paper two, for each of the five
 }
 
 TEST_CASE("the Pareto front keeps the points nothing beats on both cost and error", "[lab][study]") {
