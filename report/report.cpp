@@ -361,7 +361,7 @@ std::optional<Section> study_section(const std::optional<StudyAnalysis>& study, 
            "c by less than " +
            num(100 * study->tolerances.cohesion) + " % and mu by less than " + num(study->tolerances.friction) +
            " (the tolerances of fig10.c_m and fig10.mu). Cost: wall time of the dry and the wet shear, one thread "
-           "each."));
+           "each, or two for the part of a run where a core was idle (reproduce lends it to a running case)."));
   // What each saving costs: the chosen values against their knob's reference, in the study's own numbers.
   std::string savings;
   for (const auto& p : study->points) {

@@ -1,7 +1,7 @@
 # The paper's 46 mm cell (16,730 grains) with the default (spring) tangential law and the free lid:
 # dry and w = 0.01 over three confining stresses, for the Mohr-Coulomb slope mu (paper: 0.48) and
 # the intercept c at w = 0.01 (the paper's c(w) has saturated there: c_m = 120 Pa). Two savings
-# against experiments/yield-loci.yaml's paper profile, to fit a session: dt = 2 us instead of 1 us and
+# against experiments/yield-loci.yaml's base (its paper profile then; 2026-12-18), to fit a session: dt = 2 us instead of 1 us and
 # 3 mm of shear instead of 5 (the steady state starts at about <d> = 1.65 mm). Not part of the
 # reproduction (about 45 minutes on two cores); run it with
 #   build/pendular run tests/bench/paper-scale-locus.yaml --profile paper --out DIR --jobs 2

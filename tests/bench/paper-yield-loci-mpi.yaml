@@ -1,4 +1,5 @@
-# The MPI check of the performance issue: experiments/yield-loci.yaml's paper profile (the 46 mm cell,
+# The MPI check of the performance issue: experiments/yield-loci.yaml's base, its paper profile until
+# the savings of 2026-12-21 (the 46 mm cell,
 # 16,730 grains, dt = 1 us, 5 mm of shear) at two of its water contents, w = 0.01 and 0.049, over its
 # three confining stresses: 2 samples and 6 shears, stored where the full run's go. Predict, run on two
 # ranks, compare (tests/bench/README.md, "Past one machine"):

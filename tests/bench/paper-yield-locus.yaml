@@ -1,6 +1,7 @@
-# One of Fig. 10's yield loci at the paper's scale: experiments/yield-loci.yaml's paper profile (the
-# 46 mm cell, 16,730 grains, dt = 1 us, 5 mm of shear) at one water content, w = 0.01, over its three
-# confining stresses. Its sample is the full paper run's (same preparation, same file) and its cases
+# One of Fig. 10's yield loci at the paper's scale: experiments/yield-loci.yaml's base, its paper
+# profile until 2026-12-21 (the 46 mm cell, 16,730 grains, dt = 1 us, 5 mm of shear) at one water
+# content, w = 0.01, over its three confining stresses. Its sample was the full paper run's until that
+# profile took the speed/accuracy study's savings (same preparation, same file) and its cases
 # are stored where the full run's cases of the same ids go (a full run reruns them: a stored case
 # counts only for the manifest that made it). Not part of the reproduction: run it with
 #   build/pendular run tests/bench/paper-yield-locus.yaml --profile paper --out DIR --jobs 2

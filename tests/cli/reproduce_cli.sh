@@ -44,6 +44,10 @@ for w in 0 0.01; do
 done
 grep -Eq "^\| speed.chosen_within \| (pass|fail) \| [0-9.e+-]+ \|" "$report/report.md" ||
   fail "the study's check gave no verdict: $(grep '^| speed.chosen_within |' "$report/report.md")"
+# The savings the profile takes, each with its cost in c, tau_m and mu (the test study chooses a 0.1 mm
+# output interval against its 0.05 mm reference).
+grep -Eq "^The savings this profile's manifests take, .*output interval 0.1 mm against 0.05 mm: c [+-][0-9.]+ %, tau_m [+-][0-9.]+ %, mu [+-][0-9.]+, [0-9.e+-]+ times cheaper" \
+  "$report/report.md" || fail "the report does not list the savings the profile takes: $(grep -i 'savings' "$report/report.md")"
 grep -q "^| table2.c_th | pass" "$report/report.md" || fail "no Table II verdict"
 # sigma two ways: against N/S alone the intercept is higher by about mu times the weight above the
 # shear plane over S, so with mu > 0 every c_load_only exceeds its c.
