@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include <omp.h>
 
@@ -186,12 +187,38 @@ struct ContactKernel {
 };
 
 template <class Model, bool UniformLaw, bool Periodic>
-PairOutcome contacts_in_range(const PairKernelInput& in, PairColumns& out, std::size_t begin, std::size_t end) {
+[[gnu::always_inline]] inline PairOutcome contact_loop(const PairKernelInput& in, PairColumns& out, std::size_t begin,
+                                                       std::size_t end) {
   const ContactKernel<Model, UniformLaw, Periodic> kernel(in, out);
   double worst_excess = -1.0, stretched = 0.0;
 #pragma omp simd reduction(max : worst_excess) reduction(+ : stretched)
   for (std::size_t p = begin; p < end; ++p) worst_excess = std::max(worst_excess, kernel(p, stretched));
   return {worst_excess, static_cast<std::size_t>(stretched)};
+}
+
+// The spring law's loops (dry and wet) compiled at their own preferred vector width
+// (PENDULAR_SPRING_VECTOR_WIDTH, engine/CMakeLists.txt): on an AMD EPYC they ran fastest with 512-bit
+// vectors while the viscous law's loop, the walls and the integration ran fastest with 256. The width
+// changes no bit: without contracted FMAs every width computes the same operations.
+#if defined(PENDULAR_SPRING_VECTOR_WIDTH) && !defined(__clang__)
+#define PENDULAR_STRINGIZE_(x) #x
+#define PENDULAR_STRINGIZE(x) PENDULAR_STRINGIZE_(x)
+#define PENDULAR_SPRING_LOOP [[gnu::target("prefer-vector-width=" PENDULAR_STRINGIZE(PENDULAR_SPRING_VECTOR_WIDTH))]]
+#else
+#define PENDULAR_SPRING_LOOP
+#endif
+template <class Model, bool UniformLaw, bool Periodic>
+PENDULAR_SPRING_LOOP PairOutcome spring_contact_loop(const PairKernelInput& in, PairColumns& out, std::size_t begin,
+                                                     std::size_t end) {
+  return contact_loop<Model, UniformLaw, Periodic>(in, out, begin, end);
+}
+
+template <class Model, bool UniformLaw, bool Periodic>
+PairOutcome contacts_in_range(const PairKernelInput& in, PairColumns& out, std::size_t begin, std::size_t end) {
+  if constexpr (std::is_same_v<typename Model::tangential_part, CoulombSpring>)
+    return spring_contact_loop<Model, UniformLaw, Periodic>(in, out, begin, end);
+  else
+    return contact_loop<Model, UniformLaw, Periodic>(in, out, begin, end);
 }
 
 // Each thread a static block through its own kernel: a kernel shared by the team is read through a

@@ -1,12 +1,13 @@
-# One of Fig. 10's yield loci at the paper's scale: experiments/yield-loci.yaml's base, its paper
-# profile until 2026-12-21 (the 46 mm cell, 16,730 grains, dt = 1 us, 5 mm of shear) at one water
-# content, w = 0.01, over its three confining stresses. Its sample was the full paper run's until that
-# profile took the speed/accuracy study's savings (same preparation, same file) and its cases
-# are stored where the full run's cases of the same ids go (a full run reruns them: a stored case
-# counts only for the manifest that made it). Not part of the reproduction: run it with
+# One of Fig. 10's yield loci at the paper's scale: experiments/yield-loci.yaml's paper profile (the
+# 46 mm cell, 16,730 grains, 5 mm of shear; prepared at dt = 2 us, sheared at 4 us and 40 mm/s) at one
+# water content, w = 0.01, over its three confining stresses. Its sample is the full paper run's (same
+# preparation, same file) and its cases are stored where the full run's cases of the same ids go (a
+# full run reruns them: a stored case counts only for the manifest that made it). Not part of the
+# reproduction: run it with
 #   build/pendular run tests/bench/paper-yield-locus.yaml --profile paper --out DIR --jobs 2
 #   build/pendular analyze DIR
-# (about an hour on two cores: one sample, three wet shears); tests/bench/README.md has what it gave.
+# (a few minutes on two cores: one sample, three wet shears). The run tests/bench/README.md quotes was
+# made when the paper profile was the base below (dt = 1 us, 20 mm/s; about an hour).
 experiment: yield-loci
 paper: "Fig. 10, one water content at full scale (workbench)"
 description: 3 shear runs at w = 0.01, the paper's cell
@@ -39,4 +40,6 @@ sweep:
   water_content: [0.01]
 checks: []
 profiles:
-  paper: {}
+  paper:                       # as experiments/yield-loci.yaml's paper profile
+    preparation: {time_step: 2 us}
+    shear: {time_step: 4 us, velocity: 40 mm/s}

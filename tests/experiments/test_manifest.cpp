@@ -103,7 +103,8 @@ TEST_CASE("a profile overrides only what it names", "[experiments]") {
   const Manifest quick = load_manifest(root / "experiments/stress-strain.yaml", "quick");
   CHECK(paper.preparation.geometry.diameter == Approx(46e-3));
   CHECK(quick.preparation.geometry.diameter == Approx(20e-3));
-  CHECK(quick.shear.velocity == paper.shear.velocity);
+  CHECK(quick.shear.velocity == Approx(20e-3));  // the base's: quick names no velocity
+  CHECK(paper.shear.velocity == Approx(40e-3));  // the paper profile names its own
   CHECK(expand_cases(paper).size() == 2);
   CHECK(expand_cases(paper)[1].id == "sigma-300Pa_w-0.01");
 }

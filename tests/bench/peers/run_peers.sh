@@ -8,13 +8,16 @@
 # shared machine the noise only ever slows a run down, so the best of interleaved rounds is each
 # code's speed under the same conditions. PIN=N runs every code on core N alone (taskset): this VM's
 # cores run at unequal, changing speeds, so unpinned rounds may set one code on the slower core.
+# PENDULAR=PATH times another pendular binary (default build/pendular), e.g. a build configured with
+# -DPENDULAR_VECTOR_WIDTH=256.
 set -euo pipefail
 cd "$(dirname "$0")/../../.."
 steps=${STEPS:-5000}
 rounds=${ROUNDS:-3}
 pin=()
 [ -z "${PIN:-}" ] || pin=(taskset -c "$PIN")
-[ -x build/pendular ] || scripts/build.sh
+pendular=${PENDULAR:-build/pendular}
+[ -n "${PENDULAR:-}" ] || [ -x build/pendular ] || scripts/build.sh
 peers=${PEERS:-lammps yade}
 need=""
 [[ $peers == *lammps* ]] && ! command -v lmp > /dev/null && need="$need lammps"
@@ -24,13 +27,13 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 field() { echo "$1" | sed "s/.*\"$2\": \([0-9.e+-]*\).*/\1/"; }
 better() { awk -v a="$1" -v b="$2" 'BEGIN {print (b > a) ? b : a}'; }
-build/pendular bench --threads 1 --steps 10 --json --export-bed "$work/bed.data" > /dev/null
+"$pendular" bench --threads 1 --steps 10 --json --cache-dir build/bench-cache --export-bed "$work/bed.data" > /dev/null
 ours_rate=0 ours_viscous_rate=0 ours_wet_rate=0 lammps_best=0 lammps_history_best=0 yade_dry_best=0 yade_wet_best=0 bonds=""
 for round in $(seq "$rounds"); do
   echo "round $round of $rounds"
-  ours=$("${pin[@]}" build/pendular bench --threads 1 --steps "$steps" --json --tangential spring)
-  ours_viscous=$("${pin[@]}" build/pendular bench --threads 1 --steps "$steps" --json --tangential viscous)
-  ours_wet=$("${pin[@]}" build/pendular bench --threads 1 --steps "$steps" --json --wet)
+  ours=$("${pin[@]}" "$pendular" bench --threads 1 --steps "$steps" --json --cache-dir build/bench-cache --tangential spring)
+  ours_viscous=$("${pin[@]}" "$pendular" bench --threads 1 --steps "$steps" --json --cache-dir build/bench-cache --tangential viscous)
+  ours_wet=$("${pin[@]}" "$pendular" bench --threads 1 --steps "$steps" --json --cache-dir build/bench-cache --wet)
   bonds=$(field "$ours_wet" bonds_per_particle)
   echo "  pendular (1 thread, skin 2.6e-5 m): dry spring $(field "$ours" particle_steps_per_s), dry viscous $(field "$ours_viscous" particle_steps_per_s), wet spring $(field "$ours_wet" particle_steps_per_s) particle-steps/s (w = 0.01, $bonds bonds per grain)"
   ours_rate=$(better "$ours_rate" "$(field "$ours" particle_steps_per_s)")
