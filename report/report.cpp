@@ -366,9 +366,7 @@ std::optional<Section> study_section(const std::optional<StudyAnalysis>& study, 
   std::string savings;
   for (const auto& p : study->points) {
     if (!p.chosen || p.reference || std::isnan(p.error)) continue;
-    const StudyPoint* ref = nullptr;
-    for (const auto& q : study->points)
-      if (q.knob_index == p.knob_index && q.reference) ref = &q;
+    const StudyPoint* ref = knob_reference(study->points, p);
     savings += std::string(savings.empty() ? "" : "; ") + p.knob + " " + p.value + " against " + ref->value + ": c " +
                report::percent(p.cohesion_change) + ", tau_m " + report::percent(p.tau_change) + ", mu " +
                report::signed_fixed(p.friction_change, 3) + ", " + num(ref->cost_seconds / p.cost_seconds, 2) +

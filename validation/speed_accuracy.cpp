@@ -37,6 +37,12 @@ std::vector<bool> pareto_front(const std::vector<double>& cost, const std::vecto
   return front;
 }
 
+const StudyPoint* knob_reference(const std::vector<StudyPoint>& points, const StudyPoint& point) {
+  for (const auto& q : points)
+    if (q.knob_index == point.knob_index && q.reference) return &q;
+  return nullptr;
+}
+
 std::optional<StudyAnalysis> analyze_study(const std::filesystem::path& dir, const StudyTolerances& tolerances) {
   const auto index = dir / store::study_index_file;
   if (!std::filesystem::exists(index)) return std::nullopt;
@@ -113,9 +119,7 @@ std::optional<StudyAnalysis> analyze_study(const std::filesystem::path& dir, con
   });
   std::vector<double> cost, error;
   for (auto& p : out.points) {
-    const StudyPoint* ref = nullptr;
-    for (const auto& q : out.points)
-      if (q.knob_index == p.knob_index && q.reference) ref = &q;
+    const StudyPoint* ref = knob_reference(out.points, p);
     if (!ref) {
       p.error = NAN;  // the reference scene failed: nothing to compare with
       continue;

@@ -39,6 +39,9 @@ struct StudyAnalysis {
   std::vector<std::string> skipped;  // scenes that could not be reduced, with why
 };
 
+// The reference scene of the point's knob (its first value), or null when that scene did not run.
+const StudyPoint* knob_reference(const std::vector<StudyPoint>& points, const StudyPoint& point);
+
 // Null when the study has not run (no study.h5 under `study_directory`).
 std::optional<StudyAnalysis> analyze_study(const std::filesystem::path& study_directory,
                                            const StudyTolerances& tolerances);
