@@ -80,7 +80,7 @@ int run_plan(const PlanOptions& o) {
                last.experiment, last.label,
                last.needs >= 0 ? " after " + plan.jobs[std::size_t(last.needs)].label : std::string());
   }
-  std::vector<double> weights;  // reproduce --mpi deals by the estimates, as here
+  std::vector<double> weights;  // the deal reproduce --mpi makes from scratch (it weighs a stored job 0)
   for (const PlannedJob& job : plan.jobs) weights.push_back(job.work);
   fmt::print(
       "\n| cores | one process, s | reproduce --mpi (one core a rank), s | one run --mpi a manifest after another, s "

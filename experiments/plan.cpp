@@ -157,6 +157,12 @@ struct RateSums {
   }
 };
 
+// The cores or ranks a schedule needs of `asked`: at least one, and no more than `useful` (beyond one
+// a job, or one a deal, they get nothing: a million cores cost nothing to simulate).
+std::size_t used_units(int asked, std::size_t useful) {
+  return std::min(static_cast<std::size_t>(std::max(asked, 1)), std::max<std::size_t>(useful, 1));
+}
+
 // Each job's seconds plus the longest chain of jobs waiting on it (a case waits only for its sample).
 std::vector<double> remaining_chain(const WorkPlan& plan) {
   std::vector<double> chain(plan.jobs.size());
@@ -240,8 +246,7 @@ double one_process_seconds(const WorkPlan& plan, int cores) {
   const std::size_t n = plan.jobs.size();
   const std::vector<double> chain = remaining_chain(plan);
   constexpr double unscheduled = std::numeric_limits<double>::infinity();
-  // A core beyond one a job never gets one: the simulation needs no more (a million cores cost nothing).
-  const std::size_t used = std::min(static_cast<std::size_t>(std::max(cores, 1)), std::max<std::size_t>(n, 1));
+  const std::size_t used = used_units(cores, n);
   std::vector<double> finish(n, unscheduled), core_free(used, 0.0);
   double end = 0.0;
   for (std::size_t placed = 0; placed < n;) {
@@ -276,7 +281,7 @@ double mpi_seconds(const WorkPlan& plan, int ranks) {
   // Ranks beyond the largest deal index get nothing: deal % ranks is the deal itself there.
   std::size_t deals = 1;
   for (const PlannedJob& job : plan.jobs) deals = std::max(deals, job.deal + 1);
-  const auto r = std::min(static_cast<std::size_t>(std::max(ranks, 1)), deals);
+  const std::size_t r = used_units(ranks, deals);
   double wall = 0.0;
   for (std::size_t phase = 0; phase < plan.phases.size(); ++phase) {
     for (const bool samples : {true, false}) {  // the samples, a barrier, then the cases
@@ -291,7 +296,7 @@ double mpi_seconds(const WorkPlan& plan, int ranks) {
 
 std::vector<int> assign_ranks(const WorkPlan& plan, const std::vector<double>& weights, int ranks) {
   // Ranks beyond one a job get none (the lightest is always among the first): the deal is the same.
-  const auto r = std::min(static_cast<std::size_t>(std::max(ranks, 1)), std::max<std::size_t>(plan.jobs.size(), 1));
+  const std::size_t r = used_units(ranks, plan.jobs.size());
   std::vector<int> rank_of(plan.jobs.size(), 0);
   for (const bool samples : {true, false}) {  // two deals: all samples are ready before any case starts
     std::vector<std::size_t> order;
@@ -310,7 +315,7 @@ std::vector<int> assign_ranks(const WorkPlan& plan, const std::vector<double>& w
 }
 
 double mpi_queue_seconds(const WorkPlan& plan, const std::vector<int>& rank_of, int ranks) {
-  const auto r = std::min(static_cast<std::size_t>(std::max(ranks, 1)), std::max<std::size_t>(plan.jobs.size(), 1));
+  const std::size_t r = used_units(ranks, plan.jobs.size());
   double wall = 0.0;
   for (const bool samples : {true, false}) {
     std::vector<double> busy(r, 0.0);
