@@ -6,9 +6,11 @@
 #include <fmt/core.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <numeric>
 #include <thread>
 #include <tuple>
 
@@ -166,6 +168,10 @@ double root_between(F&& f, double a, double b, double fa, double fb, double tole
   for (int k = 0; k < 100 && std::abs(b - a) > tolerance * (std::abs(a) + std::abs(b) + 1e-300); ++k) {
     double c = (a * fb - b * fa) / (fb - fa);
     if (!(c > std::min(a, b) && c < std::max(a, b)) || k % 8 == 7) c = 0.5 * (a + b);
+    // At least half the tolerance inside: next to an end whose f is nearly 0 a step would land on it
+    // again and again without shrinking the bracket.
+    const double least = 0.5 * tolerance * (std::abs(a) + std::abs(b) + 1e-300);
+    c = std::clamp(c, std::min(a, b) + least, std::max(a, b) - least);
     const double fc = f(c);
     if (fc == 0) return c;
     if ((fc < 0) == (fb < 0)) {
@@ -454,6 +460,9 @@ std::optional<Bridge> solve(const Spheres& spheres, double volume, double surfac
   if (!found) return std::nullopt;
   const auto shot = solve_pressure(g, found->first, found->second, accuracy.steps_per_chord, true);
   if (!shot) return std::nullopt;
+  // A bridge that misses the volume is none: close to rupture the window search can lose branch a
+  // before it meets branch b, and a volume between their ends has no meniscus the search can reach.
+  if (!(std::abs(shot->volume * length * length * length / volume - 1) < 1e-6)) return std::nullopt;
   return to_bridge(found->first, *shot, length, surface_tension);
 }
 
@@ -531,12 +540,20 @@ std::vector<ErrorMapPoint> error_map(const ErrorMapGrid& grid, int threads, cons
       results[line_index].push_back(point);
     }
   };
-  // Each thread takes every n-th line: the lines are independent, so the map does not depend on n.
+  // The lines are independent, so the map does not depend on the threads. Each thread takes the next
+  // line of a queue, the costliest first: above a contact angle of 0 every meniscus needs a search for
+  // its largest angle, and the rupture search can meet a jump in the smallest volume that it bisects.
+  std::vector<std::size_t> queue(lines.size());
+  std::iota(queue.begin(), queue.end(), std::size_t{0});
+  std::stable_sort(queue.begin(), queue.end(), [&](std::size_t a, std::size_t b) {
+    return std::pair{lines[a].theta, lines[a].volume} > std::pair{lines[b].theta, lines[b].volume};
+  });
+  std::atomic<std::size_t> next{0};
   const int n = std::max(1, std::min<int>(threads, static_cast<int>(lines.size())));
   std::vector<std::thread> pool;
   for (int t = 0; t < n; ++t)
-    pool.emplace_back([&, t] {
-      for (std::size_t k = static_cast<std::size_t>(t); k < lines.size(); k += static_cast<std::size_t>(n)) work(k);
+    pool.emplace_back([&] {
+      for (std::size_t k = next++; k < queue.size(); k = next++) work(queue[k]);
     });
   for (auto& thread : pool) thread.join();
   std::vector<ErrorMapPoint> out;
@@ -545,7 +562,7 @@ std::vector<ErrorMapPoint> error_map(const ErrorMapGrid& grid, int threads, cons
 }
 
 std::string grid_key(const ErrorMapGrid& grid, const Accuracy& accuracy) {
-  std::string key = fmt::format("young-laplace map v1; steps per chord {}", accuracy.steps_per_chord);
+  std::string key = fmt::format("young-laplace map v2; steps per chord {}", accuracy.steps_per_chord);
   const auto list = [&key](const char* name, const std::vector<double>& values) {
     key += fmt::format("; {}", name);
     for (const double v : values) key += fmt::format(" {:.17g}", v);

@@ -34,7 +34,8 @@ struct Bridge {
 };
 
 // The bridge of a given volume at the sphere pair's gap, or nothing when no stable pendular bridge of
-// that volume exists there (beyond rupture). Surface tension in N/m scales the force and pressure.
+// that volume exists there (beyond rupture) or the search reaches none that holds the volume to 1e-6
+// (close to rupture, docs/capillary-reference.md). Surface tension in N/m scales the force and pressure.
 std::optional<Bridge> solve(const Spheres& spheres, double volume, double surface_tension,
                             const Accuracy& accuracy = {});
 

@@ -119,6 +119,23 @@ TEST_CASE("Young-Laplace: the toroidal (circle) meniscus is close, and meets it 
       }
 }
 
+// Close to rupture the search can lose branch a before it meets branch b (docs/capillary-reference.md);
+// these three lost it, and the bridges they returned held 4 %, 5 % and 18 % less liquid than asked.
+TEST_CASE("Young-Laplace: a bridge holds the volume asked for or is none, close to rupture too",
+          "[validation][young-laplace][lab]") {
+  struct Line {
+    double ratio, volume, contact_angle;
+  };
+  for (const Line line : {Line{1, 1e-2, 0}, Line{1, 1e-1, 0}, Line{1, 1e-2, 40.0 * pi / 180}}) {
+    Spheres spheres{1.0 / line.ratio, 1.0, 0.0, line.contact_angle};
+    const double rupture = rupture_gap(spheres, line.volume);
+    REQUIRE(std::isfinite(rupture));
+    spheres.gap = 0.95 * rupture;
+    if (const auto bridge = solve(spheres, line.volume, 1.0))
+      CHECK(bridge->volume == Approx(line.volume).epsilon(1e-6));
+  }
+}
+
 TEST_CASE("Young-Laplace: no bridge past its rupture distance, one just short of it",
           "[validation][young-laplace][lab]") {
   const Spheres spheres{1.0, 1.0, 0.0, 0.0};
