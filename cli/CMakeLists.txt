@@ -12,6 +12,7 @@ add_executable(pendular
   render_command.cpp
   plan_command.cpp
   mpi_session.cpp
+  openmp_wait.cpp
 )
 target_link_libraries(pendular PRIVATE pendular_experiments pendular_report pendular_validation pendular_render pendular_engine CLI11::CLI11 fmt::fmt
   pendular_warnings)

@@ -10,6 +10,7 @@
 
 #include "cli/bed_cache.hpp"
 #include "cli/commands.hpp"
+#include "cli/openmp_wait.hpp"
 #include "cli/progress.hpp"
 #include "engine/observables.hpp"
 #include "engine/scenes/standard_bed.hpp"
@@ -120,16 +121,17 @@ int run_bench(const BenchOptions& options) {
         "{{\"particle_steps_per_s\": {:.6g}, \"particles\": {}, \"steps\": {}, \"threads\": {}, "
         "\"contacts_per_particle\": {:.4f}, \"seconds\": {:.4f}, \"neighbor_share\": {:.4f}, \"force_share\": {:.4f}, "
         "\"integration_share\": {:.4f}, \"rebuilds\": {}, \"time_step_s\": {:g}, \"wet\": {}, "
-        "\"water_content\": {:g}, \"bonds_per_particle\": {:.4f}, \"tangential\": \"{}\"}}\n",
+        "\"water_content\": {:g}, \"bonds_per_particle\": {:.4f}, \"tangential\": \"{}\", \"openmp_wait\": \"{}\"}}\n",
         throughput, options.particles, options.steps, threads, contacts, seconds, t.neighbors / phases,
         t.forces / phases, t.integration / phases, rebuilds, spec.time_step, options.wet,
-        options.wet ? options.water_content : 0.0, bond_counts(simulation).z(), options.tangential);
+        options.wet ? options.water_content : 0.0, bond_counts(simulation).z(), options.tangential,
+        openmp_wait_setting());
   } else {
     fmt::print(
         "pendular bench: {} grains (standard settled bed, {}, {} tangential law), {} steps at dt = {:g} s, {} "
-        "thread(s)\n",
+        "thread(s) ({})\n",
         options.particles, options.wet ? fmt::format("wet, w = {:g}", options.water_content) : "dry",
-        options.tangential, options.steps, spec.time_step, threads);
+        options.tangential, options.steps, spec.time_step, threads, openmp_wait_setting());
     if (options.wet)
       fmt::print("  liquid bonds per particle : {:.2f} at the start ({} bonds), {:.2f} at the end\n",
                  attribution.coordination, attribution.bonds, bond_counts(simulation).z());

@@ -5,10 +5,12 @@
 #include <exception>
 
 #include "cli/commands.hpp"
+#include "cli/openmp_wait.hpp"
 #include "config/config.hpp"
 #include "engine/simulation.hpp"
 
 int main(int argc, char** argv) {
+  pendular::cli::choose_openmp_spin(argv);
   CLI::App app{"pendular: wet granular shear tests after Richefeu, El Youssoufi & Radjai, PRE 73, 051304 (2006)"};
   app.require_subcommand(1);
   // Every option shows its default in --help, read from the value it is bound to (never retyped).

@@ -25,7 +25,11 @@ Scene make_standard_bed(const StandardBedSpec& spec, bool place_grains) {
   std::transform(diameters.begin(), diameters.end(), radii.begin(), [](double d) { return 0.5 * d; });
 
   const double solid_volume = static_cast<double>(spec.particles) * spec.mix.mean_grain_volume();
-  const double height = solid_volume / (spec.placement_solid_fraction * spec.box_side * spec.box_side);
+  // At least two of the largest grains high: a few hundred grains spread over the box at the
+  // placement's solid fraction would make a layer thinner than one grain, with no room to place them.
+  const double largest = *std::max_element(diameters.begin(), diameters.end());
+  const double height =
+      std::max(solid_volume / (spec.placement_solid_fraction * spec.box_side * spec.box_side), 2.0 * largest);
   PlacementRegion region;
   region.box = {Vec3::Zero(), Vec3(spec.box_side, spec.box_side, height)};
   const auto centers = place_without_overlap(radii, region, spec.seed + 1);

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # `pendular run` as a user drives it: a tiny manifest runs, its file opens with h5dump, a second run
-# reuses the finished case, and a bad manifest is refused with exit code 2 naming file, line and key.
+# reuses the finished case, and a bad manifest is refused with exit code 2 naming file, line and key;
+# `bench` keeps the OpenMP wait setting a user gives and chooses a short spin otherwise.
 set -u
 program=$1
 source_dir=$2
@@ -55,4 +56,13 @@ grep -q "sigma-300Pa_w-0.01.h5 was made from other inputs (manifest or card chan
   || fail "the stale case was not run again: $(tail -2 "$out/log3")"
 grep -q "1 case(s) run (0 resumed), 0 reused" "$out/log3" || fail "unexpected summary: $(tail -1 "$out/log3")"
 "$program" validate "$out/results" --manifest "$out/tree/tests/lab/tiny-shear.yaml" > /dev/null || fail "the rerun case does not validate against its manifest"
+
+# The OpenMP wait: with no variable set the program starts again with GOMP_SPINCOUNT=1000 (libgomp's
+# default spin makes two threads 3-4x slower beside another program, tests/bench/README.md); a
+# user's own setting is kept. A bed of 500 grains: the box's layer is at least two grains high.
+bench=$(env -u GOMP_SPINCOUNT -u OMP_WAIT_POLICY "$program" bench --particles 500 --steps 2 --json --cache-dir "$out/beds" 2> /dev/null) \
+  || fail "bench on 500 grains exited $?"
+case "$bench" in *'"openmp_wait": "GOMP_SPINCOUNT=1000"'*) ;; *) fail "no spin chosen: $bench" ;; esac
+bench=$(env -u GOMP_SPINCOUNT OMP_WAIT_POLICY=passive "$program" bench --particles 500 --steps 2 --json --cache-dir "$out/beds" 2> /dev/null)
+case "$bench" in *'"openmp_wait": "OMP_WAIT_POLICY=passive"'*) ;; *) fail "the user's wait policy was not kept: $bench" ;; esac
 echo "run CLI: all checks passed"
