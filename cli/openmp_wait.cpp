@@ -10,8 +10,11 @@ void choose_openmp_spin(char** argv) {
   if (std::getenv("OMP_WAIT_POLICY") || std::getenv("GOMP_SPINCOUNT")) return;
   // libgomp reads its environment once, in its constructor, before main runs: the program starts
   // again with the variable set (the set variable keeps it from doing so twice). Should the start
-  // fail, it goes on with libgomp's default.
-  if (setenv("GOMP_SPINCOUNT", default_openmp_spin_count, 0) == 0) execv("/proc/self/exe", argv);
+  // fail, it goes on with libgomp's default, and the variable goes so as not to claim otherwise.
+  if (setenv("GOMP_SPINCOUNT", default_openmp_spin_count, 0) == 0) {
+    execv("/proc/self/exe", argv);
+    unsetenv("GOMP_SPINCOUNT");
+  }
 }
 
 std::string openmp_wait_setting() {

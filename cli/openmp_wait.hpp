@@ -1,6 +1,6 @@
 #pragma once
 // How long the OpenMP threads of a case spin at a barrier before they sleep. libgomp's default spin
-// lets a case on two threads lose 3 to 4 times its speed when another program holds one of the cores
+// lets a case on two threads run 2 to 4 times slower than one thread when another program holds a core
 // (each thread waits out its partner's whole time slice spinning); build/pendular shortens the spin
 // unless the user chose a wait policy (tests/bench/README.md, "Two threads beside another program").
 #include <string>

@@ -58,7 +58,7 @@ grep -q "1 case(s) run (0 resumed), 0 reused" "$out/log3" || fail "unexpected su
 "$program" validate "$out/results" --manifest "$out/tree/tests/lab/tiny-shear.yaml" > /dev/null || fail "the rerun case does not validate against its manifest"
 
 # The OpenMP wait: with no variable set the program starts again with GOMP_SPINCOUNT=1000 (libgomp's
-# default spin makes two threads 3-4x slower beside another program, tests/bench/README.md); a
+# default spin makes two threads 2-4x slower than one beside another program, tests/bench/README.md); a
 # user's own setting is kept. A bed of 500 grains: the box's layer is at least two grains high.
 bench=$(env -u GOMP_SPINCOUNT -u OMP_WAIT_POLICY "$program" bench --particles 500 --steps 2 --json --cache-dir "$out/beds" 2> /dev/null) \
   || fail "bench on 500 grains exited $?"
