@@ -130,6 +130,8 @@ TEST_CASE("Young-Laplace: a bridge holds the volume asked for or is none, close 
     Spheres spheres{1.0 / line.ratio, 1.0, 0.0, line.contact_angle};
     const double rupture = rupture_gap(spheres, line.volume);
     REQUIRE(std::isfinite(rupture));
+    spheres.gap = 0.75 * rupture;  // the line itself is solved: only the point near rupture may lack a bridge
+    REQUIRE(solve(spheres, line.volume, 1.0));
     spheres.gap = 0.95 * rupture;
     if (const auto bridge = solve(spheres, line.volume, 1.0))
       CHECK(bridge->volume == Approx(line.volume).epsilon(1e-6));

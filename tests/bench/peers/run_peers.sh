@@ -27,13 +27,14 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 field() { echo "$1" | sed "s/.*\"$2\": \([0-9.e+-]*\).*/\1/"; }
 better() { awk -v a="$1" -v b="$2" 'BEGIN {print (b > a) ? b : a}'; }
-"$pendular" bench --threads 1 --steps 10 --json --cache-dir build/bench-cache --export-bed "$work/bed.data" > /dev/null
+ours_bench=("$pendular" bench --threads 1 --json --cache-dir build/bench-cache)
+"${ours_bench[@]}" --steps 10 --export-bed "$work/bed.data" > /dev/null
 ours_rate=0 ours_viscous_rate=0 ours_wet_rate=0 lammps_best=0 lammps_history_best=0 yade_dry_best=0 yade_wet_best=0 bonds=""
 for round in $(seq "$rounds"); do
   echo "round $round of $rounds"
-  ours=$("${pin[@]}" "$pendular" bench --threads 1 --steps "$steps" --json --cache-dir build/bench-cache --tangential spring)
-  ours_viscous=$("${pin[@]}" "$pendular" bench --threads 1 --steps "$steps" --json --cache-dir build/bench-cache --tangential viscous)
-  ours_wet=$("${pin[@]}" "$pendular" bench --threads 1 --steps "$steps" --json --cache-dir build/bench-cache --wet)
+  ours=$("${pin[@]}" "${ours_bench[@]}" --steps "$steps" --tangential spring)
+  ours_viscous=$("${pin[@]}" "${ours_bench[@]}" --steps "$steps" --tangential viscous)
+  ours_wet=$("${pin[@]}" "${ours_bench[@]}" --steps "$steps" --wet)
   bonds=$(field "$ours_wet" bonds_per_particle)
   echo "  pendular (1 thread, skin 2.6e-5 m): dry spring $(field "$ours" particle_steps_per_s), dry viscous $(field "$ours_viscous" particle_steps_per_s), wet spring $(field "$ours_wet" particle_steps_per_s) particle-steps/s (w = 0.01, $bonds bonds per grain)"
   ours_rate=$(better "$ours_rate" "$(field "$ours" particle_steps_per_s)")
