@@ -395,7 +395,13 @@ struct Family {
     const double upper = last < top ? at(last + 1) : at(last);
     const auto [fold_a, least_a] = least(Branch::a, closing, upper);
     const double at_closing = volume(closing, Branch::a);
-    if (least_a < at_closing) {  // branch a's volume turns up again before it closes
+    // Coming down from the largest bridge, the family's first minimum is the fold. One inside the
+    // interval, clear of `closing` by a hundredth of it, is branch a's own; one at `closing` is the
+    // volume still falling into branch b. The volumes there do not decide: within a few 1e-4 rad of
+    // the window's edge the search can meet a meniscus of another family, with far less liquid or a
+    // little more (one moved a theta > 0 rupture distance by 46 %, docs/capillary-reference.md).
+    const double margin = 1e-2 * (upper - closing);
+    if (fold_a > closing + margin && fold_a < upper - margin) {  // branch a's volume turns up again before it closes
       fold = low_a = fold_a, smallest = least_a, fold_branch = Branch::a;
       return;
     }
@@ -562,7 +568,7 @@ std::vector<ErrorMapPoint> error_map(const ErrorMapGrid& grid, int threads, cons
 }
 
 std::string grid_key(const ErrorMapGrid& grid, const Accuracy& accuracy) {
-  std::string key = fmt::format("young-laplace map v2; steps per chord {}", accuracy.steps_per_chord);
+  std::string key = fmt::format("young-laplace map v3; steps per chord {}", accuracy.steps_per_chord);
   const auto list = [&key](const char* name, const std::vector<double>& values) {
     key += fmt::format("; {}", name);
     for (const double v : values) key += fmt::format(" {:.17g}", v);

@@ -144,6 +144,15 @@ TEST_CASE("Young-Laplace: no bridge past its rupture distance, one just short of
   const double rupture = rupture_gap(spheres, 1e-3);
   CHECK(solve(Spheres{1.0, 1.0, 0.98 * rupture, 0.0}, 1e-3, 1.0));
   CHECK_FALSE(solve(Spheres{1.0, 1.0, 1.02 * rupture, 0.0}, 1e-3, 1.0));
+  // Unequal spheres at 40 degrees, where the fold lies on branch a: the volume at a window's edge
+  // once took the fold past it and put the rupture distance at 0.4686, 2.3 % too far (the smallest
+  // volume, solved every 0.005 of gap, crosses 0.05 between 0.455 and 0.460).
+  const double theta = 40.0 * pi / 180, r1 = 1.0 / 1.5;
+  const double unequal = rupture_gap(Spheres{r1, 1.0, 0.0, theta}, 0.05);
+  CHECK(unequal > 0.455);
+  CHECK(unequal < 0.460);
+  CHECK(solve(Spheres{r1, 1.0, 0.99 * unequal, theta}, 0.05, 1.0));
+  CHECK_FALSE(solve(Spheres{r1, 1.0, 1.01 * unequal, theta}, 0.05, 1.0));
 }
 
 TEST_CASE("Young-Laplace: rupture distances against Willett's and Lian's expressions",
