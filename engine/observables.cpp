@@ -18,23 +18,30 @@ void for_each_touching_pair(const Simulation& simulation, Visit&& visit) {
 }
 }  // namespace
 
-EnergyBudget energy_budget(const Simulation& simulation) {
+EnergyBudget kinetic_energies(const Simulation& simulation) {
   const auto& particles = simulation.particles();
   EnergyBudget e;
-  const Vec3 g = simulation.settings().gravity;
   for (std::size_t i = 0; i < particles.size(); ++i) {
     e.translational += 0.5 * particles.mass[i] * particles.velocity[i].squaredNorm();
     e.rotational += 0.5 * particles.inertia[i] * particles.spin[i].squaredNorm();
-    e.gravitational -= particles.mass[i] * g.dot(particles.position[i]);
   }
+  for (const auto& wall : simulation.walls())
+    if (wall.drive == WallDrive::force_controlled)
+      e.walls += 0.5 * wall.mass * wall.normal_velocity * wall.normal_velocity;
+  return e;
+}
+
+EnergyBudget energy_budget(const Simulation& simulation) {
+  const auto& particles = simulation.particles();
+  EnergyBudget e = kinetic_energies(simulation);
+  const Vec3 g = simulation.settings().gravity;
+  for (std::size_t i = 0; i < particles.size(); ++i)
+    e.gravitational -= particles.mass[i] * g.dot(particles.position[i]);
   const auto& table = simulation.interactions();
   for_each_touching_pair(simulation, [&](Index i, Index j, double overlap) {
     const double k = table.between(particles.material[i], particles.material[j]).normal_stiffness;
     e.elastic += 0.5 * k * overlap * overlap;
   });
-  for (const auto& wall : simulation.walls())
-    if (wall.drive == WallDrive::force_controlled)
-      e.walls += 0.5 * wall.mass * wall.normal_velocity * wall.normal_velocity;
   for (const auto& wall : simulation.walls())
     for (std::size_t i = 0; i < particles.size(); ++i) {
       const double overlap = particles.radius[i] - wall_proximity(wall, particles.position[i]).distance;

@@ -15,6 +15,9 @@ struct EnergyBudget {
 };
 
 EnergyBudget energy_budget(const Simulation& simulation);
+// The kinetic terms alone (translational, rotational, walls; the others 0), the same sums as
+// energy_budget's without its pass over the contacts: what the run's records and rest checks read.
+EnergyBudget kinetic_energies(const Simulation& simulation);
 
 // Touching grain pairs (delta_n < 0) per grain: 2 x contacts / grains.
 double contacts_per_particle(const Simulation& simulation);

@@ -16,7 +16,7 @@ double kinetic_energy_ratio(const Simulation& simulation) {
   // Translation (grains and lid) alone: with no twisting resistance a grain resting on one contact
   // can spin about that contact's normal indefinitely without moving the packing (seen with the spring
   // law: 11.7 rad/s about z on the floor, the ratio stuck at 1.34e-5 while every velocity decayed).
-  const EnergyBudget energy = energy_budget(simulation);
+  const EnergyBudget energy = kinetic_energies(simulation);
   return (energy.translational + energy.walls) / (weight * mean_diameter);
 }
 

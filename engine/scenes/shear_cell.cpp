@@ -399,7 +399,7 @@ ShearSummary run_shear(const PreparedSample& sample, const PreparationSpec& prep
       r.lid_stress = stresses.lid;
       r.lid_height = lid_height_of(sim);
       r.solid_fraction = volume / (area * r.lid_height);
-      r.kinetic_energy = energy_budget(sim).kinetic();
+      r.kinetic_energy = kinetic_energies(sim).kinetic();
       const BondCounts counts = bond_counts(sim);
       r.z_contact_compressive = counts.z_contact_compressive;
       r.z_contact_tensile = counts.z_contact_tensile;
