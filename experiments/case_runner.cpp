@@ -20,12 +20,8 @@ std::filesystem::path case_file(const Manifest& manifest, const ShearCase& shear
 }
 
 namespace run {
-namespace {
 
-// A stored case (or checkpoint) counts only if it was made from these very inputs: what of the
-// resolved manifest shapes a case (case_inputs: not its wording, checks or sweep lists), the
-// material card's text, and for a finished case its own stress and water content. One made from
-// others is run again, never reused.
+// case_inputs: what of the resolved manifest shapes a case, not its wording, checks or sweep lists.
 bool made_from_same_inputs(const store::File& h5, const Manifest& manifest, const ShearCase& c) {
   if (!h5.has_attribute("manifest_resolved") ||
       case_inputs(h5.string_attribute("manifest_resolved")) != manifest.case_inputs_yaml ||
@@ -36,6 +32,8 @@ bool made_from_same_inputs(const store::File& h5, const Manifest& manifest, cons
     if (h5.has_attribute(key) && h5.double_attribute(key) != value) return false;
   return true;
 }
+
+namespace {
 
 // The snapshot a case keeps at `distance`: every grain, and the pairs that touch or hold a bond.
 store::Snapshot take_snapshot(const Simulation& sim, double distance) {

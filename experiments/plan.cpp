@@ -10,6 +10,7 @@
 
 #include <fmt/core.h>
 
+#include "experiments/case_runner.hpp"
 #include "experiments/orchestrator.hpp"
 #include "store/case_layout.hpp"
 #include "store/experiment_layouts.hpp"
@@ -64,8 +65,20 @@ class PlanBuilder {
         for (std::size_t k = 0; k < cases.size(); ++k) {
           const auto file = case_file(m, cases[k], out_);
           if (known(file) >= 0) continue;  // stored by an earlier manifest: it serves this one
-          remember(file, PlannedJob{m.experiment, cases[k].id, file, false, work, grains, m.shear.time_step,
-                                    samples.at(cases[k].water_content), phase_, k});
+          PlannedJob job{m.experiment,
+                         cases[k].id,
+                         file,
+                         false,
+                         work,
+                         grains,
+                         m.shear.time_step,
+                         samples.at(cases[k].water_content),
+                         phase_,
+                         k};
+          job.made_from_inputs = [m, c = cases[k]](const store::File& h5) {
+            return run::made_from_same_inputs(h5, m, c);
+          };
+          remember(file, std::move(job));
         }
         return;
       }
@@ -133,7 +146,9 @@ std::optional<Recorded> recorded(const PlannedJob& job) {
   std::error_code ec;
   if (job.file.empty() || !std::filesystem::is_regular_file(job.file, ec)) return std::nullopt;
   try {
-    return recorded(job, store::File::open(job.file));
+    const store::File file = store::File::open(job.file);
+    if (job.made_from_inputs && !job.made_from_inputs(file)) return std::nullopt;  // stale: run again
+    return recorded(job, file);
   } catch (const std::exception&) {
     // Not a readable result (a foreign or damaged file): it tells nothing of the cost.
   }

@@ -5,12 +5,16 @@
 // each one's samples, then its cases, dealt round-robin). README, "Planning a run".
 #include <cstddef>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "config/manifest.hpp"
 
 namespace pendular {
+namespace store {
+class File;
+}
 
 struct PlannedJob {
   std::string experiment;      // the manifest's experiment id (a study's scene: "<study>/<slug>")
@@ -25,6 +29,9 @@ struct PlannedJob {
   std::size_t deal = 0;       // its index among its phase's samples, or its cases: --mpi gives it to rank deal % ranks
   double seconds = 0;         // measured (calibrate_plan) or estimated from a rate
   bool measured = false;
+  // For a case: whether a stored file was made from its inputs (one made from others is run again, so
+  // its recorded cost is not this job's). Unset: any stored file is this job's (samples: by name).
+  std::function<bool(const store::File&)> made_from_inputs = nullptr;
 };
 
 struct WorkPlan {

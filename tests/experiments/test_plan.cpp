@@ -2,6 +2,7 @@
 #include <filesystem>
 
 #include "experiments/plan.hpp"
+#include "store/hdf5_file.hpp"
 
 using namespace pendular;
 
@@ -101,4 +102,47 @@ TEST_CASE("plan: a manifest's samples and cases, each stored file once, timed at
     CHECK(j.seconds == Approx(j.work * (j.sample ? 1e-6 : 0.5e-6)));
   }
   CHECK(measured_rates(out).cases_measured == 0);
+}
+
+TEST_CASE("plan: a stored case counts at its recorded cost only if made from the case's inputs", "[plan]") {
+  const Manifest loci = load_manifest(root / "experiments/yield-loci.yaml", "test");
+  const auto out = std::filesystem::temp_directory_path() / "pendular-plan-test-stale";
+  std::filesystem::remove_all(out);
+  WorkPlan plan = plan_work({loci}, out);
+  std::vector<std::size_t> cases;
+  for (std::size_t j = 0; j < plan.jobs.size(); ++j)
+    if (!plan.jobs[j].sample) cases.push_back(j);
+  REQUIRE(cases.size() == 4);
+  // Two finished cases: one of 123 s made from this manifest, one of 999 s from another time step
+  // (what `run` would run again rather than keep). Neither records its relaxation, so each counts
+  // the grain-steps the plan estimates for it: the same for the four cases.
+  const auto store_case = [&](const PlannedJob& job, const std::string& resolved, double seconds) {
+    std::filesystem::create_directories(job.file.parent_path());
+    store::File file = store::File::create(job.file);
+    file.attribute("manifest_resolved", resolved);
+    file.attribute("material_card", loci.material.text);
+    file.attribute("wall_time_s", seconds);
+    file.attribute("steps", std::int64_t{1000});
+    file.close();
+  };
+  std::string other = loci.resolved_yaml;
+  const auto at = other.find("time_step: 2 us", other.find("shear:"));
+  REQUIRE(at != std::string::npos);
+  other.replace(at, 15, "time_step: 1 us");
+  REQUIRE(case_inputs(other) != loci.case_inputs_yaml);
+  store_case(plan.jobs[cases[0]], loci.resolved_yaml, 123.0);
+  store_case(plan.jobs[cases[1]], other, 999.0);
+  PlanRates given;
+  given.sample_seconds_per_work = 1e-6;
+  given.case_seconds_per_work = 0.5e-6;
+  const PlanRates used = calibrate_plan(plan, given);
+  CHECK(used.cases_measured == 1);
+  CHECK(plan.jobs[cases[0]].measured);
+  CHECK(plan.jobs[cases[0]].seconds == 123.0);
+  // The stale one at the rate the other measured, not at its own 999 s; the unstored ones the same.
+  for (const std::size_t k : {cases[1], cases[2], cases[3]}) {
+    CHECK_FALSE(plan.jobs[k].measured);
+    CHECK(plan.jobs[k].seconds == Approx(123.0));
+  }
+  std::filesystem::remove_all(out);
 }
