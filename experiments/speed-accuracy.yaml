@@ -11,8 +11,10 @@
 #
 # The paper profile is the study at the paper's scale (the 46 mm cell, 16,730 grains) for the knobs
 # whose savings the paper profile takes, against the paper's dt = 1 us. The quick profile studies the
-# quick cell (20 mm) with three or four values a knob; every value of those knobs, the slowest
-# included, is the benchmark tests/bench/speed-accuracy-quick-cell.yaml.
+# quick cell (20 mm) for the five knobs whose values its manifests take, with two or three values a
+# knob, about the manifests' own time step (below). The knobs it only measures (shear velocity, normal stiffness: 190 of its 570 job-seconds in the
+# quick reproduction of 2026-12-21) and every value of every knob, the slowest included, are the
+# benchmark tests/bench/speed-accuracy-quick-cell.yaml.
 experiment: speed-accuracy
 kind: speed-accuracy
 paper: "speed/accuracy study (workbench)"
@@ -40,20 +42,16 @@ study:
     - {name: shear velocity, key: shear.velocity, values: [20 mm/s, 40 mm/s], chosen: 40 mm/s}
 profiles:
   paper: {}
-  quick:                       # the quick cell, three or four values a knob, the slowest left to the benchmark
+  # The quick cell, about the point its manifests run at: the base shears at their 4 us, so each knob
+  # is measured where the manifests use it (the time step against 1 us as before), at half the cost of
+  # a base at 2 us. The knobs its manifests choose; the rest, and a base at 2 us, are the benchmark.
+  quick:
     geometry: {diameter: 20 mm, lower_height: 6 mm, upper_sample_height: 4 mm, upper_ring_height: 12 mm}
     preparation: {time_step: 2 us}
-    shear: {distance: 4 mm, time_step: 2 us}
+    shear: {distance: 4 mm, time_step: 4 us}
     study:
       knobs:
-        - {name: time step, key: shear.time_step, values: [1 us, 2 us, 4 us, 8 us], chosen: 4 us}
-        - {name: shear velocity, key: shear.velocity, values: [5 mm/s, 20 mm/s, 80 mm/s]}
-        - name: normal stiffness
-          key: contact.normal_stiffness
-          values: [2000 N/m, 1000 N/m, 500 N/m]
-          with:
-            shear.time_step: [1.414 us, 2 us, 2.828 us]
-            preparation.time_step: [1.414 us, 2 us, 2.828 us]
+        - {name: time step, key: shear.time_step, values: [1 us, 4 us, 8 us], chosen: 4 us}
         - {name: cell diameter, key: geometry.diameter, values: [46 mm, 20 mm], chosen: 20 mm}
         - {name: shear distance, key: shear.distance, values: [6 mm, 4 mm, 2 mm], chosen: 4 mm}
         - {name: neighbor skin, key: preparation.skin, values: [0.1, 0.05, 0.02], chosen: 0.05}
