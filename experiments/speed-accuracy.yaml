@@ -12,9 +12,9 @@
 # The paper profile is the study at the paper's scale (the 46 mm cell, 16,730 grains) for the knobs
 # whose savings the paper profile takes, against the paper's dt = 1 us. The quick profile studies the
 # quick cell (20 mm) for the five knobs whose values its manifests take, with two or three values a
-# knob, about the manifests' own time step (below). The knobs it only measures (shear velocity, normal stiffness: 190 of its 570 job-seconds in the
-# quick reproduction of 2026-12-21) and every value of every knob, the slowest included, are the
-# benchmark tests/bench/speed-accuracy-quick-cell.yaml.
+# knob, about the manifests' own time step (below). The knobs it only measures (shear velocity,
+# normal stiffness: 190 of its 570 job-seconds in the quick reproduction of 2026-12-21) and every
+# value of every knob, the slowest included, are the benchmark tests/bench/speed-accuracy-quick-cell.yaml.
 experiment: speed-accuracy
 kind: speed-accuracy
 paper: "speed/accuracy study (workbench)"
