@@ -331,7 +331,7 @@ std::optional<Section> study_section(const std::optional<StudyAnalysis>& study, 
   data.push_back(labels_csv);
   plots::Figure fig;
   fig.output = dir / stem;
-  fig.title = experiment + ": each scene's change of c or tau_m from its knob's reference";
+  fig.title = experiment + ": change of c or tau_m against cost";  // short: the key beside it narrows the plot
   fig.x_label = "cost of the dry and the wet shear (s, wall time)";
   fig.y_label = "max(|change of c|, |change of tau_m|) (%)";
   fig.curves = curves;
