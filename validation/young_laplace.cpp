@@ -371,9 +371,10 @@ struct Family {
     if (top < 0) return;
     int last = top;  // down the run of scanned angles with a meniscus
     while (last > 0 && std::isfinite(volume_a[std::size_t(last - 1)])) --last;
-    int lowest = last;
-    for (int k = last; k <= top; ++k)
-      if (volume_a[std::size_t(k)] < volume_a[std::size_t(lowest)]) lowest = k;
+    // The first minimum coming down from the largest bridge: past it the bridges are unstable, and
+    // further down the scan can meet menisci of other families (one pinched to a neck of 1e-3 R2).
+    int lowest = top;
+    while (lowest > last && volume_a[std::size_t(lowest - 1)] < volume_a[std::size_t(lowest)]) --lowest;
     const auto at = [&](int k) { return angles[std::size_t(k)]; };
     if (lowest > last) {  // the fold inside branch a's run
       std::tie(fold, smallest) = least(Branch::a, at(lowest - 1), at(std::min(lowest + 1, top)));
@@ -568,7 +569,7 @@ std::vector<ErrorMapPoint> error_map(const ErrorMapGrid& grid, int threads, cons
 }
 
 std::string grid_key(const ErrorMapGrid& grid, const Accuracy& accuracy) {
-  std::string key = fmt::format("young-laplace map v3; steps per chord {}", accuracy.steps_per_chord);
+  std::string key = fmt::format("young-laplace map v4; steps per chord {}", accuracy.steps_per_chord);
   const auto list = [&key](const char* name, const std::vector<double>& values) {
     key += fmt::format("; {}", name);
     for (const double v : values) key += fmt::format(" {:.17g}", v);
