@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <memory>
 #include <numeric>
 #include <optional>
 #include <stdexcept>
@@ -62,6 +63,7 @@ class PlanBuilder {
           samples[m.water_contents[k]] = sample(m, m.water_contents[k], k);
         const double grains = estimated_grains(m), work = grains * estimated_shear_steps(m.shear, false);
         const std::vector<ShearCase> cases = expand_cases(m);
+        const auto inputs = std::make_shared<const Manifest>(m);  // one copy for its cases' checks
         for (std::size_t k = 0; k < cases.size(); ++k) {
           const auto file = case_file(m, cases[k], out_);
           if (known(file) >= 0) continue;  // stored by an earlier manifest: it serves this one
@@ -75,8 +77,8 @@ class PlanBuilder {
                          samples.at(cases[k].water_content),
                          phase_,
                          k};
-          job.made_from_inputs = [m, c = cases[k]](const store::File& h5) {
-            return run::made_from_same_inputs(h5, m, c);
+          job.made_from_inputs = [inputs, c = cases[k]](const store::File& h5) {
+            return run::made_from_same_inputs(h5, *inputs, c);
           };
           remember(file, std::move(job));
         }

@@ -395,7 +395,6 @@ struct Family {
     closing = some;
     const double upper = last < top ? at(last + 1) : at(last);
     const auto [fold_a, least_a] = least(Branch::a, closing, upper);
-    const double at_closing = volume(closing, Branch::a);
     // Coming down from the largest bridge, the family's first minimum is the fold. One inside the
     // interval, clear of `closing` by a hundredth of it, is branch a's own; one at `closing` is the
     // volume still falling into branch b. The volumes there do not decide: within a few 1e-4 rad of
@@ -406,6 +405,7 @@ struct Family {
       fold = low_a = fold_a, smallest = least_a, fold_branch = Branch::a;
       return;
     }
+    const double at_closing = volume(closing, Branch::a);
     low_a = closing;
     smallest = at_closing;
     // Branch b's smallest volume: over [closing, the next scan angle up], widened while it still falls.
