@@ -8,6 +8,7 @@
 #include "cli/commands.hpp"
 #include "config/config.hpp"
 #include "render/image.hpp"
+#include "render/program.hpp"
 #include "render/renders.hpp"
 #include "render/snapshot_scene.hpp"
 
@@ -163,12 +164,18 @@ int run_render(const RenderOptions& o) {
     for (std::size_t n = 0; n < count; ++n)
       render_one(o, long(n), (std::filesystem::path(o.sequence) / fmt::format("frame-{:03d}", n)).string(), all);
     if (count == 0) throw std::runtime_error(o.case_file + ": no snapshot stored");
-    if (std::system("command -v ffmpeg > /dev/null 2>&1") == 0) {
-      const std::string movie = (std::filesystem::path(o.sequence) / "sequence.mp4").string();
-      const std::string command = fmt::format(
-          "ffmpeg -loglevel error -y -framerate 2 -i '{}/frame-%03d.png' -pix_fmt yuv420p '{}'", o.sequence, movie);
-      if (std::system(command.c_str()) != 0) throw std::runtime_error("ffmpeg could not encode " + movie);
-      fmt::print("wrote {} ({} frames)\n", movie, count);
+    if (programs::find_on_path("ffmpeg")) {
+      const std::filesystem::path folder = std::filesystem::absolute(o.sequence);
+      const std::filesystem::path movie = folder / "sequence.mp4";
+      // An argument vector in the frames' folder: no shell reads the folder's name.
+      const int status = programs::run({"ffmpeg", "-nostdin", "-loglevel", "error", "-y", "-framerate", "2", "-i",
+                                        "./frame-%03d.png", "-pix_fmt", "yuv420p", "./sequence.mp4"},
+                                       folder, "sequence.ffmpeg.log");
+      if (status != 0)
+        throw std::runtime_error(fmt::format("ffmpeg could not encode {} (exit {}; see {})", movie.string(), status,
+                                             (folder / "sequence.ffmpeg.log").string()));
+      std::filesystem::remove(folder / "sequence.ffmpeg.log");
+      fmt::print("wrote {} ({} frames)\n", movie.string(), count);
     } else {
       fmt::print("{} frames in {}; no animation (ffmpeg is not installed; `apt-get install ffmpeg` adds one)\n", count,
                  o.sequence);

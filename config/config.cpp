@@ -4,7 +4,7 @@
 #include <yaml-cpp/parser.h>
 
 #include <algorithm>
-
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -499,6 +499,13 @@ void Section::finish() const {
     const std::string key = entry.first.Scalar();
     if (!read_.count(key)) throw ConfigError(file_, line_of_entry(entry), full(key), "unknown key");
   }
+}
+
+bool is_plain_name(std::string_view name) {
+  if (name.empty() || name.size() > 100 || name.front() == '.') return false;
+  for (const char c : name)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.')) return false;
+  return true;
 }
 
 }  // namespace pendular::config

@@ -9,6 +9,7 @@
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace pendular::config {
@@ -55,6 +56,10 @@ constexpr std::size_t largest_input = 32768;
 // A card's or manifest's text, read once: regular files only, at most largest_input bytes.
 // Throws ConfigError naming the file.
 std::string read_input(const std::filesystem::path& file);
+
+// A name that can stand as one file or directory name and nothing more: at most 100 letters, digits,
+// '-', '_' or '.', not starting with '.' (so never "..", a path, a hidden file or a shell word).
+bool is_plain_name(std::string_view name);
 
 // One mapping of a YAML document. Reads keys by name, remembers which were read, and on finish()
 // rejects any other key. Paths such as "grains.size_distribution" appear in messages.

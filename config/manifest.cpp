@@ -195,11 +195,8 @@ Manifest load_resolved(YAML::Node root, const std::filesystem::path& file, const
   m.experiment = s.text("experiment");
   // The name is the experiment's directory under --out: a plain name, never a path (`../x`, `/tmp/x`)
   // nor a directory the results store keeps for itself.
-  bool plain = !m.experiment.empty() && m.experiment.size() <= 100 && m.experiment.front() != '.';
-  for (const char c : m.experiment)
-    plain = plain && (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.');
   s.require(
-      plain, "experiment",
+      config::is_plain_name(m.experiment), "experiment",
       "must be a plain name of at most 100 letters, digits, '-', '_' or '.' (not starting with '.'): it names the "
       "experiment's directory under the results directory");
   s.require(m.experiment != "samples" && m.experiment != "report", "experiment",

@@ -1,21 +1,42 @@
 #include "render/plots.hpp"
 
 #include <cerrno>
-#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
+#include "render/program.hpp"
 #include "store/safe_files.hpp"
 
 namespace pendular::plots {
 
 namespace {
+// A gnuplot single-quoted string: gnuplot expands nothing inside one (no backquote command, no @macro,
+// no escape); its one special character, the quote, is doubled. A control character (a newline would
+// end the command) becomes a space.
 std::string quoted(const std::string& text) {
-  std::string out = "\"";
-  for (char c : text) out += (c == '"' ? std::string("\\\"") : std::string(1, c));
-  return out + "\"";
+  std::string out = "'";
+  for (char c : text) {
+    if (c == '\'')
+      out += "''";
+    else if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+      out += ' ';
+    else
+      out += c;
+  }
+  return out + "'";
+}
+
+// A data file as gnuplot's plot command names it: "./" first, so a name beginning with '<' (which
+// gnuplot would run as a shell pipe) or '$' (a datablock) is only ever a file in the figure's folder.
+std::string data_file(const std::filesystem::path& file) { return quoted("./" + file.filename().string()); }
+
+// One line of a script comment: no character that could start a new line of the script.
+std::string comment_text(const std::string& text) {
+  std::string out;
+  for (char c : text) out += (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) ? ' ' : c;
+  return out;
 }
 
 }  // namespace
@@ -54,8 +75,7 @@ void draw(const Figure& f) {
   body << "plot ";
   bool first = true;
   for (const auto& c : f.curves) {
-    body << (first ? "" : ", \\\n     ") << quoted(c.data.filename().string()) << " every ::1 using " << c.x_column
-         << ":" << c.y_column;
+    body << (first ? "" : ", \\\n     ") << data_file(c.data) << " every ::1 using " << c.x_column << ":" << c.y_column;
     if (c.label_column > 0) body << ":(stringcolumn(" << c.label_column << "))";
     body << " with " << c.style << " title " << quoted(c.title) << " noenhanced";
     first = false;
@@ -68,7 +88,7 @@ void draw(const Figure& f) {
   body << "\n";
   const std::string name = f.output.filename().string();
   std::ostringstream script;
-  script << "# " << f.title << ": run `gnuplot " << name << ".gp` in this folder to redraw.\n";
+  script << "# " << comment_text(f.title) << ": run `gnuplot " << name << ".gp` in this folder to redraw.\n";
   script << "set terminal pngcairo size 900,600 enhanced font 'DejaVu Sans,11'\nset output " << quoted(name + ".png")
          << "\n"
          << body.str();
@@ -76,12 +96,11 @@ void draw(const Figure& f) {
          << "\nreplot\n";
   write_text(f.output.string() + ".gp", script.str());
   // gnuplot runs in the figure's folder so the script and its CSVs refer to each other by name.
-  const std::string command = "cd " + quoted(f.output.parent_path().string()) + " && gnuplot " + quoted(name + ".gp") +
-                              " > " + quoted(name + ".gnuplot.log") + " 2>&1";
-  const int status = std::system(command.c_str());
+  const std::string log = name + ".gnuplot.log";
+  const int status = programs::run({"gnuplot", "./" + name + ".gp"}, f.output.parent_path(), log);
   if (status != 0)
-    throw std::runtime_error("gnuplot failed on " + f.output.string() + ".gp (see " + name +
-                             ".gnuplot.log); is gnuplot-nox installed?");
+    throw std::runtime_error("gnuplot failed on " + f.output.string() + ".gp (exit " + std::to_string(status) +
+                             ", see " + log + "); is gnuplot-nox installed?");
   std::filesystem::remove(f.output.parent_path() / (name + ".gnuplot.log"));
 }
 

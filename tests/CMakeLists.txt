@@ -66,6 +66,7 @@ add_test(NAME fuzz.loaders COMMAND ${PROJECT_SOURCE_DIR}/tests/fuzz/run_fuzz.sh 
 set_tests_properties(fuzz.loaders PROPERTIES TIMEOUT 900 LABELS fuzz)
 add_test(NAME cli.faults COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/faults_cli.sh $<TARGET_FILE:pendular> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.hostile COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/hostile_cli.sh $<TARGET_FILE:pendular> ${PROJECT_SOURCE_DIR})
+add_test(NAME cli.hostile_names COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/hostile_names_cli.sh $<TARGET_FILE:pendular> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.readme COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/readme_cli.sh $<TARGET_FILE:pendular> ${PROJECT_SOURCE_DIR})
 add_test(NAME validation.ci COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/validation_ci.sh $<TARGET_FILE:pendular>)
 add_test(NAME cli.load COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/load_cli.sh $<TARGET_FILE:pendular> ${PROJECT_SOURCE_DIR})
@@ -74,16 +75,18 @@ if(PENDULAR_MPI_FOUND)  # --mpi is built only with OpenMPI's development files
 endif()
 add_test(NAME cli.reproduce COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/reproduce_cli.sh $<TARGET_FILE:pendular>)
 # The house's dependencies run one way (scripts/check_layers.sh), and the check fails a planted back-edge.
+# No C++ file reaches a shell (std::system, popen), and the check fails a planted call.
+add_test(NAME house.no_shell COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/no_shell_cli.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME house.layers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/layers_cli.sh ${PROJECT_SOURCE_DIR})
 # Every C++ file as .clang-format makes it (clang-format-14), and the check fails a misindented copy.
 add_test(NAME house.format COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/format_cli.sh ${PROJECT_SOURCE_DIR})
-set_tests_properties(house.layers house.format PROPERTIES LABELS unit)
+set_tests_properties(house.layers house.format house.no_shell PROPERTIES LABELS unit)
 
 # Benchmarks: built with the tests, run by hand (tests/bench/README.md); never pass/fail.
 add_executable(render_bench bench/render_bench.cpp)
 target_link_libraries(render_bench PRIVATE pendular_render fmt::fmt pendular_warnings)
 set_target_properties(render_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests/bench)
-set_tests_properties(cli.capillary cli.run cli.resume cli.render bad_input.catalogue cli.faults cli.hostile cli.readme cli.load
+set_tests_properties(cli.capillary cli.run cli.resume cli.render bad_input.catalogue cli.faults cli.hostile cli.hostile_names cli.readme cli.load
                      cli.reproduce PROPERTIES LABELS cli)
 set_tests_properties(validation.ci PROPERTIES LABELS "cli;validation")
 if(PENDULAR_MPI_FOUND)

@@ -7,6 +7,7 @@
 #include <mutex>
 #include <tuple>
 
+#include "config/config.hpp"
 #include "engine/capillary_law.hpp"
 #include "store/case_layout.hpp"
 #include "store/hdf5_file.hpp"
@@ -26,7 +27,12 @@ CaseStrength read_case(const std::filesystem::path& file) {
   CaseStrength c;
   c.file = file;
   c.experiment = h5.string_attribute("experiment");
-  c.id = h5.string_attribute("case");
+  // The case's name is its file's stem, never an attribute's text: figures and CSVs are named by it.
+  c.id = file.stem().string();
+  if (!config::is_plain_name(c.id) || h5.string_attribute("case") != c.id)
+    throw store::IntegrityError(file.string() +
+                                ": the file's name and its attribute 'case' differ, or the name is "
+                                "not a plain case name: not a case file as pendular wrote it");
   c.confining_stress = h5.double_attribute("confining_stress_Pa");
   c.water_content = h5.double_attribute("water_content");
   c.method = static_cast<int>(h5.double_attribute("redistribution_method"));

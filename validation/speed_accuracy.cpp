@@ -63,6 +63,9 @@ std::optional<StudyAnalysis> analyze_study(const std::filesystem::path& dir, con
     try {
       const CaseStrength* dry = nullptr;
       std::vector<CaseStrength> cases;
+      // The scene's folder is named in study.h5: it must be one plain name inside the study's folder.
+      if (!config::is_plain_name(slug))
+        throw std::runtime_error("study.h5 names a scene folder that is not a plain name inside " + dir.string());
       if (!std::filesystem::is_directory(dir / slug))
         throw std::runtime_error("no case file: both cases stopped on a fault (the run log says why) or have not run");
       for (const auto& e : std::filesystem::directory_iterator(dir / slug))

@@ -5,6 +5,7 @@
 
 #include "experiments/orchestrator.hpp"
 #include "render/image.hpp"
+#include "render/plots.hpp"
 #include "render/renders.hpp"
 #include "render/snapshot_scene.hpp"
 
@@ -183,4 +184,30 @@ TEST_CASE("image files: a PNG round-trips, and unreadable or unwritable paths ar
   const auto bad = std::filesystem::temp_directory_path() / "pendular-not-a.png";
   std::ofstream(bad) << "not a png";
   CHECK_THROWS_WITH(read_png(bad), Catch::Contains(bad.string()));
+}
+
+TEST_CASE("a figure's names reach gnuplot as text: no shell, no backquote, no pipe runs", "[render][hostile]") {
+  // A folder, a data file and titles as a hostile case id would make them; gnuplot must be installed.
+  const auto base = std::filesystem::temp_directory_path() / "pendular-hostile-figure";
+  std::filesystem::remove_all(base);
+  const auto folder = base / "r$(touch pwned-by-folder) \"q\" 'x'";
+  std::filesystem::create_directories(folder);
+  const auto csv = folder / "<touch pwned-by-pipe.csv";
+  plots::write_csv(csv, "x,y", {{1, 2}, {2, 3}});
+  plots::Figure f;
+  f.output = folder / "fig`touch pwned-by-name`";
+  f.title = "`touch pwned-by-title` it's \"quoted\"\nset output '/tmp/pwned'";
+  f.x_label = "@GPVAL_PWD `touch pwned-by-label`";
+  f.y_label = f.x_label.substr(0, 1);  // (a literal here trips GCC 12's false -Wrestrict)
+  f.curves.push_back({csv, 1, 2, "`touch pwned-by-curve` 'a'", "linespoints"});
+  f.references.push_back({2.5, "`touch pwned-by-reference`"});
+  REQUIRE_NOTHROW(plots::draw(f));
+  CHECK(std::filesystem::file_size(f.output.string() + ".png") > 1000);
+  std::size_t pwned = 0;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(base))
+    pwned += entry.path().filename().string().rfind("pwned", 0) == 0;
+  for (const char* place : {"pwned-by-folder", "pwned-by-pipe.csv", "pwned-by-title", "/tmp/pwned"})
+    CHECK_FALSE(std::filesystem::exists(std::filesystem::path(place)));
+  CHECK(pwned == 0);
+  std::filesystem::remove_all(base);
 }

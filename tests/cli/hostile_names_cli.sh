@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# Hostile names (issue "hostile files and names, part two"): a results directory whose name is a shell
+# command or a gnuplot backquote is only a name (figures run gnuplot from an argument vector), and a
+# case file's name, not its attributes, names what the report writes: a file renamed to a name that
+# is not a plain case name, or whose attribute 'case' differs from its name, is refused.
+set -u
+program=$1
+source_dir=$2
+fail() { echo "FAIL: $*"; exit 1; }
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+cd "$out" || fail "cannot enter $out"
+
+# A report into a directory named like a command: nothing runs, the figures are drawn.
+for name in 'r$(touch PWNED-dollar)' 'r`touch PWNED-backquote`' "r'; touch PWNED-quote; '" 'r"; touch PWNED-dq; "'; do
+  "$program" reproduce --profile test --report-only --out "$out/$name" > "$out/report.log" 2>&1 \
+    || fail "a report into '$name' failed: $(tail -3 "$out/report.log")"
+  [ -f "$out/$name/report/report.html" ] || fail "no report.html in '$name'"
+done
+found=$(find "$out" / -maxdepth 1 -name 'PWNED*' 2> /dev/null)
+[ -z "$found" ] || fail "a name ran as a command: $found"
+
+# A case file copied under another name is not read under that name, nor under its attribute's.
+tiny=("$source_dir/tests/lab/tiny-shear.yaml" --out "$out/r1" --jobs 1)
+"$program" run "${tiny[@]}" > "$out/run.log" 2>&1 || fail "the tiny shear failed: $(tail -2 "$out/run.log")"
+case_file="$out/r1/tiny-shear/sigma-300Pa_w-0.01.h5"
+[ -f "$case_file" ] || fail "no case file at $case_file"
+"$program" analyze "$out/r1" > "$out/analyze0.log" 2>&1 || fail "analyze of a plain run failed: $(tail -3 "$out/analyze0.log")"
+grep -q "sigma-300Pa_w-0.01" "$out/analyze0.log" || fail "analyze does not list the case: $(cat "$out/analyze0.log")"
+mv "$case_file" "$out/r1/tiny-shear/sigma-300Pa_w-0.01\`touch PWNED-case\`.h5"
+"$program" analyze "$out/r1" > "$out/analyze1.log" 2>&1
+grep -q "not a plain case name" "$out/analyze1.log" || fail "a renamed case was read: $(cat "$out/analyze1.log")"
+mv "$out/r1/tiny-shear/sigma-300Pa_w-0.01\`touch PWNED-case\`.h5" "$out/r1/tiny-shear/sigma-300Pa_w-0.02.h5"
+"$program" analyze "$out/r1" > "$out/analyze2.log" 2>&1
+grep -q "its attribute 'case' differ" "$out/analyze2.log" || fail "a case under another case's name was read: $(cat "$out/analyze2.log")"
+"$program" reproduce --profile test --report-only --out "$out/r1" > "$out/report2.log" 2>&1 \
+  || fail "the report over a misnamed case failed: $(tail -3 "$out/report2.log")"
+[ -z "$(find "$out" -name 'PWNED*')" ] || fail "a case's name ran as a command"
+echo "hostile names: commands in names stay names, a case's file name is the only name read"
