@@ -177,6 +177,7 @@ void run_shear_case(RunContext& context, const std::vector<ShearCase>& cases, st
       file.attribute("rest_plane_stress_Pa", result.rest_plane_stress);
       file.attribute("rest_lid_stress_Pa", result.rest_lid_stress);
       file.attribute("rest_ring_stress_Pa", result.rest_ring_stress);
+      file.attribute("rest_momentum_rate_stress_Pa", result.rest_momentum_rate_stress);
       file.attribute("relaxation_time_s", result.relaxation_time);
       file.attribute("came_to_rest", static_cast<std::int64_t>(result.came_to_rest));
       file.attribute("grains", static_cast<std::int64_t>(sample.particles.size()));

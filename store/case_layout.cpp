@@ -1,5 +1,7 @@
 #include "store/case_layout.hpp"
 
+#include <cmath>
+
 #include <cstdio>
 
 #include "store/state_io.hpp"
@@ -114,6 +116,7 @@ void write_shear_summary(const Group& parent, const ShearSummary& s) {
   g.attribute("rest_plane_stress_Pa", s.rest_plane_stress);
   g.attribute("rest_lid_stress_Pa", s.rest_lid_stress);
   g.attribute("rest_ring_stress_Pa", s.rest_ring_stress);
+  g.attribute("rest_momentum_rate_stress_Pa", s.rest_momentum_rate_stress);
   g.attribute("relaxation_time_s", s.relaxation_time);
   g.attribute("came_to_rest", count(s.came_to_rest ? 1 : 0));
 }
@@ -129,6 +132,10 @@ ShearSummary read_shear_summary(const Group& parent) {
   s.rest_plane_stress = g.double_attribute("rest_plane_stress_Pa");
   s.rest_lid_stress = g.double_attribute("rest_lid_stress_Pa");
   s.rest_ring_stress = g.double_attribute("rest_ring_stress_Pa");
+  // Checkpoints written before 2026-12-24 did not measure it.
+  s.rest_momentum_rate_stress = g.has_attribute("rest_momentum_rate_stress_Pa")
+                                    ? g.double_attribute("rest_momentum_rate_stress_Pa")
+                                    : std::nan("");
   s.relaxation_time = g.double_attribute("relaxation_time_s");
   s.came_to_rest = g.integer_attribute("came_to_rest") != 0;
   return s;

@@ -11,6 +11,7 @@ add_executable(engine_tests
   engine/test_rolling.cpp
   engine/test_tangential.cpp
   engine/test_tangential_stability.cpp
+  engine/test_tangential_energy.cpp
 
   engine/test_neighbors.cpp
   engine/test_walls.cpp

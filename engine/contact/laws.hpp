@@ -64,7 +64,7 @@ struct CoulombViscous {
 // into the current tangent plane keeping its length (the pair turned as a rigid body; projecting
 // alone would shorten it at second order in the angle), adds advance v_t, and tries
 // f_t = k_t xi + gamma_t v_t; beyond mu f_e the force is scaled back onto the cap and xi set to
-// f_t / k_t, so that k_t |xi| = mu f_e while sliding. Apart, xi is erased.
+// (f_t - gamma_t v_t) / k_t, the elastic part of the capped force. Apart, xi is erased.
 struct CoulombSpring {
   static constexpr bool has_history = true;
   [[gnu::always_inline]] static inline TangentialResponse respond(const TangentialInput& in, double hx, double hy,
@@ -83,8 +83,12 @@ struct CoulombSpring {
     const double scale = sliding ? in.threshold / std::sqrt(trial_sq) : 1.0;
     const double tx = in.touching ? scale * fx : 0.0, ty = in.touching ? scale * fy : 0.0,
                  tz = in.touching ? scale * fz : 0.0;
-    const double rx = sliding ? tx * in.inverse_k_t : xx, ry = sliding ? ty * in.inverse_k_t : xy,
-                 rz = sliding ? tz * in.inverse_k_t : xz;
+    // Sliding, the spring keeps the capped force less the dashpot's share (k_t xi = f_t - gamma_t v_t, as
+    // Luding 2008 and LAMMPS gran/hooke/history): a spring set to the whole f_t would store the dashpot's
+    // force as elastic energy and give it back on the next step.
+    const double rx = sliding ? (tx - in.gamma_t * in.sx) * in.inverse_k_t : xx,
+                 ry = sliding ? (ty - in.gamma_t * in.sy) * in.inverse_k_t : xy,
+                 rz = sliding ? (tz - in.gamma_t * in.sz) * in.inverse_k_t : xz;
     return {tx, ty, tz, in.touching ? rx : 0.0, in.touching ? ry : 0.0, in.touching ? rz : 0.0};
   }
 };

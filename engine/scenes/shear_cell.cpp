@@ -318,9 +318,18 @@ ShearSummary run_shear(const PreparedSample& sample, const PreparationSpec& prep
              std::abs(sinking_speed) <= 0.25 * spec.velocity;
     };
     int quiet_windows = 0;  // in a row: one window can catch the lid passing through the load
+    // Upward, of every grain, kg m/s: the plane's load is read from the floor and the lower ring, so the
+    // grains below the plane settle into it too.
+    auto upward_momentum = [&] {
+      const auto& p = sim.particles();
+      double sum = 0.0;
+      for (std::size_t i = 0; i < p.size(); ++i) sum += p.mass[i] * p.velocity[i].z();
+      return sum;
+    };
     do {
       WallStresses sum{0, 0, 0, 0};
       const double lid_before = lid_height_of(sim);
+      const double momentum_before = upward_momentum();
       for (std::size_t s = 0; s < window; ++s) {
         sim.step();
         const WallStresses now = wall_stresses();
@@ -331,6 +340,8 @@ ShearSummary run_shear(const PreparedSample& sample, const PreparationSpec& prep
       summary.rest_plane_stress = sum.plane / static_cast<double>(window);
       summary.rest_lid_stress = sum.lid / static_cast<double>(window);
       summary.rest_ring_stress = sum.ring / static_cast<double>(window);
+      summary.rest_momentum_rate_stress =
+          (upward_momentum() - momentum_before) / (static_cast<double>(window) * spec.time_step) / area;
       quiet_windows = at_rest((lid_height_of(sim) - lid_before) / (static_cast<double>(window) * spec.time_step))
                           ? quiet_windows + 1
                           : 0;

@@ -170,8 +170,11 @@ struct ShearSummary {
   // Means over the last 1 ms window of the relaxation, before the ring moves (Pa).
   double rest_sigma = 0, rest_plane_stress = 0, rest_lid_stress = 0;
   double rest_ring_stress = 0;  // Pa, the upper ring's vertical friction on the grains above the plane, / S
-  double relaxation_time = 0;   // s, under the load before the ring moved
-  bool came_to_rest = false;    // the rest criterion was met within max_relax_time
+  // Pa, the window's change of all the grains' upward momentum over its duration, / S: what keeps
+  // plane + ring = lid + W_above / S + this an identity while the packing still settles.
+  double rest_momentum_rate_stress = 0;
+  double relaxation_time = 0;  // s, under the load before the ring moved
+  bool came_to_rest = false;   // the rest criterion was met within max_relax_time
 };
 
 // Where a shear run stands between two steps: enough to continue it bit for bit.

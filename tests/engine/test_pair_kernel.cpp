@@ -150,8 +150,14 @@ void check_against_scalar_law(const Scene& s, bool parallel) {
     CHECK((out.force(p) - f.force_on_first).norm() <= scale);
     CHECK((out.torque_axis(p) - f.torque_axis).norm() <= scale);
     CHECK(std::abs(out.normal_force[p] - f.normal_force) <= scale);
+    // Sliding, the history is (f_t - gamma_t v_t) / k_t, a difference of forces: round-off of both over
+    // k_t, where the dashpot nearly cancels the capped force.
+    const double m = s.effective_mass[p];
+    const double dashpot = law.tangential_damping(m, law.normal_damping(m), s.time_step) * (u - u.dot(n) * n).norm();
     if (s.tangential == TangentialLaw::spring)
-      CHECK((after.at(p) - f.history).norm() <= 1e-12 * (f.history.norm() + 1e-12));
+      CHECK((after.at(p) - f.history).norm() <=
+            1e-12 *
+                (f.history.norm() + 1e-12 + (f.force_on_first.norm() + dashpot) * law.inverse_tangential_stiffness));
     if (gap < 0.0) {
       ++touching;
       const Vec3 t = f.torque_axis.cross(n);  // n x f_t crossed with n again: f_t itself

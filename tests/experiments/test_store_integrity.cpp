@@ -140,6 +140,7 @@ TEST_CASE("a shear checkpoint's summary and loop state are named fields that rea
   summary.rest_plane_stress = 301.25;
   summary.rest_lid_stress = 299.5;
   summary.rest_ring_stress = -1.0 / 7.0;
+  summary.rest_momentum_rate_stress = 1.0 / 3.0;
   summary.relaxation_time = 0.0123;
   summary.came_to_rest = true;
   ShearProgress loop;
@@ -162,6 +163,7 @@ TEST_CASE("a shear checkpoint's summary and loop state are named fields that rea
   CHECK(back.bonds_removed == 7);
   CHECK(back.rest_sigma == summary.rest_sigma);
   CHECK(back.rest_ring_stress == summary.rest_ring_stress);
+  CHECK(back.rest_momentum_rate_stress == summary.rest_momentum_rate_stress);
   CHECK(back.came_to_rest);
   CHECK(file.open_group("summary").double_attribute("rest_lid_stress_Pa") == 299.5);
   ShearProgress loop_back;

@@ -115,11 +115,16 @@ TEST_CASE("a tiny dry cell at rest: the plane carries N / S plus the weight abov
   const store::File file = store::File::open(path);
   // Averaged over the last 1 ms window under the case's load, before the ring moves: the stress the
   // floor and the lower ring measure through the plane plus what the upper ring's friction holds up
-  // (static friction can hold a share of the load, Janssen's effect) equals sigma = N / S + W_above / S
-  // within 0.5 % (the window's mean of a packing at rest), and the lid carries N / S.
+  // (static friction can hold a share of the load, Janssen's effect) equals what the lid pushes with
+  // plus the weight above, W_above / S = sigma - N / S, plus the rate of change of the grains' upward
+  // momentum (the plane's load is read from the floor and the lower ring): Newton's law for the grains,
+  // to 1e-4 (measured 2e-5: forces summed at every step, momenta at the window's ends; without the
+  // momentum term the sum scattered by 0.3 % over preparation seeds, the settling of each packing).
   const double sigma = file.double_attribute("rest_sigma_Pa");
   const double ring = file.double_attribute("rest_ring_stress_Pa");
-  CHECK(file.double_attribute("rest_plane_stress_Pa") + ring == Approx(sigma).epsilon(0.005));
+  const double lid = file.double_attribute("rest_lid_stress_Pa");
+  const double settling = file.double_attribute("rest_momentum_rate_stress_Pa");
+  CHECK(file.double_attribute("rest_plane_stress_Pa") + ring == Approx(lid + (sigma - 300.0) + settling).epsilon(1e-4));
   CHECK(ring >= 0.0);  // friction on the ring holds the grains up, never pulls them down at rest
   CHECK(file.double_attribute("rest_lid_stress_Pa") == Approx(300.0).epsilon(0.02));
 }
