@@ -1,5 +1,6 @@
 #pragma once
 // Fits over stored results: pure functions, tested on synthetic data.
+#include <optional>
 #include <vector>
 
 namespace pendular {
@@ -37,5 +38,35 @@ struct SaturationEstimate {
 SaturationEstimate saturation_within_errors(const std::vector<double>& water, const std::vector<double>& cohesion,
                                             const std::vector<double>& errors, double fraction = 0.9,
                                             double standard_errors = 2.0);
+
+// The regularized incomplete beta function I_x(a, b), by its continued fraction (Lentz's method).
+double regularized_incomplete_beta(double x, double a, double b);
+// Student's t distribution with `dof` degrees of freedom (any dof > 0, not only whole ones): the
+// cumulative probability at t, and its inverse (the t below which `probability` of the mass lies).
+double student_t_cdf(double t, double dof);
+double student_t_quantile(double probability, double dof);
+// The factor of a 95 % two-sided interval, estimate +- factor x standard error: t at 0.975 (12.71 at
+// 1 dof, 4.30 at 2, 2.23 at 10, 1.96 for many). NaN below one degree of freedom's worth (dof <= 0).
+double t_factor_95(double dof);
+// Degrees of freedom of a sum of independent estimates with standard errors `errors` and `dofs`
+// (Welch-Satterthwaite): (sum s^2)^2 / sum (s^4 / dof).
+double welch_satterthwaite_dof(const std::vector<double>& errors, const std::vector<double>& dofs);
+
+// w_m with 95 % two-sided intervals on each c: each c less fraction x c_m, with the standard error of
+// that difference and its degrees of freedom (Welch-Satterthwaite over the two fits; the largest c
+// against itself is (1 - fraction) c_m), lies in d +- t_factor_95 x error. `earliest`: the smallest w
+// from which every c's interval reaches the threshold (c may be saturated there); `central`: the same
+// for the values themselves; `latest`: the smallest w from which every c's interval lies at or above
+// it (c is saturated there; infinity where none is). `resolved`: a w below `earliest` has a c whose
+// interval lies wholly below the threshold (else w_m may lie before the sweep). Nothing where a c has
+// no standard error (a line through two stresses).
+struct SaturationInterval {
+  double earliest = 0, central = 0, latest = 0;
+  bool resolved = false;
+};
+std::optional<SaturationInterval> saturation_interval(const std::vector<double>& water,
+                                                      const std::vector<double>& cohesion,
+                                                      const std::vector<double>& errors,
+                                                      const std::vector<double>& dofs, double fraction = 0.9);
 
 }  // namespace pendular

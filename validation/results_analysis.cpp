@@ -233,7 +233,7 @@ std::vector<ExperimentAnalysis> analyze_results(const std::filesystem::path& res
         if (std::find(g.load.begin(), g.load.end(), c.confining_stress) == g.load.end())
           g.load.push_back(c.confining_stress);
       }
-    std::vector<double> water, cohesion, cohesion_error;
+    std::vector<double> water, cohesion, cohesion_error, cohesion_dof;
     for (const auto& [key, g] : groups) {
       if (g.load.size() < 2) continue;
       // docs/physics.md, "Mohr-Coulomb": sigma = N/S + the weight above the plane over S, as the paper
@@ -242,11 +242,13 @@ std::vector<ExperimentAnalysis> analyze_results(const std::filesystem::path& res
       water.push_back(key.first);
       cohesion.push_back(a.cohesion.back().fit.intercept);
       cohesion_error.push_back(a.cohesion.back().fit.intercept_error);
+      cohesion_dof.push_back(static_cast<double>(a.cohesion.back().fit.points) - 2);
     }
     if (!water.empty()) {
       a.saturated_cohesion = *std::max_element(cohesion.begin(), cohesion.end());
       a.saturation_water_content = saturation_water_content(water, cohesion);
       a.saturation_within_errors = pendular::saturation_within_errors(water, cohesion, cohesion_error);
+      a.saturation_interval = pendular::saturation_interval(water, cohesion, cohesion_error, cohesion_dof);
     }
     out.push_back(std::move(a));
   }

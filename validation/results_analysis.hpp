@@ -47,7 +47,8 @@ struct ExperimentAnalysis {
   double saturated_cohesion = 0;                // c_m: the largest c
   double saturation_water_content = 0;          // w_m: smallest w with c >= 0.9 c_m, point values
   SaturationEstimate saturation_within_errors;  // w_m from which every c is within 2 standard errors of 0.9 c_m
-  std::vector<std::string> skipped;             // case files that could not be reduced, with the reason
+  std::optional<SaturationInterval> saturation_interval;  // w_m with 95 % intervals on each c (fits.hpp)
+  std::vector<std::string> skipped;                       // case files that could not be reduced, with the reason
 };
 
 // One case file reduced (throws when the run is shorter than <d> and has no steady state).

@@ -59,3 +59,49 @@ TEST_CASE("steady state and saturation water content", "[validation][fits]") {
   CHECK_FALSE(hidden.resolved);
   CHECK(saturation_water_content({1e-3, 1e-2, 2e-2}, {100, 50, 110}) == 1e-3);
 }
+
+TEST_CASE("Student's t: the 95 % two-sided factor at 1, 2, 10 and many degrees of freedom", "[validation][fits]") {
+  // Tabulated t_0.975 (e.g. Abramowitz & Stegun, Table 26.10): 12.706, 4.303, 2.228; the normal's 1.960.
+  CHECK(t_factor_95(1) == Approx(12.7062).epsilon(1e-5));
+  CHECK(t_factor_95(2) == Approx(4.30265).epsilon(1e-5));
+  CHECK(t_factor_95(10) == Approx(2.22814).epsilon(1e-5));
+  CHECK(t_factor_95(1e6) == Approx(1.95996).epsilon(1e-5));
+  // At 1 dof t is Cauchy (t = tan(pi (p - 1/2))), at 2 dof t = (2p - 1) sqrt(2 / (1 - (2p - 1)^2)): closed forms.
+  CHECK(student_t_quantile(0.9, 1) == Approx(std::tan(3.141592653589793 * 0.4)).epsilon(1e-9));
+  CHECK(student_t_quantile(0.99, 2) == Approx(0.98 * std::sqrt(2 / (1 - 0.98 * 0.98))).epsilon(1e-9));
+  CHECK(student_t_quantile(0.025, 10) == Approx(-2.22814).epsilon(1e-5));  // symmetric
+  CHECK(student_t_cdf(0, 3) == Approx(0.5));
+  CHECK(std::isnan(t_factor_95(0)));  // a line through two points has no error to scale
+  // I_x(a, 1) = x^a and I_x(1, b) = 1 - (1 - x)^b.
+  CHECK(regularized_incomplete_beta(0.3, 2.5, 1) == Approx(std::pow(0.3, 2.5)).epsilon(1e-12));
+  CHECK(regularized_incomplete_beta(0.7, 1, 3.5) == Approx(1 - std::pow(0.3, 3.5)).epsilon(1e-12));
+  // Welch-Satterthwaite: two equal errors at 1 dof each make 2 dof; one dominant error keeps its own.
+  CHECK(welch_satterthwaite_dof({3, 3}, {1, 1}) == Approx(2));
+  CHECK(welch_satterthwaite_dof({10, 1e-3}, {4, 1}) == Approx(4).epsilon(1e-6));
+}
+
+TEST_CASE("saturation water content as a 95 % interval", "[validation][fits]") {
+  // c = 70, 81.4, 102.7 with errors 5, 6.7, 4; threshold 0.9 x 102.7 = 92.43. A difference of two fits at n dof
+  // each has between n and 2n (Welch-Satterthwaite), so at 10 dof its t lies between 2.09 and 2.23.
+  // At 1e-3: 81.4 - 92.43 = -11.03, error sqrt(6.7^2 + 3.6^2) = 7.61: -11.03 + 2.09 x 7.61 > 0, c may be saturated,
+  // though not as a value. At 1e-4: -22.43 + 2.23 x sqrt(5^2 + 3.6^2) = -22.43 + 13.7 < 0, clearly below.
+  // At 1e-2, c_m against 0.9 of itself: 10.27 - 2.23 x 0.4 > 0, clearly saturated.
+  const auto rising = saturation_interval({1e-4, 1e-3, 1e-2}, {70, 81.4, 102.7}, {5, 6.7, 4}, {10, 10, 10});
+  REQUIRE(rising);
+  CHECK(rising->earliest == 1e-3);
+  CHECK(rising->central == 1e-2);
+  CHECK(rising->latest == 1e-2);
+  CHECK(rising->resolved);
+  // The same at 1 dof (three stresses), t from 4.30 to 12.71: 1e-4 may be saturated too (-22.43 + 4.30 x 6.16 > 0),
+  // nothing is clearly below, and c_m, 10.27 against 12.71 x 0.4 = 5.08, is still clearly above 0.9 c_m.
+  const auto one_dof = saturation_interval({1e-4, 1e-3, 1e-2}, {70, 81.4, 102.7}, {5, 6.7, 4}, {1, 1, 1});
+  REQUIRE(one_dof);
+  CHECK(one_dof->earliest == 1e-4);
+  CHECK_FALSE(one_dof->resolved);
+  CHECK(one_dof->central == 1e-2);
+  CHECK(one_dof->latest == 1e-2);
+  // c_m with an error over a tenth of itself / t: saturation is seen nowhere (10.27 < 12.71 x 1.0).
+  CHECK(std::isinf(saturation_interval({1e-3, 1e-2}, {100, 102.7}, {10, 10}, {1, 1})->latest));
+  // Two stresses: no standard error, no interval.
+  CHECK_FALSE(saturation_interval({1e-3, 1e-2}, {60, 100}, {NAN, NAN}, {0, 0}));
+}
