@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <iomanip>
 #include <map>
 #include <optional>
+#include <set>
 #include <sstream>
 
 #include "config/config.hpp"
@@ -21,9 +23,14 @@ namespace pendular {
 namespace {
 
 struct Measurement {
+  Measurement() = default;
+  Measurement(double measured, std::vector<double> xs, std::vector<double> ys, std::string text)
+      : value(measured), x(std::move(xs)), y(std::move(ys)), detail(std::move(text)) {}
   double value = 0;
   std::vector<double> x, y;  // for trends
   std::string detail;
+  std::optional<std::pair<double, double>> interval;  // 95 % two-sided, where the value has an uncertainty
+  std::string uncertainty;                            // how the interval was made, or why there is none
 };
 
 // Lazily analyzed results, shared by the measurements.
@@ -79,6 +86,33 @@ std::string format(double v) {
   std::ostringstream out;
   out << v;
   return out.str();
+}
+
+std::string format_digits(double v, int digits) {
+  std::ostringstream out;
+  out << std::setprecision(digits) << v;
+  return out.str();
+}
+
+// "v +- half width" of a 95 % two-sided interval of an estimate with standard error `error` at `dof`
+// degrees of freedom, or "v (no standard error)" where it has none (a line through two points).
+std::string with_interval_text(double v, double error, double dof) {
+  if (!(dof > 0) || !std::isfinite(error)) return format_digits(v, 3) + " (no standard error)";
+  return format_digits(v, 3) + " +- " + format_digits(t_factor_95(dof) * error, 2);
+}
+
+// Gives `m` the 95 % two-sided interval value +- t x error (Student's t at `dof`), saying how; where
+// there is no error (dof < 1) says that the value is compared as is.
+void set_interval(Measurement& m, double error, double dof, const std::string& of_what) {
+  if (!(dof > 0) || !std::isfinite(error)) {
+    m.uncertainty = "no uncertainty (" + of_what + " has no standard error): the value compared as is";
+    return;
+  }
+  const double t = t_factor_95(dof), half = t * error;
+  m.interval = std::pair{m.value - half, m.value + half};
+  m.uncertainty = "95 % two-sided interval " + format_digits(m.value - half, 3) + " to " +
+                  format_digits(m.value + half, 3) + ": t = " + format_digits(t, 4) + " at " + format_digits(dof, 3) +
+                  " dof times the standard error " + format_digits(error, 2) + " of " + of_what;
 }
 
 // tau of a case at shear distance x, linearly between records.
@@ -166,24 +200,57 @@ double early_share(const DryWet& p) {
   return (tau_mean(*p.half, from, to) - dry) / (tau_mean(*p.wet, from, to) - dry);
 }
 
-// One exponent of Eq. force_pdf from the last snapshot of a case; `which` names the case in the detail.
+// One exponent of Eq. force_pdf from the last snapshot of a case, with its fit's 95 % interval (a line
+// over `bins` bins: bins - 2 dof); `which` names the case in the detail.
 std::optional<Measurement> pdf_piece_of(const CaseStrength* c, PieceFit ForcePdfFit::*piece, const std::string& which) {
   if (!c) return std::nullopt;
   const auto& fits = snapshot_pdf_fits(c->file);
   if (fits.empty() || !fits.back().last) return std::nullopt;
   const PieceFit fit = fits.back().fit.*piece;
   if (fit.bins < 3) return std::nullopt;
-  return Measurement{fit.value,
-                     {},
-                     {},
-                     which + " at " + format(fits.back().shear_distance * 1e3) + " mm, " +
-                         std::to_string(fits.back().forces) + " forces, +- " + format(fit.error)};
+  Measurement m{fit.value,
+                {},
+                {},
+                which + " at " + format(fits.back().shear_distance * 1e3) + " mm, " +
+                    std::to_string(fits.back().forces) + " forces, " +
+                    with_interval_text(fit.value, fit.error, static_cast<double>(fit.bins) - 2)};
+  set_interval(m, fit.error, static_cast<double>(fit.bins) - 2,
+               "the fit over " + std::to_string(fit.bins) + " bins of the last snapshot");
+  return m;
 }
 
-// ... of the run force-pdf.yaml names (the previous reading).
-std::optional<Measurement> pdf_piece(Results& r, PieceFit ForcePdfFit::*piece) {
-  const CaseStrength* c = r.analysed("force-pdf");
-  return pdf_piece_of(c, piece, c ? c->id : std::string());
+// Fig. 13's case: the wet stress-strain run, w = 0.01 at 300 Pa. The text names no stress for Fig. 13;
+// the only one it names for a simulation is 300 Pa (Figs. 9 and 17), with w = 0.01 for Fig. 9's wet sample.
+const CaseStrength* fig13_case(Results& r) {
+  const ExperimentAnalysis* a = r.experiment("stress-strain");
+  return a ? dry_and_wet(*a).wet : nullptr;
+}
+
+// The exponent at every stress at that water content (the yield-loci runs' and the stress-strain
+// run's), with its 95 % interval: the outcome beside the one case judged.
+std::string piece_at_every_stress(Results& r, const CaseStrength& like, PieceFit ForcePdfFit::*piece) {
+  std::vector<const CaseStrength*> cases{&like};
+  if (const ExperimentAnalysis* runs = r.experiment("yield-loci"))
+    for (const CaseStrength* c : cases_like(*runs, like)) cases.push_back(c);
+  std::sort(cases.begin(), cases.end(),
+            [](const CaseStrength* a, const CaseStrength* b) { return a->confining_stress < b->confining_stress; });
+  std::string out;
+  for (const CaseStrength* c : cases) {
+    const auto& fits = snapshot_pdf_fits(c->file);
+    if (fits.empty() || !fits.back().last) continue;
+    const PieceFit fit = fits.back().fit.*piece;
+    out += (out.empty() ? "" : ", ") + c->experiment + " " + format(c->confining_stress) + " Pa " +
+           (fit.bins < 3 ? std::string("too few bins")
+                         : with_interval_text(fit.value, fit.error, static_cast<double>(fit.bins) - 2));
+  }
+  return "; at every stress of w = " + format(like.water_content) + ": " + out;
+}
+
+std::optional<Measurement> pdf_piece_at_300_pa(Results& r, PieceFit ForcePdfFit::*piece) {
+  const CaseStrength* c = fig13_case(r);
+  auto m = pdf_piece_of(c, piece, c ? c->id + " (stress-strain)" : std::string());
+  if (m) m->detail += piece_at_every_stress(r, *c, piece);
+  return m;
 }
 
 // ... of the case Fig. 13 most likely shows: at the force-pdf case's water content, the stress whose
@@ -245,6 +312,15 @@ std::optional<Measurement> fabric_measure(Results& r,
   if (s.normal_force.size() < 100) return std::nullopt;
   const auto classes = bond_fabric(s.branch, s.normal_force);
   return Measurement{pick(classes), {}, {}, c->id + " at " + format(s.shear_distance * 1e3) + " mm"};
+}
+
+// Fig. 12's cases: every stress at the water content of the run coordination.yaml names, w = 0.01. The
+// text names none for Fig. 12; w = 0.01 is the one it names for its sheared wet sample (Fig. 9) and its z = 8.
+std::vector<const CaseStrength*> fig12_cases(Results& r) {
+  const CaseStrength* named = r.analysed("coordination");
+  const ExperimentAnalysis* runs = r.experiment("yield-loci");
+  if (!named || !runs) return {};
+  return cases_like(*runs, *named);
 }
 
 double folded(double degrees) {  // angle between two directions, in [0, 90]
@@ -424,45 +500,92 @@ const std::map<std::string, Measure>& measures() {
                                 format(std::round(m->c_m)) + " Pa"};
        }},
       {"yield-loci.c_m",
+       // The largest Mohr-Coulomb intercept, with its own fit's interval (points - 2 dof).
        [](Results& r) -> std::optional<Measurement> {
          const ExperimentAnalysis* a = r.experiment("yield-loci");
          if (!a || a->cohesion.empty()) return std::nullopt;
-         return Measurement{a->saturated_cohesion, {}, {}, std::to_string(a->cohesion.size()) + " Mohr-Coulomb lines"};
+         const CohesionPoint* largest = &a->cohesion.front();
+         for (const auto& p : a->cohesion)
+           if (p.fit.intercept > largest->fit.intercept) largest = &p;
+         const double dof = static_cast<double>(largest->fit.points) - 2;
+         Measurement m{a->saturated_cohesion,
+                       {},
+                       {},
+                       std::to_string(a->cohesion.size()) +
+                           " Mohr-Coulomb lines; the largest c at w = " + format(largest->water_content) + ": " +
+                           with_interval_text(largest->fit.intercept, largest->fit.intercept_error, dof) + " Pa"};
+         set_interval(m, largest->fit.intercept_error, dof,
+                      "the intercept through " + std::to_string(largest->fit.points) + " stresses");
+         return m;
        }},
       {"yield-loci.mu_mean",
+       // The mean slope; its standard error from the slopes' own (independent fits), with the
+       // Welch-Satterthwaite degrees of freedom of their sum.
        [](Results& r) -> std::optional<Measurement> {
          const ExperimentAnalysis* a = r.experiment("yield-loci");
          if (!a || a->cohesion.empty()) return std::nullopt;
-         double sum = 0;
-         for (const auto& p : a->cohesion) sum += p.fit.slope;
-         return Measurement{
-             sum / static_cast<double>(a->cohesion.size()), {}, {}, std::to_string(a->cohesion.size()) + " lines"};
+         const double n = static_cast<double>(a->cohesion.size());
+         double sum = 0, variance = 0;
+         std::vector<double> errors, dofs;
+         for (const auto& p : a->cohesion) {
+           sum += p.fit.slope;
+           variance += p.fit.slope_error * p.fit.slope_error;
+           errors.push_back(p.fit.slope_error / n);
+           dofs.push_back(static_cast<double>(p.fit.points) - 2);
+         }
+         Measurement m{sum / n, {}, {}, std::to_string(a->cohesion.size()) + " lines"};
+         const bool every_error =
+             std::all_of(dofs.begin(), dofs.end(), [](double d) { return d > 0; }) && std::isfinite(variance);
+         set_interval(m, every_error ? std::sqrt(variance) / n : NAN,
+                      every_error ? welch_satterthwaite_dof(errors, dofs) : 0.0,
+                      "the mean of " + std::to_string(a->cohesion.size()) + " slopes");
+         return m;
        }},
       {"yield-loci.w_m",
-       // Fig. 10: where c saturates, each c judged with its fit's standard error (fits.hpp).
+       // Fig. 10: where c saturates, with 95 % intervals on each c (fits.hpp, saturation_interval): the
+       // smallest w from which every c reaches 0.9 c_m, between the w from which every c may (the
+       // interval's low end; before the sweep where no smaller c lies clearly below) and the one from
+       // which every c clearly does (its high end).
        [](Results& r) -> std::optional<Measurement> {
          const ExperimentAnalysis* a = r.experiment("yield-loci");
          if (!a || a->cohesion.size() < 2) return std::nullopt;  // where c saturates needs c at two water contents
          std::string points;
-         for (const auto& p : a->cohesion)
+         std::vector<double> water, cohesion;
+         for (const auto& p : a->cohesion) {
            points += (points.empty() ? "" : ", ") + format(p.water_content) + ": " +
-                     format(std::round(p.fit.intercept)) + " +- " + format(std::round(p.fit.intercept_error));
-         // Unresolved: no smaller w is clearly below, so "saturated from the first w" would be noise.
-         if (!a->saturation_within_errors.resolved)
-           throw std::runtime_error("the rise of c(w) is within its standard errors at every w (" + points +
-                                    " Pa): where it saturates is not resolved");
-         return Measurement{a->saturation_within_errors.water_content,
-                            {},
-                            {},
-                            "c_m = " + format(a->saturated_cohesion) +
-                                " Pa; every c within 2 standard errors of 0.9 c_m from there on (" + points + " Pa)"};
+                     with_interval_text(p.fit.intercept, p.fit.intercept_error, static_cast<double>(p.fit.points) - 2);
+           water.push_back(p.water_content);
+           cohesion.push_back(p.fit.intercept);
+         }
+         const std::string detail = "c_m = " + format_digits(a->saturated_cohesion, 4) + " Pa; c (Pa, 95 %): " + points;
+         const auto& range = a->saturation_interval;
+         if (!range) {  // no standard errors: the values alone, from where every c is at or above 0.9 c_m
+           Measurement m{
+               saturation_within_errors(water, cohesion, std::vector<double>(water.size(), 0.0)).water_content,
+               {},
+               {},
+               detail};
+           m.uncertainty =
+               "no uncertainty (lines through two stresses have no standard error): the value compared as is";
+           return m;
+         }
+         Measurement m{range->central, {}, {}, detail};
+         const double low = range->resolved ? range->earliest : 0.0;
+         m.interval = std::pair{low, range->latest};
+         m.uncertainty = "95 % two-sided intervals on each c (Student's t at each fit's dof): w_m from " +
+                         (range->resolved ? format(low) : std::string("before the sweep (no c clearly below)")) +
+                         " to " + (std::isfinite(range->latest) ? format(range->latest) : std::string("beyond it")) +
+                         (std::isfinite(range->latest) ? "" : " (no c clearly saturated)");
+         return m;
        }},
-      {"yield-loci.w_m_point",
-       // The previous reading: the point values alone.
+      {"yield-loci.w_m_two_standard_errors",
+       // The previous reading: every c within 2 standard errors of 0.9 c_m from there on, not run where
+       // no smaller c is clearly below.
        [](Results& r) -> std::optional<Measurement> {
          const ExperimentAnalysis* a = r.experiment("yield-loci");
-         if (!a || a->cohesion.size() < 2) return std::nullopt;
-         return Measurement{a->saturation_water_content, {}, {}, "c_m = " + format(a->saturated_cohesion) + " Pa"};
+         if (!a || a->cohesion.size() < 2 || !a->saturation_within_errors.resolved) return std::nullopt;
+         return Measurement{
+             a->saturation_within_errors.water_content, {}, {}, "c_m = " + format(a->saturated_cohesion) + " Pa"};
        }},
       {"yield-loci.gap_fraction_max",
        [](Results& r) -> std::optional<Measurement> {
@@ -483,6 +606,39 @@ const std::map<std::string, Measure>& measures() {
          return Measurement{
              sum / static_cast<double>(a->cases.size()), {}, {}, std::to_string(a->cases.size()) + " cases"};
        }},
+      {"coordination.gap_fraction_max",
+       // Fig. 12 at its water content: the largest steady gap-bond fraction over its stresses.
+       [](Results& r) -> std::optional<Measurement> {
+         const auto cases = fig12_cases(r);
+         if (cases.empty()) return std::nullopt;
+         const CaseStrength* worst = cases.front();
+         std::string each;
+         for (const CaseStrength* c : cases) {
+           if (c->gap_fraction > worst->gap_fraction) worst = c;
+           each += (each.empty() ? "" : ", ") + c->id + " " + format_digits(c->gap_fraction, 3);
+         }
+         return Measurement{worst->gap_fraction,
+                            {},
+                            {},
+                            "w = " + format(worst->water_content) + ", largest in " + worst->id + " (" + each + ")"};
+       }},
+      {"coordination.z_gap_mean",
+       // Fig. 12 at its water content: the steady z^- averaged over its stresses.
+       [](Results& r) -> std::optional<Measurement> {
+         const auto cases = fig12_cases(r);
+         if (cases.empty()) return std::nullopt;
+         double sum = 0;
+         std::string each;
+         for (const CaseStrength* c : cases) {
+           sum += c->z_gap;
+           each += (each.empty() ? "" : ", ") + c->id + " " + format_digits(c->z_gap, 3);
+         }
+         return Measurement{sum / static_cast<double>(cases.size()),
+                            {},
+                            {},
+                            "w = " + format(cases.front()->water_content) + ", " + std::to_string(cases.size()) +
+                                " stresses (" + each + ")"};
+       }},
       {"method-compare.relative_difference",
        [](Results& r) -> std::optional<Measurement> {
          const ExperimentAnalysis* a = r.experiment("method-compare");
@@ -495,19 +651,19 @@ const std::map<std::string, Measure>& measures() {
                             {},
                             "tau_m " + format(one->tau.mean) + " and " + format(two->tau.mean) + " Pa"};
        }},
-      {"force-pdf.exponent_spread",
-       [](Results& r) -> std::optional<Measurement> {
-         const CaseStrength* c = r.analysed("force-pdf");
-         return c ? exponent_spread(c, c->id) : std::nullopt;
-       }},
       {"yield-loci.exponent_spread_at_paper_extent",
        [](Results& r) -> std::optional<Measurement> {
          const auto found = case_of_paper_extent(r);
          return found ? exponent_spread(found->c, found->why) : std::nullopt;
        }},
-      {"yield-loci.pdf_alpha", [](Results& r) { return pdf_piece(r, &ForcePdfFit::alpha); }},
-      {"yield-loci.pdf_beta", [](Results& r) { return pdf_piece(r, &ForcePdfFit::beta); }},
-      {"yield-loci.pdf_gamma", [](Results& r) { return pdf_piece(r, &ForcePdfFit::gamma); }},
+      {"stress-strain.pdf_alpha", [](Results& r) { return pdf_piece_at_300_pa(r, &ForcePdfFit::alpha); }},
+      {"stress-strain.pdf_beta", [](Results& r) { return pdf_piece_at_300_pa(r, &ForcePdfFit::beta); }},
+      {"stress-strain.pdf_gamma", [](Results& r) { return pdf_piece_at_300_pa(r, &ForcePdfFit::gamma); }},
+      {"stress-strain.exponent_spread",
+       [](Results& r) -> std::optional<Measurement> {
+         const CaseStrength* c = fig13_case(r);
+         return c ? exponent_spread(c, c->id + " (stress-strain)") : std::nullopt;
+       }},
       {"yield-loci.pdf_alpha_at_paper_extent",
        [](Results& r) { return pdf_piece_at_paper_extent(r, &ForcePdfFit::alpha); }},
       {"yield-loci.pdf_beta_at_paper_extent",
@@ -569,11 +725,33 @@ const std::map<std::string, Measure>& measures() {
 }  // namespace
 
 const char* verdict_name(Verdict verdict) {
-  return verdict == Verdict::pass       ? "pass"
-         : verdict == Verdict::fail     ? "fail"
-         : verdict == Verdict::conflict ? "conflicts with the paper"
-                                        : "not run";
+  return verdict == Verdict::pass         ? "pass"
+         : verdict == Verdict::fail       ? "fail"
+         : verdict == Verdict::unresolved ? "unresolved"
+         : verdict == Verdict::conflict   ? "conflicts with the paper"
+                                          : "not run";
 }
+
+std::string packing_note(const CheckResult& check) { return check.one_packing ? "one packing" : ""; }
+
+namespace {
+// The measurements of the capillary law alone and of the material cards: no packing behind them.
+bool reads_packings(const std::string& measure) {
+  static const std::set<std::string> without{"capillary-law.kappa_mean", "capillary-law.rupture_error", "theory.c_th"};
+  return without.count(measure) == 0;
+}
+
+// The band a value passes in, where the comparison has one (relative, absolute, below, above).
+std::optional<std::pair<double, double>> band_of(const CheckResult& c) {
+  if (c.compare == "relative")
+    return std::pair{c.reference - c.tolerance * std::abs(c.reference),
+                     c.reference + c.tolerance * std::abs(c.reference)};
+  if (c.compare == "absolute") return std::pair{c.reference - c.tolerance, c.reference + c.tolerance};
+  if (c.compare == "below") return std::pair{-INFINITY, c.reference};
+  if (c.compare == "above") return std::pair{c.reference, INFINITY};
+  return std::nullopt;
+}
+}  // namespace
 
 // The verdict of one measurement against a check's reference and band.
 void judge(CheckResult& c, const Measurement& measurement) {
@@ -603,6 +781,15 @@ void judge(CheckResult& c, const Measurement& measurement) {
     c.detail += ", last-decade rise / first-decade rise";
   }
   c.verdict = c.margin >= 0 ? Verdict::pass : Verdict::fail;
+  c.uncertainty = m->uncertainty.empty() ? "no uncertainty: the value compared as is" : m->uncertainty;
+  const auto band = band_of(c);
+  if (m->interval && band) {  // inside: pass; wholly outside: fail; across an edge: unresolved
+    c.low = m->interval->first, c.high = m->interval->second;
+    c.point_verdict = c.verdict;
+    const bool inside = *c.low >= band->first && *c.high <= band->second;
+    const bool outside = *c.high < band->first || *c.low > band->second;
+    c.verdict = inside ? Verdict::pass : outside ? Verdict::fail : Verdict::unresolved;
+  }
 }
 
 std::vector<CheckResult> check_results(const std::filesystem::path& results, const std::filesystem::path& references,
@@ -646,7 +833,28 @@ std::vector<CheckResult> check_results(const std::filesystem::path& results, con
                         "unknown measurement '" + *previous_measure + "'");
       previous->finish();
     }
-    c.conflict = entry.text_or("conflict", "");
+    if (auto conflict = entry.optional_section("conflict")) {
+      // A conflict is arithmetic on the paper's numbers, each named with the state it holds in: numbers
+      // of different states (the initial packing against one during shear) contradict nothing.
+      c.conflict = conflict->text("arithmetic");
+      std::set<std::string> states;
+      std::string named;
+      auto numbers = conflict->sections("numbers");
+      conflict->require(numbers.size() >= 2, "numbers", "a conflict is between two or more of the paper's numbers");
+      for (config::Section number : numbers) {
+        const double value = number.number("value");
+        const std::string what = number.text("what");
+        const std::string state = number.choice("state", {"initial", "during shear", "every state"});
+        if (state != "every state") states.insert(state);
+        named += (named.empty() ? "" : "; ") + what + " = " + format(value) + " (" + state + ")";
+        number.finish();
+      }
+      conflict->require(states.size() <= 1, "numbers",
+                        "the conflict mixes numbers of different states (" + named +
+                            "): like must be compared with like, or it is no conflict");
+      c.conflict += " [" + named + "]";
+      conflict->finish();
+    }
     const std::string in_ci = entry.choice("ci", {"true", "false"});
     c.ci = in_ci == "true";
     c.ci_why = entry.text("ci_why");
@@ -680,6 +888,7 @@ std::vector<CheckResult> check_results(const std::filesystem::path& results, con
       continue;
     }
     judge(c, *m);
+    c.one_packing = reads_packings(c.measure);
     if (!c.conflict.empty()) {  // judged, but the band is the paper contradicting itself: counted apart
       c.band_verdict = c.verdict;
       c.verdict = Verdict::conflict;

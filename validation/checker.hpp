@@ -10,17 +10,26 @@
 
 namespace pendular {
 
-// conflict: the paper's own numbers contradict the reading the check judges (its arithmetic is in
-// references.yaml, `conflict`); counted apart from pass and fail, with what the band alone gives.
-enum class Verdict { pass, fail, not_run, conflict };
+// A measured value with a 95 % two-sided interval passes when the interval lies inside the band, fails
+// when it lies wholly outside, and is unresolved when it straddles an edge; a value without one is
+// compared as is (pass or fail). conflict: the paper's own numbers, of one and the same state,
+// contradict the reading the check judges (references.yaml, `conflict`, with its arithmetic); counted
+// apart from pass and fail, with what the band alone gives. Unresolved and not run are counted apart too.
+enum class Verdict { pass, fail, unresolved, not_run, conflict };
 
 struct CheckResult {
   std::string id, quantity, source, why, compare, measure;
   double reference = 0, tolerance = 0;
   Verdict verdict = Verdict::not_run;
   double measured = 0;
-  double margin = 0;   // how far inside (> 0) or outside (< 0) the band, in the comparison's units
-  std::string detail;  // what was measured from which file, or why it could not be
+  double margin = 0;  // how far inside (> 0) or outside (< 0) the band, in the comparison's units
+  // The measured value's 95 % two-sided interval (Student's t for its degrees of freedom), with how it
+  // was made; without one, `uncertainty` says the value was compared as is.
+  std::optional<double> low, high;
+  std::string uncertainty;
+  std::optional<Verdict> point_verdict;  // where there is an interval: what the value alone gives
+  bool one_packing = false;              // measured on one prepared packing (each manifest prepares one)
+  std::string detail;                    // what was measured from which file, or why it could not be
   // A check whose reading of the paper changed keeps the previous one for a release: what it was,
   // why it changed, and what it gives on these results.
   std::string previous_reading, changed_because;
@@ -40,5 +49,7 @@ std::vector<CheckResult> check_results(const std::filesystem::path& results, con
                                        const std::map<std::string, AnalysisSpec>& analyses);
 
 const char* verdict_name(Verdict verdict);
+// "one packing" for a result measured on one prepared packing, else empty: said beside its verdict.
+std::string packing_note(const CheckResult& check);
 
 }  // namespace pendular

@@ -149,65 +149,77 @@ references:
     ci: false
     ci_why: "Mohr-Coulomb fits of two stresses in a 14 mm cell are not the paper's cell's"
   - id: fig10.w_m
-    quantity: saturation water content w_m (smallest w from which every c is within 2 standard errors of 0.9 c_m)
+    quantity: "saturation water content w_m: the smallest w from which every c reaches 0.9 c_m, with 95 % intervals on each c"
     source: Fig. 10 ("saturation at w_m ~ 0.001")
     measure: yield-loci.w_m
     previous:
-      measure: yield-loci.w_m_point
-      reading: the smallest w whose c, as a point value, reaches 0.9 c_m
+      measure: yield-loci.w_m_two_standard_errors
+      reading: the smallest w from which every c is within 2 standard errors of 0.9 c_m, not run where no smaller c is clearly below
       changed_because: >-
-        the paper's w_m is where c stops rising (Fig. 10: "saturation"), and a Mohr-Coulomb intercept is
-        known only within the standard error of its fit: a c that lies within two combined standard
-        errors of 0.9 c_m cannot be told apart from saturated, and a state c is saturated in is one it
-        stays in, so w_m is the smallest w from which on every c is within that band; where no smaller w
-        has a c clearly below the band the onset is not resolved and the check does not run
+        2 standard errors make a 95 % interval only for many degrees of freedom: an intercept through
+        three stresses has one, where Student's t is 12.71 (4.30 at 2, 2.23 at 10; issue 37), and an
+        onset the errors hide is a result (unresolved), not a check that did not run. Now each c carries
+        its 95 % two-sided interval with the t of its fit's degrees of freedom, and w_m lies between the
+        w from which every c may be saturated and the one from which every c clearly is
     compare: below
     value: 0.0011
     why: the sweep's water contents are 2e-4, 5e-4, 1e-3, 5e-3, 1e-2, 2e-2, 4.9e-2; saturation by 1e-3 means w_m <= 1e-3
     ci: false
     ci_why: "the test profile sweeps two water contents"
   - id: fig12.gap_fraction
-    quantity: largest steady fraction of bonds across a gap
+    quantity: largest steady fraction of bonds across a gap, over the stresses at Fig. 12's water content (w = 0.01)
     source: Capillary law section, Fig. 12 ("always below 15 %")
-    measure: yield-loci.gap_fraction_max
+    measure: coordination.gap_fraction_max
+    previous:
+      measure: yield-loci.gap_fraction_max
+      reading: the largest over every yield-loci run, every water content; declared a conflict with the paper
+      changed_because: >-
+        the conflict was arithmetic on numbers of two states: the paper's z = 8 at w = 0.01 is the initial
+        wet coordination (Fig. 16's caption: "the initial wet coordination number"), while Fig. 12 is
+        measured during shear, where the paper reports "a regular fall-off of z^{c-}"; under 15 % of the
+        bonds across a gap with at most the 6 contacts per grain of an isostatic frictionless packing
+        needs z below 6 / 0.85 = 7.06 during shear, which a z falling from 8 reaches, so the paper does
+        not contradict itself and the check judges again, at the water content of Fig. 12's discussion (w = 0.01: the text names none
+        for Fig. 12, and w = 0.01 for its sheared wet sample, Fig. 9, and its z = 8)
     compare: below
     value: 0.15
     why: the paper's bound
-    conflict: >-
-      the paper's own z = 8 at w = 0.01 (phi = 0.6) with under 15 % of the bonds across a gap needs more
-      than 0.85 x 8 = 6.8 contacts per grain, above the 6 of a frictionless isostatic packing of rigid
-      spheres, which frictional packings do not exceed (they lie between 4 and 6); the bound can hold
-      only where z is lower, at the smallest water contents
     ci: false
-    ci_why: "one snapshot of a few hundred bonds, and the paper's own numbers conflict here (docs/experiments.md)"
+    ci_why: "one snapshot of a few hundred bonds"
   - id: fig12.z_gap
-    quantity: z^- in the steady state, mean over the cases
+    quantity: z^- in the steady state, mean over the stresses at Fig. 12's water content (w = 0.01)
     source: Fig. 12 ("only about one bond per particle")
-    measure: yield-loci.z_gap_mean
+    measure: coordination.z_gap_mean
+    previous:
+      measure: yield-loci.z_gap_mean
+      reading: the mean over every yield-loci run, every water content; declared a conflict with the paper
+      changed_because: >-
+        the conflict set the paper's initial z = 8 (Fig. 16's caption: "the initial wet coordination
+        number") against z^- during shear (Fig. 12); during shear z falls (the paper's "regular fall-off
+        of z^{c-}"), and one gap bond per grain with at most the 6 contacts of an isostatic packing needs
+        z at most 7 during shear, which a z falling from 8 reaches: no conflict, so the check judges again, at Fig. 12's water content (w = 0.01,
+        as for fig12.gap_fraction)
     compare: absolute
     value: 1.0
     tolerance: 0.5
     why: "about one"
-    conflict: >-
-      with the paper's own z = 8 at w = 0.01, one gap bond per grain leaves 7 contacts per grain, above
-      the 6 of a frictionless isostatic packing of rigid spheres, which frictional packings do not exceed
-      (they lie between 4 and 6): z^- about 1 and z = 8 cannot both hold there; they can at the
-      smallest water contents
     ci: false
     ci_why: "one snapshot of a few hundred bonds"
   - id: fig13.alpha
     quantity: power-law exponent alpha of P(f_n) for 0.1 <f> < f_n < <f>
     source: Eq. force_pdf, Fig. 13
-    measure: yield-loci.pdf_alpha_at_paper_extent
+    measure: stress-strain.pdf_alpha
     previous:
-      measure: yield-loci.pdf_alpha
-      reading: the force-pdf manifest's case, w = 0.01 at the stress nearest 400 Pa
+      measure: yield-loci.pdf_alpha_at_paper_extent
+      reading: the yield-loci case at w = 0.01 whose tensile extent f_0 / <f_n> is nearest the 3.06 the paper's exponents imply
       changed_because: >-
-        Fig. 13 names no confining stress, and the tensile slope is set by the tensile extent
-        f_0 / <f_n>, which the load moves; the paper's own alpha, beta and gamma with P_0 = 0 make
-        Eq. force_pdf a distribution of total 1 and mean <f_n> only for f_0 / <f_n> = 3.06
-        (docs/experiments.md, "Fig. 13"), so the figure most likely shows the stress whose extent is
-        nearest that, and that case is judged
+        the extent x0 = f_0 / <f_n> falls as 1 / sigma (f_0 is the bonds', <f_n> grows with the load), so
+        "nearest the implied 3.06" picks the lowest stress whatever the runs measure: a rule, not a
+        reading of the paper. The text names no stress for Fig. 13; the only stress it names for a
+        simulation is 300 Pa (the captions of Figs. 9 and 17), with w = 0.01 for Fig. 9's wet sample, so
+        that run (stress-strain, w = 0.01 at 300 Pa) is judged, and the exponent at every stress of
+        w = 0.01 is given beside it with its 95 % interval (detail; the report's "Fig. 13 at every
+        confining stress")
     compare: absolute
     value: 0.4
     tolerance: 0.15
@@ -217,16 +229,18 @@ references:
   - id: fig13.beta
     quantity: exponential decay beta of P(f_n) for f_n > <f>
     source: Eq. force_pdf, Fig. 13
-    measure: yield-loci.pdf_beta_at_paper_extent
+    measure: stress-strain.pdf_beta
     previous:
-      measure: yield-loci.pdf_beta
-      reading: the force-pdf manifest's case, w = 0.01 at the stress nearest 400 Pa
+      measure: yield-loci.pdf_beta_at_paper_extent
+      reading: the yield-loci case at w = 0.01 whose tensile extent f_0 / <f_n> is nearest the 3.06 the paper's exponents imply
       changed_because: >-
-        Fig. 13 names no confining stress, and the tensile slope is set by the tensile extent
-        f_0 / <f_n>, which the load moves; the paper's own alpha, beta and gamma with P_0 = 0 make
-        Eq. force_pdf a distribution of total 1 and mean <f_n> only for f_0 / <f_n> = 3.06
-        (docs/experiments.md, "Fig. 13"), so the figure most likely shows the stress whose extent is
-        nearest that, and that case is judged
+        the extent x0 = f_0 / <f_n> falls as 1 / sigma (f_0 is the bonds', <f_n> grows with the load), so
+        "nearest the implied 3.06" picks the lowest stress whatever the runs measure: a rule, not a
+        reading of the paper. The text names no stress for Fig. 13; the only stress it names for a
+        simulation is 300 Pa (the captions of Figs. 9 and 17), with w = 0.01 for Fig. 9's wet sample, so
+        that run (stress-strain, w = 0.01 at 300 Pa) is judged, and the exponent at every stress of
+        w = 0.01 is given beside it with its 95 % interval (detail; the report's "Fig. 13 at every
+        confining stress")
     compare: absolute
     value: 0.16
     tolerance: 0.15
@@ -236,16 +250,18 @@ references:
   - id: fig13.gamma
     quantity: slope gamma of P(f_n) in f_n / <f> over the tensile range
     source: Eq. force_pdf, Fig. 13
-    measure: yield-loci.pdf_gamma_at_paper_extent
+    measure: stress-strain.pdf_gamma
     previous:
-      measure: yield-loci.pdf_gamma
-      reading: the force-pdf manifest's case, w = 0.01 at the stress nearest 400 Pa
+      measure: yield-loci.pdf_gamma_at_paper_extent
+      reading: the yield-loci case at w = 0.01 whose tensile extent f_0 / <f_n> is nearest the 3.06 the paper's exponents imply
       changed_because: >-
-        Fig. 13 names no confining stress, and the tensile slope is set by the tensile extent
-        f_0 / <f_n>, which the load moves; the paper's own alpha, beta and gamma with P_0 = 0 make
-        Eq. force_pdf a distribution of total 1 and mean <f_n> only for f_0 / <f_n> = 3.06
-        (docs/experiments.md, "Fig. 13"), so the figure most likely shows the stress whose extent is
-        nearest that, and that case is judged
+        the extent x0 = f_0 / <f_n> falls as 1 / sigma (f_0 is the bonds', <f_n> grows with the load), so
+        "nearest the implied 3.06" picks the lowest stress whatever the runs measure: a rule, not a
+        reading of the paper. The text names no stress for Fig. 13; the only stress it names for a
+        simulation is 300 Pa (the captions of Figs. 9 and 17), with w = 0.01 for Fig. 9's wet sample, so
+        that run (stress-strain, w = 0.01 at 300 Pa) is judged, and the exponent at every stress of
+        w = 0.01 is given beside it with its 95 % interval (detail; the report's "Fig. 13 at every
+        confining stress")
     compare: absolute
     value: 0.15
     tolerance: 0.15
@@ -253,16 +269,17 @@ references:
     ci: false
     ci_why: "a force distribution of a few hundred bonds"
   - id: fig13.robust
-    quantity: largest range of alpha, beta or gamma over the snapshots from <d> on (the case Fig. 13 shows)
+    quantity: largest range of alpha, beta or gamma over the snapshots from <d> on (the case Fig. 13 is judged on)
     source: Fig. 13 ("robust during shear")
-    measure: yield-loci.exponent_spread_at_paper_extent
+    measure: stress-strain.exponent_spread
     previous:
-      measure: force-pdf.exponent_spread
-      reading: the force-pdf manifest's case, w = 0.01 at the stress nearest 400 Pa
+      measure: yield-loci.exponent_spread_at_paper_extent
+      reading: the yield-loci case at w = 0.01 whose tensile extent is nearest the 3.06 the paper's exponents imply
       changed_because: >-
-        "robust during shear" is said of the distribution Fig. 13 shows; fig13.alpha, beta and gamma
-        judge the case whose tensile extent f_0 / <f_n> is nearest the 3.06 the paper's own exponents
-        imply (docs/experiments.md, "Fig. 13"), so its robustness is judged on that same case
+        "robust during shear" is said of the distribution Fig. 13 shows, and fig13.alpha, beta and gamma
+        now judge the run at the one stress the text names for a simulation (300 Pa, w = 0.01: Fig. 9's
+        wet sample) instead of the lowest stress the extent rule always picked, so robustness is
+        judged on that same run
     compare: below
     value: 0.15
     why: a spread wider than the band each exponent is judged in would make a one-snapshot verdict a matter of luck

@@ -3,6 +3,8 @@
 #include <fstream>
 #include <set>
 
+#include "config/config.hpp"
+#include "store/case_layout.hpp"
 #include "store/hdf5_file.hpp"
 #include "validation/checker.hpp"
 
@@ -122,4 +124,188 @@ TEST_CASE("checker: Fig. 16's saturation as the paper's own 8 at w = 0.01 and 9 
   CHECK(check_results(crafted("steep", {5.0, 7.0, 8.0, 9.2}), refs, cards, {})[0].verdict == Verdict::fail);
   const auto falling = check_results(crafted("falling", {9.0, 8.0, 8.0, 8.5}), refs, cards, {});
   CHECK(falling[0].verdict == Verdict::fail);
+}
+
+namespace {
+// A shear case file of `experiment` whose steady state (from <d> = 1 mm on) holds tau, sigma = the
+// confining stress, and the given z^- and gap-bond fraction.
+void crafted_case(const std::filesystem::path& dir, const std::string& experiment, double stress, double water,
+                  double tau, double z_gap = 0, double gap_fraction = 0) {
+  std::filesystem::create_directories(dir / experiment);
+  const std::string id = "sigma-" + std::to_string(static_cast<int>(stress)) + "Pa_w-" + std::to_string(water);
+  store::File file = store::File::create(dir / experiment / (id + ".h5"));
+  file.attribute("experiment", experiment);
+  file.attribute("case", id);
+  file.attribute("confining_stress_Pa", stress);
+  file.attribute("water_content", water);
+  file.attribute("redistribution_method", 1.0);
+  file.attribute("bond_removal_fraction", 0.0);
+  file.attribute("mean_diameter_m", 1e-3);
+  file.attribute("sample_solid_fraction", 0.6);
+  for (const char* cost : {"wall_time_s", "grains", "steps", "threads"}) file.attribute(cost, 1.0);
+  store::SeriesColumns series;
+  for (double d : {0.0, 1e-3, 2e-3}) {
+    for (const auto& column : store::SeriesColumns::columns())
+      for (std::size_t k = 0; k < column.width; ++k) (series.*column.values).push_back(0.0);
+    series.shear_distance.back() = d, series.tau.back() = tau, series.sigma.back() = stress;
+    series.z_gap.back() = z_gap, series.gap_bond_fraction.back() = gap_fraction;
+  }
+  series.write(file.create_group(store::series_group));
+  file.close();
+}
+
+// Yield loci at one water content: tau = 0.5 sigma + c at 200, 400, 600 Pa, less the residuals
+// (e, -2e, e), which are orthogonal to the line: the fit returns c and mu exactly, with residual variance
+// 6 e^2 over 1 dof and intercept error sqrt(6 e^2 (1/3 + 400^2 / 80000)) = sqrt(14) e.
+std::filesystem::path crafted_loci(const std::string& name, double c, double e) {
+  const auto dir = std::filesystem::temp_directory_path() / ("pendular-crafted-loci-" + name);
+  std::filesystem::remove_all(dir);
+  const double residual[] = {e, -2 * e, e};
+  for (int k = 0; k < 3; ++k) {
+    const double stress = 200.0 + 200.0 * k;
+    crafted_case(dir, "yield-loci", stress, 0.01, 0.5 * stress + c + residual[k]);
+  }
+  return dir;
+}
+
+std::filesystem::path cohesion_references(const std::string& extra = "") {
+  const auto path = std::filesystem::temp_directory_path() / "pendular-crafted-cohesion.yaml";
+  std::ofstream(path) << R"(references:
+  - {id: c_m, quantity: c, source: test, why: test, measure: yield-loci.c_m, compare: relative, value: 120, tolerance: 0.3, ci: false, ci_why: test}
+)" << extra;
+  return path;
+}
+}  // namespace
+
+TEST_CASE("checker: an interval inside the band passes, wholly outside fails, across an edge is unresolved",
+          "[validation][checker]") {
+  // Band 120 +- 30 %: 84 to 156 Pa. Three stresses: 1 dof, t = 12.706, half width 12.706 x sqrt(14) e = 47.54 e.
+  const auto cards = root / "materials" / "cards";
+  const auto inside = check_results(crafted_loci("inside", 120, 0.5), cohesion_references(), cards, {});
+  REQUIRE(inside.size() == 1);
+  CHECK(inside[0].measured == Approx(120));
+  REQUIRE(inside[0].low);
+  CHECK(*inside[0].low == Approx(120 - 23.77).epsilon(1e-3));  // 96.2 to 143.8: inside
+  CHECK(*inside[0].high == Approx(120 + 23.77).epsilon(1e-3));
+  CHECK(inside[0].verdict == Verdict::pass);
+  CHECK(inside[0].uncertainty.find("95 % two-sided") != std::string::npos);
+  CHECK(inside[0].one_packing);
+  CHECK(packing_note(inside[0]) == "one packing");
+
+  const auto outside = check_results(crafted_loci("outside", 200, 0.5), cohesion_references(), cards, {});
+  CHECK(outside[0].verdict == Verdict::fail);  // 176.2 to 223.8, above 156
+
+  const auto across = check_results(crafted_loci("across", 120, 1), cohesion_references(), cards, {});
+  CHECK(*across[0].low == Approx(120 - 47.54).epsilon(1e-3));  // 72.5 to 167.5: both edges crossed
+  CHECK(across[0].verdict == Verdict::unresolved);
+  REQUIRE(across[0].point_verdict);
+  CHECK(*across[0].point_verdict == Verdict::pass);  // the value alone sits at the band's centre
+
+  const auto above_edge = check_results(crafted_loci("edge", 150, 0.5), cohesion_references(), cards, {});
+  CHECK(above_edge[0].verdict == Verdict::unresolved);  // 126.2 to 173.8 straddles 156
+  CHECK(*above_edge[0].point_verdict == Verdict::pass);
+}
+
+TEST_CASE("checker: a value without an uncertainty is compared as is, and says so", "[validation][checker]") {
+  const auto cards = root / "materials" / "cards";
+  const auto dir = std::filesystem::temp_directory_path() / "pendular-crafted-loci-two";
+  std::filesystem::remove_all(dir);
+  crafted_case(dir, "yield-loci", 200, 0.01, 100 + 100);  // c = 100 through two stresses: no standard error
+  crafted_case(dir, "yield-loci", 400, 0.01, 200 + 100);
+  const auto two = check_results(dir, cohesion_references(), cards, {});
+  CHECK(two[0].verdict == Verdict::pass);
+  CHECK_FALSE(two[0].low);
+  CHECK_FALSE(two[0].point_verdict);
+  CHECK(two[0].uncertainty.find("compared as is") != std::string::npos);
+  // The capillary law measures no packing.
+  const auto kappa = check_results(crafted_results("good", {0.39, 0.41}), references(), cards, {});
+  CHECK_FALSE(kappa[0].one_packing);
+  CHECK(kappa[0].uncertainty.find("compared as is") != std::string::npos);
+}
+
+TEST_CASE("checker: a conflict needs arithmetic on numbers of one state; numbers of two states are refused",
+          "[validation][checker]") {
+  const auto cards = root / "materials" / "cards";
+  const auto results = crafted_loci("conflict", 120, 0.5);
+  // The arithmetic the Fig. 12 checks were once declared conflicting on: z = 8 is the initial wet
+  // coordination (Fig. 16's caption), the 15 % are during shear; the isostatic 6 holds in every state.
+  const std::string mixed = R"(    conflict:
+      arithmetic: 0.85 x 8 = 6.8 contacts per grain, above 6
+      numbers:
+        - {value: 8, what: z at w = 0.01, state: initial}
+        - {value: 0.15, what: largest gap-bond fraction, state: during shear}
+        - {value: 6, what: contacts of an isostatic packing, state: every state}
+)";
+  const auto mixed_path = std::filesystem::temp_directory_path() / "pendular-crafted-conflict-mixed.yaml";
+  std::ofstream(mixed_path) << R"(references:
+  - id: c_m
+    quantity: c
+    source: test
+    why: test
+    measure: yield-loci.c_m
+    compare: relative
+    value: 120
+    tolerance: 0.3
+    ci: false
+    ci_why: test
+)" << mixed;
+  CHECK_THROWS_AS(check_results(results, mixed_path, cards, {}), config::ConfigError);
+  // The same numbers all of one state make a conflict: counted apart, with what the band alone gives.
+  std::string same = mixed;
+  same.replace(same.find("state: initial"), std::string("state: initial").size(), "state: during shear");
+  const auto same_path = std::filesystem::temp_directory_path() / "pendular-crafted-conflict-same.yaml";
+  std::ofstream(same_path) << R"(references:
+  - id: c_m
+    quantity: c
+    source: test
+    why: test
+    measure: yield-loci.c_m
+    compare: relative
+    value: 120
+    tolerance: 0.3
+    ci: false
+    ci_why: test
+)" << same;
+  const auto judged = check_results(results, same_path, cards, {});
+  CHECK(judged[0].verdict == Verdict::conflict);
+  REQUIRE(judged[0].band_verdict);
+  CHECK(*judged[0].band_verdict == Verdict::pass);
+  CHECK(judged[0].conflict.find("z at w = 0.01 = 8 (during shear)") != std::string::npos);
+  // A conflict as bare words (no numbers with their states) is refused.
+  const auto bare_path = std::filesystem::temp_directory_path() / "pendular-crafted-conflict-bare.yaml";
+  std::ofstream(bare_path) << R"(references:
+  - {id: c_m, quantity: c, source: test, why: test, measure: yield-loci.c_m, compare: relative, value: 120, tolerance: 0.3, ci: false, ci_why: test, conflict: "the paper contradicts itself"}
+)";
+  CHECK_THROWS_AS(check_results(results, bare_path, cards, {}), config::ConfigError);
+}
+
+TEST_CASE("the repository's Fig. 12 checks judge again, at Fig. 12's water content", "[validation][checker]") {
+  // w = 0.01 at three stresses, z^- 0.8, 1.0, 1.2 and gap fractions up to 0.12: both pass; a wetter run
+  // with 40 % gap bonds is another water content and moves neither (it moves their previous readings).
+  const auto dir = std::filesystem::temp_directory_path() / "pendular-crafted-fig12";
+  std::filesystem::remove_all(dir);
+  crafted_case(dir, "yield-loci", 200, 0.01, 200, 0.8, 0.08);
+  crafted_case(dir, "yield-loci", 400, 0.01, 300, 1.0, 0.10);
+  crafted_case(dir, "yield-loci", 600, 0.01, 400, 1.2, 0.12);
+  crafted_case(dir, "yield-loci", 400, 0.049, 330, 3.4, 0.40);
+  const auto checks = check_results(dir, root / "validation" / "references.yaml", root / "materials" / "cards",
+                                    load_analysis_manifests(root / "experiments"));
+  int seen = 0;
+  for (const auto& c : checks) {
+    if (c.id != "fig12.gap_fraction" && c.id != "fig12.z_gap") continue;
+    CAPTURE(c.id, c.detail);
+    ++seen;
+    CHECK(c.conflict.empty());
+    CHECK(c.verdict == Verdict::pass);
+    CHECK(c.measured == Approx(c.id == "fig12.z_gap" ? 1.0 : 0.12));
+    REQUIRE(c.previous_verdict);
+    CHECK(*c.previous_verdict == Verdict::fail);  // over every water content: 0.40 and (0.8 + 1 + 1.2 + 3.4) / 4 = 1.6
+  }
+  CHECK(seen == 2);
+  // A z^- of 2.6 at one stress of w = 0.01 fails: the check can fail again.
+  std::filesystem::remove(dir / "yield-loci" / "sigma-400Pa_w-0.010000.h5");
+  crafted_case(dir, "yield-loci", 400, 0.01, 300, 2.6, 0.10);
+  for (const auto& c : check_results(dir, root / "validation" / "references.yaml", root / "materials" / "cards",
+                                     load_analysis_manifests(root / "experiments")))
+    if (c.id == "fig12.z_gap") CHECK(c.verdict == Verdict::fail);  // (0.8 + 2.6 + 1.2) / 3 = 1.53
 }
