@@ -257,12 +257,13 @@ int run_reproduce(const ReproduceOptions& o) {
   if (mpi.rank() != 0) return 0;
   const ReportSummary report = write_report(inputs);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  fmt::print(stderr,
-             "reproduce: {:.0f} s; checks {} passed, {} failed, {} not run, {} conflict with the paper; {} figures ({} "
-             "missing)\n  "
-             "report: {}\n          {}\n",
-             wall, report.passed, report.failed, report.not_run, report.conflicts, report.figures,
-             report.missing_figures, report.markdown.string(), report.html.string());
+  fmt::print(
+      stderr,
+      "reproduce: {:.0f} s; checks {} passed, {} failed, {} unresolved, {} not run, {} conflict with the paper; {} "
+      "figures ({} missing)\n  "
+      "report: {}\n          {}\n",
+      wall, report.passed, report.failed, report.unresolved, report.not_run, report.conflicts, report.figures,
+      report.missing_figures, report.markdown.string(), report.html.string());
   // A case stopped by the engine's fault checks is a result too: the report names it and the
   // checks that needed it are "not run". The reproduction itself succeeded.
   if (failed > 0)

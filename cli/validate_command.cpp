@@ -107,16 +107,17 @@ int run_validate(const ValidateOptions& o) {
   const auto checks =
       check_results(o.results, o.references, o.cards,
                     load_analysis_manifests(std::filesystem::path(PENDULAR_SOURCE_DIR) / "experiments"));
-  std::size_t passed = 0, failed = 0, not_run = 0, conflicts = 0;
+  std::size_t passed = 0, failed = 0, unresolved = 0, not_run = 0, conflicts = 0;
   fmt::print(
-      "| check | verdict | measured | reference | margin | source | detail |\n| --- | --- | --- | --- | --- | --- | "
-      "--- |\n");
+      "| check | verdict | measured on | measured | 95 % interval | reference | margin | source | detail |\n| --- | "
+      "--- | --- | --- | --- | --- | --- | --- | --- |\n");
   for (const auto& c : checks) {
     if (o.ci && !c.ci) continue;
-    (c.verdict == Verdict::pass       ? passed
-     : c.verdict == Verdict::fail     ? failed
-     : c.verdict == Verdict::conflict ? conflicts
-                                      : not_run)++;
+    (c.verdict == Verdict::pass         ? passed
+     : c.verdict == Verdict::fail       ? failed
+     : c.verdict == Verdict::unresolved ? unresolved
+     : c.verdict == Verdict::conflict   ? conflicts
+                                        : not_run)++;
     const std::string reference = c.compare == "relative"
                                       ? fmt::format("{:g} +- {:g} %", c.reference, 100 * c.tolerance)
                                   : c.compare == "absolute" ? fmt::format("{:g} +- {:g}", c.reference, c.tolerance)
@@ -124,16 +125,28 @@ int run_validate(const ValidateOptions& o) {
                                   : c.compare == "above"    ? fmt::format("> {:g}", c.reference)
                                   : c.compare == "card"     ? fmt::format("cards, {:g} %", 100 * c.tolerance)
                                                             : fmt::format("rise ratio < {:.3g}", c.reference);
+    // The interval, or why the value was compared as is; with the value alone's verdict where they differ.
+    const std::string interval =
+        c.low && c.high ? fmt::format("{:.4g} to {:.4g}{}", *c.low, *c.high,
+                                      c.point_verdict && *c.point_verdict != c.verdict
+                                          ? fmt::format(" (the value alone: {})", verdict_name(*c.point_verdict))
+                                          : "")
+                        : std::string("none: compared as is");
     if (c.verdict == Verdict::not_run)
-      fmt::print("| {} | not run | | {} | | {} | {} |\n", c.id, reference, c.source, c.detail);
+      fmt::print("| {} | not run | | | | {} | | {} | {} |\n", c.id, reference, c.source, c.detail);
     else
-      fmt::print("| {} | {} | {:.4g} | {} | {:+.3g} | {} | {} |\n", c.id, verdict_name(c.verdict), c.measured,
-                 reference, c.margin, c.source, c.detail);
+      fmt::print("| {} | {} | {} | {:.4g} | {} | {} | {:+.3g} | {} | {} |\n", c.id, verdict_name(c.verdict),
+                 packing_note(c), c.measured, interval, reference, c.margin, c.source, c.detail);
   }
-  fmt::print("\nvalidate: {} passed, {} failed, {} not run, {} conflict with the paper's own numbers{}\n", passed,
-             failed, not_run, conflicts, o.ci ? " (the CI stage's checks: references.yaml, ci: true)" : "");
-  // In the CI stage a check that could not run fails too: its result is missing.
-  return failed > 0 || (o.ci && not_run > 0) ? 1 : 0;
+  fmt::print(
+      "\nvalidate: {} passed, {} failed, {} unresolved (the 95 % interval straddles the band's edge), {} not run, {} "
+      "conflict with the paper's own numbers{}\n",
+      passed, failed, unresolved, not_run, conflicts,
+      o.ci ? " (the CI stage's checks: references.yaml, ci: true)" : "");
+  // In the CI stage a check that could not run fails too: its result is missing. So does an
+  // unresolved one: the stage holds the checks a tiny cell settles, and one it no longer settles is
+  // a change to look at, not a pass; outside CI unresolved is a result, counted apart.
+  return failed > 0 || (o.ci && (not_run > 0 || unresolved > 0)) ? 1 : 0;
 }
 }  // namespace
 
@@ -141,7 +154,8 @@ void register_validate(CLI::App& app, std::function<int()>& run) {
   auto o = std::make_shared<ValidateOptions>();
   CLI::App* cmd = app.add_subcommand("validate", "Check a results directory against the paper's reference values");
   cmd->footer(
-      "Examples (exit 0 all pass, 1 a check fails, 2 stale or damaged result files):\n  build/pendular validate "
+      "Examples (exit 0 no check fails, 1 a check fails (with --ci also one unresolved or not run), 2 stale or "
+      "damaged result files):\n  build/pendular validate "
       "results\n  build/pendular validate results --ci");
   cmd->add_option("results", o->results, "Results directory (as written by run)")
       ->required()
@@ -155,7 +169,7 @@ void register_validate(CLI::App& app, std::function<int()>& run) {
   cmd->add_flag(
       "--ci", o->ci,
       "Judge only the checks references.yaml marks for the CI stage (ci: true), which the test profile supports; "
-      "exit 1 if any fails or is not run");
+      "exit 1 if any fails, is unresolved or is not run");
   cmd->callback([&run, o] { run = [o] { return run_validate(*o); }; });
 }
 

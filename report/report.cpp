@@ -118,20 +118,27 @@ Section paper_summary(const std::vector<CheckResult>& checks, const std::vector<
     std::vector<const CheckResult*> mine;
     for (const auto& c : checks)
       if (c.id.rfind(item.prefix, 0) == 0) mine.push_back(&c);
-    std::size_t passed = 0, failed = 0, conflicting = 0;
+    std::size_t passed = 0, failed = 0, unresolved = 0, conflicting = 0;
     std::string says, ours;
     for (const CheckResult* c : mine) {
       passed += c->verdict == Verdict::pass, failed += c->verdict == Verdict::fail;
+      unresolved += c->verdict == Verdict::unresolved;
       conflicting += c->verdict == Verdict::conflict;
       const std::string name = c->id.substr(std::string(item.prefix).size());
       says += (says.empty() ? "" : "; ") + name + " " + reference_text(*c);
-      ours += (ours.empty() ? "" : "; ") + name + " " +
-              (c->verdict == Verdict::not_run ? std::string("not run") : num(c->measured, 3));
+      ours +=
+          (ours.empty() ? "" : "; ") + name + " " +
+          (c->verdict == Verdict::not_run
+               ? std::string("not run")
+               : num(c->measured, 3) +
+                     (c->low && c->high ? " (" + num(*c->low, 3) + " to " + num(*c->high, 3) + ")" : std::string()) +
+                     (c->one_packing ? ", " + packing_note(*c) : std::string()));
     }
     const std::string verdict =
         mine.empty()
             ? "no check (the paper shows pictures)"
             : std::to_string(passed) + " of " + std::to_string(mine.size()) + " pass" +
+                  (unresolved ? ", " + std::to_string(unresolved) + " unresolved" : "") +
                   (conflicting ? ", " + std::to_string(conflicting) + " conflict with the paper's own numbers" : "");
     const Shade shade = mine.empty() || (failed == 0 && passed < mine.size()) ? Shade::neutral
                         : failed > 0                                          ? Shade::fail
@@ -206,12 +213,20 @@ Section cost_section(const ReportInputs& in) {
 
 Section verdict_section(const std::vector<CheckResult>& checks) {
   Table table;
-  table.header = {"check", "verdict", "measured", "reference", "margin", "source", "why this tolerance"};
+  table.header = {"check",     "verdict", "measured on", "measured",          "95 % interval",
+                  "reference", "margin",  "source",      "why this tolerance"};
   for (const auto& c : checks) {
     const std::string verdict =
         c.verdict == Verdict::conflict && c.band_verdict
             ? std::string("conflicts with the paper (the band alone: ") + verdict_name(*c.band_verdict) + ")"
             : std::string(verdict_name(c.verdict));
+    // The interval a three-way verdict is judged on, with what the value alone gives where that differs.
+    const std::string interval =
+        c.low && c.high ? num(*c.low, 4) + " to " + num(*c.high, 4) +
+                              (c.point_verdict && *c.point_verdict != c.verdict
+                                   ? std::string(" (the value alone: ") + verdict_name(*c.point_verdict) + ")"
+                                   : std::string())
+                        : std::string("none: compared as is");
     // A changed reading shows the previous one's verdict beside the new, for one release.
     std::string why = c.why;
     if (!c.conflict.empty()) why += " The paper contradicts itself here: " + c.conflict + ".";
@@ -221,9 +236,12 @@ Section verdict_section(const std::vector<CheckResult>& checks) {
                                  : std::string("not run")) +
              "): " + c.changed_because;
     const bool ran = c.verdict != Verdict::not_run;
+    if (ran) why += " Uncertainty: " + c.uncertainty + ".";
     table.add({{c.id},
                {verdict},
+               {ran ? packing_note(c) : ""},
                {ran ? num(c.measured) : ""},
+               {ran ? interval : ""},
                {reference_text(c)},
                {ran ? num(c.margin, 3) : ""},
                {c.source},
@@ -420,16 +438,22 @@ std::optional<Section> fig13_per_stress(const ReportInputs& in, const std::vecto
       "Fig. 13 at every confining stress (w = " + num(chosen->water_content, 3) + ")", "fig13-per-stress", {}};
   std::string words =
       "The exponents of Eq. force_pdf at the last snapshot of each yield-loci case at the force-pdf case's water "
-      "content, with their fit errors, and the tensile range's extent f_0 / <f_n> (f_0 the mean capillary threshold of "
+      "content and of the stress-strain run's wet sample, with their 95 % intervals (Student's t at each fit's "
+      "bins - 2 dof times its standard error), and the tensile range's extent f_0 / <f_n> (f_0 the mean capillary "
+      "threshold of "
       "the bonds). The slope gamma of the tensile ramp is set mostly by that extent: the ramp's area is the tensile "
       "share q_t, so gamma ~ 2 q_t (<f_n> / f_0)^2 when P_0 is small. ";
+  words +=
+      "The paper's text names no stress for Fig. 13; the only stress it names for a simulation is 300 Pa (Figs. 9 "
+      "and 17), with w = 0.01 for Fig. 9's wet sample: that run (stress-strain) is the one the checks fig13.alpha, "
+      "beta and gamma judge, marked below, beside the yield-loci runs at every stress of its water content. ";
   if (std::isfinite(implied))
     words +=
         "The paper's own alpha, beta and gamma (with P_0 = 0) make Eq. force_pdf a distribution of mean <f_n> "
         "only for f_0 / <f_n> = " +
         num(implied, 3) +
-        " (docs/experiments.md, \"Fig. 13\"): the case nearest that is the one the paper's figure most likely "
-        "shows, marked below, and the one the checks fig13.alpha, beta and gamma judge.";
+        " (docs/experiments.md, \"Fig. 13\"); the case nearest that, the previous reading, is marked too: as x0 "
+        "falls as 1 / sigma it is always the lowest stress.";
   section.blocks.push_back(text(words));
   struct Row {
     const CaseStrength* c;
@@ -437,7 +461,14 @@ std::optional<Section> fig13_per_stress(const ReportInputs& in, const std::vecto
     TensileScale scale;
   };
   std::vector<Row> rows;
-  for (const CaseStrength* c : cases_like(*runs, *chosen)) {
+  const CaseStrength* at_300_pa = nullptr;  // the checks' case: the stress-strain run's wet sample
+  for (const auto& a : analyses)
+    if (a.experiment == "stress-strain")
+      for (const auto& c : a.cases)
+        if (c.water_content > 0 && c.bond_removal_fraction == 0.0) at_300_pa = &c;
+  std::vector<const CaseStrength*> shown = cases_like(*runs, *chosen);
+  if (at_300_pa) shown.push_back(at_300_pa);
+  for (const CaseStrength* c : shown) {
     const auto& fits = snapshot_pdf_fits(c->file);
     const auto scale = tensile_scale(c->file);
     if (fits.empty() || !fits.back().last || !scale || !(scale->mean_force > 0)) continue;
@@ -446,16 +477,18 @@ std::optional<Section> fig13_per_stress(const ReportInputs& in, const std::vecto
   std::sort(rows.begin(), rows.end(),
             [](const Row& a, const Row& b) { return a.c->confining_stress < b.c->confining_stress; });
   const CaseStrength* judged = std::isfinite(implied) ? case_at_tensile_extent(*runs, *chosen, implied) : nullptr;
-  const auto piece = [](const PieceFit& f) {
-    return f.bins >= 3 ? num(f.value, 3) + " +- " + num(f.error, 2) : std::string("too few bins");
+  const auto piece = [](const PieceFit& f) {  // with its 95 % interval: t at the fit's bins - 2 dof
+    return f.bins >= 3 ? num(f.value, 3) + " +- " + num(t_factor_95(static_cast<double>(f.bins) - 2) * f.error, 2)
+                       : std::string("too few bins");
   };
   Table table;
   table.header = {
       "case", "alpha", "beta", "gamma", "<f_n> (N)", "f_0 (N)", "f_0 / <f_n>", "q_t", "2 q_t (<f_n>/f_0)^2"};
   for (const auto& r : rows) {
     const double x0 = r.scale.mean_threshold / r.scale.mean_force;
-    const bool nearest = r.c == judged;
-    table.add({{r.c->id + (nearest ? " (nearest the paper's extent)" : "")},
+    const bool nearest = r.c == judged, checked = r.c == at_300_pa;
+    table.add({{r.c->experiment + " " + r.c->id + (checked ? " (judged: 300 Pa, the text's)" : "") +
+                (nearest ? " (nearest the paper's extent: the previous reading)" : "")},
                {piece(r.fit.alpha)},
                {piece(r.fit.beta)},
                {piece(r.fit.gamma)},
@@ -464,7 +497,7 @@ std::optional<Section> fig13_per_stress(const ReportInputs& in, const std::vecto
                {num(x0, 3)},
                {num(r.scale.tensile_fraction, 3)},
                {num(2 * r.scale.tensile_fraction / (x0 * x0), 3)}},
-              nearest ? Shade::marked : Shade::none);
+              checked || nearest ? Shade::marked : Shade::none);
   }
   section.blocks.push_back(table);
   return section;
@@ -754,21 +787,23 @@ ReportSummary write_report(const ReportInputs& in) {
 
   ReportSummary summary;
   for (const auto& c : checks)
-    (c.verdict == Verdict::pass       ? summary.passed
-     : c.verdict == Verdict::fail     ? summary.failed
-     : c.verdict == Verdict::conflict ? summary.conflicts
-                                      : summary.not_run)++;
+    (c.verdict == Verdict::pass         ? summary.passed
+     : c.verdict == Verdict::fail       ? summary.failed
+     : c.verdict == Verdict::unresolved ? summary.unresolved
+     : c.verdict == Verdict::conflict   ? summary.conflicts
+                                        : summary.not_run)++;
   for (const auto& f : figures) (f.drawn() ? summary.figures : summary.missing_figures)++;
 
   report::Document doc{"pendular: reproduction of Richefeu, El Youssoufi & Radjai, PRE 73, 051304 (2006)", {}};
   Section head{"", "", {}};
-  head.blocks.push_back(
-      Paragraph{{plain("Profile "), strong(in.profile), plain("; checks: "),
-                 strong(std::to_string(summary.passed) + " passed, " + std::to_string(summary.failed) + " failed, " +
-                        std::to_string(summary.not_run) + " not run"),
-                 plain(", " + std::to_string(summary.conflicts) + " where the paper's own numbers conflict; figures: " +
-                       std::to_string(summary.figures) + " drawn, " + std::to_string(summary.missing_figures) +
-                       " missing (each says why); machine: " + machine_line(in.threads) + ".")}});
+  head.blocks.push_back(Paragraph{
+      {plain("Profile "), strong(in.profile), plain("; checks: "),
+       strong(std::to_string(summary.passed) + " passed, " + std::to_string(summary.failed) + " failed, " +
+              std::to_string(summary.unresolved) + " unresolved, " + std::to_string(summary.not_run) + " not run"),
+       plain(" (unresolved: the measured value's 95 % interval straddles its band's edge)"),
+       plain(", " + std::to_string(summary.conflicts) + " where the paper's own numbers conflict; figures: " +
+             std::to_string(summary.figures) + " drawn, " + std::to_string(summary.missing_figures) +
+             " missing (each says why); machine: " + machine_line(in.threads) + ".")}});
   std::size_t stopped = 0;
   for (const auto& t : in.timings) stopped += t.failed;
   if (stopped > 0)

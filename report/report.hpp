@@ -35,8 +35,9 @@ struct ReportInputs {
 };
 
 struct ReportSummary {
-  std::size_t passed = 0, failed = 0, not_run = 0, conflicts = 0;  // conflicts: with the paper's own numbers
-  std::size_t figures = 0, missing_figures = 0;                    // drawn; shown as missing, each with why
+  // unresolved: a 95 % interval across the band's edge; conflicts: with the paper's own numbers
+  std::size_t passed = 0, failed = 0, unresolved = 0, not_run = 0, conflicts = 0;
+  std::size_t figures = 0, missing_figures = 0;  // drawn; shown as missing, each with why
   std::filesystem::path markdown, html;
 };
 

@@ -42,7 +42,7 @@ for w in 0 0.01; do
     <(records "$study/base/sigma-300Pa_w-$w.h5") <(records "$study/interval-0.1mm/sigma-300Pa_w-$w.h5") ||
     fail "w = $w: the 0.1 mm output interval's records are not the base scene's (the knob changed the trajectory)"
 done
-grep -Eq "^\| speed.chosen_within \| (pass|fail) \| [0-9.e+-]+ \|" "$report/report.md" ||
+grep -Eq "^\| speed.chosen_within \| (pass|fail) \| one packing \| [0-9.e+-]+ \|" "$report/report.md" ||
   fail "the study's check gave no verdict: $(grep '^| speed.chosen_within |' "$report/report.md")"
 # The savings the profile takes, each with its cost in c, tau_m and mu (the test study chooses a 0.1 mm
 # output interval against its 0.05 mm reference).

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The CI validation stage: the test profile's reproduction, then `validate --ci`, which judges the
 # checks references.yaml marks `ci: true` (the laws, the attribution, Table II, the methods: what a
-# 14 mm cell supports) and fails if any of them fails or cannot run. A change that breaks one of
-# them breaks CI. The results stay in build/ci-validation for a look.
+# 14 mm cell supports) and fails if any of them fails, is unresolved (its 95 % interval straddles the
+# band: the cell no longer settles it) or cannot run. A change that breaks one of them breaks CI. The results stay in build/ci-validation for a look.
 set -u
 program=$1
 fail() { echo "FAIL: $*"; exit 1; }
