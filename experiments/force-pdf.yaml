@@ -1,5 +1,7 @@
 # Fig. 13: the normal force distribution over the bonds of one run's last snapshot, with the fits of
-# Eq. force_pdf (alpha, beta, gamma). The paper names no case; we take w = 0.01 at the middle stress.
+# Eq. force_pdf (alpha, beta, gamma). The paper names no case; the figure draws w = 0.01 at the middle
+# stress. The checks judge the stress-strain run's wet sample (w = 0.01 at 300 Pa, the only stress the
+# text names for a simulation; validation/references.yaml, fig13.alpha).
 experiment: force-pdf
 kind: analysis
 paper: "Fig. 13"

@@ -236,6 +236,7 @@ Section verdict_section(const std::vector<CheckResult>& checks) {
                                  : std::string("not run")) +
              "): " + c.changed_because;
     const bool ran = c.verdict != Verdict::not_run;
+    if (!why.empty() && why.back() != '.') why += '.';
     if (ran) why += " Uncertainty: " + c.uncertainty + ".";
     table.add({{c.id},
                {verdict},
@@ -453,7 +454,7 @@ std::optional<Section> fig13_per_stress(const ReportInputs& in, const std::vecto
         "only for f_0 / <f_n> = " +
         num(implied, 3) +
         " (docs/experiments.md, \"Fig. 13\"); the case nearest that, the previous reading, is marked too: as x0 "
-        "falls as 1 / sigma it is always the lowest stress.";
+        "falls with sigma it is always the lowest stress.";
   section.blocks.push_back(text(words));
   struct Row {
     const CaseStrength* c;

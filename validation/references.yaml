@@ -213,7 +213,7 @@ references:
       measure: yield-loci.pdf_alpha_at_paper_extent
       reading: the yield-loci case at w = 0.01 whose tensile extent f_0 / <f_n> is nearest the 3.06 the paper's exponents imply
       changed_because: >-
-        the extent x0 = f_0 / <f_n> falls as 1 / sigma (f_0 is the bonds', <f_n> grows with the load), so
+        the extent x0 = f_0 / <f_n> falls with sigma (f_0 is the bonds', <f_n> grows with the load), so
         "nearest the implied 3.06" picks the lowest stress whatever the runs measure: a rule, not a
         reading of the paper. The text names no stress for Fig. 13; the only stress it names for a
         simulation is 300 Pa (the captions of Figs. 9 and 17), with w = 0.01 for Fig. 9's wet sample, so
@@ -234,7 +234,7 @@ references:
       measure: yield-loci.pdf_beta_at_paper_extent
       reading: the yield-loci case at w = 0.01 whose tensile extent f_0 / <f_n> is nearest the 3.06 the paper's exponents imply
       changed_because: >-
-        the extent x0 = f_0 / <f_n> falls as 1 / sigma (f_0 is the bonds', <f_n> grows with the load), so
+        the extent x0 = f_0 / <f_n> falls with sigma (f_0 is the bonds', <f_n> grows with the load), so
         "nearest the implied 3.06" picks the lowest stress whatever the runs measure: a rule, not a
         reading of the paper. The text names no stress for Fig. 13; the only stress it names for a
         simulation is 300 Pa (the captions of Figs. 9 and 17), with w = 0.01 for Fig. 9's wet sample, so
@@ -255,7 +255,7 @@ references:
       measure: yield-loci.pdf_gamma_at_paper_extent
       reading: the yield-loci case at w = 0.01 whose tensile extent f_0 / <f_n> is nearest the 3.06 the paper's exponents imply
       changed_because: >-
-        the extent x0 = f_0 / <f_n> falls as 1 / sigma (f_0 is the bonds', <f_n> grows with the load), so
+        the extent x0 = f_0 / <f_n> falls with sigma (f_0 is the bonds', <f_n> grows with the load), so
         "nearest the implied 3.06" picks the lowest stress whatever the runs measure: a rule, not a
         reading of the paper. The text names no stress for Fig. 13; the only stress it names for a
         simulation is 300 Pa (the captions of Figs. 9 and 17), with w = 0.01 for Fig. 9's wet sample, so
