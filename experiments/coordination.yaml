@@ -1,6 +1,7 @@
 # Fig. 12: the partial coordination numbers z^{c+}, z^{c-}, z^- and the fraction of gap bonds during
-# shear. An analysis of the yield-loci runs (every run: the checks take the largest gap fraction and
-# the mean z^- over them; the figure draws the force-distribution case's series).
+# shear. An analysis of the yield-loci runs: the checks take the largest gap fraction and the mean z^-
+# over the stresses at this case's water content (w = 0.01: the text names none for Fig. 12, and 0.01
+# for its sheared wet sample, Fig. 9); the figure draws this case's series.
 experiment: coordination
 kind: analysis
 paper: "Fig. 12"

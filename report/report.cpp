@@ -421,33 +421,33 @@ std::optional<Section> study_section(const std::optional<StudyAnalysis>& study, 
   return section;
 }
 
-// Fig. 13's exponents at every confining stress of the force-pdf case's water content, with their fit
-// errors and the tensile range's scale f_0 / <f_n>, beside the scale the paper's own exponents imply.
+// Fig. 13's exponents of the force-pdf case and of the yield-loci runs at every confining stress of its
+// water content, with their 95 % intervals and the tensile range's scale f_0 / <f_n>, beside the scale
+// the paper's own exponents imply.
 std::optional<Section> fig13_per_stress(const ReportInputs& in, const std::vector<ExperimentAnalysis>& analyses,
                                         const std::vector<CheckResult>& checks) {
   const auto spec = in.analyses.find("force-pdf");
   if (spec == in.analyses.end()) return std::nullopt;
   const CaseStrength* chosen = analysed_case(analyses, spec->second);
-  const ExperimentAnalysis* runs = nullptr;
+  const ExperimentAnalysis* runs = nullptr;  // the yield-loci runs: every stress
   for (const auto& a : analyses)
-    if (a.experiment == spec->second.of) runs = &a;
-  if (!chosen || !runs) return std::nullopt;
+    if (a.experiment == "yield-loci") runs = &a;
+  if (!chosen) return std::nullopt;
   const auto alpha = report::reference_of(checks, "fig13.alpha"), beta = report::reference_of(checks, "fig13.beta"),
              gamma = report::reference_of(checks, "fig13.gamma");
   const double implied = alpha && beta && gamma ? implied_tensile_extent(*alpha, *beta, *gamma) : NAN;
   Section section{
       "Fig. 13 at every confining stress (w = " + num(chosen->water_content, 3) + ")", "fig13-per-stress", {}};
   std::string words =
-      "The exponents of Eq. force_pdf at the last snapshot of each yield-loci case at the force-pdf case's water "
-      "content and of the stress-strain run's wet sample, with their 95 % intervals (Student's t at each fit's "
-      "bins - 2 dof times its standard error), and the tensile range's extent f_0 / <f_n> (f_0 the mean capillary "
-      "threshold of "
+      "The exponents of Eq. force_pdf at the last snapshot of the force-pdf case (experiments/force-pdf.yaml) and of "
+      "each yield-loci case at its water content, with their 95 % intervals (Student's t at each fit's bins - 2 dof "
+      "times its standard error), and the tensile range's extent f_0 / <f_n> (f_0 the mean capillary threshold of "
       "the bonds). The slope gamma of the tensile ramp is set mostly by that extent: the ramp's area is the tensile "
       "share q_t, so gamma ~ 2 q_t (<f_n> / f_0)^2 when P_0 is small. ";
   words +=
       "The paper's text names no stress for Fig. 13; the only stress it names for a simulation is 300 Pa (Figs. 9 "
-      "and 17), with w = 0.01 for Fig. 9's wet sample: that run (stress-strain) is the one the checks fig13.alpha, "
-      "beta and gamma judge, marked below, beside the yield-loci runs at every stress of its water content. ";
+      "and 17), with w = 0.01 for Fig. 9's wet sample: that run (stress-strain), the force-pdf case, is the one the "
+      "checks fig13.alpha, beta and gamma judge, marked below. ";
   if (std::isfinite(implied))
     words +=
         "The paper's own alpha, beta and gamma (with P_0 = 0) make Eq. force_pdf a distribution of mean <f_n> "
@@ -462,13 +462,10 @@ std::optional<Section> fig13_per_stress(const ReportInputs& in, const std::vecto
     TensileScale scale;
   };
   std::vector<Row> rows;
-  const CaseStrength* at_300_pa = nullptr;  // the checks' case: the stress-strain run's wet sample
-  for (const auto& a : analyses)
-    if (a.experiment == "stress-strain")
-      for (const auto& c : a.cases)
-        if (c.water_content > 0 && c.bond_removal_fraction == 0.0) at_300_pa = &c;
-  std::vector<const CaseStrength*> shown = cases_like(*runs, *chosen);
-  if (at_300_pa) shown.push_back(at_300_pa);
+  std::vector<const CaseStrength*> shown{chosen};
+  if (runs)
+    for (const CaseStrength* c : cases_like(*runs, *chosen))
+      if (c != chosen) shown.push_back(c);
   for (const CaseStrength* c : shown) {
     const auto& fits = snapshot_pdf_fits(c->file);
     const auto scale = tensile_scale(c->file);
@@ -477,7 +474,8 @@ std::optional<Section> fig13_per_stress(const ReportInputs& in, const std::vecto
   }
   std::sort(rows.begin(), rows.end(),
             [](const Row& a, const Row& b) { return a.c->confining_stress < b.c->confining_stress; });
-  const CaseStrength* judged = std::isfinite(implied) ? case_at_tensile_extent(*runs, *chosen, implied) : nullptr;
+  const CaseStrength* nearest_extent =
+      runs && std::isfinite(implied) ? case_at_tensile_extent(*runs, *chosen, implied) : nullptr;
   const auto piece = [](const PieceFit& f) {  // with its 95 % interval: t at the fit's bins - 2 dof
     return f.bins >= 3 ? num(f.value, 3) + " +- " + num(t_factor_95(static_cast<double>(f.bins) - 2) * f.error, 2)
                        : std::string("too few bins");
@@ -487,8 +485,8 @@ std::optional<Section> fig13_per_stress(const ReportInputs& in, const std::vecto
       "case", "alpha", "beta", "gamma", "<f_n> (N)", "f_0 (N)", "f_0 / <f_n>", "q_t", "2 q_t (<f_n>/f_0)^2"};
   for (const auto& r : rows) {
     const double x0 = r.scale.mean_threshold / r.scale.mean_force;
-    const bool nearest = r.c == judged, checked = r.c == at_300_pa;
-    table.add({{r.c->experiment + " " + r.c->id + (checked ? " (judged: 300 Pa, the text's)" : "") +
+    const bool nearest = r.c == nearest_extent, checked = r.c == chosen;
+    table.add({{r.c->experiment + " " + r.c->id + (checked ? " (the force-pdf case, judged)" : "") +
                 (nearest ? " (nearest the paper's extent: the previous reading)" : "")},
                {piece(r.fit.alpha)},
                {piece(r.fit.beta)},

@@ -219,12 +219,9 @@ std::optional<Measurement> pdf_piece_of(const CaseStrength* c, PieceFit ForcePdf
   return m;
 }
 
-// Fig. 13's case: the wet stress-strain run, w = 0.01 at 300 Pa. The text names no stress for Fig. 13;
-// the only one it names for a simulation is 300 Pa (Figs. 9 and 17), with w = 0.01 for Fig. 9's wet sample.
-const CaseStrength* fig13_case(Results& r) {
-  const ExperimentAnalysis* a = r.experiment("stress-strain");
-  return a ? dry_and_wet(*a).wet : nullptr;
-}
+// Fig. 13's case, the run force-pdf.yaml names: the wet stress-strain run, w = 0.01 at 300 Pa. The text
+// names no stress for Fig. 13; the only one it names for a simulation is 300 Pa (Figs. 9 and 17).
+const CaseStrength* fig13_case(Results& r) { return r.analysed("force-pdf"); }
 
 // The exponent at every stress at that water content (the yield-loci runs' and the stress-strain
 // run's), with its 95 % interval: the outcome beside the one case judged.
@@ -248,15 +245,13 @@ std::string piece_at_every_stress(Results& r, const CaseStrength& like, PieceFit
 
 std::optional<Measurement> pdf_piece_at_300_pa(Results& r, PieceFit ForcePdfFit::*piece) {
   const CaseStrength* c = fig13_case(r);
-  auto m = pdf_piece_of(c, piece, c ? c->id + " (stress-strain)" : std::string());
+  auto m = pdf_piece_of(c, piece, c ? c->experiment + " " + c->id : std::string());
   if (m) m->detail += piece_at_every_stress(r, *c, piece);
   return m;
 }
 
-// ... of the case Fig. 13 most likely shows: at the force-pdf case's water content, the stress whose
-// tensile extent f_0 / <f_n> is nearest the one the paper's own exponents imply.
-// The yield-loci case Fig. 13 most likely shows: among those like the force-pdf case, the one whose
-// tensile extent f_0 / <f_n> is nearest the one the paper's exponents imply; with how it was found.
+// The previous reading: the yield-loci case Fig. 13 most likely shows: among those like the force-pdf case, the one
+// whose tensile extent f_0 / <f_n> is nearest the one the paper's exponents imply; with how it was found.
 struct PaperExtentCase {
   const CaseStrength* c = nullptr;
   std::string why;
@@ -662,7 +657,7 @@ const std::map<std::string, Measure>& measures() {
       {"stress-strain.exponent_spread",
        [](Results& r) -> std::optional<Measurement> {
          const CaseStrength* c = fig13_case(r);
-         return c ? exponent_spread(c, c->id + " (stress-strain)") : std::nullopt;
+         return c ? exponent_spread(c, c->experiment + " " + c->id) : std::nullopt;
        }},
       {"yield-loci.pdf_alpha_at_paper_extent",
        [](Results& r) { return pdf_piece_at_paper_extent(r, &ForcePdfFit::alpha); }},

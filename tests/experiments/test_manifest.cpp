@@ -131,13 +131,15 @@ TEST_CASE("bad manifests give errors naming file, line, key and what was expecte
 
 TEST_CASE("analysis manifests name the runs the report and the checks read", "[lab][manifest]") {
   const auto specs = load_analysis_manifests(root / "experiments");
-  for (const char* row : {"coordination", "force-pdf", "force-network", "fabric", "cohesion-model"}) {
+  for (const char* row : {"coordination", "force-network", "fabric", "cohesion-model"}) {
     CAPTURE(row);
     REQUIRE(specs.count(row) == 1);
     CHECK(specs.at(row).of == "yield-loci");
   }
+  // Fig. 13: the one simulated state the text names in full, Fig. 9's wet sample at 300 Pa.
+  CHECK(specs.at("force-pdf").of == "stress-strain");
   CHECK(specs.at("force-pdf").water_content == 0.01);
-  CHECK(specs.at("force-pdf").confining_stress == 400.0);
+  CHECK(specs.at("force-pdf").confining_stress == 300.0);
   CHECK(specs.at("fabric").water_content == 0.02);  // Fig. 14: "at the end of shearing for w = 0.02"
   CHECK(specs.at("force-network").slab_diameters == 2.0);
   CHECK(std::isnan(specs.at("cohesion-model").water_content));  // every run
