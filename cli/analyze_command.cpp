@@ -3,18 +3,26 @@
 #include <fmt/core.h>
 #include <fmt/format.h>
 
+#include <cmath>
 #include <fstream>
 #include <memory>
 
 #include "cli/commands.hpp"
 #include "render/plots.hpp"
 #include "store/experiment_layouts.hpp"
+#include "validation/fits.hpp"
 #include "validation/results_analysis.hpp"
 #include "validation/speed_accuracy.hpp"
 
 namespace pendular::cli {
 
 namespace {
+// A fitted value with the half width of its 95 % two-sided interval, Student's t at the fit's points - 2
+// dof times its standard error, in two significant digits (a small one does not print as 0.0).
+std::string with_interval(double value, double error, std::size_t points, int decimals) {
+  if (points < 3 || !std::isfinite(error)) return fmt::format("{:.{}f} (no error: {} points)", value, decimals, points);
+  return fmt::format("{:.{}f} +- {:.2g}", value, decimals, t_factor_95(static_cast<double>(points) - 2) * error);
+}
 // Every study under the results (speed-accuracy kind): one row per scene, printed and written as
 // <results>/analysis/<study>_study.csv. Returns the number of studies.
 std::size_t analyze_studies(const std::filesystem::path& results) {
@@ -82,12 +90,14 @@ int run_analyze(const std::string& results) {
       // sigma two ways (docs/physics.md, "Mohr-Coulomb"): at the shear plane, N/S + the weight above
       // over S (what the checks use), and the load on top alone, N/S.
       fmt::print(
-          "\n| w | method | mu | c (Pa) | mu, sigma = N/S | c (Pa), sigma = N/S |\n| --- | --- | --- | --- | --- | --- "
-          "|\n");
+          "\n+-: 95 % two-sided (Student's t at the fit's stresses - 2 dof times its standard error)\n\n| w | method | "
+          "mu | c (Pa) | mu, sigma = N/S | c (Pa), sigma = N/S |\n| --- | --- | --- | --- | --- | --- |\n");
       for (const auto& p : a.cohesion) {
-        fmt::print("| {:g} | {} | {:.3f} +- {:.3f} | {:.1f} +- {:.1f} | {:.3f} +- {:.3f} | {:.1f} +- {:.1f} |\n",
-                   p.water_content, p.method, p.fit.slope, p.fit.slope_error, p.fit.intercept, p.fit.intercept_error,
-                   p.load_fit.slope, p.load_fit.slope_error, p.load_fit.intercept, p.load_fit.intercept_error);
+        fmt::print("| {:g} | {} | {} | {} | {} | {} |\n", p.water_content, p.method,
+                   with_interval(p.fit.slope, p.fit.slope_error, p.fit.points, 3),
+                   with_interval(p.fit.intercept, p.fit.intercept_error, p.fit.points, 1),
+                   with_interval(p.load_fit.slope, p.load_fit.slope_error, p.load_fit.points, 3),
+                   with_interval(p.load_fit.intercept, p.load_fit.intercept_error, p.load_fit.points, 1));
         cohesion_csv += fmt::format("{},{:g},{},{:.6g},{:.6g},{:.6g},{:.6g},{},{:.6g},{:.6g},{:.6g},{:.6g}\n",
                                     a.experiment, p.water_content, p.method, p.fit.slope, p.fit.slope_error,
                                     p.fit.intercept, p.fit.intercept_error, p.fit.points, p.load_fit.slope,
