@@ -108,11 +108,13 @@ int run_validate(const ValidateOptions& o) {
       check_results(o.results, o.references, o.cards,
                     load_analysis_manifests(std::filesystem::path(PENDULAR_SOURCE_DIR) / "experiments"));
   std::size_t passed = 0, failed = 0, unresolved = 0, not_run = 0, conflicts = 0;
+  std::vector<CheckResult> judged;
   fmt::print(
       "| check | verdict | measured on | measured | 95 % interval | reference | margin | source | detail |\n| --- | "
       "--- | --- | --- | --- | --- | --- | --- | --- |\n");
   for (const auto& c : checks) {
     if (o.ci && !c.ci) continue;
+    judged.push_back(c);
     (c.verdict == Verdict::pass         ? passed
      : c.verdict == Verdict::fail       ? failed
      : c.verdict == Verdict::unresolved ? unresolved
@@ -143,10 +145,8 @@ int run_validate(const ValidateOptions& o) {
       "conflict with the paper's own numbers{}\n",
       passed, failed, unresolved, not_run, conflicts,
       o.ci ? " (the CI stage's checks: references.yaml, ci: true)" : "");
-  // In the CI stage a check that could not run fails too: its result is missing. So does an
-  // unresolved one: the stage holds the checks a tiny cell settles, and one it no longer settles is
-  // a change to look at, not a pass; outside CI unresolved is a result, counted apart.
-  return failed > 0 || (o.ci && (not_run > 0 || unresolved > 0)) ? 1 : 0;
+  // In the CI stage a check that could not run, or is unresolved, fails too; outside it both are results.
+  return verdicts_exit_status(judged, o.ci);
 }
 }  // namespace
 

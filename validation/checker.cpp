@@ -729,6 +729,13 @@ const char* verdict_name(Verdict verdict) {
 
 std::string packing_note(const CheckResult& check) { return check.one_packing ? "one packing" : ""; }
 
+int verdicts_exit_status(const std::vector<CheckResult>& judged, bool ci_stage) {
+  for (const auto& c : judged)
+    if (c.verdict == Verdict::fail || (ci_stage && (c.verdict == Verdict::unresolved || c.verdict == Verdict::not_run)))
+      return 1;
+  return 0;
+}
+
 namespace {
 // The measurements of the capillary law alone and of the material cards: no packing behind them.
 bool reads_packings(const std::string& measure) {

@@ -52,4 +52,9 @@ const char* verdict_name(Verdict verdict);
 // "one packing" for a result measured on one prepared packing, else empty: said beside its verdict.
 std::string packing_note(const CheckResult& check);
 
+// `validate`'s exit status over the checks it judged: 1 when one fails; in the CI stage (`ci_stage`:
+// only the checks marked ci) also when one is unresolved or not run, since the stage holds the checks
+// a tiny cell settles and one it no longer settles is a change to look at; else 0.
+int verdicts_exit_status(const std::vector<CheckResult>& judged, bool ci_stage);
+
 }  // namespace pendular

@@ -309,3 +309,18 @@ TEST_CASE("the repository's Fig. 12 checks judge again, at Fig. 12's water conte
                                      load_analysis_manifests(root / "experiments")))
     if (c.id == "fig12.z_gap") CHECK(c.verdict == Verdict::fail);  // (0.8 + 2.6 + 1.2) / 3 = 1.53
 }
+
+TEST_CASE("validate's exit status: a failure always, unresolved and not run only in the CI stage",
+          "[validation][checker]") {
+  const auto of = [](std::initializer_list<Verdict> verdicts) {
+    std::vector<CheckResult> checks;
+    for (const Verdict v : verdicts) checks.emplace_back().verdict = v;
+    return checks;
+  };
+  CHECK(verdicts_exit_status(of({Verdict::pass, Verdict::pass}), true) == 0);
+  CHECK(verdicts_exit_status(of({Verdict::pass, Verdict::fail}), false) == 1);
+  CHECK(verdicts_exit_status(of({Verdict::pass, Verdict::unresolved, Verdict::not_run, Verdict::conflict}), false) ==
+        0);
+  CHECK(verdicts_exit_status(of({Verdict::pass, Verdict::unresolved}), true) == 1);
+  CHECK(verdicts_exit_status(of({Verdict::pass, Verdict::not_run}), true) == 1);
+}
