@@ -243,7 +243,8 @@ std::string piece_at_every_stress(Results& r, const CaseStrength& like, PieceFit
   return "; at every stress of w = " + format(like.water_content) + ": " + out;
 }
 
-std::optional<Measurement> pdf_piece_at_300_pa(Results& r, PieceFit ForcePdfFit::*piece) {
+// One exponent of Fig. 13's case, with the same exponent at every stress of its water content beside it.
+std::optional<Measurement> fig13_piece(Results& r, PieceFit ForcePdfFit::*piece) {
   const CaseStrength* c = fig13_case(r);
   auto m = pdf_piece_of(c, piece, c ? c->experiment + " " + c->id : std::string());
   if (m) m->detail += piece_at_every_stress(r, *c, piece);
@@ -651,10 +652,10 @@ const std::map<std::string, Measure>& measures() {
          const auto found = case_of_paper_extent(r);
          return found ? exponent_spread(found->c, found->why) : std::nullopt;
        }},
-      {"stress-strain.pdf_alpha", [](Results& r) { return pdf_piece_at_300_pa(r, &ForcePdfFit::alpha); }},
-      {"stress-strain.pdf_beta", [](Results& r) { return pdf_piece_at_300_pa(r, &ForcePdfFit::beta); }},
-      {"stress-strain.pdf_gamma", [](Results& r) { return pdf_piece_at_300_pa(r, &ForcePdfFit::gamma); }},
-      {"stress-strain.exponent_spread",
+      {"force-pdf.alpha", [](Results& r) { return fig13_piece(r, &ForcePdfFit::alpha); }},
+      {"force-pdf.beta", [](Results& r) { return fig13_piece(r, &ForcePdfFit::beta); }},
+      {"force-pdf.gamma", [](Results& r) { return fig13_piece(r, &ForcePdfFit::gamma); }},
+      {"force-pdf.exponent_spread",
        [](Results& r) -> std::optional<Measurement> {
          const CaseStrength* c = fig13_case(r);
          return c ? exponent_spread(c, c->experiment + " " + c->id) : std::nullopt;

@@ -208,7 +208,7 @@ references:
   - id: fig13.alpha
     quantity: power-law exponent alpha of P(f_n) for 0.1 <f> < f_n < <f>
     source: Eq. force_pdf, Fig. 13
-    measure: stress-strain.pdf_alpha
+    measure: force-pdf.alpha
     previous:
       measure: yield-loci.pdf_alpha_at_paper_extent
       reading: the yield-loci case at w = 0.01 whose tensile extent f_0 / <f_n> is nearest the 3.06 the paper's exponents imply
@@ -229,7 +229,7 @@ references:
   - id: fig13.beta
     quantity: exponential decay beta of P(f_n) for f_n > <f>
     source: Eq. force_pdf, Fig. 13
-    measure: stress-strain.pdf_beta
+    measure: force-pdf.beta
     previous:
       measure: yield-loci.pdf_beta_at_paper_extent
       reading: the yield-loci case at w = 0.01 whose tensile extent f_0 / <f_n> is nearest the 3.06 the paper's exponents imply
@@ -250,7 +250,7 @@ references:
   - id: fig13.gamma
     quantity: slope gamma of P(f_n) in f_n / <f> over the tensile range
     source: Eq. force_pdf, Fig. 13
-    measure: stress-strain.pdf_gamma
+    measure: force-pdf.gamma
     previous:
       measure: yield-loci.pdf_gamma_at_paper_extent
       reading: the yield-loci case at w = 0.01 whose tensile extent f_0 / <f_n> is nearest the 3.06 the paper's exponents imply
@@ -271,7 +271,7 @@ references:
   - id: fig13.robust
     quantity: largest range of alpha, beta or gamma over the snapshots from <d> on (the case Fig. 13 is judged on)
     source: Fig. 13 ("robust during shear")
-    measure: stress-strain.exponent_spread
+    measure: force-pdf.exponent_spread
     previous:
       measure: yield-loci.exponent_spread_at_paper_extent
       reading: the yield-loci case at w = 0.01 whose tensile extent is nearest the 3.06 the paper's exponents imply
