@@ -400,6 +400,9 @@ Manifest load_resolved(YAML::Node root, const std::filesystem::path& file, const
                 "must be positive and at most the stability guide " + format_number(guide) +
                     " s (shear.force_time_step: true allows up to 10x; see the stability map)");
   m.shear.method = shear.choice("redistribution", {"1", "2"}) == "1" ? Redistribution::global : Redistribution::local;
+  // Method 1's "contact list" (docs/physics.md, "Water content and bond volumes"): every pair within its
+  // de-bonding distance (the paper's attribution repeated, the default) or the contacts and the bonds.
+  const bool from_contacts = shear.choice_or("bond_candidates", {"all-pairs", "contacts"}, "all-pairs") == "contacts";
   m.shear.bond_removal_fraction = shear.number_or("bond_removal_fraction", 0.0);
   shear.require(m.shear.bond_removal_fraction >= 0.0 && m.shear.bond_removal_fraction < 1.0, "bond_removal_fraction",
                 "must lie in [0, 1)");
@@ -522,6 +525,13 @@ Manifest load_resolved(YAML::Node root, const std::filesystem::path& file, const
   } else {
     m.methods = {m.shear.method};
   }
+  if (from_contacts) {
+    shear.require(std::find(m.methods.begin(), m.methods.end(), Redistribution::global) != m.methods.end(),
+                  "bond_candidates", "applies to redistribution method 1 only (method 2 forms bonds at contacts)");
+    if (m.shear.method == Redistribution::global) m.shear.method = Redistribution::global_from_contacts;
+    for (auto& method : m.methods)
+      if (method == Redistribution::global) method = Redistribution::global_from_contacts;
+  }
   if (sweep.has("bond_removal_fraction")) {
     m.bond_removal_fractions = sweep.numbers("bond_removal_fraction");
     for (double f : m.bond_removal_fractions)
@@ -551,7 +561,7 @@ std::vector<ShearCase> expand_cases(const Manifest& manifest) {
           if (w == 0.0 && methods_swept && method != manifest.methods.front()) continue;  // nor liquid to move
           std::ostringstream id;
           id << "sigma-" << id_number(sigma) << "Pa_w-" << id_number(w);
-          if (methods_swept) id << "_method-" << (method == Redistribution::global ? 1 : 2);
+          if (methods_swept) id << "_method-" << (reattributes_at_rebuild(method) ? 1 : 2);
           if (removal_swept) id << "_removed-" << id_number(removal);
           cases.push_back({id.str(), sigma, w, method, removal});
         }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <stdexcept>
 
@@ -42,14 +43,17 @@ double LiquidBridges::largest_rupture_gap() const {
   return largest;
 }
 
-AttributionReport attribute_bonds(Particles& particles, const NeighborList& list, LiquidBridges& bridges) {
+AttributionReport attribute_bonds(Particles& particles, const NeighborList& list, LiquidBridges& bridges,
+                                  const std::vector<std::uint8_t>* eligible) {
   AttributionReport report;
   const std::size_t pairs = list.pair_count();
   bridges.resize(pairs);
-  std::fill(particles.free_liquid.begin(), particles.free_liquid.end(), 0.0);
   report.candidate_pairs = pairs;
   report.passes = 1;
-  if (bridges.water_volume <= 0.0) return report;  // dry
+  if (bridges.water_volume <= 0.0) {  // dry
+    std::fill(particles.free_liquid.begin(), particles.free_liquid.end(), 0.0);
+    return report;
+  }
 
   const double shape = 1.0 + 0.5 * bridges.liquid.contact_angle;
   std::vector<double> weight(pairs), threshold(pairs), gap(pairs);
@@ -61,7 +65,8 @@ AttributionReport attribute_bonds(Particles& particles, const NeighborList& list
     gap[p] = distance - particles.radius[i] - particles.radius[j];
     weight[p] = 4.0 * particles.radius[i] * particles.radius[j] * distance;  // d_i d_j l_ij
     const double c = shape * std::cbrt(weight[p]);
-    threshold[p] = gap[p] <= 0.0 ? 0.0 : std::pow(gap[p] / c, 3.0);
+    const bool may_join = gap[p] <= 0.0 || !eligible || (*eligible)[p];
+    threshold[p] = gap[p] <= 0.0 ? 0.0 : may_join ? std::pow(gap[p] / c, 3.0) : std::numeric_limits<double>::infinity();
   }
   std::vector<Index> order(pairs);
   std::iota(order.begin(), order.end(), 0);
@@ -80,10 +85,13 @@ AttributionReport attribute_bonds(Particles& particles, const NeighborList& list
     prefix_weight = next_weight;
     members.push_back(p);
   }
+  // From contacts, a rebuild may find no contact and no bond: the water waits on the grains, as released.
+  if (members.empty() && eligible) return report;
   if (members.empty())
     throw std::runtime_error(
         "liquid attribution: no grain pair lies within reach of a bond (grains are too far apart "
         "for this water volume)");
+  std::fill(particles.free_liquid.begin(), particles.free_liquid.end(), 0.0);
   const double lambda = bridges.water_volume / prefix_weight;
   // Pairs the list does not hold are farther than reach + skin; none of them may qualify at this lambda.
   const double list_range = list.settings().reach + list.settings().skin;

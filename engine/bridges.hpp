@@ -16,7 +16,14 @@ namespace pendular {
 enum class Redistribution {
   global = 1,  // method 1: re-attribute all the water at every neighbor-list rebuild (paper default)
   local = 2,   // method 2: a broken bond's liquid stays on its grains until they touch another grain
+  // Method 1 with "the contact list" read as the contacts: at every rebuild all the water is
+  // re-attributed, but only over the pairs that touch or held a bond before the rebuild (a bridge
+  // forms where grains meet and lives until it breaks); the initial attribution is the paper's.
+  global_from_contacts = 3,
 };
+
+// Whether a method re-attributes all the water at every neighbor-list rebuild (method 1's readings).
+inline bool reattributes_at_rebuild(Redistribution method) { return method != Redistribution::local; }
 
 // Water volume of a water content w = m_w / m_s: V_w = w m_s / rho_w.
 inline double water_volume_for_content(double water_content, double grain_mass, double water_density) {
@@ -88,7 +95,10 @@ struct LiquidBridges {
 // delta_max = c lambda^(1/3) and c = (1 + theta/2) (d_i d_j l_ij)^(1/3), so one pass over the sorted
 // thresholds, adding each pair that the set's lambda with it still covers, gives a self-consistent
 // set (every bond within its rupture distance, total volume V_w) that no further pair could join.
-AttributionReport attribute_bonds(Particles& particles, const NeighborList& list, LiquidBridges& bridges);
+// `eligible` (per pair of the list, or null for every pair): only pairs that touch or are marked may
+// join (Redistribution::global_from_contacts).
+AttributionReport attribute_bonds(Particles& particles, const NeighborList& list, LiquidBridges& bridges,
+                                  const std::vector<std::uint8_t>* eligible = nullptr);
 
 // Splits a released volume between two grains in proportion to their diameters (method 2's rule; also
 // where a broken bond's liquid waits for the next global re-attribution under method 1).

@@ -81,7 +81,16 @@ Simulation::Simulation(const SimulationState& state, InteractionTable interactio
   }
   sync_seams();
   const double reach = settings_.reach;
-  rebuild_neighbors();  // re-attribution (method 1) happens here as it did; overwritten below
+  // Re-attribution (method 1) happens here as it did (overwritten below). Reading global_from_contacts,
+  // the candidates of the capture's last rebuild are gone: the list is built at the captured reach,
+  // which already holds that rebuild's widening, with nothing attributed.
+  if (liquid_ && liquid_->method == Redistribution::global_from_contacts) {
+    liquid_->method = Redistribution::local;
+    rebuild_neighbors();
+    liquid_->method = Redistribution::global_from_contacts;
+  } else {
+    rebuild_neighbors();
+  }
   if (settings_.reach != reach)
     throw std::runtime_error("simulation state: the neighbor list needed a wider reach than at capture");
   particles_.position.swap(current);
@@ -170,10 +179,12 @@ void Simulation::set_grain_friction(double friction) {
   sync_law_columns();
 }
 
-void Simulation::rebuild_neighbors() {
+void Simulation::rebuild_neighbors(const std::vector<BondRecord>* bonded_before) {
   // Method 2 keeps its bonds across the rebuild (and forms bonds at new contacts only, so it keeps
   // the old contacts too): by grain pair, found again after.
   const KeptBonds kept = liquid_ ? KeptBonds::remember(*liquid_, neighbors_) : KeptBonds{};
+  const bool from_contacts = liquid_ && liquid_->method == Redistribution::global_from_contacts;
+  const std::vector<BondRecord> bonded = from_contacts && !bonded_before ? bond_records() : std::vector<BondRecord>{};
   // The contacts' tangential histories belong to their grain pairs and walls, not to list slots.
   const std::vector<PairHistoryRecord> pair_history = pair_history_records();
   const std::vector<WallHistoryRecord> wall_history = wall_contacts_.history_records();
@@ -195,7 +206,8 @@ void Simulation::rebuild_neighbors() {
   wall_contacts_.rebuild(particles_, walls_, settings_.skin);
   for (auto& wall : walls_) wall.displacement_at_build = wall.displacement;
   restore_histories(pair_history, wall_history);
-  if (liquid_ && liquid_->method == Redistribution::global) attribute_with_enough_reach();
+  if (liquid_ && reattributes_at_rebuild(liquid_->method))
+    attribute_with_enough_reach(from_contacts ? (bonded_before ? bonded_before : &bonded) : nullptr);
 }
 
 std::vector<PairHistoryRecord> Simulation::pair_history_records() const {
@@ -222,10 +234,16 @@ void Simulation::restore_histories(const std::vector<PairHistoryRecord>& pairs,
   wall_contacts_.restore_history(walls, walls_);
 }
 
-void Simulation::attribute_with_enough_reach() {
+void Simulation::attribute_with_enough_reach(const std::vector<BondRecord>* bonded_before) {
   // The list must hold every pair that can qualify; when it does not reach far enough, widen and redo.
+  std::vector<std::uint8_t> eligible;
   for (std::size_t pass = 1;; ++pass) {
-    last_attribution_ = attribute_bonds(particles_, neighbors_, *liquid_);
+    if (bonded_before) {
+      eligible.assign(neighbors_.pair_count(), 0);
+      for (const auto& b : *bonded_before)
+        if (const std::size_t p = neighbors_.find(b.i, b.j); p != NeighborList::npos) eligible[p] = 1;
+    }
+    last_attribution_ = attribute_bonds(particles_, neighbors_, *liquid_, bonded_before ? &eligible : nullptr);
     last_attribution_.passes = pass;
     if (last_attribution_.required_reach <= settings_.reach + settings_.skin) return;
     if (pass == 6)
@@ -272,7 +290,6 @@ void Simulation::restore_liquid(double water_volume, const LiquidProperties& liq
   double longest = 0.0;
   for (const auto& b : bonds) longest = std::max(longest, rupture_distance(b.volume, liquid.contact_angle));
   settings_.reach = std::max(settings_.reach, 1.1 * longest);
-  const bool global = method == Redistribution::global;
   liquid_->method = Redistribution::local;  // carry the stored bonds through this build as they are
   rebuild_neighbors();
   for (const auto& b : bonds) {
@@ -282,7 +299,7 @@ void Simulation::restore_liquid(double water_volume, const LiquidProperties& liq
                                " are beyond reach of their stored bond");
     liquid_->set_bond(p, b.volume, particles_.radius[b.i], particles_.radius[b.j]);
   }
-  liquid_->method = global ? Redistribution::global : Redistribution::local;
+  liquid_->method = method;
   if (liquid_balance_error(particles_, *liquid_) > 1e-9)
     throw std::runtime_error("restore_liquid: stored bonds and free liquid do not add up to the water volume");
   compute_forces();

@@ -163,7 +163,9 @@ class Simulation {
   Vec3 pair_force(std::size_t pair) const { return pair_.force(pair); }  // on the pair's owner, N
 
  private:
-  void rebuild_neighbors();
+  // `bonded_before`: the grain pairs that held a bond before this rebuild (global_from_contacts's
+  // candidates besides the contacts); null: the current list's bonds.
+  void rebuild_neighbors(const std::vector<BondRecord>* bonded_before = nullptr);
   void compute_pair_damping();
   // `advance`: the time the tangential histories move on by (the time step inside step(), 0 for a
   // re-evaluation, which leaves them as they were); `kick_half_dt` > 0: then the grains' half kick
@@ -176,7 +178,7 @@ class Simulation {
   PairKernelInput pair_kernel_input();
   GrainSumInput grain_sum_input() const;
   void sync_law_columns();
-  void attribute_with_enough_reach();
+  void attribute_with_enough_reach(const std::vector<BondRecord>* bonded_before = nullptr);
   void finish_wall_forces();
   GrainColumns grain_columns();
   void kick_walls(double half_dt);

@@ -169,7 +169,8 @@ void run_shear_case(RunContext& context, const std::vector<ShearCase>& cases, st
       file.attribute("water_content", c.water_content);
       file.attribute("shear_velocity_m_per_s", spec.velocity);
       file.attribute("shear_time_step_s", spec.time_step);
-      file.attribute("redistribution_method", static_cast<std::int64_t>(spec.method == Redistribution::global ? 1 : 2));
+      file.attribute("redistribution_method", static_cast<std::int64_t>(reattributes_at_rebuild(spec.method) ? 1 : 2));
+      file.attribute("bond_candidates", spec.method == Redistribution::global_from_contacts ? "contacts" : "all-pairs");
       file.attribute("inertial_number", result.inertial_number);
       file.attribute("bonds_removed", static_cast<std::int64_t>(result.bonds_removed));
       file.attribute("bond_removal_fraction", spec.bond_removal_fraction);

@@ -121,7 +121,7 @@ void write_state(const Group& g, const SimulationState& s) {
   g.attribute("force_rebuild", static_cast<std::int64_t>(s.force_rebuild));
   g.attribute("wet", static_cast<std::int64_t>(s.wet));
   g.write("liquid", std::vector<double>{s.liquid.surface_tension, s.liquid.contact_angle, s.liquid.density,
-                                        s.method == Redistribution::global ? 1.0 : 2.0, s.water_volume});
+                                        static_cast<double>(static_cast<int>(s.method)), s.water_volume});
   write_bonds(g, s.bonds);
   std::vector<std::int64_t> pair_bodies, wall_bodies;
   std::vector<double> pair_history, wall_history;
@@ -203,7 +203,11 @@ SimulationState read_state(const Group& g, double density) {
   s.liquid.surface_tension = liquid.next();
   s.liquid.contact_angle = liquid.next();
   s.liquid.density = liquid.next();
-  s.method = liquid.next() == 1.0 ? Redistribution::global : Redistribution::local;
+  const double method = liquid.next();
+  if (method != 1.0 && method != 2.0 && method != 3.0)
+    throw IntegrityError("checkpoint: its liquid record names redistribution method " + std::to_string(method) +
+                         ", not 1, 2 or 3");
+  s.method = static_cast<Redistribution>(static_cast<int>(method));
   s.water_volume = liquid.next();
   s.bonds = read_bonds(g);
   const auto pair_bodies = g.read_integers("pair_history_grains");

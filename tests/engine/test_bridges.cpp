@@ -106,6 +106,40 @@ TEST_CASE("a bond ruptures exactly at delta_max, kept across many neighbor-list 
   }
 }
 
+TEST_CASE("method 1 from contacts: a broken bond returns only once its grains touch again", "[bridges]") {
+  // The reading of "the contact list" as the contacts (Redistribution::global_from_contacts): the
+  // re-attribution at a rebuild joins pairs that touch or held a bond, never a gap pair by itself.
+  Simulation sim = bonded_pair(Redistribution::global_from_contacts, 5e-6);
+  const double rupture = sim.liquid()->bridges.rupture_gap[0];
+  sim.particles().applied_force[0] = Vec3(-6e-4, 0, 0);
+  sim.particles().applied_force[1] = Vec3(6e-4, 0, 0);
+  std::size_t builds_while_bonded = sim.neighbors().build_count();
+  for (int s = 0; s < 200000 && pair_gap(sim) <= rupture; ++s) {
+    sim.step();
+    if (pair_gap(sim) <= rupture) REQUIRE(sim.liquid()->bond_count() == 1);  // kept through the rebuilds
+  }
+  REQUIRE(sim.liquid()->bond_count() == 0);
+  CHECK(sim.neighbors().build_count() - builds_while_bonded > 20);
+  // Back through the whole gap range: no bond until contact, then one at the first rebuild.
+  sim.particles().applied_force[0].setZero();
+  sim.particles().applied_force[1].setZero();
+  sim.particles().velocity[0] = Vec3(0.01, 0, 0);
+  sim.particles().velocity[1] = Vec3(-0.01, 0, 0);
+  std::size_t rebuilds_across_the_gap = 0;
+  for (int s = 0; s < 200000 && pair_gap(sim) > 0.0; ++s) {
+    const std::size_t builds = sim.neighbors().build_count();
+    sim.step();
+    rebuilds_across_the_gap += sim.neighbors().build_count() - builds;
+    if (pair_gap(sim) > 0.0) REQUIRE(sim.liquid()->bond_count() == 0);
+  }
+  CHECK(rebuilds_across_the_gap > 5);  // method 1 over all pairs would have re-bonded at these
+  REQUIRE(pair_gap(sim) <= 0.0);
+  sim.refresh();  // a rebuild while they touch (the bounce is shorter than the skin's travel)
+  CHECK(sim.liquid()->bond_count() == 1);
+  CHECK(sim.liquid()->volume_in_bonds() == Approx(1e-11));  // all the water, back in the bond
+  CHECK(liquid_balance_error(sim.particles(), *sim.liquid()) < 1e-12);
+}
+
 TEST_CASE("attribution: a light pair joins the bonds after a heavier one that could not", "[bridges]") {
   // Three pairs far apart. A: 1 mm radii touching (threshold 0, weight w = d_i d_j l = 8e-9 m^3).
   // B: 1 mm radii 86.2 um apart (w 8.34e-9, threshold gap^3 / w = 7.67e-5). C: 0.5 mm radii 46.4 um

@@ -179,3 +179,20 @@ TEST_CASE("a shear time step above the guide loads only when forced, and the sta
   CHECK(forced.shear.time_step == Approx(16e-6));
   CHECK(forced.shear.time_step > forced.time_step_guide);
 }
+
+TEST_CASE("shear.bond_candidates reads method 1's contact list as the contacts, and only for method 1",
+          "[experiments]") {
+  for (const char* reading : {"all-pairs", "contacts", "method-2"}) {
+    CAPTURE(reading);
+    const Manifest m = load_manifest(root / "tests/bench/bond-population" / (std::string(reading) + ".yaml"), "quick");
+    const Redistribution expected = std::string(reading) == "contacts"   ? Redistribution::global_from_contacts
+                                    : std::string(reading) == "method-2" ? Redistribution::local
+                                                                         : Redistribution::global;
+    CHECK(m.shear.method == expected);
+    for (const ShearCase& c : expand_cases(m)) CHECK(c.method == expected);
+  }
+  CHECK_THAT(manifest_error("candidates.yaml", "redistribution: 1", "redistribution: 2, bond_candidates: contacts"),
+             Catch::Contains("shear.bond_candidates: applies to redistribution method 1 only"));
+  CHECK_THAT(manifest_error("candidates2.yaml", "redistribution: 1", "redistribution: 1, bond_candidates: gaps"),
+             Catch::Contains("shear.bond_candidates"));
+}
