@@ -63,12 +63,12 @@ void run_shear_case(RunContext& context, const std::vector<ShearCase>& cases, st
   const RunOptions& options = context.options;
   const int threads_per_job = context.pool.threads_per_job();
   auto& board = context.board;
-  const auto whole = [&](const std::filesystem::path& file) { return context.whole(file); };
   const ShearCase& c = cases[k];
   const auto target = case_file(manifest, c, options.out);
   const auto same_inputs = [&](const store::File& h5) { return made_from_same_inputs(h5, manifest, c); };
-  if (const auto stored = whole(target)) {
-    if (same_inputs(*stored)) {
+  bool made_from_these_inputs = false;
+  if (context.read_whole(target, [&](const store::File& stored) { made_from_these_inputs = same_inputs(stored); })) {
+    if (made_from_these_inputs) {
       context.tally([](RunContext::Tally& t) { ++t.summary.reused; });
       board.line(fmt::format("[{}/{}] {}: finished earlier, kept {}", k + 1, cases.size(), c.id, target.string()));
       return;
@@ -99,31 +99,44 @@ void run_shear_case(RunContext& context, const std::vector<ShearCase>& cases, st
   std::optional<ShearProgress> resume_from;
   // The case's cost over all its segments: each earlier one up to its last checkpoint (the work kept).
   double earlier_wall = 0.0;
-  std::optional<store::File> checkpoint = options.resume ? whole(checkpoint_path) : std::nullopt;
-  if (checkpoint && !same_inputs(*checkpoint)) {
-    board.line(fmt::format("[{}/{}] {}: the checkpoint {} was made from other inputs; starting the case afresh", k + 1,
-                           cases.size(), c.id, checkpoint_path.string()));
-    checkpoint.reset();
-    std::filesystem::remove(checkpoint_path);
-  }
-  if (checkpoint) {
-    const store::File& file = *checkpoint;
+  bool other_inputs = false;
+  // Read whole into locals first: a checkpoint that fails a reader's check leaves nothing half-read behind.
+  const auto read_checkpoint = [&](const store::File& file) {
+    if (!same_inputs(file)) {
+      other_inputs = true;
+      return;
+    }
     ShearProgress progress;
-    progress.simulation = store::read_state(file.open_group("state"), manifest.material.grain_density);
+    // The shear cell's grains share one law (InteractionTable::uniform): material 0 only.
+    progress.simulation = store::read_state(file.open_group("state"), manifest.material.grain_density, 1);
     store::read_shear_loop(file, progress);
     progress.summary = store::read_shear_summary(file);
-    series.read(file.open_group(store::series_group));
+    store::SeriesColumns read_series;
+    read_series.read(file.open_group(store::series_group));
     // The lid-load check's window is the series' last records (the checkpoint holds every record so far).
-    const std::size_t window = std::min(series.lid_stress.size(), spec.lid_check_records);
-    progress.recent_lid_stress.assign(series.lid_stress.end() - static_cast<std::ptrdiff_t>(window),
-                                      series.lid_stress.end());
-    snapshots = store::read_snapshots(file);
+    const std::size_t window = std::min(read_series.lid_stress.size(), spec.lid_check_records);
+    progress.recent_lid_stress.assign(read_series.lid_stress.end() - static_cast<std::ptrdiff_t>(window),
+                                      read_series.lid_stress.end());
+    auto read_snapshots = store::read_snapshots(file);
+    if (read_snapshots.size() != progress.next_snapshot)  // each snapshot taken moved the loop's index on by one
+      throw store::IntegrityError(file.file() + ": loop@next_snapshot is " + std::to_string(progress.next_snapshot) +
+                                  ", the checkpoint holds " + std::to_string(read_snapshots.size()) + " snapshots");
+    const double wall = file.has_attribute("wall_time_s") ? file.double_attribute("wall_time_s") : 0.0;
+    series = std::move(read_series);
+    snapshots = std::move(read_snapshots);
     resume_from = std::move(progress);
-    if (file.has_attribute("wall_time_s")) earlier_wall = file.double_attribute("wall_time_s");
-    board.line(fmt::format("[{}/{}] {}: resuming from {} ({} records so far)", k + 1, cases.size(), c.id,
-                           checkpoint_path.string(), series.time.size()));
-  }
-  checkpoint.reset();  // read: closed before the case writes its next checkpoint over it
+    earlier_wall = wall;
+  };
+  if (options.resume && context.read_whole(checkpoint_path, read_checkpoint)) {
+    if (other_inputs) {
+      board.line(fmt::format("[{}/{}] {}: the checkpoint {} was made from other inputs; starting the case afresh",
+                             k + 1, cases.size(), c.id, checkpoint_path.string()));
+      std::filesystem::remove(checkpoint_path);
+    } else {
+      board.line(fmt::format("[{}/{}] {}: resuming from {} ({} records so far)", k + 1, cases.size(), c.id,
+                             checkpoint_path.string(), series.time.size()));
+    }
+  }  // read_whole closed the checkpoint before the case writes its next one over it
   const auto t0 = Clock::now();
   auto last = t0;
   auto last_checkpoint = t0;

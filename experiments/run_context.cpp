@@ -148,13 +148,17 @@ std::optional<store::File> RunContext::whole(const std::filesystem::path& file) 
   try {
     return store::File::open(file);
   } catch (const store::Hdf5Error& e) {
-    const std::filesystem::path aside = file.string() + ".rejected";
-    std::error_code ec;
-    std::filesystem::rename(file, aside, ec);
-    if (ec) throw store::Hdf5Error(std::string(e.what()) + "; it cannot be set aside: " + ec.message());
-    board.line(fmt::format("{}; set aside as {}, its work is done again", e.what(), aside.string()));
+    set_aside(file, e.what());
     return std::nullopt;
   }
+}
+
+void RunContext::set_aside(const std::filesystem::path& file, const std::string& why) {
+  const std::filesystem::path aside = file.string() + ".rejected";
+  std::error_code ec;
+  std::filesystem::rename(file, aside, ec);
+  if (ec) throw store::Hdf5Error(why + "; it cannot be set aside: " + ec.message());
+  board.line(fmt::format("{}; set aside as {}, its work is done again", why, aside.string()));
 }
 
 }  // namespace pendular::run

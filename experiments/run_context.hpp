@@ -123,6 +123,24 @@ class RunContext {
   // does not open whole is moved to NAME.rejected (kept for a look, replacing an older one) and its work
   // is done again; the other cases go on. Nothing when the file is not (or no longer) there.
   std::optional<store::File> whole(const std::filesystem::path& file);
+  // The same, and then `read` from it: a file whose contents fail a reader's checks (a shape, a length,
+  // an index out of range) is set aside and its work done again as one that fails its digest. False
+  // when the file is not there or was set aside.
+  template <class Read>
+  bool read_whole(const std::filesystem::path& file, Read&& read) {
+    std::optional<store::File> stored = whole(file);
+    if (!stored) return false;
+    try {
+      read(*stored);
+      return true;
+    } catch (const store::Hdf5Error& e) {
+      stored.reset();  // closed before it is moved
+      set_aside(file, e.what());
+      return false;
+    }
+  }
+  // Moves `file` to NAME.rejected, saying why on the board.
+  void set_aside(const std::filesystem::path& file, const std::string& why);
 
  private:
   std::mutex mutex_;

@@ -71,7 +71,8 @@ void write_preparation_checkpoint(const store::Group& g, const PreparationProgre
 
 PreparationProgress read_preparation_checkpoint(const store::Group& g, double density) {
   PreparationProgress p;
-  p.simulation = store::read_state(g.open_group("state"), density);
+  // A sample's grains share one law (InteractionTable::uniform): material 0 only.
+  p.simulation = store::read_state(g.open_group("state"), density, 1);
   store::read_preparation_progress(g, p);
   return p;
 }
@@ -116,7 +117,12 @@ SampleSet prepare_samples(RunContext& context, std::vector<double> water_content
   const RunOptions& options = context.options;
   const int threads_per_job = context.pool.threads_per_job();
   auto& board = context.board;
-  const auto whole = [&](const std::filesystem::path& file) { return context.whole(file); };
+  // A stored sample, or nothing (not there, set aside, or made for another sample).
+  const auto stored_sample = [&](const std::filesystem::path& file, double water) {
+    std::optional<PreparedSample> sample;
+    context.read_whole(file, [&](const store::File& stored) { sample = load_sample(stored, manifest, water); });
+    return sample;
+  };
   SampleSet set;
   set.waters = std::move(water_contents);
   const auto mine = [&](std::size_t k) {
@@ -142,11 +148,7 @@ SampleSet prepare_samples(RunContext& context, std::vector<double> water_content
       const std::filesystem::path& file;
       ~Unclaim() { sample_claims().done(file); }
     } unclaim{path};
-    const auto reuse = [&]() -> std::optional<PreparedSample> {  // the stored file closes before any rewrite
-      const auto stored = whole(path);
-      return stored ? load_sample(*stored, manifest, waters[k]) : std::nullopt;
-    };
-    if (auto cached = reuse()) {
+    if (auto cached = stored_sample(path, waters[k])) {  // the stored file closes before any rewrite
       samples[k] = std::move(cached);
       context.tally([](RunContext::Tally& t) { ++t.summary.samples_reused; });
       board.line(fmt::format("sample w = {:g}: reused {}", waters[k], path.string()));
@@ -161,18 +163,21 @@ SampleSet prepare_samples(RunContext& context, std::vector<double> water_content
     const std::filesystem::path checkpoint_path = checkpoint_file(path);
     std::optional<PreparationProgress> resume_from;
     double earlier_wall = 0.0;  // the earlier segments' cost, each up to its last checkpoint
-    if (const auto checkpoint = options.resume ? whole(checkpoint_path) : std::nullopt) {
-      const store::File& file = *checkpoint;
-      if (file.has_attribute(store::sample_identity_attribute) &&
-          file.string_attribute(store::sample_identity_attribute) == sample_identity(manifest, waters[k])) {
-        resume_from = read_preparation_checkpoint(file, manifest.material.grain_density);
-        if (file.has_attribute("wall_time_s")) earlier_wall = file.double_attribute("wall_time_s");
+    const auto read_checkpoint = [&](const store::File& file) {
+      if (!file.has_attribute(store::sample_identity_attribute) ||
+          file.string_attribute(store::sample_identity_attribute) != sample_identity(manifest, waters[k]))
+        return;
+      auto progress = read_preparation_checkpoint(file, manifest.material.grain_density);
+      earlier_wall = file.has_attribute("wall_time_s") ? file.double_attribute("wall_time_s") : 0.0;
+      resume_from = std::move(progress);
+    };
+    if (options.resume && context.read_whole(checkpoint_path, read_checkpoint)) {
+      if (resume_from)
         board.line(fmt::format("sample w = {:g}: resuming the {} from {}", waters[k],
                                resume_from->phase == 1 ? "deposition" : "consolidation", checkpoint_path.string()));
-      } else {
+      else
         board.line(fmt::format("sample w = {:g}: the checkpoint {} was made for another sample; preparing afresh",
                                waters[k], checkpoint_path.string()));
-      }
     }
     PreparationHooks hooks;
     hooks.progress = [&](const char* phase, double t, double measure) {
@@ -258,7 +263,7 @@ SampleSet prepare_samples(RunContext& context, std::vector<double> water_content
       if (samples[k] || options.prepare_only || !sample_failures[k].empty()) continue;
       if (!needed_here(k)) continue;
       const auto path = sample_file(manifest, waters[k], options.out);
-      if (const auto stored = whole(path)) samples[k] = load_sample(*stored, manifest, waters[k]);
+      samples[k] = stored_sample(path, waters[k]);
       if (!samples[k] &&
           !(options.stop && options.stop->load()))  // its preparation failed there: that rank's log says why
         sample_failures[k] =

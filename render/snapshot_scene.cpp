@@ -49,7 +49,7 @@ render::SnapshotScene load_snapshot_scene(const std::filesystem::path& case_file
   render::SnapshotScene scene;
   scene.position = vectors(read_column(snap, &Snapshot::position));
   scene.radius = read_column(snap, &Snapshot::radius);
-  const auto pairs = snap.read_integers(snapshot_pairs);
+  const auto pairs = read_snapshot_pairs(snap);  // each grain index within the snapshot's grains
   for (std::size_t p = 0; p + 1 < pairs.size(); p += 2) scene.pairs.push_back({long(pairs[p]), long(pairs[p + 1])});
   scene.normal_force = read_column(snap, &Snapshot::pair_normal_force);
   scene.bond_volume = read_column(snap, &Snapshot::pair_bond_volume);

@@ -49,13 +49,13 @@ void SeriesColumns::read(const Group& g) { read_columns(g, *this); }
 
 const std::vector<Column<Snapshot>>& Snapshot::columns() {
   static const std::vector<Column<Snapshot>> table = {
-      {"position", &Snapshot::position, 3, "m"},
-      {"velocity", &Snapshot::velocity, 3, "m/s"},
-      {"radius", &Snapshot::radius, 1, "m"},
-      {"pair_bond_volume", &Snapshot::pair_bond_volume, 1, "m^3"},
-      {"pair_gap", &Snapshot::pair_gap, 1, "m"},
-      {"pair_normal_force", &Snapshot::pair_normal_force, 1, "N (positive in compression)"},
-      {"pair_force_on_first", &Snapshot::pair_force_on_first, 3, "N"},
+      {"position", &Snapshot::position, 3, "m", "grains"},
+      {"velocity", &Snapshot::velocity, 3, "m/s", "grains"},
+      {"radius", &Snapshot::radius, 1, "m", "grains"},
+      {"pair_bond_volume", &Snapshot::pair_bond_volume, 1, "m^3", "pairs"},
+      {"pair_gap", &Snapshot::pair_gap, 1, "m", "pairs"},
+      {"pair_normal_force", &Snapshot::pair_normal_force, 1, "N (positive in compression)", "pairs"},
+      {"pair_force_on_first", &Snapshot::pair_force_on_first, 3, "N", "pairs"},
   };
   return table;
 }
@@ -72,7 +72,21 @@ void Snapshot::write(const Group& g) const {
 void Snapshot::read(const Group& g) {
   shear_distance = g.double_attribute(snapshot_distance);
   read_columns(g, *this);
-  pairs = g.read_integers(snapshot_pairs);
+  pairs = read_snapshot_pairs(g);
+}
+
+std::vector<std::int64_t> read_snapshot_pairs(const Group& snapshot) {
+  const std::size_t grains = snapshot.rows("radius");
+  const std::size_t pair_rows = snapshot.rows("pair_normal_force");
+  auto pairs = snapshot.read_integers(snapshot_pairs, 2);
+  const std::string what = snapshot.file() + ": " + snapshot.path() + "/" + snapshot_pairs;
+  if (pairs.size() != 2 * pair_rows)
+    throw IntegrityError(what + " has " + std::to_string(pairs.size() / 2) + " pairs, its pair columns " +
+                         std::to_string(pair_rows));
+  for (const std::int64_t grain : pairs)
+    if (grain < 0 || static_cast<std::uint64_t>(grain) >= grains)
+      throw IntegrityError(what + " names grain " + std::to_string(grain) + " of " + std::to_string(grains));
+  return pairs;
 }
 
 std::string snapshot_name(std::size_t n) {
@@ -101,7 +115,13 @@ std::vector<Snapshot> read_snapshots(const Group& parent) {
 
 namespace {
 std::int64_t count(std::size_t n) { return static_cast<std::int64_t>(n); }
-std::size_t size_of(const Group& g, const char* name) { return static_cast<std::size_t>(g.integer_attribute(name)); }
+std::size_t size_of(const Group& g, const char* name) {
+  const std::int64_t value = g.integer_attribute(name);
+  if (value < 0)
+    throw IntegrityError(g.file() + ": attribute " + g.path() + "@" + name + " is a count below zero (" +
+                         std::to_string(value) + ")");
+  return static_cast<std::size_t>(value);
+}
 }  // namespace
 
 void write_shear_summary(const Group& parent, const ShearSummary& s) {
@@ -171,7 +191,10 @@ void write_preparation_progress(const Group& parent, const PreparationProgress& 
 
 void read_preparation_progress(const Group& parent, PreparationProgress& p) {
   const Group g = parent.open_group("preparation");
-  p.phase = static_cast<int>(g.integer_attribute("phase"));
+  const std::int64_t phase = g.integer_attribute("phase");
+  if (phase != 1 && phase != 2)
+    throw IntegrityError(g.file() + ": attribute " + g.path() + "@phase is " + std::to_string(phase) + ", not 1 or 2");
+  p.phase = static_cast<int>(phase);
   p.deposition_time = g.double_attribute("deposition_time_s");
   AttributionReport& a = p.attribution;
   a.bonds = size_of(g, "attribution_bonds");
@@ -212,18 +235,18 @@ PreparedSample read_prepared_sample(const File& file, double grain_density) {
   s.lid_height = file.double_attribute("lid_height_m");
   s.solid_fraction = file.double_attribute("solid_fraction");
   s.coordination = file.double_attribute("wet_coordination");
-  const auto position = file.read_doubles("position");
+  const auto position = file.read_doubles("position", 3);
   const auto radius = file.read_doubles("radius");
   const auto free = file.read_doubles("free_liquid");
   if (position.size() != 3 * radius.size() || free.size() != radius.size())
     throw IntegrityError("a sample's position, radius and free_liquid have " + std::to_string(position.size()) + ", " +
                          std::to_string(radius.size()) + " and " + std::to_string(free.size()) +
-                         " values: not 3 per grain, 1 per grain and 1 per grain");
+                         " values: not 3 per grain, 1 per grain and 1 per grain (" + file.file() + ")");
   for (std::size_t i = 0; i < radius.size(); ++i) {
     s.particles.add(Vec3(position[3 * i], position[3 * i + 1], position[3 * i + 2]), radius[i], grain_density);
     s.particles.free_liquid[i] = free[i];
   }
-  s.bonds = read_bonds(file);
+  s.bonds = read_bonds(file, radius.size());
   return s;
 }
 

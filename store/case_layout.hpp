@@ -13,22 +13,41 @@
 
 namespace pendular::store {
 
-// One double dataset of a record type's group: its name, the member holding it, values per row and
-// units. A layout is a table of these, which the writer and every reader go through.
+// One double dataset of a record type's group: its name, the member holding it, values per row,
+// units, and what its rows count (columns counting the same thing have as many rows). A layout is a
+// table of these, which the writer and every reader go through.
 template <class Record>
 struct Column {
   const char* name;
   std::vector<double> Record::*values;
   std::size_t width;
   const char* units;
+  const char* rows = "records";
 };
+
+// Refuses (IntegrityError naming the file and both datasets) a column of `g` with another row count
+// than `rows` of the columns counting the same thing as `column`; a reader indexes one by another.
+// A column the group lacks is refused by the reader that asks for it.
+template <class Record>
+void check_rows(const Group& g, const Column<Record>& column, std::size_t rows) {
+  for (const auto& c : Record::columns())
+    if (c.values != column.values && std::string(c.rows) == column.rows && g.has(c.name) &&
+        g.rows(c.name, c.width) != rows)
+      throw IntegrityError(g.file() + ": " + g.path() + "/" + c.name + " has " +
+                           std::to_string(g.rows(c.name, c.width)) + " rows, " + g.path() + "/" + column.name + " " +
+                           std::to_string(rows) + " (both count " + column.rows + ")");
+}
+
 template <class Record>
 void write_columns(const Group& g, const Record& record) {
   for (const auto& c : Record::columns()) g.write(c.name, record.*c.values, c.width, c.units);
 }
 template <class Record>
 void read_columns(const Group& g, Record& record) {
-  for (const auto& c : Record::columns()) record.*c.values = g.read_doubles(c.name);
+  for (const auto& c : Record::columns()) {
+    record.*c.values = g.read_doubles(c.name, c.width);
+    check_rows(g, c, (record.*c.values).size() / c.width);
+  }
 }
 
 // The groups of a case file (and of a shear checkpoint), and a snapshot's non-column names.
@@ -57,13 +76,22 @@ struct Snapshot {
   void read(const Group& g);
 };
 
-// Reads one column of a series or snapshot group by its member, with the layout's name.
+// Reads one column of a series or snapshot group by its member, with the layout's name, width and
+// row count (that of the columns counting the same thing).
 template <class Columns>
 std::vector<double> read_column(const Group& g, std::vector<double> Columns::*member) {
   for (const auto& c : Columns::columns())
-    if (c.values == member) return g.read_doubles(c.name);
+    if (c.values == member) {
+      auto values = g.read_doubles(c.name, c.width);
+      check_rows(g, c, values.size() / c.width);
+      return values;
+    }
   throw Hdf5Error("read_column: a column the layout does not list");
 }
+
+// A snapshot's pairs (P x 2 grain indices), P the pair columns' rows and each index below the grain
+// columns' rows; else an IntegrityError naming the file and the dataset.
+std::vector<std::int64_t> read_snapshot_pairs(const Group& snapshot);
 
 std::string snapshot_name(std::size_t n);            // "000", "001", ...
 std::size_t snapshot_count(const Group& snapshots);  // in the group "snapshots"

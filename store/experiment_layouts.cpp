@@ -4,11 +4,11 @@ namespace pendular::store {
 
 const std::vector<Column<CapillaryCurveTable>>& CapillaryCurveTable::columns() {
   static const std::vector<Column<CapillaryCurveTable>> table = {
-      {"gap", &CapillaryCurveTable::gap, 1, "m"},
-      {"volume", &CapillaryCurveTable::volume, 1, "m^3"},
-      {"rupture_gap", &CapillaryCurveTable::rupture_gap, 1, "m"},
-      {"f0", &CapillaryCurveTable::f0, 1, "N"},
-      {"kappa", &CapillaryCurveTable::kappa, 1, "N/m"},
+      {"gap", &CapillaryCurveTable::gap, 1, "m", "gaps"},
+      {"volume", &CapillaryCurveTable::volume, 1, "m^3", "volumes"},
+      {"rupture_gap", &CapillaryCurveTable::rupture_gap, 1, "m", "volumes"},
+      {"f0", &CapillaryCurveTable::f0, 1, "N", "volumes"},
+      {"kappa", &CapillaryCurveTable::kappa, 1, "N/m", "volumes"},
   };
   return table;
 }
@@ -28,7 +28,11 @@ void CapillaryCurveTable::read(const Group& g) {
   radius_1 = g.double_attribute("radius_1_m");
   radius_2 = g.double_attribute("radius_2_m");
   read_columns(g, *this);
-  force = g.read_doubles(curves_force);
+  force = g.read_doubles(curves_force, gap.size());
+  if (force.size() != volume.size() * gap.size())
+    throw IntegrityError(g.file() + ": dataset " + g.path() + "/" + curves_force + " has " +
+                         std::to_string(force.size()) + " values, not one per volume and gap (" +
+                         std::to_string(volume.size()) + " x " + std::to_string(gap.size()) + ")");
 }
 
 const std::vector<Column<AttributionTable>>& AttributionTable::columns() {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <utility>
 
 namespace pendular::store {
 
@@ -29,6 +30,11 @@ void check_status(herr_t status, const std::string& what) {
 struct Handle {  // closes any HDF5 object id
   hid_t id;
   herr_t (*close)(hid_t);
+  Handle(hid_t object, herr_t (*closer)(hid_t)) : id(object), close(closer) {}
+  Handle(Handle&& other) noexcept : id(std::exchange(other.id, -1)), close(other.close) {}
+  Handle(const Handle&) = delete;
+  Handle& operator=(const Handle&) = delete;
+  Handle& operator=(Handle&&) = delete;
   ~Handle() {
     if (id >= 0) close(id);
   }
@@ -87,16 +93,69 @@ void write_array(hid_t where, const std::string& file, const std::string& path, 
                  "cannot write dataset " + path + "/" + name + " in " + file + " (disk full?)");
 }
 
+// The most bytes an object of `file` can hold: its file's size. pendular writes datasets contiguous and
+// uncompressed, so a declared size above it is a lie; checked before anything is allocated.
+hsize_t bytes_in_file(hid_t object) {
+  Handle file{H5Iget_file_id(object), H5Fclose};
+  hsize_t size = 0;
+  if (file.id < 0 || H5Fget_filesize(file.id, &size) < 0) throw Hdf5Error("HDF5: cannot tell a file's size");
+  return size;
+}
+
+const char* class_name(H5T_class_t type_class) {
+  switch (type_class) {
+    case H5T_INTEGER:
+      return "integer";
+    case H5T_FLOAT:
+      return "floating-point";
+    case H5T_STRING:
+      return "string";
+    default:
+      return "other";
+  }
+}
+
+// The value count of a dataspace, refused when its storage could not fit in the file.
+std::size_t bounded_count(hid_t space, std::size_t value_size, hsize_t limit, const std::string& what) {
+  const hssize_t count = H5Sget_simple_extent_npoints(space);
+  if (count < 0) throw IntegrityError(what + " has an unreadable dataspace");
+  const auto values = static_cast<hsize_t>(count);
+  if (value_size != 0 && values > limit / value_size)
+    throw IntegrityError(what + " declares " + std::to_string(values) + " values of " + std::to_string(value_size) +
+                         " bytes, more than the file's " + std::to_string(limit) + " bytes hold");
+  return static_cast<std::size_t>(values);
+}
+
+// A dataset's shape as pendular writes it: `columns` = 1 a series (rank 1), another count a table of
+// that many columns (rank 2); its rows, after its size is bounded by the file's.
+std::size_t checked_rows(hid_t set, hid_t type, const std::string& what, std::size_t columns, std::size_t value_size) {
+  Handle space{check(H5Dget_space(set), "dataspace"), H5Sclose};
+  const int rank = H5Sget_simple_extent_ndims(space.id);
+  const int expected_rank = columns == 1 ? 1 : 2;
+  if (rank != expected_rank || H5Sget_simple_extent_type(space.id) != H5S_SIMPLE)
+    throw IntegrityError(what + " has rank " + std::to_string(rank) + ", not " + std::to_string(expected_rank));
+  hsize_t dims[2] = {0, 0};
+  H5Sget_simple_extent_dims(space.id, dims, nullptr);
+  if (rank == 2 && dims[1] != columns)
+    throw IntegrityError(what + " has " + std::to_string(dims[1]) + " columns, not " + std::to_string(columns));
+  bounded_count(space.id, std::max(H5Tget_size(type), value_size), bytes_in_file(set), what);
+  return static_cast<std::size_t>(dims[0]);
+}
+
 template <class T>
 std::vector<T> read_array(hid_t where, const std::string& file, const std::string& path, const std::string& name,
-                          hid_t type) {
+                          H5T_class_t type_class, hid_t memory_type, std::size_t columns) {
+  const std::string what = file + ": dataset " + path + "/" + name;
   Handle set{check(H5Dopen2(where, name.c_str(), H5P_DEFAULT), "no dataset " + path + "/" + name + " in " + file),
              H5Dclose};
-  Handle space{check(H5Dget_space(set.id), "dataspace"), H5Sclose};
-  const hssize_t count = H5Sget_simple_extent_npoints(space.id);
-  std::vector<T> values(static_cast<std::size_t>(count));
-  if (count > 0)
-    check_status(H5Dread(set.id, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()),
+  Handle type{check(H5Dget_type(set.id), "dataset type"), H5Tclose};
+  if (H5Tget_class(type.id) != type_class)
+    throw IntegrityError(what + " holds " + class_name(H5Tget_class(type.id)) + " values, not " +
+                         class_name(type_class) + " ones");
+  const std::size_t rows = checked_rows(set.id, type.id, what, columns, sizeof(T));
+  std::vector<T> values(rows * columns);
+  if (!values.empty())
+    check_status(H5Dread(set.id, memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()),
                  "cannot read dataset " + path + "/" + name + " in " + file);
   return values;
 }
@@ -114,12 +173,19 @@ void Group::write(const std::string& name, const std::vector<std::int64_t>& valu
   write_array(id_, file_, path_, name, values, columns, H5T_NATIVE_INT64);
 }
 
-std::vector<double> Group::read_doubles(const std::string& name) const {
-  return read_array<double>(id_, file_, path_, name, H5T_NATIVE_DOUBLE);
+std::vector<double> Group::read_doubles(const std::string& name, std::size_t columns) const {
+  return read_array<double>(id_, file_, path_, name, H5T_FLOAT, H5T_NATIVE_DOUBLE, columns);
 }
 
-std::vector<std::int64_t> Group::read_integers(const std::string& name) const {
-  return read_array<std::int64_t>(id_, file_, path_, name, H5T_NATIVE_INT64);
+std::vector<std::int64_t> Group::read_integers(const std::string& name, std::size_t columns) const {
+  return read_array<std::int64_t>(id_, file_, path_, name, H5T_INTEGER, H5T_NATIVE_INT64, columns);
+}
+
+std::size_t Group::rows(const std::string& name, std::size_t columns) const {
+  Handle set{check(H5Dopen2(id_, name.c_str(), H5P_DEFAULT), "no dataset " + path_ + "/" + name + " in " + file_),
+             H5Dclose};
+  Handle type{check(H5Dget_type(set.id), "dataset type"), H5Tclose};
+  return checked_rows(set.id, type.id, file_ + ": dataset " + path_ + "/" + name, columns, 1);
 }
 
 void Group::attribute(const std::string& name, const std::string& value) const {
@@ -142,30 +208,57 @@ void Group::attribute(const std::string& name, std::int64_t value) const {
   check_status(H5Awrite(attr.id, H5T_NATIVE_INT64, &value), "cannot write attribute " + name + " in " + file_);
 }
 
-std::string Group::string_attribute(const std::string& name) const {
-  Handle attr{check(H5Aopen(id_, name.c_str(), H5P_DEFAULT), "no attribute " + name + " on " + path_ + " in " + file_),
+namespace {
+// An attribute holding one value (a scalar or one-element dataspace) of one of the accepted classes;
+// anything else is refused before a byte is read, so a value never lands in a buffer of another size.
+struct SingleAttribute {
+  Handle attr;
+  Handle type;
+};
+SingleAttribute open_single(hid_t owner, const std::string& file, const std::string& path, const std::string& name,
+                            std::initializer_list<H5T_class_t> accepted) {
+  const std::string what = file + ": attribute " + (path.empty() ? "/" : path) + "@" + name;
+  Handle attr{check(H5Aopen(owner, name.c_str(), H5P_DEFAULT), "no attribute " + name + " on " + path + " in " + file),
               H5Aclose};
   Handle type{check(H5Aget_type(attr.id), "attribute type"), H5Tclose};
-  const std::size_t size = H5Tget_size(type.id);
+  const H5T_class_t type_class = H5Tget_class(type.id);
+  if (std::find(accepted.begin(), accepted.end(), type_class) == accepted.end())
+    throw IntegrityError(what + " holds " + class_name(type_class) + " values, not " + class_name(*accepted.begin()) +
+                         " ones");
+  Handle space{check(H5Aget_space(attr.id), "attribute space"), H5Sclose};
+  const int rank = H5Sget_simple_extent_ndims(space.id);
+  const hssize_t count = H5Sget_simple_extent_npoints(space.id);
+  if (rank < 0 || rank > 1 || count != 1)
+    throw IntegrityError(what + " is not one value (rank " + std::to_string(rank) + ", " + std::to_string(count) +
+                         " values)");
+  return {std::move(attr), std::move(type)};
+}
+}  // namespace
+
+std::string Group::string_attribute(const std::string& name) const {
+  const SingleAttribute a = open_single(id_, file_, path_, name, {H5T_STRING});
+  const std::string what = file_ + ": attribute " + (path_.empty() ? "/" : path_) + "@" + name;
+  if (H5Tis_variable_str(a.type.id) != 0) throw IntegrityError(what + " is a variable-length string");
+  const std::size_t size = H5Tget_size(a.type.id);
+  if (size > bytes_in_file(a.attr.id)) throw IntegrityError(what + " declares more bytes than its file holds");
   std::string value(size, '\0');
-  check_status(H5Aread(attr.id, type.id, value.data()), "cannot read attribute " + name + " in " + file_);
+  check_status(H5Aread(a.attr.id, a.type.id, value.data()), "cannot read attribute " + name + " in " + file_);
   while (!value.empty() && value.back() == '\0') value.pop_back();
   return value;
 }
 
 double Group::double_attribute(const std::string& name) const {
-  Handle attr{check(H5Aopen(id_, name.c_str(), H5P_DEFAULT), "no attribute " + name + " on " + path_ + " in " + file_),
-              H5Aclose};
+  // Counts (grains, steps) are written as integers and read as numbers too; HDF5 converts exactly.
+  const SingleAttribute a = open_single(id_, file_, path_, name, {H5T_FLOAT, H5T_INTEGER});
   double value = 0;
-  check_status(H5Aread(attr.id, H5T_NATIVE_DOUBLE, &value), "cannot read attribute " + name + " in " + file_);
+  check_status(H5Aread(a.attr.id, H5T_NATIVE_DOUBLE, &value), "cannot read attribute " + name + " in " + file_);
   return value;
 }
 
 std::int64_t Group::integer_attribute(const std::string& name) const {
-  Handle attr{check(H5Aopen(id_, name.c_str(), H5P_DEFAULT), "no attribute " + name + " on " + path_ + " in " + file_),
-              H5Aclose};
+  const SingleAttribute a = open_single(id_, file_, path_, name, {H5T_INTEGER});
   std::int64_t value = 0;
-  check_status(H5Aread(attr.id, H5T_NATIVE_INT64, &value), "cannot read attribute " + name + " in " + file_);
+  check_status(H5Aread(a.attr.id, H5T_NATIVE_INT64, &value), "cannot read attribute " + name + " in " + file_);
   return value;
 }
 
@@ -214,8 +307,9 @@ void add_attributes(Digest& digest, hid_t object, const std::string& path, bool 
     Handle attr{check(H5Aopen(object, name.c_str(), H5P_DEFAULT), "cannot open attribute " + name), H5Aclose};
     Handle type{check(H5Aget_type(attr.id), "attribute type"), H5Tclose};
     Handle space{check(H5Aget_space(attr.id), "attribute space"), H5Sclose};
-    const auto count = static_cast<std::size_t>(H5Sget_simple_extent_npoints(space.id));
-    std::vector<unsigned char> bytes(count * H5Tget_size(type.id));
+    const std::size_t size = H5Tget_size(type.id);
+    std::vector<unsigned char> bytes(
+        bounded_count(space.id, size, bytes_in_file(attr.id), "attribute " + path + "@" + name) * size);
     if (!bytes.empty()) check_status(H5Aread(attr.id, type.id, bytes.data()), "cannot read attribute " + name);
     digest.add("attribute " + path + "@" + name);
     digest.add(bytes.data(), bytes.size());
@@ -239,8 +333,8 @@ void add_group(Digest& digest, hid_t group, const std::string& path) {
     const int rank = H5Sget_simple_extent_ndims(space.id);
     std::vector<hsize_t> dims(static_cast<std::size_t>(std::max(rank, 0)));
     if (rank > 0) H5Sget_simple_extent_dims(space.id, dims.data(), nullptr);
-    const auto count = static_cast<std::size_t>(H5Sget_simple_extent_npoints(space.id));
-    std::vector<unsigned char> bytes(count * H5Tget_size(type.id));
+    const std::size_t size = H5Tget_size(type.id);
+    std::vector<unsigned char> bytes(bounded_count(space.id, size, bytes_in_file(object), "dataset " + child) * size);
     if (!bytes.empty())
       check_status(H5Dread(object, type.id, H5S_ALL, H5S_ALL, H5P_DEFAULT, bytes.data()), "cannot read " + child);
     digest.add("dataset " + child);

@@ -48,17 +48,26 @@ class Group {
   Group open_group(const std::string& name) const;
   bool has(const std::string& name) const;
   bool has_attribute(const std::string& name) const;
+  const std::string& file() const { return file_; }
+  const std::string& path() const { return path_; }  // "" for the file's root
 
-  // Row-major datasets: `columns` = 1 for a series, 3 for vectors.
+  // Row-major datasets: `columns` = 1 for a series (rank 1), 3 for vectors (rank 2, N x 3).
   void write(const std::string& name, const std::vector<double>& values, std::size_t columns = 1,
              const std::string& units = "") const;
   void write(const std::string& name, const std::vector<std::int64_t>& values, std::size_t columns = 1) const;
-  std::vector<double> read_doubles(const std::string& name) const;
-  std::vector<std::int64_t> read_integers(const std::string& name) const;
+  // Read as written: floating-point (integer) values, the rank and column count `columns` implies, a
+  // size the file can hold; anything else is an IntegrityError naming the file and the dataset.
+  std::vector<double> read_doubles(const std::string& name, std::size_t columns = 1) const;
+  std::vector<std::int64_t> read_integers(const std::string& name, std::size_t columns = 1) const;
+  // A dataset's row count, its shape checked as the readers check it (nothing read but the shape).
+  std::size_t rows(const std::string& name, std::size_t columns = 1) const;
 
   void attribute(const std::string& name, const std::string& value) const;
   void attribute(const std::string& name, double value) const;
   void attribute(const std::string& name, std::int64_t value) const;
+  // One value (a scalar or one-element dataspace) of the reader's class, else an IntegrityError
+  // naming the file and the attribute: a fixed-length string; a number (floating-point, or an integer
+  // such as a count); an integer.
   std::string string_attribute(const std::string& name) const;
   double double_attribute(const std::string& name) const;
   std::int64_t integer_attribute(const std::string& name) const;

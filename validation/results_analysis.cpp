@@ -62,7 +62,7 @@ SnapshotForces read_snapshot_forces(const store::Group& snap) {
   out.normal_force = store::read_column(snap, &store::Snapshot::pair_normal_force);
   out.shear_distance = snap.double_attribute(store::snapshot_distance);
   const auto position = store::read_column(snap, &store::Snapshot::position);
-  const auto pairs = snap.read_integers(store::snapshot_pairs);
+  const auto pairs = store::read_snapshot_pairs(snap);  // one pair a force, grains within the positions
   for (std::size_t p = 0; p < out.normal_force.size(); ++p)
     for (int a = 0; a < 3; ++a)
       out.branch.push_back(position[3 * static_cast<std::size_t>(pairs[2 * p + 1]) + a] -
@@ -98,7 +98,7 @@ std::optional<SnapshotBonds> last_snapshot_bonds(const std::filesystem::path& ca
       store::read_column(snap, &store::Snapshot::pair_bond_volume),
       store::read_column(snap, &store::Snapshot::pair_gap),
       store::read_column(snap, &store::Snapshot::pair_normal_force),
-      snap.read_integers(store::snapshot_pairs),
+      store::read_snapshot_pairs(snap),
       load_material_card_text(h5.string_attribute("material_card"), case_file.string() + " (its material card)")};
 }
 

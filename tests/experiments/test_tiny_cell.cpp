@@ -76,7 +76,7 @@ TEST_CASE("a tiny wet shear cell runs end to end and stores every dataset", "[la
   CHECK(snapshots.has("000"));
   const store::Group snap = snapshots.open_group("000");
   CHECK(snap.read_doubles("radius").size() == 558);
-  CHECK(snap.read_integers("pairs").size() == 2 * snap.read_doubles("pair_normal_force").size());
+  CHECK(snap.read_integers("pairs", 2).size() == 2 * snap.read_doubles("pair_normal_force").size());
 }
 
 TEST_CASE("a preparation continued from a checkpoint of either phase gives the same sample bit for bit",
@@ -134,8 +134,8 @@ TEST_CASE("the capillary-law manifest tabulates Fig. 8 with rupture distances an
   const auto volume = file.read_doubles("volume");
   const auto rupture = file.read_doubles("rupture_gap");
   const auto kappa = file.read_doubles("kappa");
-  const auto force = file.read_doubles("force");
   const auto gap = file.read_doubles("gap");
+  const auto force = file.read_doubles("force", gap.size());  // a row per volume, a column per gap
   REQUIRE(volume.size() == 5);
   REQUIRE(force.size() == volume.size() * gap.size());
   for (std::size_t v = 0; v < volume.size(); ++v) {
