@@ -1,7 +1,14 @@
 #include "store/hdf5_file.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
+#include <set>
 #include <utility>
 
 namespace pendular::store {
@@ -281,28 +288,36 @@ struct Digest {
   }
 };
 
-std::vector<std::string> names_in_order(hid_t group, bool attributes) {
+struct Link {
+  std::string name;
+  H5L_type_t type;
+};
+
+std::vector<std::string> attribute_names(hid_t object) {
   std::vector<std::string> names;
   hsize_t index = 0;
-  if (attributes) {
-    const auto collect = [](hid_t, const char* name, const H5A_info_t*, void* out) -> herr_t {
-      static_cast<std::vector<std::string>*>(out)->emplace_back(name);
-      return 0;
-    };
-    check_status(H5Aiterate2(group, H5_INDEX_NAME, H5_ITER_INC, &index, collect, &names), "cannot list attributes");
-  } else {
-    const auto collect = [](hid_t, const char* name, const H5L_info_t*, void* out) -> herr_t {
-      static_cast<std::vector<std::string>*>(out)->emplace_back(name);
-      return 0;
-    };
-    check_status(H5Literate(group, H5_INDEX_NAME, H5_ITER_INC, &index, collect, &names), "cannot list a group");
-  }
+  const auto collect = [](hid_t, const char* name, const H5A_info_t*, void* out) -> herr_t {
+    static_cast<std::vector<std::string>*>(out)->emplace_back(name);
+    return 0;
+  };
+  check_status(H5Aiterate2(object, H5_INDEX_NAME, H5_ITER_INC, &index, collect, &names), "cannot list attributes");
   return names;
+}
+
+std::vector<Link> links_in_order(hid_t group) {
+  std::vector<Link> links;
+  hsize_t index = 0;
+  const auto collect = [](hid_t, const char* name, const H5L_info_t* info, void* out) -> herr_t {
+    static_cast<std::vector<Link>*>(out)->push_back({name, info->type});
+    return 0;
+  };
+  check_status(H5Literate(group, H5_INDEX_NAME, H5_ITER_INC, &index, collect, &links), "cannot list a group");
+  return links;
 }
 
 // The stored bytes of an attribute or dataset, read in its file type (no conversion).
 void add_attributes(Digest& digest, hid_t object, const std::string& path, bool skip_digest) {
-  for (const auto& name : names_in_order(object, true)) {
+  for (const auto& name : attribute_names(object)) {
     if (skip_digest && name == digest_attribute) continue;
     Handle attr{check(H5Aopen(object, name.c_str(), H5P_DEFAULT), "cannot open attribute " + name), H5Aclose};
     Handle type{check(H5Aget_type(attr.id), "attribute type"), H5Tclose};
@@ -316,18 +331,29 @@ void add_attributes(Digest& digest, hid_t object, const std::string& path, bool 
   }
 }
 
-void add_group(Digest& digest, hid_t group, const std::string& path) {
+// Objects already hashed, by file and address: a hard link back to a parent group is legal HDF5.
+using Visited = std::set<std::pair<unsigned long, haddr_t>>;
+
+void add_group(Digest& digest, hid_t group, const std::string& path, Visited& visited) {
   add_attributes(digest, group, path, path == "/");
-  for (const auto& name : names_in_order(group, false)) {
-    const std::string child = (path == "/" ? "/" : path + "/") + name;
-    const hid_t object = check(H5Oopen(group, name.c_str(), H5P_DEFAULT), "cannot open " + child);
+  for (const auto& link : links_in_order(group)) {
+    const std::string child = (path == "/" ? "/" : path + "/") + link.name;
+    // Soft and external links lead outside the walk (another file, a FIFO, a loop); pendular writes none.
+    if (link.type != H5L_TYPE_HARD) throw IntegrityError(child + " is a soft or external link");
+    const hid_t object = check(H5Oopen(group, link.name.c_str(), H5P_DEFAULT), "cannot open " + child);
     Handle owner{object, H5Oclose};
-    if (H5Iget_type(object) == H5I_GROUP) {
-      digest.add("group " + child);
-      add_group(digest, object, child);
+    H5O_info_t info;
+    check_status(H5Oget_info2(object, &info, H5O_INFO_BASIC), "cannot inspect " + child);
+    if (!visited.insert({info.fileno, info.addr}).second) {
+      digest.add("seen again " + child);
       continue;
     }
-    if (H5Iget_type(object) != H5I_DATASET) continue;
+    if (H5Iget_type(object) == H5I_GROUP) {
+      digest.add("group " + child);
+      add_group(digest, object, child, visited);
+      continue;
+    }
+    if (H5Iget_type(object) != H5I_DATASET) throw IntegrityError(child + " is neither a group nor a dataset");
     Handle type{check(H5Dget_type(object), "dataset type"), H5Tclose};
     Handle space{check(H5Dget_space(object), "dataspace"), H5Sclose};
     const int rank = H5Sget_simple_extent_ndims(space.id);
@@ -343,11 +369,43 @@ void add_group(Digest& digest, hid_t group, const std::string& path) {
     add_attributes(digest, object, child, false);
   }
 }
+
+// A result file is a regular file: a FIFO, device or directory in its place would block H5Fopen (a
+// FIFO until a writer comes) or read as garbage, and a symbolic link may point anywhere. Opened
+// without blocking or following, then checked; the identity returned is compared after H5Fopen.
+std::pair<dev_t, ino_t> regular_file_identity(const std::filesystem::path& path) {
+  const int descriptor = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_NOFOLLOW | O_CLOEXEC);
+  if (descriptor < 0) {
+    if (errno == ELOOP) throw IntegrityError(path.string() + " is a symbolic link, not a regular file");
+    throw Hdf5Error("cannot open " + path.string() + ": " + std::strerror(errno));
+  }
+  struct stat status {};
+  const int stat_result = ::fstat(descriptor, &status);
+  ::close(descriptor);
+  if (stat_result != 0) throw Hdf5Error("cannot open " + path.string() + ": " + std::strerror(errno));
+  if (!S_ISREG(status.st_mode))
+    throw IntegrityError(path.string() + " is not a regular file (a FIFO, device, socket or directory)");
+  return {status.st_dev, status.st_ino};
+}
+
+// The identity of the file HDF5 opened (its sec2 driver's descriptor), to catch a swap after the check.
+std::pair<dev_t, ino_t> opened_identity(hid_t file, const std::string& name) {
+  void* handle = nullptr;
+  struct stat status {};
+  if (H5Fget_vfd_handle(file, H5P_DEFAULT, &handle) < 0 || handle == nullptr ||
+      ::fstat(*static_cast<int*>(handle), &status) != 0)
+    throw Hdf5Error("cannot tell which file " + name + " opened");
+  return {status.st_dev, status.st_ino};
+}
 }  // namespace
 
 std::string content_digest(hid_t file) {
   Digest digest;
-  add_group(digest, file, "/");
+  Visited visited;
+  H5O_info_t root;
+  check_status(H5Oget_info_by_name2(file, "/", &root, H5O_INFO_BASIC, H5P_DEFAULT), "cannot inspect the root group");
+  visited.insert({root.fileno, root.addr});  // a link back to it is seen again, never walked a second time
+  add_group(digest, file, "/", visited);
   char text[32];
   std::snprintf(text, sizeof text, "fnv1a64:%016llx", static_cast<unsigned long long>(digest.h));
   return text;
@@ -363,8 +421,11 @@ File File::create(const std::filesystem::path& path) {
 
 File File::open(const std::filesystem::path& path) {
   quiet_errors();
+  const auto identity = regular_file_identity(path);
   const hid_t id = check(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), "cannot open " + path.string());
   File file(id, path.string(), "", false);
+  if (opened_identity(id, path.string()) != identity)
+    throw IntegrityError(path.string() + " was replaced while it was being opened");
   if (!file.has_attribute(digest_attribute))
     throw IntegrityError(path.string() + " has no content digest: not written whole by this version of pendular");
   const std::string stored = file.string_attribute(digest_attribute);

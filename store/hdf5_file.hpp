@@ -80,7 +80,8 @@ class Group {
 
 // Every file pendular writes carries a digest of its whole content (each dataset's and attribute's
 // name, shape and stored bytes, in name order) as the root attribute "content_digest", written by
-// close(); open() recomputes it and throws IntegrityError when it is missing or differs.
+// close(); open() accepts a regular file only (no FIFO, device or symbolic link), then recomputes it
+// and throws IntegrityError when it is missing or differs.
 class File : public Group {
  public:
   static File create(const std::filesystem::path& path);  // new: fails if anything is there
@@ -97,7 +98,8 @@ class File : public Group {
   bool writable_ = false;
 };
 
-// The content digest of an open file (what close() records), e.g. "fnv1a64:0123456789abcdef".
+// The content digest of an open file (what close() records), e.g. "fnv1a64:0123456789abcdef". It
+// refuses (IntegrityError) soft and external links and sizes larger than the file.
 std::string content_digest(hid_t file);
 
 }  // namespace pendular::store

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Hostile and careless inputs at the command line (issue "hostile inputs"): nothing is written
 # through a symbolic link planted in the results directory, --out / is refused, devices, FIFOs and
-# link loops given as manifests are refused at once, and exit codes say what happened.
+# link loops given as manifests are refused at once, as is a FIFO where a result file goes (run sets
+# it aside; analyze, validate and plan do not wait on it), and exit codes say what happened.
 set -u
 program=$1
 source_dir=$2
@@ -105,6 +106,31 @@ if command -v h5dump > /dev/null; then
   grep -q "1 sample(s) prepared, 0 reused, 0 failed; 1 case(s) run" "$out/log12" || fail "not redone: $(tail -1 "$out/log12")"
   "$program" validate "$out/r10" --manifest "$source_dir/tests/lab/tiny-shear.yaml" > /dev/null 2> "$out/log13"
   [ $? -ne 2 ] || fail "validate still refuses after the rerun: $(tail -2 "$out/log13")"
+  # A FIFO where the case file goes (H5Fopen waited on it for ever, deaf to SIGTERM): set aside, redone.
+  rm "$case_file"
+  mkfifo "$case_file"
+  timeout 120 "$program" run "${tiny[@]}" 2> "$out/log14"
+  code=$?
+  [ "$code" -eq 0 ] || fail "a run over a FIFO case file exited $code: $(tail -2 "$out/log14")"
+  grep -q "$case_file is not a regular file" "$out/log14" || fail "the FIFO was not named: $(cat "$out/log14")"
+  [ -f "$case_file" ] && [ -p "$case_file.rejected" ] || fail "the FIFO was not set aside and the case redone"
 fi
+
+# The readers of results never wait on a FIFO named as a result file: analyze, validate and plan
+# --rates-from end at once (timeout guards a hang) and name it where they report it.
+mkdir -p "$out/r15/tiny-shear"
+mkfifo "$out/r15/tiny-shear/sigma-1Pa_w-0.h5"
+timeout 20 "$program" analyze "$out/r15" > "$out/log15" 2>&1
+code=$?
+[ "$code" -ne 124 ] || fail "analyze waited on a FIFO"
+grep -q "skipped sigma-1Pa_w-0.h5: .* is not a regular file" "$out/log15" || fail "analyze did not name the FIFO: $(cat "$out/log15")"
+timeout 20 "$program" validate "$out/r15" --manifest "$source_dir/tests/lab/tiny-shear.yaml" > /dev/null 2> "$out/log16"
+code=$?
+[ "$code" -ne 124 ] || fail "validate waited on a FIFO"
+grep -q "not a regular file" "$out/log16" || fail "validate did not name the FIFO: $(cat "$out/log16")"
+timeout 20 "$program" plan "$source_dir/tests/lab/tiny-shear.yaml" --profile test --out "$out/r16" --rates-from "$out/r15" \
+  > /dev/null 2> "$out/log17"
+code=$?
+[ "$code" -ne 124 ] || fail "plan --rates-from waited on a FIFO"
 
 echo "hostile inputs: links, --out /, devices, FIFOs and loops all refused as they should be"

@@ -1,8 +1,13 @@
+#include <fcntl.h>
 #include <hdf5.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <catch2/catch.hpp>
+#include <chrono>
 #include <filesystem>
 #include <functional>
+#include <future>
 #include <string>
 
 #include "store/case_layout.hpp"
@@ -512,4 +517,57 @@ TEST_CASE("a checkpoint's state: every grain, wall, seam partner and material in
     tamper(path, [&](hid_t f) { replace_dataset(f, "/state/velocity", H5T_NATIVE_DOUBLE, {2, 3}, two_rows.data()); });
     refused("state/velocity", "2 rows");
   }
+}
+
+TEST_CASE("a result file is opened only as a regular file; the digest walk ends on a link to a parent",
+          "[store][hostile]") {
+  const auto dir = std::filesystem::temp_directory_path() / "pendular-integrity-special";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  SECTION("a FIFO where a case file goes is refused at once, not waited on") {
+    const auto fifo = dir / "sigma-1Pa_w-0.h5";
+    REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+    auto opening = std::async(std::launch::async, [&] { store::File::open(fifo); });
+    const bool returned = opening.wait_for(std::chrono::seconds(10)) == std::future_status::ready;
+    if (!returned) {  // a writer lets the blocked open go on, so that the test fails instead of hanging
+      const int writer = ::open(fifo.c_str(), O_WRONLY | O_NONBLOCK);
+      if (writer >= 0) ::close(writer);
+    }
+    REQUIRE(returned);
+    CHECK_THROWS_AS(opening.get(), store::IntegrityError);
+    CHECK_THROWS_WITH(store::File::open(fifo), Names(fifo, "not a regular file"));
+  }
+  SECTION("a directory, or a symbolic link to a good file") {
+    const auto target = dir / "target.h5";
+    write_example(target);
+    std::filesystem::create_symlink(target, dir / "link.h5");
+    std::filesystem::create_directory(dir / "directory.h5");
+    CHECK_THROWS_WITH(store::File::open(dir / "link.h5"), Catch::Contains("is a symbolic link"));
+    CHECK_THROWS_AS(store::File::open(dir / "directory.h5"), store::IntegrityError);
+    CHECK_NOTHROW(store::File::open(target));
+  }
+  SECTION("a hard link back to the root group (legal HDF5) is walked once") {
+    const auto path = dir / "loop.h5";
+    write_example(path);
+    tamper(path, [&](hid_t f) { REQUIRE(H5Lcreate_hard(f, "/", f, "/series/up", H5P_DEFAULT, H5P_DEFAULT) >= 0); });
+    CHECK_NOTHROW(store::File::open(path));
+  }
+  SECTION("soft and external links are refused (they lead outside the walk)") {
+    const auto path = dir / "links.h5";
+    write_example(path);
+    const bool external = GENERATE(false, true);
+    tamper(
+        path,
+        [&](hid_t f) {
+          if (external)
+            REQUIRE(H5Lcreate_external((dir / "elsewhere.h5").c_str(), "/", f, "/series/out", H5P_DEFAULT,
+                                       H5P_DEFAULT) >= 0);
+          else
+            REQUIRE(H5Lcreate_soft("/series", f, "/series/again", H5P_DEFAULT, H5P_DEFAULT) >= 0);
+        },
+        false);
+    CHECK_THROWS_AS(store::File::open(path), store::IntegrityError);
+    CHECK_THROWS_WITH(store::File::open(path), Catch::Contains("soft or external link"));
+  }
+  std::filesystem::remove_all(dir);
 }
