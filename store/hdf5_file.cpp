@@ -272,20 +272,28 @@ std::int64_t Group::integer_attribute(const std::string& name) const {
 namespace {
 constexpr const char* digest_attribute = "content_digest";
 constexpr const char* layout_attribute = "layout_version";
+// The digest's scheme, written before its value: a file sealed under another scheme is set aside.
+constexpr const char* digest_scheme = "fnv1a64v2:";
 
-// FNV-1a, 64 bits: an edit or a flipped bit changes it; not a defence against a forger, who could
-// recompute it (the files are the user's own).
+// FNV-1a, 64 bits, over what a reader reads: each object's path, datatype (class, size, byte order,
+// sign, precision and float fields), dataspace (kind, rank, dims) and stored bytes, every variable
+// part preceded by its length. An edit, a flipped bit or a re-declared type or shape changes it.
+// It does not defend against a forger, who can recompute it or engineer a collision (64 bits, not
+// a cryptographic hash; the files are the user's own), nor cover what no reader reads (storage
+// layout, chunking, filters, fill values, free space, object header order), nor judge values: a
+// NaN or a negative radius, sealed, is the readers' and the engine's to refuse.
 struct Digest {
   std::uint64_t h = 0xcbf29ce484222325ull;
   void add(const void* data, std::size_t size) {
     const auto* bytes = static_cast<const unsigned char*>(data);
     for (std::size_t k = 0; k < size; ++k) h = (h ^ bytes[k]) * 0x100000001b3ull;
   }
-  void add(const std::string& text) {
-    const std::uint64_t size = text.size();
-    add(&size, sizeof size);
-    add(text.data(), text.size());
+  void number(std::uint64_t value) { add(&value, sizeof value); }
+  void bytes(const void* data, std::size_t size) {
+    number(size);
+    add(data, size);
   }
+  void add(const std::string& text) { bytes(text.data(), text.size()); }
 };
 
 struct Link {
@@ -315,58 +323,99 @@ std::vector<Link> links_in_order(hid_t group) {
   return links;
 }
 
+// Only the classes pendular writes (integers, floats, fixed-length strings) are read through: any
+// other (variable-length, compound, reference, ...) would be read as pointers or not at all.
+void add_type(Digest& digest, hid_t type, const std::string& what) {
+  const H5T_class_t type_class = H5Tget_class(type);
+  if (type_class != H5T_INTEGER && type_class != H5T_FLOAT && type_class != H5T_STRING)
+    throw IntegrityError(what + " has a datatype of a class pendular never writes");
+  if (type_class == H5T_STRING && H5Tis_variable_str(type) != 0)
+    throw IntegrityError(what + " is a variable-length string, which pendular never writes");
+  digest.number(static_cast<std::uint64_t>(type_class));
+  digest.number(H5Tget_size(type));
+  if (type_class == H5T_STRING) {
+    digest.number(static_cast<std::uint64_t>(H5Tget_cset(type)));
+    digest.number(static_cast<std::uint64_t>(H5Tget_strpad(type)));
+    return;
+  }
+  digest.number(static_cast<std::uint64_t>(H5Tget_order(type)));
+  digest.number(H5Tget_precision(type));
+  digest.number(static_cast<std::uint64_t>(H5Tget_offset(type)));
+  if (type_class == H5T_INTEGER) {
+    digest.number(static_cast<std::uint64_t>(H5Tget_sign(type)));
+    return;
+  }
+  std::size_t fields[5] = {0, 0, 0, 0, 0};
+  check_status(H5Tget_fields(type, &fields[0], &fields[1], &fields[2], &fields[3], &fields[4]), "float fields");
+  for (const std::size_t f : fields) digest.number(f);
+  digest.number(H5Tget_ebias(type));
+  digest.number(static_cast<std::uint64_t>(H5Tget_norm(type)));
+}
+
+// The dataspace's kind, rank and dims; its value count, bounded by the file's size before any read.
+std::size_t add_space(Digest& digest, hid_t space, std::size_t value_size, hsize_t limit, const std::string& what) {
+  const H5S_class_t kind = H5Sget_simple_extent_type(space);
+  const int rank = H5Sget_simple_extent_ndims(space);
+  if (rank < 0 || rank > H5S_MAX_RANK) throw IntegrityError(what + " has an unreadable dataspace");
+  std::vector<hsize_t> dims(static_cast<std::size_t>(rank));
+  if (rank > 0) H5Sget_simple_extent_dims(space, dims.data(), nullptr);
+  digest.number(static_cast<std::uint64_t>(kind));
+  digest.number(static_cast<std::uint64_t>(rank));
+  for (const hsize_t d : dims) digest.number(d);
+  return bounded_count(space, value_size, limit, what);
+}
+
 // The stored bytes of an attribute or dataset, read in its file type (no conversion).
-void add_attributes(Digest& digest, hid_t object, const std::string& path, bool skip_digest) {
+void add_attributes(Digest& digest, hid_t object, const std::string& path, bool skip_digest, hsize_t limit) {
   for (const auto& name : attribute_names(object)) {
     if (skip_digest && name == digest_attribute) continue;
-    Handle attr{check(H5Aopen(object, name.c_str(), H5P_DEFAULT), "cannot open attribute " + name), H5Aclose};
+    const std::string what = "attribute " + path + "@" + name;
+    Handle attr{check(H5Aopen(object, name.c_str(), H5P_DEFAULT), "cannot open " + what), H5Aclose};
     Handle type{check(H5Aget_type(attr.id), "attribute type"), H5Tclose};
     Handle space{check(H5Aget_space(attr.id), "attribute space"), H5Sclose};
+    digest.add(what);
+    add_type(digest, type.id, what);
     const std::size_t size = H5Tget_size(type.id);
-    std::vector<unsigned char> bytes(
-        bounded_count(space.id, size, bytes_in_file(attr.id), "attribute " + path + "@" + name) * size);
-    if (!bytes.empty()) check_status(H5Aread(attr.id, type.id, bytes.data()), "cannot read attribute " + name);
-    digest.add("attribute " + path + "@" + name);
-    digest.add(bytes.data(), bytes.size());
+    std::vector<unsigned char> bytes(add_space(digest, space.id, size, limit, what) * size);
+    if (!bytes.empty()) check_status(H5Aread(attr.id, type.id, bytes.data()), "cannot read " + what);
+    digest.bytes(bytes.data(), bytes.size());
   }
 }
 
 // Objects already hashed, by file and address: a hard link back to a parent group is legal HDF5.
 using Visited = std::set<std::pair<unsigned long, haddr_t>>;
 
-void add_group(Digest& digest, hid_t group, const std::string& path, Visited& visited) {
-  add_attributes(digest, group, path, path == "/");
+void add_group(Digest& digest, hid_t group, const std::string& path, hsize_t limit, Visited& visited) {
+  add_attributes(digest, group, path, path == "/", limit);
   for (const auto& link : links_in_order(group)) {
     const std::string child = (path == "/" ? "/" : path + "/") + link.name;
     // Soft and external links lead outside the walk (another file, a FIFO, a loop); pendular writes none.
     if (link.type != H5L_TYPE_HARD) throw IntegrityError(child + " is a soft or external link");
-    const hid_t object = check(H5Oopen(group, link.name.c_str(), H5P_DEFAULT), "cannot open " + child);
-    Handle owner{object, H5Oclose};
+    Handle object{check(H5Oopen(group, link.name.c_str(), H5P_DEFAULT), "cannot open " + child), H5Oclose};
     H5O_info_t info;
-    check_status(H5Oget_info2(object, &info, H5O_INFO_BASIC), "cannot inspect " + child);
+    check_status(H5Oget_info2(object.id, &info, H5O_INFO_BASIC), "cannot inspect " + child);
     if (!visited.insert({info.fileno, info.addr}).second) {
       digest.add("seen again " + child);
       continue;
     }
-    if (H5Iget_type(object) == H5I_GROUP) {
+    const H5I_type_t kind = H5Iget_type(object.id);
+    if (kind == H5I_GROUP) {
       digest.add("group " + child);
-      add_group(digest, object, child, visited);
+      add_group(digest, object.id, child, limit, visited);
       continue;
     }
-    if (H5Iget_type(object) != H5I_DATASET) throw IntegrityError(child + " is neither a group nor a dataset");
-    Handle type{check(H5Dget_type(object), "dataset type"), H5Tclose};
-    Handle space{check(H5Dget_space(object), "dataspace"), H5Sclose};
-    const int rank = H5Sget_simple_extent_ndims(space.id);
-    std::vector<hsize_t> dims(static_cast<std::size_t>(std::max(rank, 0)));
-    if (rank > 0) H5Sget_simple_extent_dims(space.id, dims.data(), nullptr);
+    if (kind != H5I_DATASET) throw IntegrityError(child + " is neither a group nor a dataset");
+    Handle type{check(H5Dget_type(object.id), "dataset type"), H5Tclose};
+    Handle space{check(H5Dget_space(object.id), "dataspace"), H5Sclose};
+    const std::string what = "dataset " + child;
+    digest.add(what);
+    add_type(digest, type.id, what);
     const std::size_t size = H5Tget_size(type.id);
-    std::vector<unsigned char> bytes(bounded_count(space.id, size, bytes_in_file(object), "dataset " + child) * size);
+    std::vector<unsigned char> bytes(add_space(digest, space.id, size, limit, what) * size);
     if (!bytes.empty())
-      check_status(H5Dread(object, type.id, H5S_ALL, H5S_ALL, H5P_DEFAULT, bytes.data()), "cannot read " + child);
-    digest.add("dataset " + child);
-    digest.add(dims.data(), dims.size() * sizeof(hsize_t));
-    digest.add(bytes.data(), bytes.size());
-    add_attributes(digest, object, child, false);
+      check_status(H5Dread(object.id, type.id, H5S_ALL, H5S_ALL, H5P_DEFAULT, bytes.data()), "cannot read " + child);
+    digest.bytes(bytes.data(), bytes.size());
+    add_attributes(digest, object.id, child, false, limit);
   }
 }
 
@@ -405,9 +454,9 @@ std::string content_digest(hid_t file) {
   H5O_info_t root;
   check_status(H5Oget_info_by_name2(file, "/", &root, H5O_INFO_BASIC, H5P_DEFAULT), "cannot inspect the root group");
   visited.insert({root.fileno, root.addr});  // a link back to it is seen again, never walked a second time
-  add_group(digest, file, "/", visited);
-  char text[32];
-  std::snprintf(text, sizeof text, "fnv1a64:%016llx", static_cast<unsigned long long>(digest.h));
+  add_group(digest, file, "/", bytes_in_file(file), visited);
+  char text[40];
+  std::snprintf(text, sizeof text, "%s%016llx", digest_scheme, static_cast<unsigned long long>(digest.h));
   return text;
 }
 
@@ -429,6 +478,10 @@ File File::open(const std::filesystem::path& path) {
   if (!file.has_attribute(digest_attribute))
     throw IntegrityError(path.string() + " has no content digest: not written whole by this version of pendular");
   const std::string stored = file.string_attribute(digest_attribute);
+  if (stored.rfind(digest_scheme, 0) != 0)
+    throw IntegrityError(path.string() + " is sealed with another content digest scheme (" +
+                         stored.substr(0, stored.find(':') + 1) + ", this pendular's " + digest_scheme +
+                         "): run it again (CHANGELOG.md says what changed)");
   std::string now;
   try {
     now = content_digest(id);

@@ -79,9 +79,9 @@ class Group {
 };
 
 // Every file pendular writes carries a digest of its whole content (each dataset's and attribute's
-// name, shape and stored bytes, in name order) as the root attribute "content_digest", written by
-// close(); open() accepts a regular file only (no FIFO, device or symbolic link), then recomputes it
-// and throws IntegrityError when it is missing or differs.
+// name, datatype, shape and stored bytes, in name order) as the root attribute "content_digest",
+// written by close(); open() accepts a regular file only (no FIFO, device or symbolic link), then
+// recomputes the digest and throws IntegrityError when it is missing, of another scheme, or differs.
 class File : public Group {
  public:
   static File create(const std::filesystem::path& path);  // new: fails if anything is there
@@ -98,8 +98,9 @@ class File : public Group {
   bool writable_ = false;
 };
 
-// The content digest of an open file (what close() records), e.g. "fnv1a64:0123456789abcdef". It
-// refuses (IntegrityError) soft and external links and sizes larger than the file.
+// The content digest of an open file (what close() records), e.g. "fnv1a64v2:0123456789abcdef". It
+// refuses (IntegrityError) soft and external links, datatypes pendular never writes, and sizes larger
+// than the file. What it does not defend against: hdf5_file.cpp, at its Digest.
 std::string content_digest(hid_t file);
 
 }  // namespace pendular::store

@@ -571,3 +571,56 @@ TEST_CASE("a result file is opened only as a regular file; the digest walk ends 
   }
   std::filesystem::remove_all(dir);
 }
+
+TEST_CASE("the content digest sees datatypes and attribute shapes, and names its scheme", "[store][hostile]") {
+  const auto path = fresh("digest-types");
+  write_example(path);
+  SECTION("series/tau re-declared big-endian with the same bytes (digest not recomputed)") {
+    const auto bytes = stored<double>(path, "/series/tau", H5T_NATIVE_DOUBLE);
+    tamper(
+        path,
+        [&](hid_t f) {
+          replace_dataset(f, "/series/tau", H5T_IEEE_F64BE, {3}, bytes.data());  // stored as given: same bytes
+          const hid_t set = H5Dopen2(f, "/series/tau", H5P_DEFAULT);
+          const hid_t type = H5Tcopy(H5T_C_S1);
+          H5Tset_size(type, 2);
+          const hid_t space = H5Screate(H5S_SCALAR);
+          const hid_t attr = H5Acreate2(set, "units", type, space, H5P_DEFAULT, H5P_DEFAULT);
+          H5Awrite(attr, type, "Pa");
+          H5Aclose(attr), H5Sclose(space), H5Tclose(type), H5Dclose(set);
+        },
+        false);
+    CHECK_THROWS_WITH(store::File::open(path), Names(path, "has changed since pendular wrote it"));
+  }
+  SECTION("confining_stress_Pa re-declared as a one-element array, or layout_version as unsigned, same bytes") {
+    const bool unsigned_layout = GENERATE(false, true);
+    tamper(
+        path,
+        [&](hid_t f) {
+          if (unsigned_layout) {
+            const auto layout = static_cast<std::uint64_t>(store::layout_version);
+            replace_attribute(f, "/", "layout_version", H5T_NATIVE_UINT64, {}, &layout);
+          } else {
+            const double value = 300.0;
+            replace_attribute(f, "/", "confining_stress_Pa", H5T_NATIVE_DOUBLE, {1}, &value);
+          }
+        },
+        false);
+    CHECK_THROWS_WITH(store::File::open(path), Names(path, "has changed since pendular wrote it"));
+  }
+  SECTION("a file sealed under the first scheme (fnv1a64:) is of another scheme") {
+    CHECK(store::File::open(path).string_attribute("content_digest").rfind("fnv1a64v2:", 0) == 0);
+    tamper(
+        path,
+        [&](hid_t f) {
+          const hid_t type = H5Tcopy(H5T_C_S1);
+          const std::string old = "fnv1a64:0123456789abcdef";
+          H5Tset_size(type, old.size());
+          replace_attribute(f, "/", "content_digest", type, {}, old.data());
+          H5Tclose(type);
+        },
+        false);
+    CHECK_THROWS_AS(store::File::open(path), store::IntegrityError);
+    CHECK_THROWS_WITH(store::File::open(path), Names(path, "another content digest scheme"));
+  }
+}
