@@ -113,6 +113,9 @@ void run_shear_case(RunContext& context, const std::vector<ShearCase>& cases, st
     progress.summary = store::read_shear_summary(file);
     store::SeriesColumns read_series;
     read_series.read(file.open_group(store::series_group));
+    if (read_series.time.size() != progress.summary.records)  // each record counted once, in both
+      throw store::IntegrityError(file.file() + ": summary@records is " + std::to_string(progress.summary.records) +
+                                  ", the checkpoint's series holds " + std::to_string(read_series.time.size()));
     // The lid-load check's window is the series' last records (the checkpoint holds every record so far).
     const std::size_t window = std::min(read_series.lid_stress.size(), spec.lid_check_records);
     progress.recent_lid_stress.assign(read_series.lid_stress.end() - static_cast<std::ptrdiff_t>(window),
