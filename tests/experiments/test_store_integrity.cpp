@@ -10,6 +10,7 @@
 #include <future>
 #include <string>
 
+#include "experiments/orchestrator.hpp"
 #include "store/case_layout.hpp"
 #include "store/hdf5_file.hpp"
 #include "store/state_io.hpp"
@@ -623,4 +624,28 @@ TEST_CASE("the content digest sees datatypes and attribute shapes, and names its
     CHECK_THROWS_AS(store::File::open(path), store::IntegrityError);
     CHECK_THROWS_WITH(store::File::open(path), Names(path, "another content digest scheme"));
   }
+}
+
+TEST_CASE("run sets aside a case and a sample that fail the readers' checks (digests recomputed) and redoes them",
+          "[lab][hostile]") {
+  const Manifest m = load_manifest(std::filesystem::path(PENDULAR_SOURCE_DIR) / "tests/lab/tiny-shear.yaml", "quick");
+  RunOptions options;
+  options.out = std::filesystem::temp_directory_path() / "pendular-integrity-run";
+  std::filesystem::remove_all(options.out);
+  REQUIRE(run_manifest(m, options).ran == 1);
+  const auto case_path = case_file(m, expand_cases(m).at(0), options.out);
+  const auto sample_path = sample_file(m, m.water_contents.at(0), options.out);
+  const std::vector<double> many(5000, 300.0);
+  tamper(case_path,
+         [&](hid_t f) { replace_attribute(f, "/", "confining_stress_Pa", H5T_NATIVE_DOUBLE, {5000}, many.data()); });
+  auto bonds = stored<std::int64_t>(sample_path, "/bond_pairs", H5T_NATIVE_INT64);
+  REQUIRE_FALSE(bonds.empty());
+  bonds.front() = std::int64_t{1} << 40;  // a grain far beyond the sample's
+  tamper(sample_path, [&](hid_t f) { overwrite(f, "/bond_pairs", H5T_NATIVE_INT64, bonds); });
+  const RunSummary again = run_manifest(m, options);
+  CHECK(again.samples_prepared == 1);
+  CHECK(again.ran == 1);
+  CHECK(std::filesystem::exists(case_path.string() + ".rejected"));
+  CHECK(std::filesystem::exists(sample_path.string() + ".rejected"));
+  CHECK(store::File::open(case_path).double_attribute("confining_stress_Pa") == m.confining_stresses.at(0));
 }
