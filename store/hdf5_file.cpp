@@ -385,7 +385,12 @@ void add_attributes(Digest& digest, hid_t object, const std::string& path, bool 
 // Objects already hashed, by file and address: a hard link back to a parent group is legal HDF5.
 using Visited = std::set<std::pair<unsigned long, haddr_t>>;
 
-void add_group(Digest& digest, hid_t group, const std::string& path, hsize_t limit, Visited& visited) {
+// pendular nests groups three deep (snapshots/NNN); a walk far deeper would exhaust the stack.
+constexpr int deepest_group = 16;
+
+void add_group(Digest& digest, hid_t group, const std::string& path, hsize_t limit, Visited& visited, int depth) {
+  if (depth > deepest_group)
+    throw IntegrityError(path + " is nested deeper than " + std::to_string(deepest_group) + " groups");
   add_attributes(digest, group, path, path == "/", limit);
   for (const auto& link : links_in_order(group)) {
     const std::string child = (path == "/" ? "/" : path + "/") + link.name;
@@ -401,7 +406,7 @@ void add_group(Digest& digest, hid_t group, const std::string& path, hsize_t lim
     const H5I_type_t kind = H5Iget_type(object.id);
     if (kind == H5I_GROUP) {
       digest.add("group " + child);
-      add_group(digest, object.id, child, limit, visited);
+      add_group(digest, object.id, child, limit, visited, depth + 1);
       continue;
     }
     if (kind != H5I_DATASET) throw IntegrityError(child + " is neither a group nor a dataset");
@@ -454,7 +459,7 @@ std::string content_digest(hid_t file) {
   H5O_info_t root;
   check_status(H5Oget_info_by_name2(file, "/", &root, H5O_INFO_BASIC, H5P_DEFAULT), "cannot inspect the root group");
   visited.insert({root.fileno, root.addr});  // a link back to it is seen again, never walked a second time
-  add_group(digest, file, "/", bytes_in_file(file), visited);
+  add_group(digest, file, "/", bytes_in_file(file), visited, 0);
   char text[40];
   std::snprintf(text, sizeof text, "%s%016llx", digest_scheme, static_cast<unsigned long long>(digest.h));
   return text;

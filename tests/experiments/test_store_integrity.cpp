@@ -553,6 +553,25 @@ TEST_CASE("a result file is opened only as a regular file; the digest walk ends 
     tamper(path, [&](hid_t f) { REQUIRE(H5Lcreate_hard(f, "/", f, "/series/up", H5P_DEFAULT, H5P_DEFAULT) >= 0); });
     CHECK_NOTHROW(store::File::open(path));
   }
+  SECTION("groups nested a hundred thousand deep are refused, not recursed into") {
+    const auto path = dir / "deep.h5";
+    write_example(path);
+    tamper(
+        path,
+        [&](hid_t f) {
+          hid_t group = H5Gopen2(f, "/series", H5P_DEFAULT);
+          int levels = 0;
+          for (; levels < 100000 && group >= 0; ++levels) {
+            const hid_t inner = H5Gcreate2(group, "g", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+            H5Gclose(group);
+            group = inner;
+          }
+          REQUIRE(group >= 0);
+          H5Gclose(group);
+        },
+        false);
+    CHECK_THROWS_WITH(store::File::open(path), Catch::Contains("nested deeper than"));
+  }
   SECTION("soft and external links are refused (they lead outside the walk)") {
     const auto path = dir / "links.h5";
     write_example(path);
