@@ -235,7 +235,7 @@ SingleAttribute open_single(hid_t owner, const std::string& file, const std::str
   Handle space{check(H5Aget_space(attr.id), "attribute space"), H5Sclose};
   const int rank = H5Sget_simple_extent_ndims(space.id);
   const hssize_t count = H5Sget_simple_extent_npoints(space.id);
-  if (rank < 0 || rank > 1 || count != 1)
+  if (rank < 0 || count != 1)  // a 1 x 1 array is one value too
     throw IntegrityError(what + " is not one value (rank " + std::to_string(rank) + ", " + std::to_string(count) +
                          " values)");
   return {std::move(attr), std::move(type)};

@@ -314,11 +314,11 @@ TEST_CASE("an attribute is one value of its reader's class, else an integrity er
     CHECK_THROWS_AS(store::File::open(path), store::IntegrityError);
     CHECK_THROWS_WITH(store::File::open(path), Names(path, "layout_version"));
   }
-  SECTION("a one-element array is one value, and an integer is a number") {
+  SECTION("a one-element (1 x 1) array is one value, and an integer is a number") {
     const double value = 250.0;
     const std::int64_t count = 7;
     tamper(path, [&](hid_t f) {
-      replace_attribute(f, "/", "confining_stress_Pa", H5T_NATIVE_DOUBLE, {1}, &value);
+      replace_attribute(f, "/", "confining_stress_Pa", H5T_NATIVE_DOUBLE, {1, 1}, &value);
       replace_attribute(f, "/", "grains", H5T_NATIVE_INT64, {}, &count);
     });
     const store::File file = store::File::open(path);
