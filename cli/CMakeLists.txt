@@ -16,7 +16,7 @@ add_executable(pendular
 )
 target_link_libraries(pendular PRIVATE pendular_experiments pendular_report pendular_validation pendular_render pendular_engine CLI11::CLI11 fmt::fmt
   pendular_warnings)
-target_compile_definitions(pendular PRIVATE PENDULAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(pendular PRIVATE PENDULAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PENDULAR_VERSION="${PROJECT_VERSION}")
 # The program lands at build/pendular whatever the generator.
 set_target_properties(pendular PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 

@@ -65,7 +65,8 @@ int run_analyze(const std::string& results) {
   }
   std::string cases_csv =
       "experiment,case,confining_stress_Pa,sigma_Pa,water_content,method,bond_removal_fraction,"
-      "tau_m_Pa,tau_sd_Pa,tau_peak_Pa,z_contact_compressive,z_contact_tensile,z_gap,gap_bond_fraction\n";
+      "tau_m_Pa,tau_sd_Pa,tau_peak_Pa,z_contact_compressive,z_contact_tensile,z_gap,gap_bond_fraction,"
+      "sheared_solid_fraction,bond_candidates\n";
   std::string cohesion_csv =
       "experiment,water_content,method,mu,mu_error,c_Pa,c_error_Pa,points,mu_load_only,mu_load_only_error,c_load_only_"
       "Pa,"
@@ -80,10 +81,11 @@ int run_analyze(const std::string& results) {
       fmt::print("| {} | {:.1f} | {:.1f} | {:.1f} | {:.1f} | {:.2f} | {:.2f} | {:.2f} | {:.1f} % |\n", c.id, c.sigma,
                  c.tau.mean, c.tau.standard_deviation, c.tau.peak, c.z_contact_compressive, c.z_contact_tensile,
                  c.z_gap, 100 * c.gap_fraction);
-      cases_csv += fmt::format("{},{},{:g},{:.6g},{:g},{},{:g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g}\n",
-                               a.experiment, c.id, c.confining_stress, c.sigma, c.water_content, c.method,
-                               c.bond_removal_fraction, c.tau.mean, c.tau.standard_deviation, c.tau.peak,
-                               c.z_contact_compressive, c.z_contact_tensile, c.z_gap, c.gap_fraction);
+      cases_csv += fmt::format(
+          "{},{},{:g},{:.6g},{:g},{},{:g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{}\n", a.experiment,
+          c.id, c.confining_stress, c.sigma, c.water_content, c.method, c.bond_removal_fraction, c.tau.mean,
+          c.tau.standard_deviation, c.tau.peak, c.z_contact_compressive, c.z_contact_tensile, c.z_gap, c.gap_fraction,
+          c.sheared_solid_fraction, c.bond_candidates);
     }
     for (const auto& problem : a.skipped) fmt::print("- skipped {}\n", problem);
     if (!a.cohesion.empty()) {

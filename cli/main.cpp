@@ -8,11 +8,15 @@
 #include "cli/openmp_wait.hpp"
 #include "config/config.hpp"
 #include "engine/simulation.hpp"
+#include "experiments/run_context.hpp"
 
 int main(int argc, char** argv) {
   pendular::cli::choose_openmp_spin(argv);
   CLI::App app{"pendular: wet granular shear tests after Richefeu, El Youssoufi & Radjai, PRE 73, 051304 (2006)"};
   app.require_subcommand(1);
+  app.set_version_flag("--version",
+                       fmt::format("pendular {} (git {})", PENDULAR_VERSION, pendular::run::pendular_revision()),
+                       "The version and the git revision it was built from");
   // Every option shows its default in --help, read from the value it is bound to (never retyped).
   app.option_defaults()->always_capture_default();
   // One line per usage error, naming the option; --help still shows the full usage.

@@ -43,6 +43,8 @@ std::string sample_identity(const Manifest& m, double water_content) {
   return id.str();
 }
 
+std::string pendular_revision() { return PENDULAR_GIT_REVISION; }
+
 void write_sample_provenance(const store::Group& root, const Manifest& m, int threads) {
   root.attribute("pendular_git_revision", std::string(PENDULAR_GIT_REVISION));
   root.attribute("compiler", std::string(__VERSION__));

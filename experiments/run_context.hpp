@@ -32,6 +32,8 @@ void write_provenance(const store::Group& root, const Manifest& m, int threads);
 // of the manifests sharing the sample came first (several run side by side); the sample's identity
 // attribute holds every input that shapes it.
 void write_sample_provenance(const store::Group& root, const Manifest& m, int threads);
+// The git revision this program was configured from (`git describe --always --dirty`), or "unknown".
+std::string pendular_revision();
 
 // Written under a temporary name and renamed when complete: a file with the final name is whole.
 template <class Write>

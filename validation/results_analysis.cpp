@@ -54,6 +54,9 @@ CaseStrength read_case(const std::filesystem::path& file) {
   c.gap_fraction =
       steady_mean(distance, store::read_column(series, &store::SeriesColumns::gap_bond_fraction), c.mean_diameter);
   c.solid_fraction = h5.double_attribute("sample_solid_fraction");
+  c.sheared_solid_fraction =
+      steady_mean(distance, store::read_column(series, &store::SeriesColumns::solid_fraction), c.mean_diameter);
+  if (h5.has_attribute("bond_candidates")) c.bond_candidates = h5.string_attribute("bond_candidates");
   c.distance = distance;
   c.wall_time = h5.double_attribute("wall_time_s");
   c.grains = h5.double_attribute("grains");

@@ -26,8 +26,10 @@ struct CaseStrength {
   std::string tangential_law;  // the contact law's tangential part (docs/physics.md, "Tangential force")
   SteadyState tau;             // tau_m = tau.mean
   double z_gap = 0, z_contact_tensile = 0, z_contact_compressive = 0, gap_fraction = 0;  // steady means
-  double solid_fraction = 0;                 // of the prepared sample the case sheared
-  std::vector<double> distance, tau_series;  // m and Pa, every record (Figs. 9 and 17)
+  double solid_fraction = 0;                  // of the prepared sample the case sheared
+  double sheared_solid_fraction = 0;          // between floor and lid, steady mean during shear
+  std::string bond_candidates = "all-pairs";  // method 1's reading (docs/physics.md), "all-pairs" before 2026-12-24
+  std::vector<double> distance, tau_series;   // m and Pa, every record (Figs. 9 and 17)
   // What the case cost (the speed/accuracy study's abscissa).
   double wall_time = 0;  // s
   double grains = 0, steps = 0, threads = 1;

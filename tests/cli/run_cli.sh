@@ -9,6 +9,11 @@ fail() { echo "FAIL: $*"; exit 1; }
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 
+# --version: the version and the revision the build was configured from, exit 0.
+version=$("$program" --version) || fail "--version exited $?"
+grep -qE '^pendular [0-9]+\.[0-9]+\.[0-9]+ \(git ([0-9a-f]{7,}(-dirty)?|unknown)\)$' <<< "$version" \
+  || fail "--version printed: $version"
+
 "$program" run "$source_dir/tests/lab/tiny-shear.yaml" --out "$out/results" --jobs 1 2> "$out/log" || fail "run exited $?: $(cat "$out/log")"
 case_file="$out/results/tiny-shear/sigma-300Pa_w-0.01.h5"
 [ -f "$case_file" ] || fail "no case file"
