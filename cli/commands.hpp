@@ -25,6 +25,45 @@ inline const CLI::Validator positive_number(
     },
     "POSITIVE");
 
+// Every number an option takes means something finite: NaN and infinities are refused, and so is -0
+// (a sign on nothing: write 0). main() puts it on every floating-point option of every subcommand.
+inline const CLI::Validator finite_number(
+    [](std::string& input) -> std::string {
+      std::size_t used = 0;
+      double value = 0;
+      try {
+        value = std::stod(input, &used);
+      } catch (const std::out_of_range&) {
+        return "out of the range of a double: " + input;
+      } catch (const std::exception&) {
+        return {};  // not a number at all: CLI11's own conversion names it
+      }
+      if (!std::isfinite(value)) return "must be a finite number, got " + input;
+      if (value == 0.0 && std::signbit(value)) return "-0 has a sign on nothing: write 0";
+      return {};
+    },
+    "FINITE");
+
+// A count or seed is never negative (an unsigned option would otherwise take -1 as 2^64 - 1).
+inline const CLI::Validator not_negative(
+    [](std::string& input) -> std::string {
+      const auto first = input.find_first_not_of(" \t");
+      if (first != std::string::npos && input[first] == '-') return "must not be negative, got " + input;
+      return {};
+    },
+    "NOT NEGATIVE");
+
+// Puts finite_number on every floating-point option and not_negative on every unsigned one, in
+// `app` and its subcommands, so that no option forgets them.
+inline void refuse_meaningless_numbers(CLI::App& app) {
+  for (CLI::Option* option : app.get_options()) {
+    const std::string type = option->get_type_name();
+    if (type.find("FLOAT") != std::string::npos) option->check(finite_number);
+    if (type.find("UINT") != std::string::npos) option->check(not_negative);
+  }
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) refuse_meaningless_numbers(*sub);
+}
+
 // A word as a POSIX shell reads it back: unchanged when it is plain, else in single quotes (a
 // resume hint must work when --out holds a space or a quote).
 inline std::string shell_quoted(const std::string& word) {

@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
   pendular::cli::register_reproduce(app, run);
   pendular::cli::register_render(app, run);
   pendular::cli::register_plan(app, run);
+  pendular::cli::refuse_meaningless_numbers(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -113,7 +113,7 @@ void register_plan(CLI::App& app, std::function<int()>& run) {
       ->check(CLI::ExistingDirectory);
   cmd->add_option("--grain-steps-per-second", o->grain_steps_per_second,
                   "Rate for jobs of a kind (preparation, shear) none of which is stored")
-      ->check(positive_number);
+      ->check(CLI::Range(1.0, 1e12));  // grain-steps/s: one core does about 1e7; below 1 a plan means nothing
   cmd->add_flag("--list", o->list, "Also list every job with its estimate");
   cmd->callback([&run, o] { run = [o] { return run_plan(*o); }; });
 }

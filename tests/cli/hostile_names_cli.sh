@@ -36,4 +36,22 @@ grep -q "its attribute 'case' differ" "$out/analyze2.log" || fail "a case under 
 "$program" reproduce --profile test --report-only --out "$out/r1" > "$out/report2.log" 2>&1 \
   || fail "the report over a misnamed case failed: $(tail -3 "$out/report2.log")"
 [ -z "$(find "$out" -name 'PWNED*')" ] || fail "a case's name ran as a command"
-echo "hostile names: commands in names stay names, a case's file name is the only name read"
+
+# Numbers an option cannot mean are refused with exit 2, naming the option.
+refuse() {  # refuse OPTION-NAMED-IN-MESSAGE ARGS...
+  local option=$1; shift
+  "$program" "$@" > "$out/number.log" 2>&1
+  local code=$?
+  [ "$code" -eq 2 ] || fail "'$*' exited $code, expected 2: $(cat "$out/number.log")"
+  grep -q -- "$option" "$out/number.log" || fail "'$*' did not name $option: $(cat "$out/number.log")"
+}
+pair=(capillary --r1 1e-3 --r2 1e-3 --volume 1e-11)
+refuse --theta "${pair[@]}" --theta nan --gap 0
+refuse --gap "${pair[@]}" --gap inf
+refuse --gap "${pair[@]}" --gap 1e400
+refuse --volume "${pair[@]/1e-11/-inf}" --gap 0
+refuse --elevation render "$out/r1/tiny-shear/sigma-300Pa_w-0.02.h5" --elevation nan
+refuse --seed bench --seed -1 --steps 1
+refuse --water-content bench --wet --water-content -0.0
+refuse --grain-steps-per-second plan "$source_dir/tests/lab/tiny-shear.yaml" --grain-steps-per-second 1e-300
+echo "hostile names: commands in names stay names, a case's file name is the only name read, bad numbers refused"
