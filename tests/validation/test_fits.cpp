@@ -105,3 +105,151 @@ TEST_CASE("saturation water content as a 95 % interval", "[validation][fits]") {
   // Two stresses: no standard error, no interval.
   CHECK_FALSE(saturation_interval({1e-3, 1e-2}, {60, 100}, {NAN, NAN}, {0, 0}));
 }
+
+namespace {
+// A standard normal draw from the engine's fixed generator (Box-Muller), so the tests are the same everywhere.
+double normal(Random& random) {
+  const double u1 = std::max(random.uniform(), 1e-300), u2 = random.uniform();
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * 3.141592653589793 * u2);
+}
+}  // namespace
+
+TEST_CASE("block averaging: the standard error of an AR(1) series' mean, known analytically", "[validation][fits]") {
+  // x_t = phi x_{t-1} + e_t with unit noise: var x = 1 / (1 - phi^2), and for n >> 1 / (1 - phi) the
+  // variance of the mean is (var x / n) (1 + phi) / (1 - phi) = 1 / (n (1 - phi)^2). At phi = 0.9 and
+  // n = 2^16: 10 / 256 = 0.0391, 4.36 times the 0.00897 that treating the records as independent gives.
+  const double phi = 0.9;
+  const std::size_t n = std::size_t{1} << 16;
+  const double exact = 1 / (std::sqrt(static_cast<double>(n)) * (1 - phi));
+  Random random(2006);
+  double ratio_sum = 0;
+  const int series = 20;
+  for (int s = 0; s < series; ++s) {
+    std::vector<double> x(n);
+    double previous = normal(random) / std::sqrt(1 - phi * phi);  // drawn from the stationary state
+    for (auto& v : x) v = previous = phi * previous + normal(random);
+    const BlockError e = block_standard_error(x);
+    CAPTURE(s, e.standard_error, e.block_size, e.blocks);
+    CHECK(e.converged);
+    CHECK(e.standard_error == Approx(exact).epsilon(0.3));                       // one series: its estimate's noise
+    CHECK(e.naive_error == Approx(exact * std::sqrt(0.1 / 1.9)).epsilon(0.05));  // sd / sqrt(n), uncorrected
+    CHECK(e.dof == Approx(static_cast<double>(e.blocks) - 1));
+    ratio_sum += e.standard_error / exact;
+  }
+  CHECK(ratio_sum / series == Approx(1.0).epsilon(0.08));  // over 20 series the estimator is unbiased within 8 %
+  // Independent records: the plateau from the first level on, sd / sqrt(n).
+  std::vector<double> white(4096);
+  for (auto& v : white) v = 3 + 2 * normal(random);
+  const BlockError w = block_standard_error(white);
+  CHECK(w.standard_error == Approx(2 / 64.0).epsilon(0.15));
+  CHECK(w.mean == Approx(3).margin(0.1));
+  // Too few records for blocks: level 0 alone, not converged (a lower bound); one record: no error.
+  const BlockError few = block_standard_error({1, 2, 3, 4});
+  CHECK(few.standard_error == Approx(std::sqrt(5.0 / 3 / 4)));
+  CHECK_FALSE(few.converged);
+  CHECK(std::isnan(block_standard_error({1}).standard_error));
+}
+
+TEST_CASE("the plateau of a saturating c(w): inverse-variance mean at and beyond w_m", "[validation][fits]") {
+  // By hand: c = 40, 100, 121, 119, 120 with errors 5, 5, 2, 2, 1. From the wettest: 120; 119 and 121
+  // reach 0.9 x their wetter mean; 100 < 0.9 x 120 = 108 ends the plateau. Weights 1, 1/4, 1/4 (sum 1.5):
+  // c_m = (120 + 119 / 4 + 121 / 4) / 1.5 = 120, standard error 1 / sqrt(1.5) = 0.816.
+  const std::vector<double> w{1e-4, 5e-4, 1e-3, 1e-2, 2e-2};
+  const Plateau p = saturation_plateau(w, {40, 100, 121, 119, 120}, {5, 5, 2, 2, 1}, {10, 10, 10, 10, 10});
+  CHECK(p.weighted);
+  CHECK(p.value == Approx(120));
+  CHECK(p.standard_error == Approx(1 / std::sqrt(1.5)));
+  CHECK(p.from_water == 1e-3);
+  CHECK(p.members.size() == 3);
+  CHECK(p.dof > 10);  // three fits of 10 dof each, combined
+  // Without errors (lines through two stresses): the plain mean, its scatter's error at n - 1 dof.
+  const Plateau plain = saturation_plateau(w, {40, 100, 121, 119, 120}, {NAN, NAN, NAN, NAN, NAN}, {0, 0, 0, 0, 0});
+  CHECK_FALSE(plain.weighted);
+  CHECK(plain.value == Approx(120));
+  CHECK(plain.standard_error == Approx(std::sqrt(1.0 / 3)));  // sd 1 over sqrt(3)
+  CHECK(plain.dof == 2);
+
+  // A noisy saturating c(w) = 120 (1 - exp(-w / 1.5e-4)) Pa over the paper's sweep, 10 Pa of noise at 10 dof:
+  // the plateau finds c_m = 120 on average and its 95 % interval holds it about 95 % of the time, where the
+  // largest of the seven c is biased upwards by the noise's largest excursion (about +12 Pa for five draws).
+  const std::vector<double> sweep{2e-4, 5e-4, 1e-3, 5e-3, 1e-2, 2e-2, 4.9e-2};
+  Random random(51304);
+  double plateau_sum = 0, largest_sum = 0;
+  int covered = 0;
+  const int trials = 400;
+  for (int t = 0; t < trials; ++t) {
+    std::vector<double> c;
+    for (double x : sweep) c.push_back(120 * (1 - std::exp(-x / 1.5e-4)) + 10 * normal(random));
+    const Plateau q = saturation_plateau(sweep, c, std::vector<double>(7, 10.0), std::vector<double>(7, 10.0));
+    plateau_sum += q.value;
+    largest_sum += *std::max_element(c.begin(), c.end());
+    if (std::abs(q.value - 120) <= t_factor_95(q.dof) * q.standard_error) ++covered;
+  }
+  CHECK(plateau_sum / trials == Approx(120).margin(1.5));
+  CHECK(largest_sum / trials > 128);  // the estimator it replaces
+  CHECK(covered > 0.9 * trials);
+}
+
+TEST_CASE("w_m against the plateau: the difference's error counts the c inside the mean once", "[validation][fits]") {
+  // The by-hand plateau above (c_m = 120 +- 0.816 from w = 1e-3 on). Threshold 108. At 5e-4, c = 100 is outside
+  // the plateau: error sqrt(5^2 + 0.9^2 x 0.667) = 5.06; at 10 dof against the plateau's many, t ~ 2.2, so
+  // 100 - 108 + 2.2 x 5.06 > 0: it may be saturated, but its value is not. At 1e-4, 40 - 108 is clearly below.
+  const std::vector<double> w{1e-4, 5e-4, 1e-3, 1e-2, 2e-2}, c{40, 100, 121, 119, 120}, e{5, 5, 2, 2, 1};
+  const std::vector<double> dof(5, 10.0);
+  const Plateau p = saturation_plateau(w, c, e, dof);
+  const auto range = saturation_interval(w, c, e, dof, p);
+  REQUIRE(range);
+  CHECK(range->earliest == 5e-4);
+  CHECK(range->central == 1e-3);
+  CHECK(range->latest == 1e-3);  // 119 - 108 = 11 against t x ~1.9: clearly saturated
+  CHECK(range->resolved);
+  // One member alone: c against 0.9 of itself is (1 - 0.9) c's error, as saturation_interval with the largest c.
+  const Plateau alone = saturation_plateau({1e-3, 1e-2}, {50, 100}, {4, 4}, {1, 1});
+  REQUIRE(alone.members.size() == 1);
+  const auto one = saturation_interval({1e-3, 1e-2}, {50, 100}, {4, 4}, {1, 1}, alone);
+  const auto largest = saturation_interval({1e-3, 1e-2}, {50, 100}, {4, 4}, {1, 1});
+  CHECK(one->earliest == largest->earliest);
+  CHECK(one->latest == largest->latest);
+  CHECK_FALSE(saturation_interval({1e-3, 1e-2}, {50, 100}, {NAN, NAN}, {0, 0}, alone));
+}
+
+TEST_CASE("a peak read from block means: a noisy flat record has none, a real one is found", "[validation][fits]") {
+  // tau = 100 Pa plus 15 Pa of independent noise at 2,500 records over 5 <d> (<d> = 1): the largest record lies
+  // some 3.5 sd above (a ratio near 1.5, over the 1.35 a peak must exceed), the largest of 50 block means of
+  // 0.1 <d> (50 records, 2.1 Pa of noise each) only about 2.3 x 2.1 Pa above.
+  Random random(73);
+  std::vector<double> d, flat, peaked;
+  for (int k = 0; k < 2500; ++k) {
+    d.push_back(5.0 * k / 2500);
+    flat.push_back(100 + 15 * normal(random));
+    // The same noise on a peak of +60 Pa over 0.3 <d> around 0.5 <d>.
+    peaked.push_back(flat.back() + (std::abs(d.back() - 0.5) < 0.15 ? 60.0 : 0.0));
+  }
+  const BlockPeak none = largest_block_mean(d, flat, 0.1, 1.0);
+  CHECK(*std::max_element(flat.begin(), flat.end()) / 100 > 1.35);  // the record maximum the estimator replaces
+  CHECK(none.ratio < 1.1);
+  CHECK(none.ratio + t_factor_95(none.noise_dof) * none.ratio_error < 1.35);  // its whole interval: no peak
+  CHECK(none.block_noise == Approx(15 / std::sqrt(50.0)).epsilon(0.3));
+  CHECK(none.records_per_block == 50);
+  CHECK(none.blocks == 49);  // the 50th block would run past the last record
+  const BlockPeak found = largest_block_mean(d, peaked, 0.1, 1.0);
+  CHECK(found.ratio == Approx(1.6).epsilon(0.05));
+  CHECK(found.at >= 0.3);
+  CHECK(found.at <= 0.6);
+  CHECK(found.ratio - t_factor_95(found.noise_dof) * found.ratio_error > 1.35);
+}
+
+TEST_CASE("moving mean over a window of shear distance, whatever the recording interval", "[validation][fits]") {
+  // tau = distance on two recordings of [0, 1]: the centred mean of a line is the line itself, where the
+  // window fits; NaN where it runs past either end.
+  for (const int records : {11, 101}) {
+    std::vector<double> d;
+    for (int k = 0; k < records; ++k) d.push_back(static_cast<double>(k) / (records - 1));
+    const auto m = moving_mean_over_distance(d, d, 0.25);
+    CAPTURE(records);
+    CHECK(std::isnan(m.front()));
+    CHECK(std::isnan(m.back()));
+    CHECK(m[static_cast<std::size_t>(records / 2)] == Approx(0.5));
+    CHECK(m[static_cast<std::size_t>(3 * (records - 1) / 10)] == Approx(0.3));
+  }
+}
