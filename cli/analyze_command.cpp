@@ -103,8 +103,16 @@ int run_analyze(const std::string& results) {
                                     p.fit.intercept, p.fit.intercept_error, p.fit.points, p.load_fit.slope,
                                     p.load_fit.slope_error, p.load_fit.intercept, p.load_fit.intercept_error);
       }
-      fmt::print("\nc_m = {:.1f} Pa (largest c), w_m = {:g} (smallest w with c >= 0.9 c_m)\n", a.saturated_cohesion,
-                 a.saturation_water_content);
+      const Plateau& plateau = a.plateau;
+      const std::string c_m =
+          plateau.dof > 0 && std::isfinite(plateau.standard_error)
+              ? fmt::format("{:.1f} +- {:.2g}", plateau.value, t_factor_95(plateau.dof) * plateau.standard_error)
+              : fmt::format("{:.1f} (no error)", plateau.value);
+      fmt::print(
+          "\nc_m = {} Pa (95 %; the plateau: {} mean of c over w >= {:g}, {} water contents); the largest c {:.1f} Pa, "
+          "w_m = {:g} against it (smallest w with c >= 0.9 x the largest)\n",
+          c_m, plateau.weighted ? "inverse-variance-weighted" : "plain", plateau.from_water, plateau.members.size(),
+          a.largest_cohesion, a.saturation_water_content);
     }
     fmt::print("\n");
   }

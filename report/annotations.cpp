@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "validation/fits.hpp"
+
 namespace pendular::report {
 
 std::string num(double v, int digits) {
@@ -11,6 +13,11 @@ std::string num(double v, int digits) {
   out.precision(digits);
   out << v;
   return out.str();
+}
+
+std::string with_error(double v, double standard_error, double dof, int digits) {
+  if (!(dof > 0) || !std::isfinite(standard_error)) return num(v, digits) + " (no error)";
+  return num(v, digits) + " +- " + num(t_factor_95(dof) * standard_error, 2);
 }
 
 std::string percent(double change) {

@@ -16,6 +16,9 @@ namespace pendular::report {
 std::string num(double v, int digits = 4);
 // A relative change as a percentage: whole percents from 10 % up, one decimal below.
 std::string percent(double change);
+// "v +- h" with h the half width of the 95 % two-sided interval (Student's t at `dof` times the
+// standard error), two digits; "v (no error)" where there is none (dof <= 0 or a NaN error).
+std::string with_error(double v, double standard_error, double dof, int digits = 4);
 // A signed value with fixed decimals.
 std::string signed_fixed(double value, int decimals);
 

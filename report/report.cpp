@@ -38,6 +38,7 @@ using report::Section;
 using report::Shade;
 using report::strong;
 using report::Table;
+using report::with_error;
 
 Paragraph text(std::string words) { return {{plain(std::move(words))}}; }
 
@@ -285,8 +286,8 @@ Section table2_section(const ReportInputs& in, const std::vector<ExperimentAnaly
                    {num(m->z, 3)},
                    {num(m->phi, 3)},
                    {num(m->mu, 3)},
-                   {num(m->c_th, 4), ok ? Shade::pass : Shade::fail},
-                   {num(m->c_m, 4) + " (ours)"}});
+                   {with_error(m->c_th, m->c_th_error, m->c_th_dof), ok ? Shade::pass : Shade::fail},
+                   {with_error(m->c_m, m->c_m_error, m->c_m_dof) + " (ours, plateau)"}});
       }
   return {"Table II: the cohesion model (Eq. cth), ours beside the paper's", "table-ii", {table}};
 }

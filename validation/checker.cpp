@@ -200,6 +200,54 @@ double early_share(const DryWet& p) {
   return (tau_mean(*p.half, from, to) - dry) / (tau_mean(*p.wet, from, to) - dry);
 }
 
+// The window of shear distance over which Fig. 9's peak and onset smooth tau: 0.1 <d>, a tenth of the
+// distance the paper's steady state is reached at ("delta_l ~ <d>"), so any rise and fall the figure
+// could show as a peak before it spans two or more windows, while each window averages the records'
+// noise (references.yaml, fig9.no_wet_peak and fig9.steady_onset).
+constexpr double smoothing_diameters = 0.1;
+
+// The mean of tau over [from, to] with its block-averaged standard error (fits.hpp).
+BlockError window_error(const CaseStrength& c, double from, double to) {
+  std::vector<double> window;
+  for (std::size_t k = 0; k < c.distance.size(); ++k)
+    if (c.distance[k] >= from && c.distance[k] <= to) window.push_back(c.tau_series[k]);
+  return block_standard_error(window);
+}
+
+// A share (h - d) / (f - d) of means with independent standard errors and dofs, and its error's parts.
+struct Share {
+  double value = 0;
+  std::vector<double> parts, dofs;  // the linearised error's independent parts and their dofs
+};
+Share share_of(double h, double f, double d, const double (&errors)[3], const double (&dofs)[3]) {
+  const double span = f - d;
+  return {(h - d) / span,
+          {errors[0] / std::abs(span), errors[1] * std::abs(h - d) / (span * span),
+           errors[2] * std::abs(h - f) / (span * span)},
+          {dofs[0], dofs[1], dofs[2]}};
+}
+
+// Fig. 17's early share with its error (each window mean's block-averaged standard error).
+Share early_share_with_error(const DryWet& p) {
+  const double from = 0.05 * p.dry->mean_diameter, to = 0.3 * p.dry->mean_diameter;
+  const BlockError h = window_error(*p.half, from, to), f = window_error(*p.wet, from, to),
+                   d = window_error(*p.dry, from, to);
+  return share_of(h.mean, f.mean, d.mean, {h.standard_error, f.standard_error, d.standard_error},
+                  {h.dof, f.dof, d.dof});
+}
+
+// Sets `m`'s interval from a sum of independent error parts (Welch-Satterthwaite dof over them).
+void set_interval_from_parts(Measurement& m, const std::vector<double>& parts, const std::vector<double>& dofs,
+                             const std::string& of_what) {
+  double variance = 0;
+  bool every = true;
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    variance += parts[k] * parts[k];
+    every = every && std::isfinite(parts[k]) && dofs[k] > 0;
+  }
+  set_interval(m, every ? std::sqrt(variance) : NAN, every ? welch_satterthwaite_dof(parts, dofs) : 0.0, of_what);
+}
+
 // One exponent of Eq. force_pdf from the last snapshot of a case, with its fit's 95 % interval (a line
 // over `bins` bins: bins - 2 dof); `which` names the case in the detail.
 std::optional<Measurement> pdf_piece_of(const CaseStrength* c, PieceFit ForcePdfFit::*piece, const std::string& which) {
@@ -324,6 +372,69 @@ double folded(double degrees) {  // angle between two directions, in [0, 90]
   return d > 90.0 ? 180.0 - d : d;
 }
 
+// Table II's simulation column measured: c_th with the runs' own z, mu, phi over their c_m, with the
+// 95 % interval of the ratio from c_th's errors (mu's and z's) and c_m's (Welch-Satterthwaite dof).
+std::optional<Measurement> c_th_over_c_m(Results& r, SaturatedBy saturated) {
+  const ExperimentAnalysis* a = r.experiment("yield-loci");
+  if (!a) return std::nullopt;
+  const auto m = measured_cohesion(*a, saturated);
+  if (!m || m->c_m <= 0) return std::nullopt;
+  const double ratio = m->c_th / m->c_m;
+  Measurement out{ratio,
+                  {},
+                  {},
+                  "c_th " + with_interval_text(m->c_th, m->c_th_error, m->c_th_dof) + " Pa (z " +
+                      with_interval_text(m->z, m->z_error, m->z_dof) + ", mu " +
+                      with_interval_text(m->mu, m->mu_error, m->mu_dof) + ", phi " +
+                      format(std::round(1000 * m->phi) / 1000) + ") against c_m " +
+                      with_interval_text(m->c_m, m->c_m_error, m->c_m_dof) + " Pa"};
+  set_interval_from_parts(out, {ratio * m->mu_error / m->mu, ratio * m->z_error / m->z, ratio * m->c_m_error / m->c_m},
+                          {m->mu_dof, m->z_dof, m->c_m_dof}, "c_th / c_m, from the errors of mu, z and c_m");
+  return out;
+}
+
+// Fig. 10: where c saturates, with 95 % intervals on each c: the smallest w from which every c
+// reaches 0.9 c_m, between the w from which every c may (the interval's low end; before the sweep
+// where no smaller c lies clearly below) and the one from which every c clearly does (its high end);
+// c_m the plateau's (the reading) or the largest c (the previous one).
+std::optional<Measurement> saturation_measure(Results& r, SaturatedBy saturated) {
+  const ExperimentAnalysis* a = r.experiment("yield-loci");
+  if (!a || a->cohesion.size() < 2) return std::nullopt;  // where c saturates needs c at two water contents
+  const bool largest = saturated == SaturatedBy::largest_c;
+  const double c_m = largest ? a->largest_cohesion : a->saturated_cohesion;
+  std::string points;
+  std::vector<double> water, cohesion;
+  for (const auto& p : a->cohesion) {
+    points += (points.empty() ? "" : ", ") + format(p.water_content) + ": " +
+              with_interval_text(p.fit.intercept, p.fit.intercept_error, static_cast<double>(p.fit.points) - 2);
+    water.push_back(p.water_content);
+    cohesion.push_back(p.fit.intercept);
+  }
+  const std::string detail = std::string(largest ? "the largest c " : "c_m (plateau) ") + format_digits(c_m, 4) +
+                             " Pa; c (Pa, 95 %): " + points;
+  const auto& range = largest ? a->saturation_interval_largest : a->saturation_interval;
+  if (!range) {  // no standard errors: the values alone, from where every c is at or above 0.9 c_m
+    Measurement m{largest
+                      ? saturation_within_errors(water, cohesion, std::vector<double>(water.size(), 0.0)).water_content
+                      : a->plateau.from_water,
+                  {},
+                  {},
+                  detail};
+    m.uncertainty = "no uncertainty (lines through two stresses have no standard error): the value compared as is";
+    return m;
+  }
+  Measurement m{range->central, {}, {}, detail};
+  const double low = range->resolved ? range->earliest : 0.0;
+  m.interval = std::pair{low, range->latest};
+  m.uncertainty = "95 % two-sided intervals on each c (Student's t at each fit's dof) less 0.9 c_m" +
+                  std::string(largest ? "" : " (its error counted with the c inside the plateau once)") +
+                  ": w_m from " +
+                  (range->resolved ? format(low) : std::string("before the sweep (no c clearly below)")) + " to " +
+                  (std::isfinite(range->latest) ? format(range->latest) : std::string("beyond it")) +
+                  (std::isfinite(range->latest) ? "" : " (no c clearly saturated)");
+  return m;
+}
+
 const std::map<std::string, Measure>& measures() {
   static const std::map<std::string, Measure> table{
       {"capillary-law.kappa_mean",
@@ -392,6 +503,33 @@ const std::map<std::string, Measure>& measures() {
          return std::nullopt;
        }},
       {"stress-strain.wet_peak_ratio",
+       // Fig. 9, "no stress peak in the wet case": the largest mean of tau over blocks of 0.1 <d> against
+       // tau_m, with one block mean's steady scatter as its error (fits.hpp, largest_block_mean).
+       [](Results& r) -> std::optional<Measurement> {
+         const ExperimentAnalysis* a = r.experiment("stress-strain");
+         if (!a) return std::nullopt;
+         for (const auto& c : a->cases) {
+           if (!(c.water_content > 0)) continue;
+           const BlockPeak p =
+               largest_block_mean(c.distance, c.tau_series, smoothing_diameters * c.mean_diameter, c.mean_diameter);
+           Measurement m{p.ratio,
+                         {},
+                         {},
+                         c.id + ": largest of " + std::to_string(p.blocks) + " block means of " +
+                             format(smoothing_diameters) + " <d> (" + std::to_string(p.records_per_block) +
+                             " records each) " + format_digits(p.peak, 4) + " Pa at " +
+                             format_digits(p.at / c.mean_diameter, 3) + " <d>, tau_m " +
+                             format_digits(p.steady_mean, 4) + " Pa; one steady block scatters by " +
+                             format_digits(p.block_noise, 3) + " Pa (" + std::to_string(p.steady_blocks) +
+                             " blocks); the largest record " + format_digits(c.tau.peak / c.tau.mean, 3) + " tau_m"};
+           set_interval(m, p.ratio_error, p.noise_dof,
+                        "the largest block mean (one steady block's scatter) over tau_m (its block-averaged error)");
+           return m;
+         }
+         return std::nullopt;
+       }},
+      {"stress-strain.wet_peak_record_ratio",
+       // The previous reading: the largest single record of tau over tau_m.
        [](Results& r) -> std::optional<Measurement> {
          const ExperimentAnalysis* a = r.experiment("stress-strain");
          if (!a) return std::nullopt;
@@ -424,8 +562,32 @@ const std::map<std::string, Measure>& measures() {
        }},
       {"stress-strain.steady_onset",
        // Fig. 9: "the steady state is reached at delta_l ~ <d>": reached means stays. The first
-       // distance from which the 5-record moving mean of tau stays within tau_m +- its standard
-       // deviation to the end of the run, over <d>, the later of the dry and the wet case.
+       // distance from which the mean of tau over a window of 0.1 <d> of shear distance (centred)
+       // stays within tau_m +- its standard deviation to the end of the run, over <d>, the later of
+       // the dry and the wet case: a window in distance, so the reading does not change with the
+       // recording interval.
+       [](Results& r) -> std::optional<Measurement> {
+         return latest_onset(
+             r, " (mean over " + format(smoothing_diameters) + " <d> stays within tau_m +- sd; resolution a record)",
+             [](const CaseStrength& c) -> std::optional<double> {
+               const auto mean =
+                   moving_mean_over_distance(c.distance, c.tau_series, smoothing_diameters * c.mean_diameter);
+               const double low = c.tau.mean - c.tau.standard_deviation, high = c.tau.mean + c.tau.standard_deviation;
+               std::optional<std::size_t> first_inside;  // scanning back from the last full window
+               for (std::size_t k = mean.size(); k-- > 0;) {
+                 if (std::isnan(mean[k])) {
+                   if (first_inside) break;  // the window runs past the start
+                   continue;                 // past the end: not yet a full window
+                 }
+                 if (mean[k] < low || mean[k] > high) break;
+                 first_inside = k;
+               }
+               if (!std::any_of(mean.begin(), mean.end(), [](double v) { return !std::isnan(v); })) return std::nullopt;
+               return first_inside ? c.distance[*first_inside] : c.distance.back();
+             });
+       }},
+      {"stress-strain.steady_onset_records",
+       // The previous reading: the same with a moving mean over 5 records, whatever distance they span.
        [](Results& r) -> std::optional<Measurement> {
          return latest_onset(r, " (stays within tau_m +- sd)", [](const CaseStrength& c) -> std::optional<double> {
            const auto& t = c.tau_series;
@@ -439,15 +601,6 @@ const std::map<std::string, Measure>& measures() {
            return first_inside < t.size() ? c.distance[first_inside] : c.distance.back();
          });
        }},
-      {"stress-strain.steady_onset_first_reach",
-       // The previous reading: where the 5-record moving mean of tau first reaches 90 % of tau_m.
-       [](Results& r) -> std::optional<Measurement> {
-         return latest_onset(r, "", [](const CaseStrength& c) -> std::optional<double> {
-           for (std::size_t k = 4; k < c.tau_series.size(); ++k)
-             if (moving_mean(c.tau_series, k) >= 0.9 * c.tau.mean) return c.distance[k - 2];
-           return c.distance.empty() ? 0.0 : c.distance.back();
-         });
-       }},
       {"half-bonds.initial_ratio",
        // Fig. 17: early on (0.05 to 0.3 <d>, after the first elastic jump) the half-bonds sample has about half the
        // full one's cohesion, cohesion read as tau above the dry case at the same load.
@@ -459,11 +612,15 @@ const std::map<std::string, Measure>& measures() {
          const double from = 0.05 * p.dry->mean_diameter, to = 0.3 * p.dry->mean_diameter;
          const double dry = tau_mean(*p.dry, from, to), full = tau_mean(*p.wet, from, to),
                       half = tau_mean(*p.half, from, to);
-         return Measurement{
+         Measurement m{
              early_share(p),
              {},
              {},
              "tau over 0.05-0.3 <d>: dry " + format(dry) + ", half " + format(half) + ", full " + format(full) + " Pa"};
+         const Share early = early_share_with_error(p);
+         set_interval_from_parts(m, early.parts, early.dofs,
+                                 "the share, from the three window means' block-averaged errors");
+         return m;
        }},
       {"half-bonds.cohesion_recovers",
        // Fig. 17: that share grows with deformation (as the wet coordination grows): steady-state share
@@ -474,29 +631,56 @@ const std::map<std::string, Measure>& measures() {
          const DryWet p = dry_and_wet(*a);
          if (!p.dry || !p.wet || !p.half) return std::nullopt;
          const double initial = early_share(p);
-         const double steady = (p.half->tau.mean - p.dry->tau.mean) / (p.wet->tau.mean - p.dry->tau.mean);
-         return Measurement{steady - initial,
-                            {},
-                            {},
-                            "share of the full cohesion: " + format(initial) + " early, " + format(steady) + " steady"};
+         const Share early = early_share_with_error(p);
+         const Share steady =
+             share_of(p.half->tau.mean, p.wet->tau.mean, p.dry->tau.mean,
+                      {p.half->tau.standard_error, p.wet->tau.standard_error, p.dry->tau.standard_error},
+                      {p.half->tau.error_dof, p.wet->tau.error_dof, p.dry->tau.error_dof});
+         Measurement m{
+             steady.value - initial,
+             {},
+             {},
+             "share of the full cohesion: " + format(initial) + " early, " + format(steady.value) + " steady"};
+         std::vector<double> parts = steady.parts, dofs = steady.dofs;
+         parts.insert(parts.end(), early.parts.begin(), early.parts.end());
+         dofs.insert(dofs.end(), early.dofs.begin(), early.dofs.end());
+         set_interval_from_parts(m, parts, dofs,
+                                 "the difference of shares, from the six means' block-averaged errors (the early "
+                                 "window's include its rise: an upper bound)");
+         return m;
        }},
       {"yield-loci.c_th_measured_over_c_m",
-       // Table II for the simulations, with our runs' own z, mu, phi in Eq. cth, against our c_m.
+       // Table II for the simulations, with our runs' own z, mu, phi in Eq. cth, against our c_m (the plateau).
+       [](Results& r) { return c_th_over_c_m(r, SaturatedBy::plateau); }},
+      {"yield-loci.c_th_measured_over_largest_c",
+       // The previous reading: against the largest c, z over the cases from the point w_m against it.
+       [](Results& r) { return c_th_over_c_m(r, SaturatedBy::largest_c); }},
+      {"yield-loci.c_m",
+       // The plateau c saturates at (fits.hpp, saturation_plateau), with its 95 % interval.
        [](Results& r) -> std::optional<Measurement> {
          const ExperimentAnalysis* a = r.experiment("yield-loci");
-         if (!a) return std::nullopt;
-         const auto m = measured_cohesion(*a);
-         if (!m || m->c_m <= 0) return std::nullopt;
-         return Measurement{m->c_th / m->c_m,
-                            {},
-                            {},
-                            "c_th " + format(std::round(m->c_th)) + " Pa (z " + format(std::round(100 * m->z) / 100) +
-                                ", mu " + format(std::round(1000 * m->mu) / 1000) + ", phi " +
-                                format(std::round(1000 * m->phi) / 1000) + ") against c_m " +
-                                format(std::round(m->c_m)) + " Pa"};
+         if (!a || a->cohesion.empty()) return std::nullopt;
+         const Plateau& p = a->plateau;
+         std::string members;
+         for (const std::size_t k : p.members) {
+           const LineFit& fit = a->cohesion[k].fit;
+           members += (members.empty() ? "" : ", ") + format(a->cohesion[k].water_content) + ": " +
+                      with_interval_text(fit.intercept, fit.intercept_error, static_cast<double>(fit.points) - 2);
+         }
+         Measurement m{p.value,
+                       {},
+                       {},
+                       std::string(p.weighted ? "inverse-variance-weighted" : "plain") + " mean of " +
+                           std::to_string(p.members.size()) + " of " + std::to_string(a->cohesion.size()) +
+                           " Mohr-Coulomb intercepts, w >= " + format(p.from_water) + " (c, Pa, 95 %: " + members +
+                           "); the largest c " + format_digits(a->largest_cohesion, 4) + " Pa"};
+         set_interval(m, p.standard_error, p.dof,
+                      "the plateau's mean of " + std::to_string(p.members.size()) + " intercepts" +
+                          (p.weighted ? " (Welch-Satterthwaite dof)" : " (their scatter)"));
+         return m;
        }},
-      {"yield-loci.c_m",
-       // The largest Mohr-Coulomb intercept, with its own fit's interval (points - 2 dof).
+      {"yield-loci.c_m_largest",
+       // The previous reading: the largest Mohr-Coulomb intercept, with its own fit's interval (points - 2 dof).
        [](Results& r) -> std::optional<Measurement> {
          const ExperimentAnalysis* a = r.experiment("yield-loci");
          if (!a || a->cohesion.empty()) return std::nullopt;
@@ -504,7 +688,7 @@ const std::map<std::string, Measure>& measures() {
          for (const auto& p : a->cohesion)
            if (p.fit.intercept > largest->fit.intercept) largest = &p;
          const double dof = static_cast<double>(largest->fit.points) - 2;
-         Measurement m{a->saturated_cohesion,
+         Measurement m{a->largest_cohesion,
                        {},
                        {},
                        std::to_string(a->cohesion.size()) +
@@ -538,51 +722,11 @@ const std::map<std::string, Measure>& measures() {
          return m;
        }},
       {"yield-loci.w_m",
-       // Fig. 10: where c saturates, with 95 % intervals on each c (fits.hpp, saturation_interval): the
-       // smallest w from which every c reaches 0.9 c_m, between the w from which every c may (the
-       // interval's low end; before the sweep where no smaller c lies clearly below) and the one from
-       // which every c clearly does (its high end).
-       [](Results& r) -> std::optional<Measurement> {
-         const ExperimentAnalysis* a = r.experiment("yield-loci");
-         if (!a || a->cohesion.size() < 2) return std::nullopt;  // where c saturates needs c at two water contents
-         std::string points;
-         std::vector<double> water, cohesion;
-         for (const auto& p : a->cohesion) {
-           points += (points.empty() ? "" : ", ") + format(p.water_content) + ": " +
-                     with_interval_text(p.fit.intercept, p.fit.intercept_error, static_cast<double>(p.fit.points) - 2);
-           water.push_back(p.water_content);
-           cohesion.push_back(p.fit.intercept);
-         }
-         const std::string detail = "c_m = " + format_digits(a->saturated_cohesion, 4) + " Pa; c (Pa, 95 %): " + points;
-         const auto& range = a->saturation_interval;
-         if (!range) {  // no standard errors: the values alone, from where every c is at or above 0.9 c_m
-           Measurement m{
-               saturation_within_errors(water, cohesion, std::vector<double>(water.size(), 0.0)).water_content,
-               {},
-               {},
-               detail};
-           m.uncertainty =
-               "no uncertainty (lines through two stresses have no standard error): the value compared as is";
-           return m;
-         }
-         Measurement m{range->central, {}, {}, detail};
-         const double low = range->resolved ? range->earliest : 0.0;
-         m.interval = std::pair{low, range->latest};
-         m.uncertainty = "95 % two-sided intervals on each c (Student's t at each fit's dof): w_m from " +
-                         (range->resolved ? format(low) : std::string("before the sweep (no c clearly below)")) +
-                         " to " + (std::isfinite(range->latest) ? format(range->latest) : std::string("beyond it")) +
-                         (std::isfinite(range->latest) ? "" : " (no c clearly saturated)");
-         return m;
-       }},
-      {"yield-loci.w_m_two_standard_errors",
-       // The previous reading: every c within 2 standard errors of 0.9 c_m from there on, not run where
-       // no smaller c is clearly below.
-       [](Results& r) -> std::optional<Measurement> {
-         const ExperimentAnalysis* a = r.experiment("yield-loci");
-         if (!a || a->cohesion.size() < 2 || !a->saturation_within_errors.resolved) return std::nullopt;
-         return Measurement{
-             a->saturation_within_errors.water_content, {}, {}, "c_m = " + format(a->saturated_cohesion) + " Pa"};
-       }},
+       // Fig. 10: where c saturates, against 0.9 x the plateau's c_m (fits.hpp, saturation_interval).
+       [](Results& r) { return saturation_measure(r, SaturatedBy::plateau); }},
+      {"yield-loci.w_m_largest_c",
+       // The previous reading: the same against 0.9 x the largest c.
+       [](Results& r) { return saturation_measure(r, SaturatedBy::largest_c); }},
       {"yield-loci.gap_fraction_max",
        [](Results& r) -> std::optional<Measurement> {
          const ExperimentAnalysis* a = r.experiment("yield-loci");

@@ -60,6 +60,16 @@ references:
     quantity: wet (w = 0.01) tau peak over tau_m, 300 Pa
     source: Fig. 9 ("no stress peak in the wet case")
     measure: stress-strain.wet_peak_ratio
+    previous:
+      measure: stress-strain.wet_peak_record_ratio
+      reading: the largest single record of tau over tau_m
+      changed_because: >-
+        the largest of some 2,500 noisy records lies 3 to 4 of their standard deviations above the
+        mean whether or not there is a peak (15 % fluctuations make that 1.5 tau_m), so it judged the
+        noise, not a peak. A peak in Fig. 9 is a rise and fall of tau before the steady state at
+        ~ <d>: the largest mean over blocks of 0.1 <d> of shear distance sees such a feature (two or
+        more blocks wide) while averaging the records' noise, and carries one steady block's scatter as
+        its error, so a peak the noise could make is unresolved, not a pass or a fail
     compare: below
     value: 1.35
     why: the steady state fluctuates by 10 to 15 % in cells of 10^3 to 10^4 grains; a peak means a clear excess over that
@@ -87,12 +97,14 @@ references:
     source: Fig. 9 ("the steady state is reached at delta_l ~ <d>")
     measure: stress-strain.steady_onset
     previous:
-      measure: stress-strain.steady_onset_first_reach
-      reading: where the 5-record moving mean of tau first reaches 90 % of tau_m
+      measure: stress-strain.steady_onset_records
+      reading: the first distance from which the 5-record moving mean of tau stays within tau_m +- sd
       changed_because: >-
-        "the steady state is reached at delta_l ~ <d>": a state is reached when tau stays in it, so the
-        onset is the first distance after which the moving mean stays within tau_m +- its fluctuation;
-        the first crossing of 90 % was a point on the rising side, before the steady state
+        the paper's onset is a shear distance ("delta_l ~ <d>"), and a mean over 5 records spans
+        whatever distance the recording interval makes of them (a profile recording 10 times as often
+        smooths over a tenth of the distance and sees more excursions), so the window is now 0.1 <d> of
+        shear distance, centred on each record (the reading before this one, where the 5-record mean
+        first reached 90 % of tau_m, was a point on the rising side; a state is reached when tau stays)
     compare: absolute
     value: 1.0
     tolerance: 0.75
@@ -110,18 +122,26 @@ references:
     ci: false
     ci_why: "the early-window cohesion of a few hundred grains is within their noise"
   - id: fig17.recovers
-    quantity: steady-state share of the full cohesion less the early share, half the bonds removed
+    quantity: steady-state share of the full cohesion less the early share, half the bonds removed, with its 95 % interval
     source: Fig. 17 ("it increases as the wet coordination number grows")
     measure: half-bonds.cohesion_recovers
     compare: above
     value: 0
-    why: the paper states a rise, not its size; any rise passes
+    why: >-
+      the paper states a rise, not its size; any rise passes, once its 95 % interval (the six means'
+      block-averaged errors) lies above 0; a rise the errors cannot tell from none is unresolved
     ci: false
     ci_why: "the early-window cohesion of a few hundred grains is within their noise"
   - id: table2.c_th_measured
     quantity: c_th by Eq. cth with the runs' measured z, mu, phi, over the runs' c_m
     source: "Table II (Simulations: c_th 118 Pa against c_m 120 Pa)"
     measure: yield-loci.c_th_measured_over_c_m
+    previous:
+      measure: yield-loci.c_th_measured_over_largest_c
+      reading: against the largest c, with z averaged from the point w_m against it
+      changed_because: >-
+        c_m is now the plateau c saturates at (fig10.c_m), and z is averaged over that plateau's water
+        contents, the same saturated runs; the ratio carries the errors of mu, z and c_m
     compare: relative
     value: 1.0
     tolerance: 0.25
@@ -132,6 +152,20 @@ references:
     quantity: saturated Coulomb cohesion c_m (Pa)
     source: Fig. 10, Table II
     measure: yield-loci.c_m
+    previous:
+      measure: yield-loci.c_m_largest
+      reading: the largest of the Mohr-Coulomb intercepts, with its own fit's interval
+      changed_because: >-
+        the largest of seven noisy intercepts is biased upwards by the noise's largest excursion
+        (about 1.16 of their standard errors for the sweep's five saturated draws: +12 Pa at 10 Pa
+        each), so it read the noise as cohesion. The paper's c_m is the level c "saturates to" (Fig. 10(b), Table II), so
+        c_m is now that plateau: the inverse-variance-weighted mean of c over the water contents at and
+        beyond w_m, with w_m read against that same mean (from the dry side, the smallest w whose c
+        reaches 0.9 of the mean over it and every wetter w; a wetter c that dips stays in, since
+        keeping only the c that reach the threshold would keep the high draws), and its standard
+        error 1 / sqrt(sum 1 / sigma_c^2) at the Welch-Satterthwaite dof of the fits. A mean over the plateau rather than a fitted saturation
+        curve c_m (1 - exp(-w / w_0)): the paper gives no law for the rise, and the sweep has two or
+        three water contents below w_m, too few to fit w_0 and c_m with errors that mean anything
     compare: relative
     value: 120
     tolerance: 0.3
@@ -153,14 +187,14 @@ references:
     source: Fig. 10 ("saturation at w_m ~ 0.001")
     measure: yield-loci.w_m
     previous:
-      measure: yield-loci.w_m_two_standard_errors
-      reading: the smallest w from which every c is within 2 standard errors of 0.9 c_m, not run where no smaller c is clearly below
+      measure: yield-loci.w_m_largest_c
+      reading: the same 95 % reading against 0.9 x the largest c
       changed_because: >-
-        2 standard errors make a 95 % interval only for many degrees of freedom: an intercept through
-        three stresses has one, where Student's t is 12.71 (4.30 at 2, 2.23 at 10; issue 37), and an
-        onset the errors hide is a result (unresolved), not a check that did not run. Now each c carries
-        its 95 % two-sided interval with the t of its fit's degrees of freedom, and w_m lies between the
-        w from which every c may be saturated and the one from which every c clearly is
+        c_m is now the plateau c saturates at (fig10.c_m), not the largest c, so 0.9 c_m is 0.9 x that
+        plateau; c - 0.9 c_m is a sum over the independent c's (a c inside the plateau counted once,
+        with 1 - 0.9 of its weight), whose error and Welch-Satterthwaite dof follow from the fits'. (The
+        reading before, every c within 2 standard errors of 0.9 c_m, gave way to 95 % intervals since
+        2 standard errors are 95 % only for many dof: t = 12.71 at the one dof of three stresses.)
     compare: below
     value: 0.0011
     why: the sweep's water contents are 2e-4, 5e-4, 1e-3, 5e-3, 1e-2, 2e-2, 4.9e-2; saturation by 1e-3 means w_m <= 1e-3

@@ -251,45 +251,77 @@ std::vector<ExperimentAnalysis> analyze_results(const std::filesystem::path& res
       cohesion_dof.push_back(static_cast<double>(a.cohesion.back().fit.points) - 2);
     }
     if (!water.empty()) {
-      a.saturated_cohesion = *std::max_element(cohesion.begin(), cohesion.end());
+      a.plateau = saturation_plateau(water, cohesion, cohesion_error, cohesion_dof);
+      a.saturated_cohesion = a.plateau.value;
+      a.largest_cohesion = *std::max_element(cohesion.begin(), cohesion.end());
       a.saturation_water_content = saturation_water_content(water, cohesion);
       a.saturation_within_errors = pendular::saturation_within_errors(water, cohesion, cohesion_error);
-      a.saturation_interval = pendular::saturation_interval(water, cohesion, cohesion_error, cohesion_dof);
+      a.saturation_interval = pendular::saturation_interval(water, cohesion, cohesion_error, cohesion_dof, a.plateau);
+      a.saturation_interval_largest = pendular::saturation_interval(water, cohesion, cohesion_error, cohesion_dof);
     }
     out.push_back(std::move(a));
   }
   return out;
 }
 
-std::optional<MeasuredCohesion> measured_cohesion(const ExperimentAnalysis& a, const MaterialCard& card) {
+std::optional<MeasuredCohesion> measured_cohesion(const ExperimentAnalysis& a, const MaterialCard& card,
+                                                  SaturatedBy saturated) {
   if (a.cohesion.empty()) return std::nullopt;
+  const bool largest = saturated == SaturatedBy::largest_c;
+  const double saturated_from = largest ? a.saturation_water_content : a.plateau.from_water;
   MeasuredCohesion m;
-  for (const auto& p : a.cohesion) m.mu += p.fit.slope;
-  m.mu /= static_cast<double>(a.cohesion.size());
+  const double lines = static_cast<double>(a.cohesion.size());
+  double mu_variance = 0;
+  std::vector<double> mu_parts, mu_dofs;
+  for (const auto& p : a.cohesion) {
+    m.mu += p.fit.slope / lines;
+    mu_variance += p.fit.slope_error * p.fit.slope_error / (lines * lines);
+    mu_parts.push_back(p.fit.slope_error / lines);
+    mu_dofs.push_back(static_cast<double>(p.fit.points) - 2);
+  }
+  if (std::isfinite(mu_variance) && std::all_of(mu_dofs.begin(), mu_dofs.end(), [](double d) { return d > 0; }))
+    m.mu_error = std::sqrt(mu_variance), m.mu_dof = welch_satterthwaite_dof(mu_parts, mu_dofs);
+  std::vector<double> z;
   for (const auto& c : a.cases) {
-    if (c.bond_removal_fraction != 0.0 || c.water_content <= 0.0 || c.water_content < a.saturation_water_content)
-      continue;
-    m.z += c.z_gap + c.z_contact_tensile + c.z_contact_compressive;
+    if (c.bond_removal_fraction != 0.0 || c.water_content <= 0.0 || c.water_content < saturated_from) continue;
+    z.push_back(c.z_gap + c.z_contact_tensile + c.z_contact_compressive);
+    m.z += z.back();
     m.phi += c.solid_fraction;
     ++m.cases;
   }
   if (m.cases == 0) return std::nullopt;
   m.z /= static_cast<double>(m.cases);
   m.phi /= static_cast<double>(m.cases);
+  if (z.size() >= 2) {
+    double squares = 0;
+    for (double v : z) squares += (v - m.z) * (v - m.z);
+    const double n = static_cast<double>(z.size());
+    m.z_error = std::sqrt(squares / (n - 1) / n), m.z_dof = n - 1;
+  }
   m.s = polydispersity_factor(card.sizes);
   m.kappa = kappa_of(card.liquid);
   m.mean_diameter = card.sizes.volume_mean_diameter();
   m.c_th = theoretical_cohesion(m.mu, m.s, m.kappa, m.phi, m.z, m.mean_diameter);  // Eq. cth
-  m.c_m = a.saturated_cohesion;
+  m.c_m = largest ? a.largest_cohesion : a.saturated_cohesion;
+  m.c_m_error = a.plateau.standard_error, m.c_m_dof = a.plateau.dof;
+  if (largest)
+    for (const auto& p : a.cohesion)
+      if (p.fit.intercept == a.largest_cohesion)
+        m.c_m_error = p.fit.intercept_error, m.c_m_dof = static_cast<double>(p.fit.points) - 2;
+  if (m.mu_dof > 0 && m.z_dof > 0 && m.mu != 0 && m.z != 0) {  // c_th is proportional to mu z
+    const std::vector<double> parts{m.mu_error / m.mu, m.z_error / m.z};
+    m.c_th_error = std::abs(m.c_th) * std::hypot(parts[0], parts[1]);
+    m.c_th_dof = welch_satterthwaite_dof(parts, {m.mu_dof, m.z_dof});
+  }
   return m;
 }
 
-std::optional<MeasuredCohesion> measured_cohesion(const ExperimentAnalysis& a) {
+std::optional<MeasuredCohesion> measured_cohesion(const ExperimentAnalysis& a, SaturatedBy saturated) {
   if (a.cases.empty()) return std::nullopt;
   const store::File h5 = store::File::open(a.cases.front().file);
   const MaterialCard card = load_material_card_text(h5.string_attribute("material_card"),
                                                     a.cases.front().file.string() + " (its material card)");
-  return measured_cohesion(a, card);
+  return measured_cohesion(a, card, saturated);
 }
 
 }  // namespace pendular

@@ -1,6 +1,7 @@
 #pragma once
 // Reads a results directory (the HDF5 store) and reduces each shear case to its shear strength, and
 // each water content of a sweep to its Mohr-Coulomb line.
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -43,12 +44,16 @@ struct CohesionPoint {
 struct ExperimentAnalysis {
   std::string experiment;
   std::vector<CaseStrength> cases;
-  std::vector<CohesionPoint> cohesion;          // when a water content has 2 or more confining stresses
-  double saturated_cohesion = 0;                // c_m: the largest c
-  double saturation_water_content = 0;          // w_m: smallest w with c >= 0.9 c_m, point values
+  std::vector<CohesionPoint> cohesion;  // when a water content has 2 or more confining stresses
+  // c_m: the plateau c saturates at (fits.hpp, saturation_plateau), with its standard error and dof.
+  Plateau plateau;
+  double saturated_cohesion = 0;                // c_m = plateau.value
+  double largest_cohesion = 0;                  // the largest c (c_m's previous reading)
+  double saturation_water_content = 0;          // w_m: smallest w with c >= 0.9 x the largest c, point values
   SaturationEstimate saturation_within_errors;  // w_m from which every c is within 2 standard errors of 0.9 c_m
-  std::optional<SaturationInterval> saturation_interval;  // w_m with 95 % intervals on each c (fits.hpp)
-  std::vector<std::string> skipped;                       // case files that could not be reduced, with the reason
+  std::optional<SaturationInterval> saturation_interval;          // w_m, 95 % intervals on each c, against the plateau
+  std::optional<SaturationInterval> saturation_interval_largest;  // the same against the largest c (previous)
+  std::vector<std::string> skipped;  // case files that could not be reduced, with the reason
 };
 
 // One case file reduced (throws when the run is shorter than <d> and has no steady state).
@@ -110,18 +115,28 @@ const CaseStrength* force_pdf_case(const ExperimentAnalysis& yield_loci, double 
 const CaseStrength* analysed_case(const std::vector<ExperimentAnalysis>& analyses, const AnalysisSpec& spec);
 
 // Eq. cth with the runs' own z, mu and phi (Table II's "Simulations" column, measured): z is the
-// steady wet coordination z^- + z^{c-} + z^{c+} averaged over the saturated cases (w >= w_m), mu the
-// mean Mohr-Coulomb slope, phi the prepared samples' mean solid fraction; s, kappa and <d> (volume
-// mean, as Table II) from the card.
+// steady wet coordination z^- + z^{c-} + z^{c+} averaged over the saturated cases (the plateau's
+// water contents, w >= its w_m), mu the mean Mohr-Coulomb slope, phi the prepared samples' mean
+// solid fraction; s, kappa and <d> (volume mean, as Table II) from the card. Standard errors: mu's
+// from the slopes' own (Welch-Satterthwaite dof), z's from its scatter over the cases (n - 1 dof),
+// c_th's from those two (c_th is proportional to mu z; phi, s, kappa and <d> are the packing's and
+// the card's, not estimates), c_m's the plateau's. NaN and 0 dof where there is none.
 struct MeasuredCohesion {
   double z = 0, mu = 0, phi = 0, s = 0, kappa = 0, mean_diameter = 0;
   double c_th = 0;  // Pa
-  double c_m = 0;   // Pa, the runs' saturated cohesion
+  double c_m = 0;   // Pa, the runs' saturated cohesion (the plateau)
+  double z_error = NAN, z_dof = 0, mu_error = NAN, mu_dof = 0;
+  double c_th_error = NAN, c_th_dof = 0, c_m_error = NAN, c_m_dof = 0;
   std::size_t cases = 0;
 };
-std::optional<MeasuredCohesion> measured_cohesion(const ExperimentAnalysis& yield_loci, const MaterialCard& card);
+// `saturated`: c_m and the saturated cases read by the plateau (the reading), or by the largest c
+// and the point w_m against it (the previous reading, kept beside it).
+enum class SaturatedBy { plateau, largest_c };
+std::optional<MeasuredCohesion> measured_cohesion(const ExperimentAnalysis& yield_loci, const MaterialCard& card,
+                                                  SaturatedBy saturated = SaturatedBy::plateau);
 // The same with the card the runs were made with (the text stored in their first case file).
-std::optional<MeasuredCohesion> measured_cohesion(const ExperimentAnalysis& yield_loci);
+std::optional<MeasuredCohesion> measured_cohesion(const ExperimentAnalysis& yield_loci,
+                                                  SaturatedBy saturated = SaturatedBy::plateau);
 
 // Every experiment directory under `results` that holds case files (samples/ is skipped).
 std::vector<ExperimentAnalysis> analyze_results(const std::filesystem::path& results);

@@ -324,3 +324,97 @@ TEST_CASE("validate's exit status: a failure always, unresolved and not run only
   CHECK(verdicts_exit_status(of({Verdict::pass, Verdict::unresolved}), true) == 1);
   CHECK(verdicts_exit_status(of({Verdict::pass, Verdict::not_run}), true) == 1);
 }
+
+namespace {
+// A stress-strain case file whose series is the given tau over the given shear distance (<d> = 1 mm).
+void crafted_series_case(const std::filesystem::path& dir, double water, const std::vector<double>& distance,
+                         const std::vector<double>& tau) {
+  std::filesystem::create_directories(dir / "stress-strain");
+  const std::string id = "sigma-300Pa_w-" + std::to_string(water);
+  store::File file = store::File::create(dir / "stress-strain" / (id + ".h5"));
+  file.attribute("experiment", std::string("stress-strain"));
+  file.attribute("case", id);
+  file.attribute("confining_stress_Pa", 300.0);
+  file.attribute("water_content", water);
+  file.attribute("redistribution_method", 1.0);
+  file.attribute("bond_removal_fraction", 0.0);
+  file.attribute("mean_diameter_m", 1e-3);
+  file.attribute("sample_solid_fraction", 0.6);
+  for (const char* cost : {"wall_time_s", "grains", "steps", "threads"}) file.attribute(cost, 1.0);
+  store::SeriesColumns series;
+  for (std::size_t k = 0; k < distance.size(); ++k) {
+    for (const auto& column : store::SeriesColumns::columns())
+      for (std::size_t j = 0; j < column.width; ++j) (series.*column.values).push_back(0.0);
+    series.shear_distance.back() = distance[k], series.tau.back() = tau[k], series.sigma.back() = 300.0;
+  }
+  series.write(file.create_group(store::series_group));
+  file.close();
+}
+
+const CheckResult& check_named(const std::vector<CheckResult>& checks, const std::string& id) {
+  for (const auto& c : checks)
+    if (c.id == id) return c;
+  throw std::runtime_error("no check " + id);
+}
+}  // namespace
+
+TEST_CASE("the repository's fig9.no_wet_peak: a noisy flat wet record has no peak, its record maximum saw one",
+          "[validation][checker]") {
+  // tau = 100 Pa with uniform noise of 40 Pa sd (a fixed LCG) at 2,500 records over 5 mm: the largest record lies
+  // near 100 + 40 sqrt(3) = 169 Pa, 1.69 tau_m (the previous reading fails), while the largest of the 49 block
+  // means of 0.1 <d> (50 records, 40 / sqrt(50) = 5.7 Pa of noise each) lies some 2.3 x 5.7 = 13 Pa above 100,
+  // and its interval (about 2 x 5.7 Pa more) below 1.35: a pass.
+  const auto dir = std::filesystem::temp_directory_path() / "pendular-crafted-flat-peak";
+  std::filesystem::remove_all(dir);
+  std::vector<double> d, tau;
+  std::uint64_t state = 37;
+  for (int k = 0; k < 2500; ++k) {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    const double u = static_cast<double>(state >> 11) * 0x1.0p-53;  // [0, 1)
+    d.push_back(5e-3 * k / 2500);
+    tau.push_back(100 + 40 * std::sqrt(12.0) * (u - 0.5));
+  }
+  crafted_series_case(dir, 0.01, d, tau);
+  const auto checks = check_results(dir, root / "validation" / "references.yaml", root / "materials" / "cards",
+                                    load_analysis_manifests(root / "experiments"));
+  const CheckResult& peak = check_named(checks, "fig9.no_wet_peak");
+  CAPTURE(peak.detail, peak.uncertainty);
+  CHECK(peak.measured < 1.2);
+  REQUIRE(peak.high);
+  CHECK(*peak.high < 1.35);
+  CHECK(peak.verdict == Verdict::pass);
+  REQUIRE(peak.previous_verdict);
+  CHECK(peak.previous_measured > 1.6);
+  CHECK(*peak.previous_verdict == Verdict::fail);
+}
+
+TEST_CASE("the repository's fig10.c_m is the plateau, not the largest intercept, and w_m is read against it",
+          "[validation][checker]") {
+  // Three stresses at each of four water contents, the same residuals (e, -2e, e) with e = 0.5, so every
+  // intercept has the same error and the plateau's weights are equal: c = 60, 118, 122, 120 Pa. From the
+  // wettest: 120, 122, 118 reach 0.9 x the wetter mean, 60 does not: c_m = (118 + 122 + 120) / 3 = 120 Pa,
+  // where the largest intercept is 122 (the previous reading). Each c's error sqrt(14) x 0.5 = 1.87 Pa at 1 dof.
+  const auto dir = std::filesystem::temp_directory_path() / "pendular-crafted-loci-plateau";
+  std::filesystem::remove_all(dir);
+  const double residual[] = {0.5, -1.0, 0.5};
+  const std::pair<double, double> points[] = {{2e-4, 60}, {1e-3, 118}, {1e-2, 122}, {2e-2, 120}};
+  for (const auto& [w, c] : points)
+    for (int k = 0; k < 3; ++k) {
+      const double stress = 200.0 + 200.0 * k;
+      crafted_case(dir, "yield-loci", stress, w, 0.5 * stress + c + residual[k]);
+    }
+  const auto checks = check_results(dir, root / "validation" / "references.yaml", root / "materials" / "cards",
+                                    load_analysis_manifests(root / "experiments"));
+  const CheckResult& c_m = check_named(checks, "fig10.c_m");
+  CAPTURE(c_m.detail, c_m.uncertainty);
+  CHECK(c_m.measured == Approx(120));
+  CHECK(c_m.previous_measured == Approx(122));
+  // The mean of three: error 1.87 / sqrt(3) = 1.08 Pa at 3 dof (three fits of 1 dof, equal parts): t = 3.18.
+  REQUIRE(c_m.low);
+  CHECK(*c_m.high - c_m.measured == Approx(3.182 * std::sqrt(14.0) * 0.5 / std::sqrt(3.0)).epsilon(1e-3));
+  CHECK(c_m.verdict == Verdict::pass);
+  const CheckResult& w_m = check_named(checks, "fig10.w_m");
+  CAPTURE(w_m.detail, w_m.uncertainty);
+  CHECK(w_m.measured == Approx(1e-3));  // 118 >= 108; 60 clearly below
+  REQUIRE(w_m.previous_verdict);
+}
