@@ -76,6 +76,7 @@ void draw(const Figure& f) {
   bool first = true;
   for (const auto& c : f.curves) {
     body << (first ? "" : ", \\\n     ") << data_file(c.data) << " every ::1 using " << c.x_column << ":" << c.y_column;
+    if (c.y_error_column > 0) body << ":" << c.y_error_column;
     if (c.label_column > 0) body << ":(stringcolumn(" << c.label_column << "))";
     body << " with " << c.style << " title " << quoted(c.title) << " noenhanced";
     first = false;

@@ -13,6 +13,7 @@ struct Curve {
   std::string title;
   std::string style = "linespoints";  // gnuplot "with" clause: lines, points, linespoints
   int label_column = 0;               // > 0: a text column drawn beside each point (style "labels ...")
+  int y_error_column = 0;             // > 0: the column of each y's error (style "yerrorbars" or "yerrorlines")
 };
 
 struct ReferenceLine {  // a horizontal line for a value the paper states

@@ -13,6 +13,7 @@
 #include "store/experiment_layouts.hpp"
 #include "store/hdf5_file.hpp"
 #include "validation/fabric.hpp"
+#include "validation/fits.hpp"
 #include "validation/force_pdf.hpp"
 
 namespace pendular::report {
@@ -183,16 +184,23 @@ std::vector<PlannedFigure> yield_loci_figures(const FigureInputs& in) {
     std::vector<std::vector<double>> rows;
     for (const auto& c : a->cases)
       if (c.water_content == p.water_content && c.method == p.method)
-        rows.push_back({c.sigma, c.tau.mean, c.tau.standard_deviation});
+        rows.push_back({c.sigma, c.tau.mean, c.tau.standard_deviation, c.tau.standard_error, c.tau.error_dof});
     const fs::path csv = in.dir / ("fig10a_w" + num(p.water_content) + ".csv");
-    plots::write_csv(csv, "sigma_Pa,tau_m_Pa,tau_sd_Pa", rows);
+    // tau_m's standard error over the steady window, corrected for the records' correlation by block
+    // averaging (fits.hpp, block_standard_error), with its dof; the bars are one standard error.
+    plots::write_csv(csv, "sigma_Pa,tau_m_Pa,tau_sd_Pa,tau_m_error_Pa,tau_m_error_dof", rows);
     const fs::path line = in.dir / ("fig10a_w" + num(p.water_content) + "_fit.csv");
     plots::write_csv(
         line, "sigma_Pa,tau_fit_Pa",
         {{0.0, p.fit.intercept}, {rows.back()[0] * 1.1, p.fit.intercept + p.fit.slope * rows.back()[0] * 1.1}});
-    loci.curves.push_back({csv, 1, 2, "w = " + num(p.water_content), "points pointsize 1.5"});
-    loci.curves.push_back(
-        {line, 1, 2, "fit: mu = " + num(p.fit.slope, 3) + ", c = " + num(p.fit.intercept, 3) + " Pa", "lines"});
+    const bool bars = std::all_of(rows.begin(), rows.end(), [](const auto& row) { return std::isfinite(row[3]); });
+    loci.curves.push_back({csv, 1, 2, "w = " + num(p.water_content) + (bars ? "" : " (no error: a single record)"),
+                           bars ? "yerrorbars pointsize 1.5" : "points pointsize 1.5", 0, bars ? 4 : 0});
+    const double dof = static_cast<double>(p.fit.points) - 2;
+    loci.curves.push_back({line, 1, 2,
+                           "fit: mu = " + with_error(p.fit.slope, p.fit.slope_error, dof, 3) +
+                               ", c = " + with_error(p.fit.intercept, p.fit.intercept_error, dof, 3) + " Pa (95 %)",
+                           "lines"});
     loci_data.push_back(csv);
   }
   // The paper's slope, as the dry locus it implies (tau = mu sigma, no cohesion without liquid).
@@ -213,23 +221,57 @@ std::vector<PlannedFigure> yield_loci_figures(const FigureInputs& in) {
   plots::write_csv(csv, "water_content,c_Pa,c_error_Pa,c_load_only_Pa,c_load_only_error_Pa,mu,mu_load_only", rows);
   plots::Figure cw =
       plot_of(in.dir / "fig10b", "Fig. 10(b): Coulomb cohesion against water content", "w", "c (Pa)", true);
+  // Bars: each intercept's standard error; a line through two stresses has none, and gnuplot would
+  // leave out a point whose bar is NaN, so such a curve is drawn without bars and says so.
+  const auto bars = [&](std::size_t column) {
+    return std::all_of(rows.begin(), rows.end(), [&](const auto& row) { return std::isfinite(row[column]); });
+  };
+  const std::string no_bars = " (no bars: lines through two stresses have no error)";
   cw.curves = {
-      {csv, 1, 2, "c(w), sigma at the shear plane (N/S + weight above / S; the checks')", "linespoints pointsize 1.5"},
-      {csv, 1, 4, "c(w), sigma = N/S (the load on top alone)", "linespoints pointsize 1.2 dashtype 3"}};
+      {csv, 1, 2, "c(w), sigma at the shear plane (N/S + weight above / S; the checks')" + (bars(2) ? "" : no_bars),
+       bars(2) ? "yerrorlines pointsize 1.5" : "linespoints pointsize 1.5", 0, bars(2) ? 3 : 0},
+      {csv, 1, 4, "c(w), sigma = N/S (the load on top alone)" + (bars(4) ? "" : no_bars),
+       bars(4) ? "yerrorlines pointsize 1.2 dashtype 3" : "linespoints pointsize 1.2 dashtype 3", 0, bars(4) ? 5 : 0}};
+  std::vector<fs::path> cw_data{csv};
+  {  // c_m as measured: the plateau over its water contents, with its 95 % interval beside it.
+    const Plateau& plateau = a->plateau;
+    double wettest = plateau.from_water;
+    for (const auto& p : a->cohesion) wettest = std::max(wettest, p.water_content);
+    const bool has_error = plateau.dof > 0 && std::isfinite(plateau.standard_error);
+    const double half = has_error ? t_factor_95(plateau.dof) * plateau.standard_error : 0.0;
+    const fs::path plateau_csv = in.dir / "fig10b_plateau.csv";
+    plots::write_csv(plateau_csv, "water_content,c_m_Pa,c_m_low_Pa,c_m_high_Pa",
+                     {{plateau.from_water, plateau.value, plateau.value - half, plateau.value + half},
+                      {wettest, plateau.value, plateau.value - half, plateau.value + half}});
+    cw.curves.push_back(
+        {plateau_csv, 1, 2,
+         "c_m measured, the plateau: " + with_error(plateau.value, plateau.standard_error, plateau.dof, 3) +
+             " Pa (95 %), w >= " + num(plateau.from_water),
+         "lines linewidth 3 linecolor rgb 'dark-green'"});
+    if (has_error)
+      for (const int column : {3, 4})
+        cw.curves.push_back({plateau_csv, 1, column, column == 3 ? "its 95 % interval" : "",
+                             "lines dashtype 3 linewidth 2 linecolor rgb 'dark-green'"});
+    cw_data.push_back(plateau_csv);
+  }
   cw.references = paper_lines(in.checks, {{"fig10.c_m", "c_m"}}, " Pa");
   return {planned(std::move(loci), "Fig. 10(a)",
                   "Steady shear strength against the normal stress at the walls, one line per water content (least "
                   "squares; the paper's slope mu = " +
-                      paper_value(in.checks, "fig10.mu") + ").",
+                      paper_value(in.checks, "fig10.mu") +
+                      "). Bars: tau_m's standard error over the steady state, corrected for the records' correlation "
+                      "by block averaging; the fits' mu and c with their 95 % intervals.",
                   loci_data),
           planned(std::move(cw), "Fig. 10(b)",
                   "Coulomb cohesion c(w); the paper saturates at c_m = " + paper_value(in.checks, "fig10.c_m", " Pa") +
                       " by w_m < " + paper_value(in.checks, "fig10.w_m") +
-                      " (check fig10.w_m). Two readings of sigma: the experiments' N/S + rho g h (at the shear plane, "
+                      " (check fig10.w_m). Bars: one standard error of each intercept; the green line is our c_m, "
+                      "the inverse-variance-weighted plateau of c at and beyond its w_m, with its 95 % interval "
+                      "(check fig10.c_m). Two readings of sigma: the experiments' N/S + rho g h (at the shear plane, "
                       "which the checks use, since Table II judges simulations and experiments by one model) and N/S "
                       "alone (the paper's words for its simulations, a constant load on top); they differ by about mu "
                       "times the weight above the plane over S. Both fits are in fig10b.csv and in `pendular analyze`.",
-                  {csv})};
+                  cw_data)};
 }
 
 // Fig. 11: the compressive and tensile networks of a case's last snapshot in a thin vertical layer

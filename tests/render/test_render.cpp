@@ -211,3 +211,25 @@ TEST_CASE("a figure's names reach gnuplot as text: no shell, no backquote, no pi
   CHECK(pwned == 0);
   std::filesystem::remove_all(base);
 }
+
+TEST_CASE("error bars: a curve's error column reaches gnuplot's using clause and draws", "[render]") {
+  // Fig. 10's points and c(w) carry their standard errors as a third column; gnuplot must be installed.
+  const auto base = std::filesystem::temp_directory_path() / "pendular-error-bars";
+  std::filesystem::remove_all(base);
+  std::filesystem::create_directories(base);
+  const auto csv = base / "points.csv";
+  plots::write_csv(csv, "x,y,y_error", {{1, 2, 0.5}, {2, 3, 0.25}, {3, 3.5, 0.1}});
+  plots::Figure f;
+  f.output = base / "bars";
+  const std::string label("error bars");  // assigned as a string: a literal here trips GCC 12's false -Wrestrict
+  f.title = f.x_label = f.y_label = label;
+  f.curves.push_back({csv, 1, 2, "with bars", "yerrorbars pointsize 1.5", 0, 3});
+  f.curves.push_back({csv, 1, 2, "without", "lines"});
+  REQUIRE_NOTHROW(plots::draw(f));
+  CHECK(std::filesystem::file_size(f.output.string() + ".png") > 1000);
+  std::ifstream script(f.output.string() + ".gp");
+  const std::string text((std::istreambuf_iterator<char>(script)), std::istreambuf_iterator<char>());
+  CHECK(text.find("using 1:2:3 with yerrorbars") != std::string::npos);
+  CHECK(text.find("using 1:2 with lines") != std::string::npos);  // no error column: two columns, as before
+  std::filesystem::remove_all(base);
+}
