@@ -135,9 +135,9 @@ BlockPeak largest_block_mean(const std::vector<double>& distance, const std::vec
   BlockPeak out;
   std::vector<double> steady_blocks, steady_records;
   std::size_t records = 0;
-  double start = distance.front();
   std::size_t k = 0;
-  while (k < value.size()) {
+  for (std::size_t block = 0; k < value.size(); ++block) {
+    const double start = distance.front() + static_cast<double>(block) * length;  // not summed: no drift
     double sum = 0;
     std::size_t n = 0;
     for (; k < value.size() && distance[k] < start + length; ++k) sum += value[k], ++n;
@@ -147,9 +147,8 @@ BlockPeak largest_block_mean(const std::vector<double>& distance, const std::vec
       if (out.blocks == 0 || mean > out.peak) out.peak = mean, out.at = start;
       ++out.blocks;
       records += n;
-      if (start >= steady_start) steady_blocks.push_back(mean);
+      if (start >= steady_start - 1e-9 * length) steady_blocks.push_back(mean);  // a start at it, to rounding
     }
-    start += length;
   }
   if (out.blocks == 0) throw std::invalid_argument("largest_block_mean: the record is shorter than one block");
   for (std::size_t j = 0; j < value.size(); ++j)
@@ -163,8 +162,16 @@ BlockPeak largest_block_mean(const std::vector<double>& distance, const std::vec
   if (steady_blocks.size() >= 2) {
     out.block_noise = mean_and_sd(steady_blocks).second;
     out.noise_dof = static_cast<double>(steady_blocks.size()) - 1;
-    out.ratio_error = std::abs(out.ratio) * std::hypot(out.block_noise / out.peak, steady.standard_error / steady.mean);
+  } else if (std::isfinite(steady.standard_error) && steady.dof > 0) {
+    // Too short a steady state for two blocks: a block of m records scatters by the steady mean's
+    // correlated error scaled from its n records to m, sqrt(n / m) x its standard error.
+    out.block_noise =
+        steady.standard_error * std::sqrt(static_cast<double>(steady_records.size()) /
+                                          static_cast<double>(std::max<std::size_t>(out.records_per_block, 1)));
+    out.noise_dof = steady.dof;
   }
+  if (std::isfinite(out.block_noise))
+    out.ratio_error = std::abs(out.ratio) * std::hypot(out.block_noise / out.peak, steady.standard_error / steady.mean);
   return out;
 }
 

@@ -51,8 +51,9 @@ std::vector<double> moving_mean_over_distance(const std::vector<double>& distanc
 // last block, which may run past the end of the record, is left out), against the steady state's
 // mean: a peak read without chasing the noise of single records. `block_noise`: the standard
 // deviation of the block means that start at or after `steady_start` (what one block mean scatters
-// by in the steady state), with `noise_dof` = those blocks - 1; `ratio_error` combines it with the
-// steady mean's block-averaged standard error.
+// by in the steady state), with `noise_dof` = those blocks - 1, or, where the steady state holds
+// fewer than two blocks, its mean's block-averaged standard error scaled to a block's records
+// (sqrt(n / m) of it, at its dof); `ratio_error` combines it with the steady mean's error.
 struct BlockPeak {
   double peak = 0, at = 0;  // the largest block mean and its block's start
   double steady_mean = 0, ratio = 0;

@@ -237,6 +237,13 @@ TEST_CASE("a peak read from block means: a noisy flat record has none, a real on
   CHECK(found.at >= 0.3);
   CHECK(found.at <= 0.6);
   CHECK(found.ratio - t_factor_95(found.noise_dof) * found.ratio_error > 1.35);
+  // A record of 1.2 <d> holds one whole steady block (1.0 to 1.1; the last one runs to the end): its noise is
+  // scaled from the 100 steady records' own error, 15 / sqrt(100) x sqrt(100 / 50) = 15 / sqrt(50) Pa.
+  const std::vector<double> short_d(d.begin(), d.begin() + 600), short_tau(flat.begin(), flat.begin() + 600);
+  const BlockPeak short_run = largest_block_mean(short_d, short_tau, 0.1, 1.0);
+  CHECK(short_run.steady_blocks == 1);
+  CHECK(short_run.block_noise == Approx(15 / std::sqrt(50.0)).epsilon(0.35));
+  CHECK(short_run.noise_dof > 0);
 }
 
 TEST_CASE("moving mean over a window of shear distance, whatever the recording interval", "[validation][fits]") {
