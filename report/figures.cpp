@@ -165,9 +165,25 @@ std::vector<PlannedFigure> stress_strain_figure(const FigureInputs& in) {
                        paper_lines(in.checks, {{"fig9.common_rise", "end of the initial rise"}}, " Pa"))};
 }
 
+// A check's measured value with its 95 % interval as the checks judged it, for a caption.
+std::string judged_value(const std::vector<CheckResult>& checks, const std::string& id) {
+  for (const auto& c : checks)
+    if (c.id == id && c.verdict != Verdict::not_run)
+      return num(c.measured, 3) +
+             (c.low && c.high ? " (95 %: " + num(*c.low, 3) + " to " + num(*c.high, 3) + ")"
+                              : std::string(" (no error)")) +
+             ", " + verdict_name(c.verdict);
+  return "not measured";
+}
+
 std::vector<PlannedFigure> half_bonds_figure(const FigureInputs& in) {
+  // The records carry no error of their own; the shares the checks read from them do (block averaging).
   return {shear_curves(in, "half-bonds", "Fig. 17", "fig17",
-                       "tau against delta_l / <d>: dry, wet, and wet with half the bonds removed (method 2).", {})};
+                       "tau against delta_l / <d>: dry, wet, and wet with half the bonds removed (method 2). The "
+                       "half-bonds sample's early share of the full cohesion: " +
+                           judged_value(in.checks, "fig17.initial_half") +
+                           "; its rise to the steady share: " + judged_value(in.checks, "fig17.recovers") + ".",
+                       {})};
 }
 
 // Fig. 10: yield loci (a) and c(w) (b).
