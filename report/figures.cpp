@@ -215,7 +215,8 @@ std::vector<PlannedFigure> yield_loci_figures(const FigureInputs& in) {
     const double dof = static_cast<double>(p.fit.points) - 2;
     loci.curves.push_back({line, 1, 2,
                            "fit: mu = " + with_error(p.fit.slope, p.fit.slope_error, dof, 3) +
-                               ", c = " + with_error(p.fit.intercept, p.fit.intercept_error, dof, 3) + " Pa (95 %)",
+                               ", c = " + with_error(p.fit.intercept, p.fit.intercept_error, dof, 3) + " Pa" +
+                               (dof > 0 ? " (95 %)" : ""),
                            "lines"});
     loci_data.push_back(csv);
   }
@@ -242,11 +243,11 @@ std::vector<PlannedFigure> yield_loci_figures(const FigureInputs& in) {
   const auto bars = [&](std::size_t column) {
     return std::all_of(rows.begin(), rows.end(), [&](const auto& row) { return std::isfinite(row[column]); });
   };
-  const std::string no_bars = " (no bars: lines through two stresses have no error)";
+  const std::string no_bars = ", no bars (2 stresses)";
   cw.curves = {
-      {csv, 1, 2, "c(w), sigma at the shear plane (N/S + weight above / S; the checks')" + (bars(2) ? "" : no_bars),
+      {csv, 1, 2, "c(w), sigma at the shear plane (the checks')" + (bars(2) ? "" : no_bars),
        bars(2) ? "yerrorlines pointsize 1.5" : "linespoints pointsize 1.5", 0, bars(2) ? 3 : 0},
-      {csv, 1, 4, "c(w), sigma = N/S (the load on top alone)" + (bars(4) ? "" : no_bars),
+      {csv, 1, 4, "c(w), sigma = N/S (the load on top)" + (bars(4) ? "" : no_bars),
        bars(4) ? "yerrorlines pointsize 1.2 dashtype 3" : "linespoints pointsize 1.2 dashtype 3", 0, bars(4) ? 5 : 0}};
   std::vector<fs::path> cw_data{csv};
   {  // c_m as measured: the plateau over its water contents, with its 95 % interval beside it.
@@ -261,9 +262,9 @@ std::vector<PlannedFigure> yield_loci_figures(const FigureInputs& in) {
                       {wettest, plateau.value, plateau.value - half, plateau.value + half}});
     cw.curves.push_back(
         {plateau_csv, 1, 2,
-         "c_m measured, the plateau: " + with_error(plateau.value, plateau.standard_error, plateau.dof, 3) +
-             " Pa (95 %), w >= " + num(plateau.from_water),
-         "lines linewidth 3 linecolor rgb 'dark-green'"});
+         "c_m, the plateau (w >= " + num(plateau.from_water) + "): " +
+             with_error(plateau.value, plateau.standard_error, plateau.dof, 3) + " Pa" + (has_error ? " (95 %)" : ""),
+         "linespoints pointtype 7 linewidth 3 linecolor rgb 'dark-green'"});  // one water content: a point
     if (has_error)
       for (const int column : {3, 4})
         cw.curves.push_back({plateau_csv, 1, column, column == 3 ? "its 95 % interval" : "",
@@ -271,6 +272,7 @@ std::vector<PlannedFigure> yield_loci_figures(const FigureInputs& in) {
     cw_data.push_back(plateau_csv);
   }
   cw.references = paper_lines(in.checks, {{"fig10.c_m", "c_m"}}, " Pa");
+  cw.extra = "set key bottom right box opaque";  // c rises with w: the top left holds the saturated points
   return {planned(std::move(loci), "Fig. 10(a)",
                   "Steady shear strength against the normal stress at the walls, one line per water content (least "
                   "squares; the paper's slope mu = " +
