@@ -200,11 +200,13 @@ std::vector<PlannedFigure> yield_loci_figures(const FigureInputs& in) {
     std::vector<std::vector<double>> rows;
     for (const auto& c : a->cases)
       if (c.water_content == p.water_content && c.method == p.method)
-        rows.push_back({c.sigma, c.tau.mean, c.tau.standard_deviation, c.tau.standard_error, c.tau.error_dof});
+        rows.push_back({c.sigma, c.tau.mean, c.tau.standard_deviation, c.tau.standard_error, c.tau.error_dof,
+                        c.tau.error_converged ? 1.0 : 0.0});
     const fs::path csv = in.dir / ("fig10a_w" + num(p.water_content) + ".csv");
     // tau_m's standard error over the steady window, corrected for the records' correlation by block
-    // averaging (fits.hpp, block_standard_error), with its dof; the bars are one standard error.
-    plots::write_csv(csv, "sigma_Pa,tau_m_Pa,tau_sd_Pa,tau_m_error_Pa,tau_m_error_dof", rows);
+    // averaging (fits.hpp, block_standard_error), with its dof and whether the blocks outgrew the
+    // correlation (0: too few records, a lower bound); the bars are one standard error.
+    plots::write_csv(csv, "sigma_Pa,tau_m_Pa,tau_sd_Pa,tau_m_error_Pa,tau_m_error_dof,tau_m_error_converged", rows);
     const fs::path line = in.dir / ("fig10a_w" + num(p.water_content) + "_fit.csv");
     plots::write_csv(
         line, "sigma_Pa,tau_fit_Pa",

@@ -227,13 +227,20 @@ Share share_of(double h, double f, double d, const double (&errors)[3], const do
           {dofs[0], dofs[1], dofs[2]}};
 }
 
-// Fig. 17's early share with its error (each window mean's block-averaged standard error).
-Share early_share_with_error(const DryWet& p) {
+// Fig. 17's early share with its error (each window mean's block-averaged standard error);
+// `converged` false where a window held too few records for the blocks to outgrow the correlation.
+Share early_share_with_error(const DryWet& p, bool* converged = nullptr) {
   const double from = 0.05 * p.dry->mean_diameter, to = 0.3 * p.dry->mean_diameter;
   const BlockError h = window_error(*p.half, from, to), f = window_error(*p.wet, from, to),
                    d = window_error(*p.dry, from, to);
+  if (converged) *converged = h.converged && f.converged && d.converged;
   return share_of(h.mean, f.mean, d.mean, {h.standard_error, f.standard_error, d.standard_error},
                   {h.dof, f.dof, d.dof});
+}
+
+// Said after an error whose block averaging did not converge.
+std::string lower_bound_note(bool converged) {
+  return converged ? "" : " (too few records for the blocks to outgrow their correlation: a lower bound)";
 }
 
 // Sets `m`'s interval from a sum of independent error parts (Welch-Satterthwaite dof over them).
@@ -617,9 +624,11 @@ const std::map<std::string, Measure>& measures() {
              {},
              {},
              "tau over 0.05-0.3 <d>: dry " + format(dry) + ", half " + format(half) + ", full " + format(full) + " Pa"};
-         const Share early = early_share_with_error(p);
-         set_interval_from_parts(m, early.parts, early.dofs,
-                                 "the share, from the three window means' block-averaged errors");
+         bool converged = true;
+         const Share early = early_share_with_error(p, &converged);
+         set_interval_from_parts(
+             m, early.parts, early.dofs,
+             "the share, from the three window means' block-averaged errors" + lower_bound_note(converged));
          return m;
        }},
       {"half-bonds.cohesion_recovers",
@@ -631,7 +640,9 @@ const std::map<std::string, Measure>& measures() {
          const DryWet p = dry_and_wet(*a);
          if (!p.dry || !p.wet || !p.half) return std::nullopt;
          const double initial = early_share(p);
-         const Share early = early_share_with_error(p);
+         bool converged = true;
+         const Share early = early_share_with_error(p, &converged);
+         for (const CaseStrength* c : {p.half, p.wet, p.dry}) converged = converged && c->tau.error_converged;
          const Share steady =
              share_of(p.half->tau.mean, p.wet->tau.mean, p.dry->tau.mean,
                       {p.half->tau.standard_error, p.wet->tau.standard_error, p.dry->tau.standard_error},
@@ -646,7 +657,8 @@ const std::map<std::string, Measure>& measures() {
          dofs.insert(dofs.end(), early.dofs.begin(), early.dofs.end());
          set_interval_from_parts(m, parts, dofs,
                                  "the difference of shares, from the six means' block-averaged errors (the early "
-                                 "window's include its rise: an upper bound)");
+                                 "window's include its rise, which widens them)" +
+                                     lower_bound_note(converged));
          return m;
        }},
       {"yield-loci.c_th_measured_over_c_m",

@@ -61,6 +61,7 @@ SteadyState steady_state(const std::vector<double>& distance, const std::vector<
     const BlockError error = block_standard_error(steady);
     out.standard_error = error.standard_error;
     out.error_dof = error.dof;
+    out.error_converged = error.converged;
   }
   return out;
 }

@@ -20,8 +20,10 @@ struct SteadyState {
   double peak = 0;                          // largest value over the whole run
   std::size_t samples = 0;
   // The mean's standard error corrected for the records' correlation (block_standard_error), with
-  // its degrees of freedom (blocks - 1); NaN and 0 for fewer than two records.
+  // its degrees of freedom (blocks - 1); NaN and 0 for fewer than two records. Not converged: too
+  // few records for the blocks to outgrow the correlation, a lower bound.
   double standard_error = std::numeric_limits<double>::quiet_NaN(), error_dof = 0;
+  bool error_converged = false;
 };
 
 // The standard error of the mean of a correlated series by block averaging (Flyvbjerg & Petersen,
