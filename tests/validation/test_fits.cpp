@@ -40,6 +40,10 @@ TEST_CASE("steady state and saturation water content", "[validation][fits]") {
   CHECK(s.mean == Approx(100.0));
   CHECK(s.standard_deviation == Approx(10.0));
   CHECK(s.peak == 110.0);
+  // Three steady records: no level of blocks beyond the first, sd / sqrt(3) at 2 dof, not converged.
+  CHECK(s.standard_error == Approx(10.0 / std::sqrt(3.0)));
+  CHECK(s.error_dof == 2);
+  CHECK_FALSE(s.error_converged);
   // c(w) = 20, 80, 115, 120, 118: c_m = 120, 90 % of it (108) is first reached at w = 0.001.
   CHECK(saturation_water_content({0.0002, 0.0005, 0.001, 0.01, 0.02}, {20, 80, 115, 120, 118}) == 0.001);
   // With errors, by hand: c_m = 102.7 +- 4 at w = 0.01, threshold 0.9 c_m = 92.43; at w = 0.001,
