@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "cli/commands.hpp"
+#include "config/config.hpp"
 #include "render/plots.hpp"
 #include "store/experiment_layouts.hpp"
 #include "validation/fits.hpp"
@@ -44,9 +45,10 @@ std::size_t analyze_studies(const std::filesystem::path& results) {
       fmt::print("| {} | {}{} | {:.1f} | {:.1f} / {:.1f} | {:.1f} | {:.3f} | {:+.1f} % | {:+.1f} % |\n", p.knob,
                  p.value, p.reference ? " (reference)" : "", p.cost_seconds, p.tau_dry, p.tau_wet, p.cohesion,
                  p.friction, 100 * p.cohesion_change, 100 * p.tau_change);
-      csv += fmt::format("\"{}\",\"{}\",{},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g}\n", p.knob,
-                         p.value, p.scene, p.reference, p.cost_seconds, p.tau_dry, p.tau_wet, p.cohesion, p.friction,
-                         p.cohesion_change, p.tau_change, p.friction_change);
+      csv += fmt::format("{},{},{},{},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g}\n",
+                         config::csv_field(p.knob), config::csv_field(p.value), config::csv_field(p.scene), p.reference,
+                         p.cost_seconds, p.tau_dry, p.tau_wet, p.cohesion, p.friction, p.cohesion_change, p.tau_change,
+                         p.friction_change);
     }
     for (const auto& why : study->skipped) fmt::print("- not reduced: {}\n", why);
     fmt::print("\n");

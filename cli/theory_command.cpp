@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "cli/commands.hpp"
+#include "config/config.hpp"
 #include "validation/cohesion_model.hpp"
 #include "validation/results_analysis.hpp"
 
@@ -40,19 +41,21 @@ int run_theory(const TheoryOptions& o) {
   if (o.format == "csv") {
     fmt::print("material,d_mean_number_mm,d_mean_volume_mm,s,z,phi,mu,kappa_N_per_m,c_th_Pa,paper_s,paper_c_th_Pa\n");
     for (const auto& r : rows)
-      fmt::print("{},{:.4f},{:.4f},{:.4f},{:g},{:g},{:g},{:.4f},{:.1f},{:g},{:g}\n", r.material, r.d_mean_number * 1e3,
-                 r.d_mean_volume * 1e3, r.s, r.z, r.phi, r.mu, r.kappa, r.c_th, r.paper_s, r.paper_c_th);
+      fmt::print("{},{:.4f},{:.4f},{:.4f},{:g},{:g},{:g},{:.4f},{:.1f},{:g},{:g}\n", config::csv_field(r.material),
+                 r.d_mean_number * 1e3, r.d_mean_volume * 1e3, r.s, r.z, r.phi, r.mu, r.kappa, r.c_th, r.paper_s,
+                 r.paper_c_th);
   } else if (o.format == "json") {
     fmt::print("[");
     for (std::size_t k = 0; k < rows.size(); ++k) {
       const auto& r = rows[k];
       fmt::print(
-          "{}{{\"material\": \"{}\", \"d_mean_number_mm\": {:.6g}, \"d_mean_volume_mm\": {:.6g}, \"s\": {:.6g}, "
-          "\"z\": {:g}, \"phi\": {:g}, \"mu\": {:g}, \"kappa_N_per_m\": {:.6g}, \"mean_used\": \"{}\", "
+          "{}{{\"material\": {}, \"d_mean_number_mm\": {:.6g}, \"d_mean_volume_mm\": {:.6g}, \"s\": {:.6g}, "
+          "\"z\": {:g}, \"phi\": {:g}, \"mu\": {:g}, \"kappa_N_per_m\": {:.6g}, \"mean_used\": {}, "
           "\"c_th_Pa\": {:.6g}, \"c_th_number_mean_Pa\": {:.6g}, \"c_th_volume_mean_Pa\": {:.6g}, "
           "\"paper_s\": {:g}, \"paper_c_th_Pa\": {:g}, \"paper_c_m_Pa\": {:g}}}",
-          k ? ", " : "", r.material, r.d_mean_number * 1e3, r.d_mean_volume * 1e3, r.s, r.z, r.phi, r.mu, r.kappa,
-          r.mean_used, r.c_th, r.c_th_number, r.c_th_volume, r.paper_s, r.paper_c_th, r.paper_c_m);
+          k ? ", " : "", config::json_string(r.material), r.d_mean_number * 1e3, r.d_mean_volume * 1e3, r.s, r.z, r.phi,
+          r.mu, r.kappa, config::json_string(r.mean_used), r.c_th, r.c_th_number, r.c_th_volume, r.paper_s,
+          r.paper_c_th, r.paper_c_m);
     }
     fmt::print("]\n");
   } else {
@@ -80,8 +83,9 @@ int run_theory(const TheoryOptions& o) {
       return 1;
     }
     if (o.format == "csv")
-      fmt::print("simulation (measured in {}),,{:.4f},{:.4f},{:.3f},{:.4f},{:.4f},{:.4f},{:.1f},,\n", o.results,
-                 m->mean_diameter * 1e3, m->s, m->z, m->phi, m->mu, m->kappa, m->c_th);
+      fmt::print("{},,{:.4f},{:.4f},{:.3f},{:.4f},{:.4f},{:.4f},{:.1f},,\n",
+                 config::csv_field("simulation (measured in " + o.results + ")"), m->mean_diameter * 1e3, m->s, m->z,
+                 m->phi, m->mu, m->kappa, m->c_th);
     else
       fmt::print(
           "\nMeasured in {} ({} saturated yield-loci cases): z = {:.3f}, phi = {:.4f}, mu = {:.4f}, s = {:.3f}, "

@@ -61,6 +61,12 @@ std::string read_input(const std::filesystem::path& file);
 // '-', '_' or '.', not starting with '.' (so never "..", a path, a hidden file or a shell word).
 bool is_plain_name(std::string_view name);
 
+// Text as one CSV field (RFC 4180): quoted, with quotes doubled, when it holds a comma, a quote or a
+// line break; as it is otherwise. A card named `beads, wet` stays one column.
+std::string csv_field(std::string_view text);
+// Text as a JSON string, quotes included: quote, backslash and control characters escaped.
+std::string json_string(std::string_view text);
+
 // One mapping of a YAML document. Reads keys by name, remembers which were read, and on finish()
 // rejects any other key. Paths such as "grains.size_distribution" appear in messages.
 class Section {

@@ -54,4 +54,16 @@ refuse --elevation render "$out/r1/tiny-shear/sigma-300Pa_w-0.02.h5" --elevation
 refuse --seed bench --seed -1 --steps 1
 refuse --water-content bench --wet --water-content -0.0
 refuse --grain-steps-per-second plan "$source_dir/tests/lab/tiny-shear.yaml" --grain-steps-per-second 1e-300
-echo "hostile names: commands in names stay names, a case's file name is the only name read, bad numbers refused"
+
+# Output that parses: a card named with a comma and quotes stays one CSV field and one JSON string.
+sed 's/^name: .*/name: "beads, wet \\"A\\""/' "$source_dir/materials/cards/gb3.yaml" > "$out/odd-card.yaml"
+"$program" theory "$out/odd-card.yaml" --format csv > "$out/theory.csv" || fail "theory --format csv exited $?"
+/usr/bin/python3 -c 'import csv, sys
+rows = list(csv.reader(open(sys.argv[1])))
+assert len(rows) == 2 and len(rows[1]) == len(rows[0]) and rows[1][0] == "beads, wet \"A\"", rows' "$out/theory.csv" \
+  || fail "theory's CSV does not parse: $(cat "$out/theory.csv")"
+"$program" theory "$out/odd-card.yaml" --format json > "$out/theory.json" || fail "theory --format json exited $?"
+/usr/bin/python3 -c 'import json, sys
+assert json.load(open(sys.argv[1]))[0]["material"] == "beads, wet \"A\""' "$out/theory.json" \
+  || fail "theory's JSON does not parse: $(cat "$out/theory.json")"
+echo "hostile names: commands in names stay names, a case's file name is the only name read, bad numbers refused, output parses"
