@@ -67,6 +67,47 @@ double lid_height_of(const Simulation& sim) { return sim.walls()[lid_wall].plane
 
 }  // namespace
 
+std::size_t sample_grain_count(const PreparationSpec& spec) {
+  if (spec.grains > 0) return spec.grains;
+  const ShearCellGeometry& g = spec.geometry;
+  return static_cast<std::size_t>(
+      std::llround(spec.target_solid_fraction * g.area() * (g.lower_height + g.upper_sample_height) /
+                   spec.material.sizes.mean_grain_volume()));
+}
+
+PlacedGrains place_grains(const PreparationSpec& spec) {
+  const ShearCellGeometry& g = spec.geometry;
+  const std::size_t grains = sample_grain_count(spec);
+  const auto diameters = draw_diameters(spec.material.sizes, grains, spec.seed);
+  std::vector<double> radii(diameters.size());
+  std::transform(diameters.begin(), diameters.end(), radii.begin(), [](double d) { return 0.5 * d; });
+  PlacedGrains out;
+  std::vector<Vec3> centers;
+  PlacementRegion region;
+  region.cylinder_radius = 0.5 * g.diameter;
+  if (spec.placement != PlacementMethod::lattice) {
+    // Loosely, in the cylinder above the floor, tall enough to hold the grains at placement_solid_fraction.
+    const double placed = static_cast<double>(grains) * spec.material.sizes.mean_grain_volume();
+    out.top = placed / (spec.placement_solid_fraction * g.area());
+    region.box = {Vec3(-0.5 * g.diameter, -0.5 * g.diameter, 0.0), Vec3(0.5 * g.diameter, 0.5 * g.diameter, out.top)};
+    try {
+      centers = place_without_overlap(radii, region, spec.seed + 1);
+    } catch (const NoFreeSpot&) {
+      if (spec.placement == PlacementMethod::random) throw;
+    }
+  }
+  if (centers.empty() && grains > 0) {  // asked for, or the random fill stopped short of its density
+    region.box = {Vec3(-0.5 * g.diameter, -0.5 * g.diameter, 0.0), Vec3(0.5 * g.diameter, 0.5 * g.diameter, 0.0)};
+    centers = place_on_lattice(radii, region, spec.seed + 1);
+    out.used = PlacementMethod::lattice;
+    out.top = 0.0;
+    for (std::size_t i = 0; i < grains; ++i) out.top = std::max(out.top, centers[i].z() + radii[i]);
+  }
+  out.particles.reserve(grains);
+  for (std::size_t i = 0; i < grains; ++i) out.particles.add(centers[i], radii[i], spec.material.density);
+  return out;
+}
+
 PreparedSample prepare_sample(const PreparationSpec& spec, const PhaseProgress& progress) {
   PreparationHooks hooks;
   hooks.progress = progress;
@@ -123,25 +164,9 @@ PreparedSample prepare_sample(const PreparationSpec& spec, const PreparationHook
         grain_mass = deposit->particles().total_mass();
         lid_mass = spec.lid_mass > 0 ? spec.lid_mass : 0.1 * grain_mass;
       } else {
-        const std::size_t grains =
-            spec.grains > 0 ? spec.grains
-                            : static_cast<std::size_t>(std::llround(spec.target_solid_fraction * area *
-                                                                    (g.lower_height + g.upper_sample_height) /
-                                                                    spec.material.sizes.mean_grain_volume()));
-        // 1. Random placement without overlap, loosely, in the cylinder above the floor.
-        const auto diameters = draw_diameters(spec.material.sizes, grains, spec.seed);
-        std::vector<double> radii(diameters.size());
-        std::transform(diameters.begin(), diameters.end(), radii.begin(), [](double d) { return 0.5 * d; });
-        const double placed = static_cast<double>(grains) * spec.material.sizes.mean_grain_volume();
-        const double height = placed / (spec.placement_solid_fraction * area);
-        PlacementRegion region;
-        region.box = {Vec3(-0.5 * g.diameter, -0.5 * g.diameter, 0.0),
-                      Vec3(0.5 * g.diameter, 0.5 * g.diameter, height)};
-        region.cylinder_radius = 0.5 * g.diameter;
-        const auto centers = place_without_overlap(radii, region, spec.seed + 1);
-        Particles particles;
-        particles.reserve(grains);
-        for (std::size_t i = 0; i < grains; ++i) particles.add(centers[i], radii[i], spec.material.density);
+        // 1. Placement without overlap above the floor, at random or on the lattice (place_grains).
+        PlacedGrains placed = place_grains(spec);
+        Particles particles = std::move(placed.particles);
         sort_spatially(particles, spatial_sort_cell(particles));  // neighbors in space near in memory
         grain_mass = particles.total_mass();
         lid_mass = spec.lid_mass > 0 ? spec.lid_mass : 0.1 * grain_mass;
@@ -149,7 +174,7 @@ PreparedSample prepare_sample(const PreparationSpec& spec, const PreparationHook
         // The loose placement can stand higher than the rings (the paper's cell: 43 mm of grains at
         // 0.35 against 40 mm of rings), so while the grains fall the upper ring and the lid reach the
         // placement's top (placed spheres lie inside it).
-        const double deposition_top = std::max(g.lower_height + g.upper_ring_height, height);
+        const double deposition_top = std::max(g.lower_height + g.upper_ring_height, placed.top);
         deposit.emplace(std::move(particles), InteractionTable::uniform(law),
                         cell_walls(spec, deposition_top, lid_mass, 0.0, deposition_top), settings);
         deposit->walls()[lid_wall].drive = WallDrive::fixed;

@@ -30,6 +30,10 @@ struct GrainMaterial {
   LiquidProperties liquid;
 };
 
+// Step 1's placement (docs/physics.md, "Sample preparation"). automatic: at random where every grain
+// finds a free spot at placement_solid_fraction, else on the lattice.
+enum class PlacementMethod { automatic, random, lattice };
+
 struct PreparationSpec {
   ShearCellGeometry geometry;
   GrainMaterial material;
@@ -40,8 +44,9 @@ struct PreparationSpec {
   double skin_fraction = 0.05;  // Verlet skin over the number-mean diameter
   std::uint64_t seed = 1;
   std::size_t grains = 0;  // 0: as many as fill the sample height at the target solid fraction
-  double placement_solid_fraction = 0.35;
-  double deposition_drag = 50;  // 1/s, see SimulationSettings::background_damping
+  PlacementMethod placement = PlacementMethod::automatic;
+  double placement_solid_fraction = 0.35;  // of the random placement's region
+  double deposition_drag = 50;             // 1/s, see SimulationSettings::background_damping
   SettleSettings deposition{1e-4, 2.0, 1e-3};
   double max_consolidation_time = 0.5;  // s
   // The lid lands on the highest grains with the whole load: for soft contacts (k_n = 500 N/m at
@@ -65,6 +70,16 @@ struct PreparedSample {
   AttributionReport attribution;                       // at the attribution step, before consolidation
   double deposition_time = 0, consolidation_time = 0;  // s simulated
 };
+
+// Step 1 on its own: the grains above the floor before they fall, in the order drawn.
+struct PlacedGrains {
+  Particles particles;
+  PlacementMethod used = PlacementMethod::random;  // random or lattice
+  double top = 0;                                  // m, what the grains fill up to: the deposition's walls reach it
+};
+// Throws NoFreeSpot (engine/scenes/placement.hpp) when spec.placement is random and a grain finds no spot.
+PlacedGrains place_grains(const PreparationSpec& spec);
+std::size_t sample_grain_count(const PreparationSpec& spec);  // spec.grains, or those that fill the sample
 
 using PhaseProgress = std::function<void(const char* phase, double simulated_time, double measure)>;
 
