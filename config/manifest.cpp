@@ -9,6 +9,7 @@
 
 #include "config/config.hpp"
 #include "engine/contact/model.hpp"
+#include "engine/scenes/placement.hpp"
 
 namespace pendular {
 
@@ -358,6 +359,17 @@ Manifest load_resolved(YAML::Node root, const std::filesystem::path& file, const
                       "must lie in (0, 1] (Verlet skin over the number-mean diameter)");
   prep.lid_mass = preparation.number_or("lid_mass", 0.0);
   preparation.require(prep.lid_mass >= 0.0, "lid_mass", "must be >= 0 kg (0: the grains' mass)");
+  const std::string placement = preparation.choice_or("placement", {"auto", "random", "lattice"}, "auto");
+  prep.placement = placement == "random"    ? PlacementMethod::random
+                   : placement == "lattice" ? PlacementMethod::lattice
+                                            : PlacementMethod::automatic;
+  if (preparation.has("placement_solid_fraction")) {
+    preparation.require(prep.placement != PlacementMethod::lattice, "placement_solid_fraction",
+                        "sets the random placement's density (placement: auto or random); the lattice has its own");
+    prep.placement_solid_fraction = preparation.number("placement_solid_fraction");
+    preparation.require(prep.placement_solid_fraction > 0.0 && prep.placement_solid_fraction <= 0.5,
+                        "placement_solid_fraction", "must lie in (0, 0.5] (a random fill of spheres jams below 0.5)");
+  }
   {
     const double estimated = estimated_grains(m);
     if (!(estimated <= most_grains))
@@ -371,6 +383,19 @@ Manifest load_resolved(YAML::Node root, const std::filesystem::path& file, const
                        "the preparation may take up to " + format_number(steps) +
                            " steps ((deposition's 2 s + max_consolidation_time) / time_step), more than the limit " +
                            format_number(most_steps));
+  }
+  if (prep.placement == PlacementMethod::random) {
+    // The one placement that can fail, and only by trying it (milliseconds): tried here, before any work.
+    try {
+      place_grains(prep);
+    } catch (const NoFreeSpot& stopped) {
+      const char* key = preparation.has("placement_solid_fraction") ? "placement_solid_fraction" : "placement";
+      preparation.fail(key, "a random placement at a solid fraction of " +
+                                format_number(prep.placement_solid_fraction) + " places " +
+                                std::to_string(stopped.placed) + " of the " + std::to_string(sample_grain_count(prep)) +
+                                " grains in this cell, then finds no free spot; lower "
+                                "placement_solid_fraction or set placement: auto or lattice");
+    }
   }
   preparation.finish();
 

@@ -40,6 +40,11 @@ std::string sample_identity(const Manifest& m, double water_content) {
      << p.skin_fraction;
   for_each_contact_value(p.material.grain_law,
                          [&](std::string_view key, double value) { id << "|" << key << "=" << value; });
+  // The placement's keys only where they differ from their defaults: samples made before them keep their identity.
+  if (p.placement != PreparationSpec{}.placement)
+    id << "|placement=" << (p.placement == PlacementMethod::random ? "random" : "lattice");
+  if (p.placement_solid_fraction != PreparationSpec{}.placement_solid_fraction)
+    id << "|placement_solid_fraction=" << p.placement_solid_fraction;
   return id.str();
 }
 
