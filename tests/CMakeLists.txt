@@ -32,6 +32,7 @@ add_executable(lab_tests
   materials/test_cards.cpp
   experiments/test_manifest.cpp
   experiments/test_tiny_cell.cpp
+  experiments/test_preparation.cpp
   experiments/test_store_integrity.cpp
   experiments/test_kinds.cpp
   experiments/test_job_slots.cpp
