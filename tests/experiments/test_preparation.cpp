@@ -9,6 +9,7 @@
 #include "config/manifest.hpp"
 #include "engine/scenes/placement.hpp"
 #include "engine/scenes/shear_cell.hpp"
+#include "experiments/run_context.hpp"
 
 using namespace pendular;
 
@@ -44,6 +45,21 @@ Manifest card_manifest(const CardCell& cell) {
                       << "}\nshear: {velocity: 50 mm/s, distance: 1.5 mm, time_step: " << cell.time_step
                       << ", redistribution: 1}\nrecord: {interval: 0.05 mm}\n"
                       << "sweep: {confining_stress: [300 Pa], water_content: [0]}\nprofiles: {quick: {}}\n";
+  return load_manifest(file, "quick");
+}
+
+// tests/lab/tiny-shear.yaml with `keys` added to its preparation, and its card by its absolute path.
+Manifest tiny_with(const std::string& keys, const std::string& name) {
+  std::ifstream in(root / "tests/lab/tiny-shear.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string end = "max_consolidation_time: 50 ms}";
+  REQUIRE(text.find(end) != std::string::npos);
+  text.replace(text.find(end), end.size(), "max_consolidation_time: 50 ms" + keys + "}");
+  const std::string card = "../../materials/cards/simulation-mix.yaml";
+  REQUIRE(text.find(card) != std::string::npos);
+  text.replace(text.find(card), card.size(), (root / "materials/cards/simulation-mix.yaml").string());
+  const auto file = std::filesystem::temp_directory_path() / ("pendular-tiny-" + name + ".yaml");
+  std::ofstream(file) << text;
   return load_manifest(file, "quick");
 }
 
@@ -95,6 +111,16 @@ TEST_CASE("the placement stays random for the simulation mix and takes the latti
   CHECK(lattice.particles.size() == sample_grain_count(beads.preparation));
   beads.preparation.placement = PlacementMethod::random;
   CHECK_THROWS_AS(place_grains(beads.preparation), NoFreeSpot);  // what the lattice stands in for
+}
+
+TEST_CASE("a sample's identity holds the placement's keys where they differ from their defaults", "[placement]") {
+  const Manifest tiny = load_manifest(root / "tests/lab/tiny-shear.yaml", "quick");
+  const std::string stored = run::sample_identity(tiny, 0.01);  // what the stored samples were made under
+  CHECK(run::sample_identity(tiny_with(", placement: auto, placement_solid_fraction: 0.35", "defaults"), 0.01) ==
+        stored);
+  CHECK(run::sample_identity(tiny_with(", placement: lattice", "lattice"), 0.01) != stored);
+  CHECK(run::sample_identity(tiny_with(", placement: random", "random"), 0.01) != stored);
+  CHECK(run::sample_identity(tiny_with(", placement_solid_fraction: 0.3", "looser"), 0.01) != stored);
 }
 
 // The walls hold a small cell's bed below 0.6 (frictionless, 0.5 s of consolidation: gb1 0.589 in a 5 mm
