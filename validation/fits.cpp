@@ -338,12 +338,14 @@ Plateau saturation_plateau(const std::vector<double>& water, const std::vector<d
     }
     return sum / total;
   };
-  // w_m from the dry side: the smallest w whose c reaches fraction x the mean over it and every wetter
-  // w. Every w from there on is a member, a wetter c that dips below included: membership decided by
-  // w, not by each c's own draw, which would keep the high draws and bias the mean upwards.
+  // w_m from the dry side: the smallest w whose c reaches fraction x the mean over every wetter w.
+  // Every w from there on is a member, a wetter c that dips below included: membership decided by
+  // w, not by each c's own draw, which would keep the high draws and bias the mean upwards. The
+  // candidate stays out of the mean it is held against: with inverse-variance weights a precise dry c
+  // would otherwise make that mean its own and a rising c(w) read as saturated from its first point.
   std::size_t count = 1;
   for (std::size_t m = order.size(); m-- > 1;)
-    if (cohesion[order[m]] >= fraction * mean_of_wettest(m + 1)) {
+    if (cohesion[order[m]] >= fraction * mean_of_wettest(m)) {
       count = m + 1;
       break;
     }

@@ -116,8 +116,8 @@ std::optional<SaturationInterval> saturation_interval(const std::vector<double>&
                                                       const std::vector<double>& dofs, double fraction = 0.9);
 
 // c_m as the level c saturates at: the inverse-variance-weighted mean of c over the water contents at
-// and beyond w_m, w_m read against that same mean (from the dry side, the smallest w whose c reaches
-// `fraction` of the mean over it and every wetter w; the wettest w alone where none does). Every w
+// and beyond w_m, w_m read from the dry side: the smallest w whose c reaches `fraction` of the mean
+// over every wetter w (the wettest w alone where none does). Every w
 // from w_m on is a member, so a wetter c that dips stays in the mean. Unlike the largest c, it does
 // not pick the noise's largest excursion. Weights 1 / sigma^2 where every c has a standard error (standard error
 // 1 / sqrt(sum 1 / sigma^2), dof by Welch-Satterthwaite over the members' fits); else the plain mean

@@ -173,6 +173,15 @@ TEST_CASE("the plateau of a saturating c(w): inverse-variance mean at and beyond
   CHECK(plain.standard_error == Approx(std::sqrt(1.0 / 3)));  // sd 1 over sqrt(3)
   CHECK(plain.dof == 2);
 
+  // A c(w) still rising, its driest c the most precise (the paper profile's loci from contacts, issue 36:
+  // 70 +- 1, 93 +- 2, 117 +- 5 Pa): 70 < 0.9 x the mean of the two wetter (96), 93 < 0.9 x 117, so the
+  // plateau is the wettest alone. With the candidate inside the mean it is held against, 70 reached 0.9 of
+  // a mean of 73 that it dominated, and c_m read 73 Pa from w = 0.001.
+  const Plateau rising = saturation_plateau({1e-3, 1e-2, 4.9e-2}, {70, 93, 117}, {1, 2, 5}, {1, 1, 1});
+  CHECK(rising.members.size() == 1);
+  CHECK(rising.from_water == 4.9e-2);
+  CHECK(rising.value == Approx(117));
+
   // A noisy saturating c(w) = 120 (1 - exp(-w / 1.5e-4)) Pa over the paper's sweep, 10 Pa of noise at 10 dof:
   // the plateau finds c_m = 120 on average and its 95 % interval holds it about 95 % of the time, where the
   // largest of the seven c is biased upwards by the noise's largest excursion (about +12 Pa for five draws).
