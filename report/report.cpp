@@ -735,7 +735,15 @@ std::vector<Section> replication_notes() {
              "gradation does (materials/cards/sand.yaml).")},
       {strong("kappa."),
        plain(" Eq. cohesion-law gives kappa = 0.393 to 0.413 N/m over V* = 1e-1 .. 1e-4; Table II's column uses "
-             "0.4.")}};
+             "0.4.")},
+      {strong("Where the liquid bonds sit."),
+       plain(" The paper has few bonds across a gap during shear (z^- about one, below 15 %) and c saturating by "
+             "w ~ 0.001. At its scale, over two packings and under both readings of method 1's \"contact list\" "
+             "(every pair within its de-bonding distance, or the contacts and the bonds they leave), the gap share "
+             "is 0.21 to 0.24 at w = 0.001, 0.32 to 0.36 at 0.01 and 0.42 to 0.45 at 0.049, with 4.9 bonded "
+             "contacts per grain, and c(0.001) is 0.57 to 0.61 of c(0.049): out of reach under every reading "
+             "tried, since the contacts are fewer than the paper's numbers need (5.7 per grain). The table and "
+             "its commands: docs/experiments.md, \"Where the liquid bonds sit\".")}};
   return {
       {"Replication notes", "replication-notes", {notes}},
       {"Parameters the paper leaves open, and the values used",
