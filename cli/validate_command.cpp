@@ -146,7 +146,9 @@ int run_validate(const ValidateOptions& o) {
       passed, failed, unresolved, not_run, conflicts,
       o.ci ? " (the CI stage's checks: references.yaml, ci: true)" : "");
   // In the CI stage a check that could not run, or is unresolved, fails too; outside it both are results.
-  return verdicts_exit_status(judged, o.ci);
+  const ExitStatus status = verdicts_exit_status(judged, o.ci, count_result_files(o.results));
+  if (status.code != 0) fmt::print(stderr, "pendular: validate: exit {}: {}\n", status.code, status.why);
+  return status.code;
 }
 }  // namespace
 
@@ -154,8 +156,8 @@ void register_validate(CLI::App& app, std::function<int()>& run) {
   auto o = std::make_shared<ValidateOptions>();
   CLI::App* cmd = app.add_subcommand("validate", "Check a results directory against the paper's reference values");
   cmd->footer(
-      "Examples (exit 0 no check fails, 1 a check fails (with --ci also one unresolved or not run), 2 stale or "
-      "damaged result files):\n  build/pendular validate "
+      "Examples (exit 0 no check fails, 1 a check fails (with --ci also one unresolved or not run), no check "
+      "is judged or the directory holds no result file, 2 stale or damaged result files):\n  build/pendular validate "
       "results\n  build/pendular validate results --ci");
   cmd->add_option("results", o->results, "Results directory (as written by run)")
       ->required()

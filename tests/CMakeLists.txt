@@ -70,6 +70,7 @@ add_test(NAME cli.faults COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/faults_cli.sh $
 add_test(NAME cli.hostile COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/hostile_cli.sh $<TARGET_FILE:pendular> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.hostile_names COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/hostile_names_cli.sh $<TARGET_FILE:pendular> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli.readme COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/readme_cli.sh $<TARGET_FILE:pendular> ${PROJECT_SOURCE_DIR})
+add_test(NAME cli.validate COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/validate_cli.sh $<TARGET_FILE:pendular> ${PROJECT_SOURCE_DIR})
 add_test(NAME validation.ci COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/validation_ci.sh $<TARGET_FILE:pendular>)
 add_test(NAME cli.load COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/load_cli.sh $<TARGET_FILE:pendular> ${PROJECT_SOURCE_DIR})
 if(PENDULAR_MPI_FOUND)  # --mpi is built only with OpenMPI's development files

@@ -886,11 +886,30 @@ const char* verdict_name(Verdict verdict) {
 
 std::string packing_note(const CheckResult& check) { return check.one_packing ? "one packing" : ""; }
 
-int verdicts_exit_status(const std::vector<CheckResult>& judged, bool ci_stage) {
+ExitStatus verdicts_exit_status(const std::vector<CheckResult>& judged, bool ci_stage, std::size_t result_files) {
+  if (judged.empty())
+    return {1, ci_stage ? "no check is marked for the CI stage (references.yaml, ci: true): nothing was judged"
+                        : "references.yaml holds no check: nothing was judged"};
   for (const auto& c : judged)
-    if (c.verdict == Verdict::fail || (ci_stage && (c.verdict == Verdict::unresolved || c.verdict == Verdict::not_run)))
-      return 1;
-  return 0;
+    if (c.verdict == Verdict::fail) return {1, "check " + c.id + " fails"};
+  if (ci_stage)
+    for (const auto& c : judged)
+      if (c.verdict == Verdict::unresolved || c.verdict == Verdict::not_run)
+        return {1, "check " + c.id + " is " + verdict_name(c.verdict) + ", which fails the CI stage"};
+  if (result_files == 0)
+    return {1, "the directory holds no result file: no check judged any result (only the cards' could run)"};
+  return {};
+}
+
+std::size_t count_result_files(const std::filesystem::path& results) {
+  std::size_t count = 0;
+  std::error_code ec;
+  for (const auto& dir : std::filesystem::directory_iterator(results, ec)) {
+    if (!dir.is_directory(ec) || dir.is_symlink(ec) || dir.path().filename() == "samples") continue;
+    for (const auto& entry : std::filesystem::directory_iterator(dir.path(), ec))
+      if (entry.path().extension() == ".h5" && entry.is_regular_file(ec) && !entry.is_symlink(ec)) ++count;
+  }
+  return count;
 }
 
 namespace {

@@ -52,9 +52,19 @@ const char* verdict_name(Verdict verdict);
 // "one packing" for a result measured on one prepared packing, else empty: said beside its verdict.
 std::string packing_note(const CheckResult& check);
 
-// `validate`'s exit status over the checks it judged: 1 when one fails; in the CI stage (`ci_stage`:
-// only the checks marked ci) also when one is unresolved or not run, since the stage holds the checks
-// a tiny cell settles and one it no longer settles is a change to look at; else 0.
-int verdicts_exit_status(const std::vector<CheckResult>& judged, bool ci_stage);
+// `validate`'s exit status over the checks it judged, with why when it is not 0: 1 when one fails; in
+// the CI stage (`ci_stage`: only the checks marked ci) also when one is unresolved or not run, since
+// the stage holds the checks a tiny cell settles and one it no longer settles is a change to look at;
+// 1 also when nothing was judged (no check, e.g. references.yaml marks none ci) or the directory holds
+// no result file (`result_files`, count_result_files: only the checks of the cards alone could run),
+// since an empty verdict is no pass; else 0.
+struct ExitStatus {
+  int code = 0;
+  std::string why;  // empty when code is 0
+};
+ExitStatus verdicts_exit_status(const std::vector<CheckResult>& judged, bool ci_stage, std::size_t result_files);
+// The result files (*.h5, regular files) in the experiments' folders of a results directory; the
+// shared samples/ are inputs of results, not results.
+std::size_t count_result_files(const std::filesystem::path& results);
 
 }  // namespace pendular

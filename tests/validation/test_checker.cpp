@@ -317,12 +317,48 @@ TEST_CASE("validate's exit status: a failure always, unresolved and not run only
     for (const Verdict v : verdicts) checks.emplace_back().verdict = v;
     return checks;
   };
-  CHECK(verdicts_exit_status(of({Verdict::pass, Verdict::pass}), true) == 0);
-  CHECK(verdicts_exit_status(of({Verdict::pass, Verdict::fail}), false) == 1);
-  CHECK(verdicts_exit_status(of({Verdict::pass, Verdict::unresolved, Verdict::not_run, Verdict::conflict}), false) ==
-        0);
-  CHECK(verdicts_exit_status(of({Verdict::pass, Verdict::unresolved}), true) == 1);
-  CHECK(verdicts_exit_status(of({Verdict::pass, Verdict::not_run}), true) == 1);
+  CHECK(verdicts_exit_status(of({Verdict::pass, Verdict::pass}), true, 1).code == 0);
+  CHECK(verdicts_exit_status(of({Verdict::pass, Verdict::pass}), true, 1).why.empty());
+  CHECK(verdicts_exit_status(of({Verdict::pass, Verdict::fail}), false, 1).code == 1);
+  CHECK(verdicts_exit_status(of({Verdict::pass, Verdict::unresolved, Verdict::not_run, Verdict::conflict}), false, 1)
+            .code == 0);
+  CHECK(verdicts_exit_status(of({Verdict::pass, Verdict::unresolved}), true, 1).code == 1);
+  CHECK(verdicts_exit_status(of({Verdict::pass, Verdict::not_run}), true, 1).code == 1);
+}
+
+TEST_CASE("validate's exit status: nothing judged, or no result file to judge, is no pass (issue 42)",
+          "[validation][checker]") {
+  // --ci where references.yaml marks no check ci: nothing is judged, and the message says so.
+  const ExitStatus none = verdicts_exit_status({}, true, 3);
+  CHECK(none.code == 1);
+  CHECK(none.why.find("no check is marked for the CI stage") != std::string::npos);
+  CHECK(verdicts_exit_status({}, false, 3).code == 1);
+  // A directory with no results: the card check passes, every other is not run; outside the CI
+  // stage that was exit 0.
+  std::vector<CheckResult> checks(3);
+  checks[0].verdict = Verdict::pass;
+  const ExitStatus nothing = verdicts_exit_status(checks, false, 0);
+  CHECK(nothing.code == 1);
+  CHECK(nothing.why.find("holds no result file") != std::string::npos);
+  CHECK(verdicts_exit_status(checks, false, 1).code == 0);  // results no check reads: not run, as before
+}
+
+TEST_CASE("validate counts the result files of a results directory: not the samples, links or other files",
+          "[validation][checker]") {
+  const auto dir = std::filesystem::temp_directory_path() / "pendular-validate-count";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir / "samples");
+  std::filesystem::create_directories(dir / "tiny-shear");
+  CHECK(count_result_files(dir) == 0);
+  std::ofstream(dir / "samples" / "sample-1.h5") << "x";
+  std::ofstream(dir / "tiny-shear" / "notes.txt") << "x";
+  std::ofstream(dir / "top.h5") << "x";
+  std::filesystem::create_symlink(dir / "samples" / "sample-1.h5", dir / "tiny-shear" / "linked.h5");
+  CHECK(count_result_files(dir) == 0);
+  std::ofstream(dir / "tiny-shear" / "sigma-300Pa_w-0.01.h5") << "x";
+  CHECK(count_result_files(dir) == 1);
+  CHECK(count_result_files(dir / "no-such") == 0);
+  std::filesystem::remove_all(dir);
 }
 
 namespace {
