@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <cstring>
 #include <string>
@@ -40,6 +41,18 @@ int create_new_file(const std::filesystem::path& file) {
   return descriptor;
 }
 
+Temporary create_temporary(const std::filesystem::path& target) {
+  static std::atomic<unsigned long> counter{0};
+  const std::string stem = target.string() + ".partial." + std::to_string(::getpid()) + ".";
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    const std::filesystem::path name = stem + std::to_string(counter.fetch_add(1));
+    const int descriptor = ::open(name.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
+    if (descriptor >= 0) return {name, descriptor};
+    if (errno != EEXIST) throw UnsafePath(name.string() + ": cannot open for writing: " + std::strerror(errno));
+  }
+  throw UnsafePath("no free temporary name beside " + target.string() + " (" + stem + "*: 100 taken)");
+}
+
 void write_file_atomically(const std::filesystem::path& target, std::string_view bytes) {
   std::error_code ec;
   if (!target.parent_path().empty()) {
@@ -47,9 +60,7 @@ void write_file_atomically(const std::filesystem::path& target, std::string_view
     if (ec) throw UnsafePath("cannot create the directory " + target.parent_path().string() + ": " + ec.message());
     refuse_linked_directories(target.parent_path());
   }
-  const std::filesystem::path temporary = target.string() + ".partial";
-  clear_temporary(temporary);
-  const int descriptor = create_new_file(temporary);
+  const auto [temporary, descriptor] = create_temporary(target);
   std::size_t written = 0;
   while (written < bytes.size()) {
     const ssize_t n = ::write(descriptor, bytes.data() + written, bytes.size() - written);

@@ -1,8 +1,11 @@
 #pragma once
 // Writing inside a results directory without ever writing through a symbolic link: a file is
-// written new under NAME.partial (created exclusively, never following a link) and renamed over
-// NAME, which replaces a link rather than writing to its target; the directories below the results
-// directory (the nearest one holding .pendular.lock) may not be links either.
+// written new under a temporary name of its own (created exclusively, never following a link) and
+// renamed over NAME, which replaces a link rather than writing to its target; the directories below
+// the results directory (the nearest one holding .pendular.lock) may not be links either. The
+// temporary is NAME.partial.<pid>.<counter>, this process's and this write's alone: two processes
+// writing the same file at once (two `analyze` of one results directory) never clear each other's
+// temporary, and the last rename wins with a whole file.
 #include <filesystem>
 #include <stdexcept>
 #include <string_view>
@@ -25,7 +28,17 @@ void clear_temporary(const std::filesystem::path& temporary);
 // Creates `file` for writing, new: fails if anything (a link included) is there. A descriptor.
 int create_new_file(const std::filesystem::path& file);
 
-// target.partial written, synced and renamed to target; nothing half-written stays behind.
+// A new temporary beside `target`, NAME.partial.<pid>.<counter>, created exclusively and never
+// through a link (a name already taken, by a planted link or a stale file, is passed over for the
+// next counter; nothing is removed). Its path and a descriptor open for writing.
+struct Temporary {
+  std::filesystem::path path;
+  int descriptor = -1;
+};
+Temporary create_temporary(const std::filesystem::path& target);
+
+// Written under a temporary of its own (create_temporary), synced and renamed to target; nothing
+// half-written stays behind.
 void write_file_atomically(const std::filesystem::path& target, std::string_view bytes);
 
 }  // namespace pendular::store

@@ -70,7 +70,7 @@ while IFS= read -r ref; do
   count=$((count + 1))
 done < <(find "$out/reference" -name '*.h5' | sort)
 [ "$count" -gt 5 ] || fail "only $count result files compared"
-[ -z "$(find "$out/killed" -name '*.partial')" ] || fail "a .partial file outlived the finished run"
+[ -z "$(find "$out/killed" -name '*.partial*')" ] || fail "a .partial file outlived the finished run"
 # (Verdicts name their results directory; only that may differ.)
 "$program" validate "$out/reference" 2> /dev/null | sed "s|$out/reference|DIR|g" > "$out/ref.verdicts"
 "$program" validate "$out/killed" 2> /dev/null | sed "s|$out/killed|DIR|g" > "$out/killed.verdicts"
@@ -112,5 +112,5 @@ err=$(trap '' XFSZ; ulimit -f 64; "$program" run "$out/tree/tests/lab/tiny-400.y
 case "$err" in *"cannot write $out/full/tiny-shear/sigma-400Pa_w-0.01.h5"*"(disk full?)"*) ;; *) fail "unexpected disk-full error: $(echo "$err" | tail -2)" ;; esac
 after=$(cd "$out/full" && find . -name '*.h5' -exec md5sum {} + | sort)
 [ "$before" = "$after" ] || fail "files that were there before changed"
-[ -z "$(find "$out/full" -name '*.partial')" ] || fail "a .partial file was left behind by the failed write"
+[ -z "$(find "$out/full" -name '*.partial*')" ] || fail "a .partial file was left behind by the failed write"
 echo "faults CLI: all checks passed ($count result files identical after 4 kills)"

@@ -15,7 +15,7 @@ grep -q "load-100: 2 MPI ranks, cases dealt round-robin" "$out/mpi.log" || fail 
 [ "$(grep -c "load-100: 4 sample(s) prepared, 0 reused, 0 failed; 100 case(s) run (0 resumed), 0 reused, 0 failed" "$out/mpi.log")" -eq 1 ] \
   || fail "rank 0 did not report all 100 cases once: $(grep 'case(s) run' "$out/mpi.log")"
 [ "$(ls "$out/mpi/load-100" | grep -c '\.h5$')" -eq 100 ] || fail "$(ls "$out/mpi/load-100" | grep -c '\.h5$') case files, expected 100"
-[ -z "$(find "$out/mpi" -name '*.partial' -o -name '*.checkpoint')" ] || fail "partial files left behind"
+[ -z "$(find "$out/mpi" -name '*.partial*' -o -name '*.checkpoint')" ] || fail "partial files left behind"
 
 "$program" run "$source_dir/tests/lab/load-100.yaml" --out "$out/plain" --jobs 2 2> /dev/null || fail "the run without MPI exited $?"
 for f in "$out/plain/load-100"/*.h5; do

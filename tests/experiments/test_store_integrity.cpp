@@ -6,13 +6,16 @@
 #include <catch2/catch.hpp>
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <future>
+#include <iterator>
 #include <string>
 
 #include "experiments/orchestrator.hpp"
 #include "store/case_layout.hpp"
 #include "store/hdf5_file.hpp"
+#include "store/safe_files.hpp"
 #include "store/state_io.hpp"
 
 using namespace pendular;
@@ -669,4 +672,39 @@ TEST_CASE("run sets aside a case and a sample that fail the readers' checks (dig
   CHECK(std::filesystem::exists(case_path.string() + ".rejected"));
   CHECK(std::filesystem::exists(sample_path.string() + ".rejected"));
   CHECK(store::File::open(case_path).double_attribute("confining_stress_Pa") == m.confining_stresses.at(0));
+}
+
+TEST_CASE("two writers of one file never clear each other's temporary: each has its own, the last rename wins",
+          "[store][hostile]") {
+  // Two `analyze` of one results directory write analysis/cases.csv at once: a temporary another
+  // process holds open (here: one this test made at every name a shared NAME.partial scheme uses) is
+  // left alone, and the file written is whole.
+  const auto dir = std::filesystem::temp_directory_path() / ("pendular-two-writers-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const auto target = dir / "cases.csv";
+  const auto others = dir / "cases.csv.partial";  // the other writer's, half-written
+  { std::ofstream(others) << "half of the other's"; }
+  store::write_file_atomically(target, "mine\n");
+  CHECK(std::filesystem::exists(others));  // not cleared from under the other writer
+  std::ifstream in(target);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  CHECK(text == "mine\n");
+  // Two temporaries of the same target are two names, this process's (pid) alone, neither the other's.
+  const store::Temporary a = store::create_temporary(target), b = store::create_temporary(target);
+  ::close(a.descriptor);
+  ::close(b.descriptor);
+  CHECK(a.path != b.path);
+  CHECK(a.path.filename().string().rfind("cases.csv.partial." + std::to_string(::getpid()) + ".", 0) == 0);
+  // A link planted at the next name is never written through: that name is passed over.
+  std::filesystem::remove(a.path);
+  const std::string b_name = b.path.string();
+  const auto next = std::stoul(b_name.substr(b_name.rfind('.') + 1)) + 1;
+  std::filesystem::create_symlink(dir / "victim", b_name.substr(0, b_name.rfind('.') + 1) + std::to_string(next));
+  CHECK_NOTHROW(store::write_file_atomically(target, "again\n"));
+  CHECK_FALSE(std::filesystem::exists(dir / "victim"));
+  std::size_t left = 0;  // nothing of this process's writes stays behind but what the test made
+  for (const auto& e : std::filesystem::directory_iterator(dir)) left += e.path() != target;
+  CHECK(left == 3);  // the other's temporary, b, and the planted link
+  std::filesystem::remove_all(dir);
 }
