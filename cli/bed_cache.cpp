@@ -1,10 +1,18 @@
 #include "cli/bed_cache.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <bit>
+#include <cerrno>
+#include <cmath>
 #include <cstring>
-#include <fstream>
 #include <stdexcept>
+#include <string>
 #include <vector>
+
+#include "store/safe_files.hpp"
 
 namespace pendular::cli {
 
@@ -47,44 +55,76 @@ std::uint64_t bed_key(const StandardBedSpec& spec) {
   return h.value();
 }
 
-std::optional<Particles> load_bed(const std::filesystem::path& file, const StandardBedSpec& spec) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) return std::nullopt;
-  char head[8];
+std::optional<Particles> load_bed(const std::filesystem::path& file, const StandardBedSpec& spec,
+                                  std::string* refused) {
+  const auto refuse = [&](const std::string& why) -> std::optional<Particles> {
+    if (refused) *refused = file.string() + ": " + why;
+    return std::nullopt;
+  };
+  std::error_code ec;
+  const auto status = std::filesystem::symlink_status(file, ec);
+  if (ec || status.type() == std::filesystem::file_type::not_found) return std::nullopt;  // none cached yet
+  if (status.type() != std::filesystem::file_type::regular) return refuse("not a regular file");
+  const int descriptor = ::open(file.c_str(), O_RDONLY | O_NOFOLLOW | O_CLOEXEC);
+  if (descriptor < 0) return refuse(std::string("cannot open: ") + std::strerror(errno));
+  struct stat info {};
+  const bool regular = ::fstat(descriptor, &info) == 0 && S_ISREG(info.st_mode);
+  std::string bytes;
+  if (regular) {
+    bytes.resize(static_cast<std::size_t>(info.st_size));
+    std::size_t got = 0;
+    while (got < bytes.size()) {
+      const ssize_t n = ::read(descriptor, bytes.data() + got, bytes.size() - got);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) break;
+      got += static_cast<std::size_t>(n);
+    }
+    bytes.resize(got);
+  }
+  ::close(descriptor);
+  if (!regular) return refuse("not a regular file");
+  constexpr std::size_t head = 8 + 2 * sizeof(std::uint64_t);
   std::uint64_t key = 0, count = 0;
-  in.read(head, 8);
-  in.read(reinterpret_cast<char*>(&key), sizeof key);
-  in.read(reinterpret_cast<char*>(&count), sizeof count);
-  if (!in || std::memcmp(head, magic, 8) != 0 || key != bed_key(spec) || count != spec.particles) return std::nullopt;
+  if (bytes.size() < head || std::memcmp(bytes.data(), magic, 8) != 0) return refuse("not a bed cache (no header)");
+  std::memcpy(&key, bytes.data() + 8, sizeof key);
+  std::memcpy(&count, bytes.data() + 8 + sizeof key, sizeof count);
+  if (key != bed_key(spec)) return refuse("the cache of another bed (its key differs)");
+  if (count != spec.particles)
+    return refuse("holds " + std::to_string(count) + " grains, the bed has " + std::to_string(spec.particles));
+  if (bytes.size() != head + count * 4 * sizeof(double))
+    return refuse(std::to_string(bytes.size()) + " bytes, " + std::to_string(count) + " grains take " +
+                  std::to_string(head + count * 4 * sizeof(double)) + " (cut short or padded)");
   std::vector<double> values(count * 4);
-  in.read(reinterpret_cast<char*>(values.data()), static_cast<std::streamsize>(values.size() * sizeof(double)));
-  if (!in) return std::nullopt;
+  std::memcpy(values.data(), bytes.data() + head, values.size() * sizeof(double));
   Particles particles;
   particles.reserve(count);
-  for (std::size_t i = 0; i < count; ++i)
-    particles.add(Vec3(values[4 * i], values[4 * i + 1], values[4 * i + 2]), values[4 * i + 3], spec.density);
+  for (std::size_t i = 0; i < count; ++i) {
+    const double* row = &values[4 * i];
+    if (!std::isfinite(row[0]) || !std::isfinite(row[1]) || !std::isfinite(row[2]) || !std::isfinite(row[3]) ||
+        row[3] <= 0)
+      return refuse("grain " + std::to_string(i) + " has a position or radius that is no grain's");
+    particles.add(Vec3(row[0], row[1], row[2]), row[3], spec.density);
+  }
   return particles;
 }
 
 void save_bed(const std::filesystem::path& file, const StandardBedSpec& spec, const Particles& particles) {
-  std::filesystem::create_directories(file.parent_path());
-  const auto temporary = std::filesystem::path(file.string() + ".partial");
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write the bed cache " + temporary.string());
-    const std::uint64_t key = bed_key(spec), count = particles.size();
-    out.write(magic, 8);
-    out.write(reinterpret_cast<const char*>(&key), sizeof key);
-    out.write(reinterpret_cast<const char*>(&count), sizeof count);
-    for (std::size_t i = 0; i < particles.size(); ++i) {
-      const double row[4] = {particles.position[i].x(), particles.position[i].y(), particles.position[i].z(),
-                             particles.radius[i]};
-      out.write(reinterpret_cast<const char*>(row), sizeof row);
-    }
-    out.flush();
-    if (!out) throw std::runtime_error("writing the bed cache " + temporary.string() + " failed (disk full?)");
+  std::string bytes;
+  const auto append = [&](const void* data, std::size_t size) { bytes.append(static_cast<const char*>(data), size); };
+  const std::uint64_t key = bed_key(spec), count = particles.size();
+  append(magic, 8);
+  append(&key, sizeof key);
+  append(&count, sizeof count);
+  for (std::size_t i = 0; i < particles.size(); ++i) {
+    const double row[4] = {particles.position[i].x(), particles.position[i].y(), particles.position[i].z(),
+                           particles.radius[i]};
+    append(row, sizeof row);
   }
-  std::filesystem::rename(temporary, file);
+  try {  // like every other file: new and exclusive, never through a link, renamed when whole
+    store::write_file_atomically(file, bytes);
+  } catch (const store::UnsafePath& e) {
+    throw std::runtime_error(std::string("cannot write the bed cache: ") + e.what());
+  }
 }
 
 }  // namespace pendular::cli

@@ -64,7 +64,9 @@ int run_bench(const BenchOptions& options) {
   const std::filesystem::path cache_dir =
       options.cache_dir.empty() ? executable_dir() / "bench-cache" : std::filesystem::path(options.cache_dir);
   const auto cache_file = cache_dir / fmt::format("bed-{:016x}.bin", bed_key(spec));
-  auto cached = load_bed(cache_file, spec);
+  std::string refused;
+  auto cached = load_bed(cache_file, spec, &refused);
+  if (!refused.empty()) fmt::print(stderr, "bench: the cached bed is refused, settling it again: {}\n", refused);
   Scene scene = make_standard_bed(spec, !cached.has_value());
   if (cached) {
     scene.particles = std::move(*cached);
@@ -86,7 +88,11 @@ int run_bench(const BenchOptions& options) {
     }
     fmt::print(stderr, "bench: settled after {:.3f} s simulated ({} steps) in {:.0f} s\n", report.time, report.steps,
                progress.elapsed());
-    save_bed(cache_file, spec, scene.particles);
+    try {
+      save_bed(cache_file, spec, scene.particles);
+    } catch (const std::exception& e) {  // the bed is settled: the benchmark runs, uncached
+      fmt::print(stderr, "bench: {}\n", e.what());
+    }
   }
   sort_spatially(scene.particles, spatial_sort_cell(scene.particles));
   if (!options.export_bed.empty()) {

@@ -52,6 +52,12 @@ target_compile_definitions(lab_tests PRIVATE PENDULAR_SOURCE_DIR="${PROJECT_SOUR
 catch_discover_tests(lab_tests TEST_SPEC "[lab]" PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE" LABELS lab)
 catch_discover_tests(lab_tests TEST_SPEC "~[lab]" PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE" LABELS unit)
 
+# The program's own pieces that stand alone (the bench's bed cache), tested without the program.
+add_executable(cli_tests cli/test_bed_cache.cpp ${PROJECT_SOURCE_DIR}/cli/bed_cache.cpp)
+target_link_libraries(cli_tests PRIVATE pendular_catch_main pendular_engine pendular_safe_files Catch2::Catch2
+  pendular_warnings)
+catch_discover_tests(cli_tests PROPERTIES LABELS unit)
+
 add_executable(render_tests render/test_render.cpp)
 target_link_libraries(render_tests PRIVATE pendular_catch_main pendular_render pendular_experiments pendular_store Catch2::Catch2 pendular_warnings)
 target_compile_definitions(render_tests PRIVATE PENDULAR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
