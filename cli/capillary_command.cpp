@@ -68,21 +68,31 @@ int run_capillary(const CapillaryOptions& options) {
     return 0;
   }
   // The reference: the same sign as the law (negative = attractive); zero past its own rupture; in
-  // contact (gap <= 0) the bridge at contact, as the law holds its contact value there.
+  // contact (gap <= 0) the bridge at contact, as the law holds its contact value there. Where the
+  // solver finds no bridge short of rupture (close to it, docs/capillary-reference.md), or finds no
+  // rupture distance, there is no answer: the force and the difference are empty and the last column
+  // says "no solution", never a 0 that reads as rupture; "past rupture" is a 0 by definition.
   young_laplace::Spheres spheres{options.r1, options.r2, 0.0, options.theta};
   const double reference_rupture = young_laplace::rupture_gap(spheres, options.volume);
-  fmt::print("gap_m,force_N,rupture_gap_m,young_laplace_force_N,young_laplace_rupture_gap_m,relative_difference\n");
+  fmt::print(
+      "gap_m,force_N,rupture_gap_m,young_laplace_force_N,young_laplace_rupture_gap_m,relative_difference,"
+      "young_laplace_solution\n");
   for (const double gap : gaps) {
     spheres.gap = std::max(gap, 0.0);
-    const auto reference = spheres.gap < reference_rupture
+    const double law = bridge.force(gap);
+    const bool past_rupture = std::isfinite(reference_rupture) && spheres.gap >= reference_rupture;
+    const auto reference = std::isfinite(reference_rupture) && !past_rupture
                                ? young_laplace::solve(spheres, options.volume, options.gamma)
                                : std::optional<young_laplace::Bridge>{};
+    if (!past_rupture && !reference) {
+      fmt::print("{:.9g},{:.9g},{:.9g},,{:.9g},,no solution\n", gap, law, bridge.rupture_gap, reference_rupture);
+      continue;
+    }
     const double force = reference ? -reference->force : 0.0;
-    const double law = bridge.force(gap);
     const double difference =
         force != 0.0 ? law / force - 1 : (law == 0.0 ? 0.0 : std::numeric_limits<double>::infinity());
-    fmt::print("{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.6g}\n", gap, law, bridge.rupture_gap, force, reference_rupture,
-               difference);
+    fmt::print("{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.6g},{}\n", gap, law, bridge.rupture_gap, force, reference_rupture,
+               difference, reference ? "solved" : "past rupture");
   }
   return 0;
 }
@@ -104,7 +114,8 @@ void register_capillary(CLI::App& app, std::function<int()>& run) {
   cmd->add_option(
          "--model", options->model,
          "closed-form (Eq. cohesion-law), or young-laplace to print the numerical Young-Laplace bridge beside it "
-         "(docs/capillary-reference.md; a second or so per gap)")
+         "(docs/capillary-reference.md; a second or so per gap); its last column young_laplace_solution says solved, "
+         "past rupture (force 0) or no solution (the solver found no bridge short of rupture: force empty)")
       ->check(CLI::IsMember({"closed-form", "young-laplace"}));
   auto* list = cmd->add_option("--gap", options->gaps, "Gap(s), m (negative = overlap)")->expected(1, -1);
   auto* range = cmd->add_option("--gaps", options->range, "Evenly spaced gaps <start>:<stop>:<count>, m");

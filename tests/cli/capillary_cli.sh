@@ -20,10 +20,25 @@ out=$("$program" capillary --r1 1e-3 --r2 1e-3 --volume 1e-11 --gap -1e-6 5e-5) 
 # --model young-laplace: the numerical bridge beside the law, same sign, zero past its own rupture
 # (2.19e-4 m here, tests/validation/test_young_laplace.cpp checks it against Willett et al.).
 out=$("$program" capillary --r1 1e-3 --r2 1e-3 --volume 1e-11 --gap 0 3e-4 --model young-laplace) || fail "--model young-laplace exited $?"
-[ "$(echo "$out" | head -1)" = "gap_m,force_N,rupture_gap_m,young_laplace_force_N,young_laplace_rupture_gap_m,relative_difference" ] ||
+[ "$(echo "$out" | head -1)" = "gap_m,force_N,rupture_gap_m,young_laplace_force_N,young_laplace_rupture_gap_m,relative_difference,young_laplace_solution" ] ||
   fail "young-laplace header: $out"
 echo "$out" | awk -F, 'NR == 2 { if (!($4 < 0 && $2 / $4 > 0.95 && $2 / $4 < 1.05 && $5 > 2.1e-4 && $5 < 2.3e-4)) exit 1 }
-                       NR == 3 { if ($4 != 0) exit 1 }' || fail "young-laplace values: $out"
+                       NR == 3 { if ($4 != 0 || $7 != "past rupture") exit 1 }
+                       NR == 2 { if ($7 != "solved") exit 1 }' || fail "young-laplace values: $out"
+
+# Where the solver finds no bridge short of rupture (R = 1 mm, V* = 0.01, theta = 0 at 0.943 and 0.962
+# of rupture: issue 42, class 8), the force is empty and the row says "no solution", never a 0 that
+# reads as rupture; the columns stay seven, so the CSV parses.
+rupture=$(echo "$out" | awk -F, 'NR == 2 { print $5 }')
+gaps=$(awk -v r="$rupture" 'BEGIN { printf "%.9g %.9g %.9g %.9g", 0.5 * r, 0.943 * r, 0.962 * r, 1.1 * r }')
+# shellcheck disable=SC2086
+holes=$("$program" capillary --r1 1e-3 --r2 1e-3 --volume 1e-11 --gap $gaps --model young-laplace) ||
+  fail "--model young-laplace near rupture exited $?"
+echo "$holes" | awk -F, 'NF != 7 { exit 1 }
+                         NR == 2 { if (!($4 < 0) || $7 != "solved") exit 1 }
+                         NR == 3 || NR == 4 { if ($4 != "" || $6 != "" || $7 != "no solution" || $2 == "") exit 1 }
+                         NR == 5 { if ($4 != 0 || $7 != "past rupture") exit 1 }
+                         END { if (NR != 5) exit 1 }' || fail "young-laplace holes near rupture: $holes"
 
 check_usage_error() {  # expected-word, then the arguments
   local word=$1; shift
