@@ -1,10 +1,12 @@
 #include "store/safe_files.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -53,6 +55,24 @@ Temporary create_temporary(const std::filesystem::path& target) {
   throw UnsafePath("no free temporary name beside " + target.string() + " (" + stem + "*: 100 taken)");
 }
 
+void clear_dead_temporaries(const std::filesystem::path& target) {
+  const std::string prefix = target.filename().string() + ".partial.";
+  std::error_code ec;
+  const auto dir = target.parent_path().empty() ? std::filesystem::path(".") : target.parent_path();
+  for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind(prefix, 0) != 0) continue;
+    const std::string rest = name.substr(prefix.size());
+    const auto dot = rest.find('.');
+    if (dot == 0 || dot == std::string::npos || rest.find_first_not_of("0123456789.") != std::string::npos) continue;
+    const long pid = std::strtol(rest.substr(0, dot).c_str(), nullptr, 10);
+    if (pid <= 0 || pid == ::getpid()) continue;
+    if (::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;  // alive, or not ours to tell
+    std::error_code ignored;
+    std::filesystem::remove(entry.path(), ignored);  // a link itself, never its target
+  }
+}
+
 void write_file_atomically(const std::filesystem::path& target, std::string_view bytes) {
   std::error_code ec;
   if (!target.parent_path().empty()) {
@@ -83,6 +103,7 @@ void write_file_atomically(const std::filesystem::path& target, std::string_view
     std::filesystem::remove(temporary);
     throw UnsafePath("cannot rename " + temporary.string() + " to " + target.string() + ": " + ec.message());
   }
+  clear_dead_temporaries(target);
 }
 
 }  // namespace pendular::store

@@ -37,8 +37,12 @@ struct Temporary {
 };
 Temporary create_temporary(const std::filesystem::path& target);
 
+// Removes the temporaries of `target` (NAME.partial.<pid>.<counter>) whose process is gone (killed
+// mid-write): none of a live process, this one's included, is touched.
+void clear_dead_temporaries(const std::filesystem::path& target);
+
 // Written under a temporary of its own (create_temporary), synced and renamed to target; nothing
-// half-written stays behind.
+// half-written stays behind, and a dead process's temporaries of it are cleared.
 void write_file_atomically(const std::filesystem::path& target, std::string_view bytes);
 
 }  // namespace pendular::store

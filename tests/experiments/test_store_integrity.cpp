@@ -1,6 +1,7 @@
 #include <fcntl.h>
 #include <hdf5.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
@@ -706,5 +707,17 @@ TEST_CASE("two writers of one file never clear each other's temporary: each has 
   std::size_t left = 0;  // nothing of this process's writes stays behind but what the test made
   for (const auto& e : std::filesystem::directory_iterator(dir)) left += e.path() != target;
   CHECK(left == 3);  // the other's temporary, b, and the planted link
+  // A temporary of a process that is gone (killed mid-write) is cleared by the next write; a live
+  // one's (b, this process's) is not.
+  const pid_t child = ::fork();
+  if (child == 0) ::_exit(0);
+  REQUIRE(child > 0);
+  ::waitpid(child, nullptr, 0);
+  const auto dead = dir / ("cases.csv.partial." + std::to_string(child) + ".7");
+  { std::ofstream(dead) << "half of a killed writer's"; }
+  store::write_file_atomically(target, "third\n");
+  CHECK_FALSE(std::filesystem::exists(dead));
+  CHECK(std::filesystem::exists(b.path));
+  CHECK(std::filesystem::exists(others));
   std::filesystem::remove_all(dir);
 }
