@@ -280,6 +280,33 @@ double welch_satterthwaite_dof(const std::vector<double>& errors, const std::vec
   return spread > 0 ? variance * variance / spread : *std::min_element(dofs.begin(), dofs.end());
 }
 
+namespace {
+// w_m's interval from each c's 95 % half width about `threshold`: the smallest w from which on every
+// c - threshold + shift x half width is >= 0, scanning from the wettest, at shift +1, 0 and -1.
+SaturationInterval interval_from_half_widths(const std::vector<double>& water, const std::vector<double>& cohesion,
+                                             double threshold, const std::vector<double>& half_width) {
+  std::vector<std::size_t> order(water.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return water[a] > water[b]; });
+  const auto from_on = [&](double shift, bool* below) {
+    double w = std::numeric_limits<double>::infinity();
+    for (const std::size_t k : order) {
+      if (cohesion[k] - threshold + shift * half_width[k] < 0) {
+        if (below) *below = true;
+        break;
+      }
+      w = water[k];
+    }
+    return w;
+  };
+  SaturationInterval out;
+  out.earliest = from_on(+1, &out.resolved);
+  out.central = from_on(0, nullptr);
+  out.latest = from_on(-1, nullptr);
+  return out;
+}
+}  // namespace
+
 std::optional<SaturationInterval> saturation_interval(const std::vector<double>& water,
                                                       const std::vector<double>& cohesion,
                                                       const std::vector<double>& errors,
@@ -298,26 +325,7 @@ std::optional<SaturationInterval> saturation_interval(const std::vector<double>&
         self ? dofs[k] : welch_satterthwaite_dof({errors[k], fraction * errors[largest]}, {dofs[k], dofs[largest]});
     half_width[k] = t_factor_95(dof) * error;
   }
-  std::vector<std::size_t> order(water.size());
-  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return water[a] > water[b]; });
-  // The smallest w from which on every c - threshold + shift x half width is >= 0, scanning from the wettest.
-  const auto from_on = [&](double shift, bool* below) {
-    double w = std::numeric_limits<double>::infinity();
-    for (const std::size_t k : order) {
-      if (cohesion[k] - threshold + shift * half_width[k] < 0) {
-        if (below) *below = true;
-        break;
-      }
-      w = water[k];
-    }
-    return w;
-  };
-  SaturationInterval out;
-  out.earliest = from_on(+1, &out.resolved);
-  out.central = from_on(0, nullptr);
-  out.latest = from_on(-1, nullptr);
-  return out;
+  return interval_from_half_widths(water, cohesion, threshold, half_width);
 }
 
 Plateau saturation_plateau(const std::vector<double>& water, const std::vector<double>& cohesion,
@@ -406,25 +414,7 @@ std::optional<SaturationInterval> saturation_interval(const std::vector<double>&
     }
     half_width[k] = t_factor_95(welch_satterthwaite_dof(parts, part_dofs)) * std::sqrt(variance);
   }
-  std::vector<std::size_t> order(water.size());
-  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return water[a] > water[b]; });
-  const auto from_on = [&](double shift, bool* below) {
-    double w = std::numeric_limits<double>::infinity();
-    for (const std::size_t k : order) {
-      if (cohesion[k] - threshold + shift * half_width[k] < 0) {
-        if (below) *below = true;
-        break;
-      }
-      w = water[k];
-    }
-    return w;
-  };
-  SaturationInterval out;
-  out.earliest = from_on(+1, &out.resolved);
-  out.central = from_on(0, nullptr);
-  out.latest = from_on(-1, nullptr);
-  return out;
+  return interval_from_half_widths(water, cohesion, threshold, half_width);
 }
 
 }  // namespace pendular
