@@ -106,18 +106,42 @@ void register_capillary(CLI::App& app, std::function<int()>& run) {
       "Examples (two 1 mm grains, a 1e-11 m^3 bridge, five gaps from contact to 0.2 mm):\n  build/pendular capillary "
       "--r1 1e-3 --r2 1e-3 --volume 1e-11 --gaps 0:2e-4:5\n  build/pendular capillary --r1 1e-3 --r2 1e-3 --volume "
       "1e-11 --gaps 0:2e-4:5 --model young-laplace");
-  cmd->add_option("--r1", options->r1, "Radius of the first grain, m")->required()->check(positive_number);
-  cmd->add_option("--r2", options->r2, "Radius of the second grain, m")->required()->check(positive_number);
-  cmd->add_option("--volume", options->volume, "Bridge volume V_b, m^3")->required()->check(positive_number);
-  cmd->add_option("--theta", options->theta, "Contact angle, rad")->check(CLI::Range(0.0, 1.5707963267948966));
-  cmd->add_option("--gamma", options->gamma, "Surface tension, N/m (water)")->check(positive_number);
+  using config::Quantity;
+  // Each takes a unit as a card does ("0.5 mm", "30 deg"); a bare number is SI (m, m^3, rad, N/m).
+  cmd->add_option("--r1", options->r1, "Radius of the first grain (bare: m)")
+      ->required()
+      ->transform(in_units(Quantity::length))
+      ->check(positive_number);
+  cmd->add_option("--r2", options->r2, "Radius of the second grain (bare: m)")
+      ->required()
+      ->transform(in_units(Quantity::length))
+      ->check(positive_number);
+  cmd->add_option("--volume", options->volume, "Bridge volume V_b (bare: m^3)")
+      ->required()
+      ->transform(in_units(Quantity::volume))
+      ->check(positive_number);
+  cmd->add_option("--theta", options->theta, "Contact angle (bare: rad; or e.g. 30 deg)")
+      ->transform(in_units(Quantity::angle))
+      ->check(CLI::Validator(
+          [](std::string& input) -> std::string {
+            const double radians = std::stod(input);
+            return radians >= 0.0 && radians <= 1.5707963267948966
+                       ? std::string()
+                       : "must lie between 0 and 90 deg (pi/2 rad), got " + input + " rad";
+          },
+          "0 TO 90 DEG"));
+  cmd->add_option("--gamma", options->gamma, "Surface tension (bare: N/m; default water's)")
+      ->transform(in_units(Quantity::surface_tension))
+      ->check(positive_number);
   cmd->add_option(
          "--model", options->model,
          "closed-form (Eq. cohesion-law), or young-laplace to print the numerical Young-Laplace bridge beside it "
          "(docs/capillary-reference.md; a second or so per gap); its last column young_laplace_solution says solved, "
          "past rupture (force 0) or no solution (the solver found no bridge short of rupture: force empty)")
       ->check(CLI::IsMember({"closed-form", "young-laplace"}));
-  auto* list = cmd->add_option("--gap", options->gaps, "Gap(s), m (negative = overlap)")->expected(1, -1);
+  auto* list = cmd->add_option("--gap", options->gaps, "Gap(s) (bare: m; negative = overlap)")
+                   ->expected(1, -1)
+                   ->transform(in_units(Quantity::length));
   auto* range = cmd->add_option("--gaps", options->range, "Evenly spaced gaps <start>:<stop>:<count>, m");
   list->excludes(range);
   range->excludes(list);

@@ -4,8 +4,11 @@
 #include <cctype>
 #include <cmath>
 #include <functional>
+#include <sstream>
 #include <string>
 #include <string_view>
+
+#include "config/config.hpp"
 
 namespace pendular::cli {
 
@@ -62,6 +65,24 @@ inline void refuse_meaningless_numbers(CLI::App& app) {
     if (type.find("UINT") != std::string::npos) option->check(not_negative);
   }
   for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) refuse_meaningless_numbers(*sub);
+}
+
+// A value written as the cards write it ("0.5 mm", "30deg", "72.8 mN/m") or bare in SI units, turned
+// into the SI number the option holds before any other check sees it (put on with ->transform).
+inline CLI::Validator in_units(config::Quantity quantity) {
+  return CLI::Validator(
+      [quantity](std::string& input) -> std::string {
+        try {
+          std::ostringstream si;
+          si.precision(17);
+          si << config::parse_quantity(input, quantity);
+          input = si.str();
+          return {};
+        } catch (const std::invalid_argument& e) {
+          return e.what();
+        }
+      },
+      "NUMBER [" + config::units_of(quantity) + "]");
 }
 
 // A word as a POSIX shell reads it back: unchanged when it is plain, else in single quotes (a

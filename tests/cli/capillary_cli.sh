@@ -58,4 +58,12 @@ check_usage_error --model --r1 1e-3 --r2 1e-3 --volume 1e-11 --gap 0 --model soa
 check_usage_error "at most 100000" --r1 1e-3 --r2 1e-3 --volume 1e-11 --gaps 0:1e-3:10000000000
 check_usage_error "finite" --r1 1e-3 --r2 1e-3 --volume 1e-11 --gap nan
 check_usage_error "finite" --r1 1e-3 --r2 1e-3 --volume 1e-11 --gap 1e-5 inf
+# Units as the cards write them (issue 39 item 6): the same table as the bare SI numbers.
+with_units=$("$program" capillary --r1 "1 mm" --r2 2mm --volume "10 mm^3" --theta 30deg --gamma "72.8 mN/m" \
+  --gap "0.05 mm" -0.01mm) || fail "capillary with units exited $?"
+bare=$("$program" capillary --r1 1e-3 --r2 2e-3 --volume 1e-8 --theta 0.52359877559829882 --gamma 0.0728 \
+  --gap 5e-5 -1e-5) || fail "capillary with bare SI numbers exited $?"
+[ "$with_units" = "$bare" ] || fail "units and SI numbers differ: $with_units against $bare"
+check_usage_error "between 0 and 90 deg" --r1 1e-3 --r2 1e-3 --volume 1e-11 --theta 100deg --gap 0
+check_usage_error "unknown unit" --r1 "0.5 furlong" --r2 1e-3 --volume 1e-11 --gap 0
 echo "capillary CLI: all checks passed"
