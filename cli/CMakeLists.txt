@@ -13,6 +13,7 @@ add_executable(pendular
   plan_command.cpp
   mpi_session.cpp
   openmp_wait.cpp
+  project_root.cpp
 )
 target_link_libraries(pendular PRIVATE pendular_experiments pendular_report pendular_validation pendular_render pendular_engine CLI11::CLI11 fmt::fmt
   pendular_warnings)

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "cli/commands.hpp"
+#include "cli/project_root.hpp"
 #include "config/config.hpp"
 #include "render/plots.hpp"
 #include "store/experiment_layouts.hpp"
@@ -27,8 +28,7 @@ std::string with_interval(double value, double error, std::size_t points, int de
 // Every study under the results (speed-accuracy kind): one row per scene, printed and written as
 // <results>/analysis/<study>_study.csv. Returns the number of studies.
 std::size_t analyze_studies(const std::filesystem::path& results) {
-  const StudyTolerances tolerances =
-      study_tolerances(std::filesystem::path(PENDULAR_SOURCE_DIR) / "validation" / "references.yaml");
+  const StudyTolerances tolerances = study_tolerances(project_root() / "validation" / "references.yaml");
   std::size_t studies = 0;
   for (const auto& entry : std::filesystem::directory_iterator(results)) {
     if (!std::filesystem::exists(entry.path() / store::study_index_file)) continue;

@@ -7,11 +7,8 @@
 #include <memory>
 
 #include "cli/commands.hpp"
+#include "cli/project_root.hpp"
 #include "experiments/plan.hpp"
-
-#ifndef PENDULAR_SOURCE_DIR
-#define PENDULAR_SOURCE_DIR "."
-#endif
 
 namespace pendular::cli {
 
@@ -31,8 +28,7 @@ std::string hours(double seconds) { return fmt::format("{:.0f} s ({:.2f} h)", se
 int run_plan(const PlanOptions& o) {
   std::vector<std::filesystem::path> files(o.manifests.begin(), o.manifests.end());
   if (files.empty()) {
-    for (const auto& entry :
-         std::filesystem::directory_iterator(std::filesystem::path(PENDULAR_SOURCE_DIR) / "experiments"))
+    for (const auto& entry : std::filesystem::directory_iterator(project_root() / "experiments"))
       if (entry.path().extension() == ".yaml") files.push_back(entry.path());
     std::sort(files.begin(), files.end());  // reproduce's order
   }

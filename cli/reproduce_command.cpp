@@ -18,6 +18,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/mpi_session.hpp"
+#include "cli/project_root.hpp"
 #include "config/config.hpp"
 #include "experiments/job_slots.hpp"
 #include "experiments/orchestrator.hpp"
@@ -26,10 +27,6 @@
 #include "store/hdf5_file.hpp"
 #include "store/output_lock.hpp"
 #include "store/safe_files.hpp"
-
-#ifndef PENDULAR_SOURCE_DIR
-#define PENDULAR_SOURCE_DIR "."
-#endif
 
 namespace pendular::cli {
 
@@ -75,7 +72,7 @@ extern "C" void request_reproduce_stop(int signal_number) {
 }
 
 int run_reproduce(const ReproduceOptions& o) {
-  const std::filesystem::path source(PENDULAR_SOURCE_DIR);
+  const std::filesystem::path source = project_root();
   std::vector<std::filesystem::path> manifests;
   for (const auto& entry : std::filesystem::directory_iterator(source / "experiments"))
     if (entry.path().extension() == ".yaml") manifests.push_back(entry.path());

@@ -7,13 +7,10 @@
 #include <optional>
 
 #include "cli/commands.hpp"
+#include "cli/project_root.hpp"
 #include "config/config.hpp"
 #include "validation/cohesion_model.hpp"
 #include "validation/results_analysis.hpp"
-
-#ifndef PENDULAR_SOURCE_DIR
-#define PENDULAR_SOURCE_DIR "."
-#endif
 
 namespace pendular::cli {
 
@@ -25,8 +22,7 @@ struct TheoryOptions {
 };
 
 std::vector<std::string> default_cards() {
-  std::filesystem::path dir = "materials/cards";
-  if (!std::filesystem::is_directory(dir)) dir = std::filesystem::path(PENDULAR_SOURCE_DIR) / "materials" / "cards";
+  const std::filesystem::path dir = project_root() / "materials" / "cards";
   std::vector<std::string> cards;
   for (const auto& entry : std::filesystem::directory_iterator(dir))
     if (entry.path().extension() == ".yaml") cards.push_back(entry.path().string());

@@ -8,21 +8,18 @@
 #include <sstream>
 
 #include "cli/commands.hpp"
+#include "cli/project_root.hpp"
 #include "config/manifest.hpp"
 #include "store/hdf5_file.hpp"
 #include "validation/checker.hpp"
-
-#ifndef PENDULAR_SOURCE_DIR
-#define PENDULAR_SOURCE_DIR "."
-#endif
 
 namespace pendular::cli {
 
 namespace {
 struct ValidateOptions {
   std::string results;
-  std::string references = std::string(PENDULAR_SOURCE_DIR) + "/validation/references.yaml";
-  std::string cards = std::string(PENDULAR_SOURCE_DIR) + "/materials/cards";
+  std::string references = (project_root() / "validation" / "references.yaml").string();
+  std::string cards = (project_root() / "materials" / "cards").string();
   std::vector<std::string> manifests;  // empty: the repository's experiments/*.yaml
   bool ci = false;                     // only the checks references.yaml marks `ci: true`, each must pass
 };
@@ -46,7 +43,7 @@ std::string first_difference(const std::string& stored, const std::string& now) 
 std::vector<std::string> input_mismatches(const std::filesystem::path& results, const std::vector<std::string>& given) {
   std::vector<std::string> files = given;
   if (files.empty()) {
-    const auto dir = std::filesystem::path(PENDULAR_SOURCE_DIR) / "experiments";
+    const auto dir = project_root() / "experiments";
     for (const auto& entry : std::filesystem::directory_iterator(dir))
       if (entry.path().extension() == ".yaml") files.push_back(entry.path().string());
   }
@@ -105,8 +102,7 @@ int run_validate(const ValidateOptions& o) {
     return 2;
   }
   const auto checks =
-      check_results(o.results, o.references, o.cards,
-                    load_analysis_manifests(std::filesystem::path(PENDULAR_SOURCE_DIR) / "experiments"));
+      check_results(o.results, o.references, o.cards, load_analysis_manifests(project_root() / "experiments"));
   std::size_t passed = 0, failed = 0, unresolved = 0, not_run = 0, conflicts = 0;
   std::vector<CheckResult> judged;
   fmt::print(

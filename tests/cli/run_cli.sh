@@ -14,6 +14,15 @@ version=$("$program" --version) || fail "--version exited $?"
 grep -qE '^pendular [0-9]+\.[0-9]+\.[0-9]+ \(git ([0-9a-f]{7,}(-dirty)?|unknown)\)$' <<< "$version" \
   || fail "--version printed: $version"
 
+# The repository's inputs are found where the program runs, not where it was built: a copy of the
+# program elsewhere finds them in the working directory, or where PENDULAR_HOME says.
+mkdir -p "$out/bin" "$out/elsewhere"
+cp "$program" "$out/bin/pendular"
+(cd "$source_dir" && "$out/bin/pendular" validate --help) | grep -q -- "=$(realpath "$source_dir")/validation/references.yaml" \
+  || fail "a copied program does not find references.yaml in the working directory"
+(cd "$out/elsewhere" && PENDULAR_HOME="$source_dir" "$out/bin/pendular" theory > /dev/null) \
+  || fail "PENDULAR_HOME does not point the program at the cards"
+
 "$program" run "$source_dir/tests/lab/tiny-shear.yaml" --out "$out/results" --jobs 1 2> "$out/log" || fail "run exited $?: $(cat "$out/log")"
 case_file="$out/results/tiny-shear/sigma-300Pa_w-0.01.h5"
 [ -f "$case_file" ] || fail "no case file"
