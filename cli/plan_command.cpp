@@ -33,7 +33,11 @@ int run_plan(const PlanOptions& o) {
     std::sort(files.begin(), files.end());  // reproduce's order
   }
   std::vector<Manifest> manifests;
-  for (const auto& file : files) manifests.push_back(load_manifest(file, o.profile));
+  for (const auto& file : files) {
+    manifests.push_back(load_manifest(file, o.profile));
+    if (!manifests.back().defines_profiles)
+      fmt::print(stderr, "{}: names no profiles: its own values run under --profile {}\n", file.string(), o.profile);
+  }
   WorkPlan plan = plan_work(manifests, o.out);
   PlanRates fallback;
   if (!o.rates_from.empty()) fallback = measured_rates(o.rates_from);

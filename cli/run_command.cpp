@@ -35,6 +35,8 @@ extern "C" void request_stop(int signal_number) {
 int run_command(const RunCommandOptions& o, bool prepare_only) {
   const MpiSession mpi(o.mpi);
   const Manifest manifest = load_manifest(o.manifest, o.profile);
+  if (!manifest.defines_profiles)
+    fmt::print(stderr, "{}: names no profiles: its own values run under --profile {}\n", o.manifest, o.profile);
   const auto cases = expand_cases(manifest);
   // Rank 0 holds the directory for all ranks; the others start once it does.
   std::optional<store::OutputLock> lock;

@@ -175,8 +175,10 @@ Manifest load_manifest(const std::filesystem::path& file, const std::string& pro
     const YAML::Node overrides = root["profiles"][profile];
     if (overrides.IsMap()) merge_into(root, overrides);
     root.remove("profiles");
-  } else if (profile != "paper") {
-    throw ConfigError(file.string(), 0, "profiles", "the manifest defines no profiles, so only 'paper' runs it");
+  } else {  // a user's manifest as written: the same values whatever the profile (the caller says so)
+    Manifest m = load_resolved(root, file, profile);
+    m.defines_profiles = false;
+    return m;
   }
   return load_resolved(root, file, profile);
 }

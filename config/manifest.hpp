@@ -79,6 +79,8 @@ struct Manifest {
   std::string paper;          // figure or table reproduced
   std::string description;
   std::string profile;  // "quick" or "paper"
+  // false: the manifest names no profiles, and its own values run under whichever was asked for.
+  bool defines_profiles = true;
   MaterialCard material;
   PreparationSpec preparation;             // water_content and consolidation set per case
   ShearSpec shear;                         // confining_stress set per case

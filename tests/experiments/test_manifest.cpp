@@ -196,3 +196,30 @@ TEST_CASE("shear.bond_candidates reads method 1's contact list as the contacts, 
   CHECK_THAT(manifest_error("candidates2.yaml", "redistribution: 1", "redistribution: 1, bond_candidates: gaps"),
              Catch::Contains("shear.bond_candidates"));
 }
+
+TEST_CASE("a manifest that names no profiles runs its own values under every profile", "[experiments]") {
+  // A user's manifest as written (issue 38 item 4): no `profiles:` block, so quick, paper and test all
+  // run exactly what it says; before, every profile but paper refused it.
+  std::string text = read(root / "tests/lab/tiny-shear.yaml");
+  const auto profiles = text.find("profiles:");
+  REQUIRE(profiles != std::string::npos);
+  text.resize(profiles);
+  const auto dir = std::filesystem::temp_directory_path() / "pendular-manifests" / "tests" / "lab";
+  std::filesystem::create_directories(dir);
+  std::filesystem::create_directories(dir.parent_path().parent_path() / "materials" / "cards");
+  std::filesystem::copy_file(root / "materials/cards/simulation-mix.yaml",
+                             dir.parent_path().parent_path() / "materials/cards/simulation-mix.yaml",
+                             std::filesystem::copy_options::overwrite_existing);
+  const auto path = dir / "no-profiles.yaml";
+  std::ofstream(path) << text;
+  const Manifest paper = load_manifest(path, "paper");
+  CHECK_FALSE(paper.defines_profiles);
+  for (const char* profile : {"quick", "test"}) {
+    CAPTURE(profile);
+    const Manifest m = load_manifest(path, profile);
+    CHECK_FALSE(m.defines_profiles);
+    CHECK(m.case_inputs_yaml == paper.case_inputs_yaml);
+    CHECK(m.shear.distance == paper.shear.distance);
+  }
+  CHECK(load_manifest(root / "tests/lab/tiny-shear.yaml", "quick").defines_profiles);
+}
