@@ -743,7 +743,13 @@ std::vector<Section> replication_notes() {
              "is 0.21 to 0.24 at w = 0.001, 0.32 to 0.36 at 0.01 and 0.42 to 0.45 at 0.049, with 4.9 bonded "
              "contacts per grain, and c(0.001) is 0.57 to 0.61 of c(0.049): out of reach under every reading "
              "tried, since the contacts are fewer than the paper's numbers need (5.7 per grain). The table and "
-             "its commands: docs/experiments.md, \"Where the liquid bonds sit\".")}};
+             "its commands: docs/experiments.md, \"Where the liquid bonds sit\".")},
+      {strong("The walls' friction is a free choice."),
+       plain(" The paper gives none; the manifests use smooth walls. At the paper's scale (one packing, w = 0.001, "
+             "0.01, 0.049): smooth walls give mu = 0.47-0.49, c = 81, 89, 115 Pa, c_m = 115 Pa with w_m = 0.049; "
+             "walls with the grains' 0.4 give mu = 0.59-0.62, c = 88, 118, 118 Pa, c_m = 118 Pa with w_m = 0.01. "
+             "Neither gives both the paper's slope and its saturation (tests/bench/README.md, \"The walls' "
+             "friction\").")}};
   return {
       {"Replication notes", "replication-notes", {notes}},
       {"Parameters the paper leaves open, and the values used",
