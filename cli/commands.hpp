@@ -12,18 +12,32 @@
 
 namespace pendular::cli {
 
+// The whole of an option's text read as a double: its value, or which way it is not one.
+struct ParsedNumber {
+  enum class Problem { none, not_a_number, out_of_range } problem = Problem::none;
+  double value = 0;
+};
+inline ParsedNumber parse_number(const std::string& input) {
+  ParsedNumber out;
+  std::size_t used = 0;
+  try {
+    out.value = std::stod(input, &used);
+  } catch (const std::out_of_range&) {
+    out.problem = ParsedNumber::Problem::out_of_range;
+    return out;
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != input.size()) out.problem = ParsedNumber::Problem::not_a_number;
+  return out;
+}
+
 // A finite number > 0; the message names the value, CLI11 prefixes the option.
 inline const CLI::Validator positive_number(
     [](std::string& input) -> std::string {
-      std::size_t used = 0;
-      double value = 0;
-      try {
-        value = std::stod(input, &used);
-      } catch (const std::exception&) {
-        return "expected a number, got '" + input + "'";
-      }
-      if (used != input.size()) return "expected a number, got '" + input + "'";
-      if (!(value > 0.0) || !std::isfinite(value)) return "must be a positive number, got " + input;
+      const ParsedNumber n = parse_number(input);
+      if (n.problem != ParsedNumber::Problem::none) return "expected a number, got '" + input + "'";
+      if (!(n.value > 0.0) || !std::isfinite(n.value)) return "must be a positive number, got " + input;
       return {};
     },
     "POSITIVE");
@@ -32,17 +46,11 @@ inline const CLI::Validator positive_number(
 // (a sign on nothing: write 0). main() puts it on every floating-point option of every subcommand.
 inline const CLI::Validator finite_number(
     [](std::string& input) -> std::string {
-      std::size_t used = 0;
-      double value = 0;
-      try {
-        value = std::stod(input, &used);
-      } catch (const std::out_of_range&) {
-        return "out of the range of a double: " + input;
-      } catch (const std::exception&) {
-        return {};  // not a number at all: CLI11's own conversion names it
-      }
-      if (!std::isfinite(value)) return "must be a finite number, got " + input;
-      if (value == 0.0 && std::signbit(value)) return "-0 has a sign on nothing: write 0";
+      const ParsedNumber n = parse_number(input);
+      if (n.problem == ParsedNumber::Problem::out_of_range) return "out of the range of a double: " + input;
+      if (n.problem == ParsedNumber::Problem::not_a_number) return {};  // CLI11's own conversion names it
+      if (!std::isfinite(n.value)) return "must be a finite number, got " + input;
+      if (n.value == 0.0 && std::signbit(n.value)) return "-0 has a sign on nothing: write 0";
       return {};
     },
     "FINITE");

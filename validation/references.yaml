@@ -160,8 +160,9 @@ references:
         (about 1.16 of their standard errors for the sweep's five saturated draws: +12 Pa at 10 Pa
         each), so it read the noise as cohesion. The paper's c_m is the level c "saturates to" (Fig. 10(b), Table II), so
         c_m is now that plateau: the inverse-variance-weighted mean of c over the water contents at and
-        beyond w_m, with w_m read against that same mean (from the dry side, the smallest w whose c
-        reaches 0.9 of the mean over it and every wetter w; a wetter c that dips stays in, since
+        beyond w_m, with w_m read from the dry side (the smallest w whose c reaches 0.9 of the mean over
+        every wetter w, itself left out so that a precise dry c cannot make the mean its own; a wetter
+        c that dips stays in, since
         keeping only the c that reach the threshold would keep the high draws), and its standard
         error 1 / sqrt(sum 1 / sigma_c^2) at the Welch-Satterthwaite dof of the fits. A mean over the plateau rather than a fitted saturation
         curve c_m (1 - exp(-w / w_0)): the paper gives no law for the rise, and the sweep has two or

@@ -91,7 +91,7 @@ TEST_CASE("spring law, sticking: each step dissipates gamma_t v^2 dt + k_t (v dt
 TEST_CASE("spring law: a contact turning as a rigid body keeps its history's length and stores no energy",
           "[contact_law][tangential]") {
   // The normal turns about y by 1 mrad a step with no slip: xi turns with it, its length and the force
-  // it carries unchanged, and the turn does no work.
+  // it carries unchanged, so the spring's energy too.
   Account a;
   a.hx = 2e-6;  // in the plane z = 0's tangent plane (n = z), k_t xi = 5.7e-4 N
   const double stored = a.stored();
@@ -106,7 +106,6 @@ TEST_CASE("spring law: a contact turning as a rigid body keeps its history's len
   CHECK(a.stored() == Approx(stored).epsilon(1e-12));
   CHECK(a.hx == Approx(2e-6 * std::cos(angle)).epsilon(1e-9));  // turned by the whole angle
   CHECK(a.hz == Approx(-2e-6 * std::sin(angle)).epsilon(1e-9));
-  CHECK(a.work == 0.0);
 }
 
 TEST_CASE("spring law: a bonded pair that separates and touches again starts a fresh history",

@@ -119,7 +119,8 @@ TEST_CASE("a tiny dry cell at rest: the plane carries N / S plus the weight abov
   // plus the weight above, W_above / S = sigma - N / S, plus the rate of change of the grains' upward
   // momentum (the plane's load is read from the floor and the lower ring): Newton's law for the grains,
   // to 1e-4 (measured 2e-5: forces summed at every step, momenta at the window's ends; without the
-  // momentum term the sum scattered by 0.3 % over preparation seeds, the settling of each packing).
+  // momentum term the sum scattered by 0.3 % over preparation seeds, the settling of each packing:
+  // tests/bench/rest_balance_seeds.sh).
   const double sigma = file.double_attribute("rest_sigma_Pa");
   const double ring = file.double_attribute("rest_ring_stress_Pa");
   const double lid = file.double_attribute("rest_lid_stress_Pa");

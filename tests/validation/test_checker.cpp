@@ -236,8 +236,10 @@ TEST_CASE("checker: a conflict needs arithmetic on numbers of one state; numbers
         - {value: 0.15, what: largest gap-bond fraction, state: during shear}
         - {value: 6, what: contacts of an isostatic packing, state: every state}
 )";
-  const auto mixed_path = std::filesystem::temp_directory_path() / "pendular-crafted-conflict-mixed.yaml";
-  std::ofstream(mixed_path) << R"(references:
+  // One c_m check against 120 Pa +- 30 %, with the conflict block given, written to a file of its own.
+  const auto with_conflict = [](const std::string& name, const std::string& conflict) {
+    const auto path = std::filesystem::temp_directory_path() / ("pendular-crafted-conflict-" + name + ".yaml");
+    std::ofstream(path) << R"(references:
   - id: c_m
     quantity: c
     source: test
@@ -248,25 +250,14 @@ TEST_CASE("checker: a conflict needs arithmetic on numbers of one state; numbers
     tolerance: 0.3
     ci: false
     ci_why: test
-)" << mixed;
-  CHECK_THROWS_AS(check_results(results, mixed_path, cards, {}), config::ConfigError);
+)" << conflict;
+    return path;
+  };
+  CHECK_THROWS_AS(check_results(results, with_conflict("mixed", mixed), cards, {}), config::ConfigError);
   // The same numbers all of one state make a conflict: counted apart, with what the band alone gives.
   std::string same = mixed;
   same.replace(same.find("state: initial"), std::string("state: initial").size(), "state: during shear");
-  const auto same_path = std::filesystem::temp_directory_path() / "pendular-crafted-conflict-same.yaml";
-  std::ofstream(same_path) << R"(references:
-  - id: c_m
-    quantity: c
-    source: test
-    why: test
-    measure: yield-loci.c_m
-    compare: relative
-    value: 120
-    tolerance: 0.3
-    ci: false
-    ci_why: test
-)" << same;
-  const auto judged = check_results(results, same_path, cards, {});
+  const auto judged = check_results(results, with_conflict("same", same), cards, {});
   CHECK(judged[0].verdict == Verdict::conflict);
   REQUIRE(judged[0].band_verdict);
   CHECK(*judged[0].band_verdict == Verdict::pass);
