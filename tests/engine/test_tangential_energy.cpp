@@ -68,7 +68,8 @@ TEST_CASE("spring law: a damped stick-slip-stick cycle never gives back dissipat
   REQUIRE(slipping_forward >= 1700);
   REQUIRE(slipping_back >= 500);
   // Round-off only: 1e-9 of the spring's energy at the cap (the rule that set k_t xi to the whole
-  // capped force gave back 0.63 of it in one step).
+  // capped force gave back 0.63 of it in one step: at slip onset its spring jumps from cap - gamma_t v
+  // to the cap, 1 - (1 - 0.4)^2 = 0.64 of cap^2 / 2 k_t, less the step's work).
   CHECK(worst_drop <= 1e-9 * cap * cap / (2 * k_t));
   // Sliding, the spring holds the capped force less the dashpot's: k_t |xi| = cap - gamma_t |v|.
   Account sliding;
